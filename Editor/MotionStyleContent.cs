@@ -1,4 +1,4 @@
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using UnityEngine;
 
 namespace MotionStyle.Editor

@@ -2,7 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Diagnostics;
 using System.IO;
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Serialization;
 using UnityEditor;
 using UnityEngine;

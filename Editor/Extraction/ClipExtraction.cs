@@ -1,7 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using UnityEngine;

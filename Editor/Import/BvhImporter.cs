@@ -1,6 +1,6 @@
 using System;
 using System.IO;
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using UnityEditor;

@@ -1,6 +1,6 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Features;
 using UnityEditor;
 using UnityEngine;

@@ -1,4 +1,4 @@
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using MotionStyle.Editor;
 using NUnit.Framework;
 using UnityEditor;

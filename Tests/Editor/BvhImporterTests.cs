@@ -1,5 +1,5 @@
 using System.IO;
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Motion;
 using MotionStyle.Editor;
 using NUnit.Framework;

@@ -7,7 +7,7 @@ using System.CommandLine;
 using System.Diagnostics;
 using System.IO;
 using System.Linq;
-using MotionStyle.Core.Evaluation;
+using MotionStyle.Evaluation;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;

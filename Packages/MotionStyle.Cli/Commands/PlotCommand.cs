@@ -4,7 +4,7 @@ using System.CommandLine;
 using System.IO;
 using System.Linq;
 using MotionStyle.Cli.Report;
-using MotionStyle.Core.Evaluation;
+using MotionStyle.Evaluation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;

@@ -6,7 +6,7 @@ using System.IO;
 using System.Linq;
 using System.Text;
 using MotionStyle.Cli.Report;
-using MotionStyle.Core.Evaluation;
+using MotionStyle.Evaluation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;

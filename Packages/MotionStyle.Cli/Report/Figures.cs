@@ -2,7 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
-using MotionStyle.Core.Evaluation;
+using MotionStyle.Evaluation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using ScottPlot;

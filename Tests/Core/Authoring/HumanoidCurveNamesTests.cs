@@ -1,4 +1,4 @@
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Authoring

@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Core.Authoring;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Features;
 using NUnit.Framework;
 

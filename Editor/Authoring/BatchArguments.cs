@@ -1,0 +1,292 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.Text;
+using MotionStyle.Core.Features;
+
+namespace MotionStyle.Authoring
+{
+    /// <summary>
+    /// The headless batch conversion's command line, e.g.
+    /// <c>Unity -batchmode -quit -projectPath P -executeMethod MotionStyle.Editor.BatchConverter.RunFromCommandLine
+    /// -styleFolder Assets/Mocap/Styled -neutralFolder Assets/Mocap/Neutral -outputFolder Assets/Styles</c>.
+    /// Unity's own arguments (and the executable path first) are skipped; any other unknown argument is an error, so a
+    /// misspelt option never silently falls back to a default. Options are case-insensitive.
+    /// </summary>
+    public sealed class BatchArguments
+    {
+        /// <summary>Folder of stylistic clips (project path under Assets/ or Packages/).</summary>
+        public string StyleFolder { get; private set; } = "";
+        /// <summary>Folder of neutral clips: the library.</summary>
+        public string NeutralFolder { get; private set; } = "";
+        /// <summary>Folder the SF set assets are written to (under Assets/; created when missing).</summary>
+        public string OutputFolder { get; private set; } = "";
+        /// <summary>Replace existing assets of the same name instead of writing "Name 1.sfset.asset".</summary>
+        public bool Overwrite { get; private set; }
+        /// <summary>Also take clips from subfolders.</summary>
+        public bool Recursive { get; private set; }
+        /// <summary>File the JSON summary is written to (relative to the project folder, or absolute); null for none.</summary>
+        public string? SummaryPath { get; private set; }
+        /// <summary>The extraction settings the options give.</summary>
+        public ExtractorSettings Settings { get; private set; } = new ExtractorSettings();
+
+        enum Arity { Flag, Value }
+
+        sealed class Option
+        {
+            public Option(string name, Arity arity, string help) { Name = name; Arity = arity; Help = help; }
+            public string Name { get; }
+            public Arity Arity { get; }
+            public string Help { get; }
+        }
+
+        static readonly Option[] Options =
+        {
+            new Option("-styleFolder", Arity.Value, "folder of stylistic clips (required)"),
+            new Option("-neutralFolder", Arity.Value, "folder of neutral clips, the library (required)"),
+            new Option("-outputFolder", Arity.Value, "folder under Assets/ for the SF set assets (required)"),
+            new Option("-recursive", Arity.Flag, "also take clips from subfolders"),
+            new Option("-overwrite", Arity.Flag, "replace assets of the same name instead of adding ' 1', ' 2' ..."),
+            new Option("-summary", Arity.Value, "write the JSON summary to this file"),
+            new Option("-rig", Arity.Value, "auto | humanoid | generic (default auto)"),
+            new Option("-weights", Arity.Value, "gait | uniform DOF weight preset (default gait)"),
+            new Option("-omegaMode", Arity.Value, "perDof | sequence (default perDof)"),
+            new Option("-alignment", Arity.Value, "auto | phase | cotw (default auto)"),
+            new Option("-analysisRate", Arity.Value, "analysis rate in Hz, 10..1000 (default 60)"),
+            new Option("-cotwSegment", Arity.Value, "CoTW segment length in frames (with -cotwSlack; default searched)"),
+            new Option("-cotwSlack", Arity.Value, "CoTW slack in frames (with -cotwSegment; default searched)"),
+            new Option("-allowUnknownArgs", Arity.Flag, "skip arguments this tool does not know instead of failing"),
+        };
+
+        // Unity's own command-line arguments (Editor command line reference): these are skipped, with their value when they take one.
+        static readonly string[] UnityFlags =
+        {
+            "-batchmode", "-quit", "-nographics", "-silent-crashes", "-accept-apiupdate", "-disable-assembly-updater", "-noUpm",
+            "-ignorecompilererrors", "-timestamps", "-runTests", "-returnlicense", "-createManualActivationFile", "-releaseCodeOptimization",
+            "-debugCodeOptimization", "-enableCodeCoverage", "-deepprofiling", "-profiler-enable", "-disableManagedDebugger",
+            "-upmNoDefaultPackages", "-EnableCacheServer", "-cacheServerWaitForUploadCompletion", "-adb2", "-forgetProjectPath",
+            "-noGraphics", "-nolog", "-skipMissingProjectID", "-skipMissingUPID", "-automated", "-no-stereo-rendering",
+        };
+
+        static readonly string[] UnityValued =
+        {
+            "-projectPath", "-executeMethod", "-buildTarget", "-username", "-password", "-serial", "-cacheServerEndpoint",
+            "-cacheServerNamespacePrefix", "-cacheServerEnableDownload", "-cacheServerEnableUpload", "-cacheServerWaitForConnection",
+            "-stackTraceLogType", "-testPlatform", "-testResults", "-testFilter", "-testCategory", "-editorTestsResultFile",
+            "-buildLinux64Player", "-buildOSXUniversalPlayer", "-buildWindowsPlayer", "-buildWindows64Player", "-importPackage",
+            "-createProject", "-setDefaultPlatformTextureFormat", "-upmLogFile", "-manualLicenseFile", "-coverageResultsPath",
+            "-coverageOptions", "-job-worker-count", "-gc-helper-count", "-openfile", "-cloudEnvironment", "-profiler-log-file",
+            "-profiler-capture-frame-count", "-profiler-maxusedmemory", "-vcsMode", "-licensingIpc", "-hubIPC", "-hubSessionId",
+            "-cloudOrganization", "-assetServerUpdate", "-buildTargetGroup", "-activeBuildProfile", "-executeMethodArgs",
+        };
+
+        // Unity arguments whose value is optional ("-logFile" alone logs to the default file, "-logFile -" to stdout).
+        static readonly string[] UnityOptionalValue = { "-logFile", "-logfile" };
+
+        // Families of Unity flags without values.
+        static readonly string[] UnityFlagPrefixes = { "-force-", "-disable-", "-enable-", "-screen-", "-monitor" };
+
+        /// <summary>The options with one line of help each.</summary>
+        public static string Usage
+        {
+            get
+            {
+                var sb = new StringBuilder("Motion Style batch conversion options:\n");
+                foreach (Option o in Options)
+                    sb.Append("  ").Append((o.Name + (o.Arity == Arity.Value ? " <value>" : "")).PadRight(28)).Append(o.Help).Append('\n');
+                return sb.ToString();
+            }
+        }
+
+        /// <summary>
+        /// Parses a whole command line as <c>Environment.GetCommandLineArgs()</c> gives it (the first element is the
+        /// executable when it does not start with '-').
+        /// </summary>
+        /// <exception cref="BatchArgumentException">A required option is missing, an option is unknown, repeated or lacks its value, or a value is malformed.</exception>
+        public static BatchArguments Parse(IReadOnlyList<string> commandLine)
+        {
+            if (commandLine == null) throw new ArgumentNullException(nameof(commandLine));
+            var values = new Dictionary<string, string?>(StringComparer.Ordinal);
+            var unknown = new List<string>();
+            bool allowUnknown = false;
+            foreach (string a in commandLine)
+                if (string.Equals(a, "-allowUnknownArgs", StringComparison.OrdinalIgnoreCase)) allowUnknown = true;
+
+            int i = commandLine.Count > 0 && !IsOption(commandLine[0]) ? 1 : 0;
+            for (; i < commandLine.Count; i++)
+            {
+                string arg = commandLine[i] ?? "";
+                Option? option = Find(arg);
+                if (option != null)
+                {
+                    if (values.ContainsKey(option.Name))
+                        throw new BatchArgumentException($"{option.Name} is given twice.", option.Name);
+                    if (option.Arity == Arity.Flag) { values[option.Name] = null; continue; }
+                    if (i + 1 >= commandLine.Count || IsOption(commandLine[i + 1]) || string.IsNullOrWhiteSpace(commandLine[i + 1]))
+                        throw new BatchArgumentException($"{option.Name} needs a value: {option.Help}.", option.Name);
+                    values[option.Name] = commandLine[++i];
+                    continue;
+                }
+                if (Contains(UnityFlags, arg) || StartsWithAny(arg, UnityFlagPrefixes)) continue;
+                if (Contains(UnityValued, arg)) { if (i + 1 < commandLine.Count && !IsOption(commandLine[i + 1])) i++; continue; }
+                if (Contains(UnityOptionalValue, arg))
+                {
+                    if (i + 1 < commandLine.Count && (commandLine[i + 1] == "-" || !IsOption(commandLine[i + 1]))) i++;
+                    continue;
+                }
+                if (allowUnknown) continue;
+                unknown.Add(arg);
+            }
+            if (unknown.Count > 0)
+            {
+                string first = unknown[0];
+                string? near = IsOption(first) ? Nearest(first) : null;
+                string what = IsOption(first) ? $"Unknown argument '{first}'" : $"Unexpected value '{first}' (values follow the option they belong to)";
+                throw new BatchArgumentException(
+                    what + (near != null ? $"; did you mean {near}?" : ".") +
+                    (unknown.Count > 1 ? $" Also not understood: {string.Join(" ", unknown.GetRange(1, unknown.Count - 1))}." : "") +
+                    " Pass -allowUnknownArgs to skip arguments meant for something else.\n" + Usage, first);
+            }
+
+            var result = new BatchArguments
+            {
+                StyleFolder = Folder(values, "-styleFolder"),
+                NeutralFolder = Folder(values, "-neutralFolder"),
+                OutputFolder = Folder(values, "-outputFolder"),
+                Overwrite = values.ContainsKey("-overwrite"),
+                Recursive = values.ContainsKey("-recursive"),
+                SummaryPath = values.TryGetValue("-summary", out string? summary) ? summary : null,
+            };
+            if (!AssetNaming.IsUnderAssets(result.OutputFolder))
+                throw new BatchArgumentException($"-outputFolder must be 'Assets' or a folder under it, got '{result.OutputFolder}'.", "-outputFolder");
+            result.Settings = ParseSettings(values);
+            return result;
+        }
+
+        static ExtractorSettings ParseSettings(Dictionary<string, string?> values)
+        {
+            var s = new ExtractorSettings();
+            if (values.TryGetValue("-rig", out string? rig))
+                s.Rig = Choice(rig!, "-rig", new[] { "auto", "humanoid", "generic" }) switch { 1 => RigType.Humanoid, 2 => RigType.Generic, _ => RigType.Auto };
+            if (values.TryGetValue("-weights", out string? weights))
+                s.Weights = Choice(weights!, "-weights", new[] { "gait", "uniform" }) == 0 ? BodyPartWeights.Gait() : BodyPartWeights.Uniform();
+            if (values.TryGetValue("-omegaMode", out string? omega))
+                s.OmegaMode = Choice(omega!, "-omegaMode", new[] { "perDof", "sequence" }) == 0 ? OmegaMode.PerDof : OmegaMode.Sequence;
+            if (values.TryGetValue("-alignment", out string? alignment))
+                s.Alignment = Choice(alignment!, "-alignment", new[] { "auto", "phase", "cotw" }) switch { 1 => AlignmentMode.Phase, 2 => AlignmentMode.Cotw, _ => AlignmentMode.Auto };
+            if (values.TryGetValue("-analysisRate", out string? rate))
+                s.AnalysisRateHz = Number(rate!, "-analysisRate", "a rate in Hz");
+            bool hasSegment = values.TryGetValue("-cotwSegment", out string? segment);
+            bool hasSlack = values.TryGetValue("-cotwSlack", out string? slack);
+            if (hasSegment != hasSlack)
+                throw new BatchArgumentException("Give -cotwSegment and -cotwSlack together, or neither (both are then searched).", hasSegment ? "-cotwSlack" : "-cotwSegment");
+            if (hasSegment)
+            {
+                s.CotwSegmentFrames = Integer(segment!, "-cotwSegment");
+                s.CotwSlackFrames = Integer(slack!, "-cotwSlack");
+            }
+            try { s.Validate(); }
+            catch (ArgumentOutOfRangeException e)
+            {
+                string arg = e.ParamName switch
+                {
+                    nameof(ExtractorSettings.CotwSegmentFrames) => "-cotwSegment",
+                    nameof(ExtractorSettings.CotwSlackFrames) => "-cotwSlack",
+                    "AnalysisFrameRate" => "-analysisRate",
+                    _ => "-analysisRate",
+                };
+                throw new BatchArgumentException($"{arg}: {FirstLine(e.Message)}", arg);
+            }
+            return s;
+        }
+
+        static string Folder(Dictionary<string, string?> values, string name)
+        {
+            if (!values.TryGetValue(name, out string? v))
+                throw new BatchArgumentException($"Missing {name} <folder>: {Find(name)!.Help}.\n{Usage}", name);
+            try { return AssetNaming.NormalizeFolder(v!); }
+            catch (ArgumentException e) { throw new BatchArgumentException($"{name}: {FirstLine(e.Message)}", name); }
+        }
+
+        static int Choice(string value, string name, string[] choices)
+        {
+            for (int k = 0; k < choices.Length; k++)
+                if (string.Equals(value, choices[k], StringComparison.OrdinalIgnoreCase)) return k;
+            throw new BatchArgumentException($"{name} must be one of {string.Join(", ", choices)}; got '{value}'.", name);
+        }
+
+        static double Number(string value, string name, string what)
+        {
+            if (double.TryParse(value, NumberStyles.Float, CultureInfo.InvariantCulture, out double d) && !double.IsNaN(d) && !double.IsInfinity(d)) return d;
+            throw new BatchArgumentException($"{name} needs {what} (e.g. 60), got '{value}'.", name);
+        }
+
+        static int Integer(string value, string name)
+        {
+            if (int.TryParse(value, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n)) return n;
+            throw new BatchArgumentException($"{name} needs a whole number of frames, got '{value}'.", name);
+        }
+
+        static Option? Find(string arg)
+        {
+            foreach (Option o in Options)
+                if (string.Equals(o.Name, arg, StringComparison.OrdinalIgnoreCase)) return o;
+            return null;
+        }
+
+        static string? Nearest(string arg)
+        {
+            string? best = null;
+            int bestDistance = int.MaxValue;
+            foreach (Option o in Options)
+            {
+                int d = Distance(arg.ToLowerInvariant(), o.Name.ToLowerInvariant());
+                if (d < bestDistance) { bestDistance = d; best = o.Name; }
+            }
+            return bestDistance <= 3 ? best : null;
+        }
+
+        // Levenshtein distance, for "did you mean".
+        static int Distance(string a, string b)
+        {
+            var row = new int[b.Length + 1];
+            for (int j = 0; j <= b.Length; j++) row[j] = j;
+            for (int i = 1; i <= a.Length; i++)
+            {
+                int diagonal = row[0];
+                row[0] = i;
+                for (int j = 1; j <= b.Length; j++)
+                {
+                    int above = row[j];
+                    row[j] = Math.Min(Math.Min(row[j] + 1, row[j - 1] + 1), diagonal + (a[i - 1] == b[j - 1] ? 0 : 1));
+                    diagonal = above;
+                }
+            }
+            return row[b.Length];
+        }
+
+        static bool IsOption(string? s) => s != null && s.Length > 1 && s[0] == '-' && !char.IsDigit(s[1]) && s[1] != '.';
+
+        static bool Contains(string[] list, string arg)
+        {
+            foreach (string s in list)
+                if (string.Equals(s, arg, StringComparison.OrdinalIgnoreCase)) return true;
+            return false;
+        }
+
+        static bool StartsWithAny(string arg, string[] prefixes)
+        {
+            foreach (string p in prefixes)
+                if (arg.StartsWith(p, StringComparison.OrdinalIgnoreCase)) return true;
+            return false;
+        }
+
+        static string FirstLine(string message)
+        {
+            int nl = message.IndexOf('\n');
+            string s = nl < 0 ? message : message.Substring(0, nl);
+            int paren = s.IndexOf(" (Parameter '", StringComparison.Ordinal);
+            return (paren < 0 ? s : s.Substring(0, paren)).Trim();
+        }
+    }
+}

@@ -1,0 +1,6 @@
+using System.Runtime.CompilerServices;
+
+// Here rather than in the .csproj so that Unity, which compiles this folder from its asmdef, sees the same grants.
+// MotionStyle.Authoring (Editor-only) shares the contact detector's run helpers and the foot trajectories.
+[assembly: InternalsVisibleTo("MotionStyle.Authoring")]
+[assembly: InternalsVisibleTo("MotionStyle.Core.Tests")]
