@@ -8,6 +8,9 @@ namespace MotionStyle.Core.Features
     /// <summary>
     /// Eq. 9's cue rate: for every omega of the grid, the cue spline Y_approx of each DOF and J = rho(Y_approx, N~);
     /// the per-DOF argmax of J, or the argmax of J_seq = sum u_i rho_i / sum u_i for the sequence.
+    /// J is computed for every DOF, weight 0 included: the paper's per-DOF J = rho(Y_approx, N~) does not involve the
+    /// weights u, which enter only J_seq (and G). A weight-0 DOF (toes, fingers) skipped here would keep an all-zero J
+    /// row and the grid's lowest omega, turning nearly all its motion into "movement" added on top of the target's.
     /// </summary>
     public static class OmegaSearch
     {
@@ -60,10 +63,10 @@ namespace MotionStyle.Core.Features
                 double seq = 0;
                 for (int d = 0; d < dofs; d++)
                 {
-                    if (style.Weights[d] <= 0) continue; // constant or ignored DOFs: J = 0
+                    // Constant DOFs give J = 0 (Pearson's convention) at every omega; their movement is 0 whatever omega.
                     fitters[k].Fit(style.Signals[d], buffer);
                     j[d][k] = Correlation.Pearson(buffer, warpedNeutral[d]);
-                    seq += style.Weights[d] * j[d][k];
+                    if (style.Weights[d] > 0) seq += style.Weights[d] * j[d][k];
                 }
                 jSeq[k] = weightSum > 0 ? seq / weightSum : 0;
             }
