@@ -36,9 +36,11 @@ public static class EvaluateCommand
         var dofMode = new Option<string>("--dof-mode") { Description = "Method variant: logmap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logmap" };
         var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastsquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastsquares" };
         var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => "speed" };
+        var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => "cycle" };
+        var variant = new Option<string?>("--variant") { Description = "A README row's whole method: default, cotw (CoTW alignment) or paper (Euler DOFs, CoTW, interpolating cues, Eq. 14, uniform retiming). Not combinable with the single method options." };
         var command = new Command("evaluate", "Evaluate style translation on a corpus against real styled takes and two baselines, or measure a clip's foot skate.")
         {
-            corpus, skate, json, styles, maxPairs, output, parallel, noTemporal, quiet, alignment, dofMode, cueFit, gaitDuration,
+            corpus, skate, json, styles, maxPairs, output, parallel, noTemporal, quiet, alignment, dofMode, cueFit, gaitDuration, temporal, variant,
         };
         command.SetAction(r => CliErrors.Run(() =>
         {
@@ -58,6 +60,15 @@ public static class EvaluateCommand
             options.Extraction.RotationMode = Choice(r.GetValue(dofMode)!, "--dof-mode", ("logmap", RotationMode.LogMap), ("euler", RotationMode.Euler));
             options.Extraction.CueFit = Choice(r.GetValue(cueFit)!, "--cue-fit", ("leastsquares", CueFit.LeastSquares), ("interpolating", CueFit.Interpolating));
             options.Translation.GaitDuration = Choice(r.GetValue(gaitDuration)!, "--gait-duration", ("speed", GaitDuration.Speed), ("cadence", GaitDuration.Cadence));
+            options.Extraction.Temporal = Choice(r.GetValue(temporal)!, "--temporal", ("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length));
+            if (r.GetValue(variant) is string named)
+            {
+                foreach (Option single in new Option[] { alignment, dofMode, cueFit, gaitDuration, temporal })
+                    if (r.GetResult(single) is { Implicit: false })
+                        throw new ArgumentException($"--variant sets the whole method; drop {single.Name} or --variant.");
+                EvaluationVariants.Configure(options, Choice(named, "--variant",
+                    ("default", EvaluationVariant.Default), ("cotw", EvaluationVariant.CotwAlignment), ("paper", EvaluationVariant.PaperLiteral)));
+            }
             if (!r.GetValue(quiet))
             {
                 var gate = new object();

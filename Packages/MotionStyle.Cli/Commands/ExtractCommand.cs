@@ -29,9 +29,10 @@ public static class ExtractCommand
         public Option<int?> Segment { get; } = new("--cotw-segment") { Description = "CoTW segment length, frames at the analysis rate (default: searched)." };
         public Option<int?> Slack { get; } = new("--cotw-slack") { Description = "CoTW slack, frames (default: searched)." };
         public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => "screened" };
+        public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => "cycle" };
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
 
-        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, NeutralSearch, Weights };
+        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, NeutralSearch, Temporal, Weights };
 
         public ExtractionOptions Build(ParseResult r)
         {
@@ -44,6 +45,7 @@ public static class ExtractCommand
                 Alignment = Parse(r.GetValue(Alignment)!, "--alignment", ("auto", AlignmentMode.Auto), ("phase", AlignmentMode.Phase), ("cotw", AlignmentMode.Cotw)),
                 Cotw = new CotwOptions { SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack) },
                 NeutralSearch = Parse(r.GetValue(NeutralSearch)!, "--neutral-search", ("screened", Core.Features.NeutralSearch.Screened), ("exhaustive", Core.Features.NeutralSearch.Exhaustive)),
+                Temporal = Parse(r.GetValue(Temporal)!, "--temporal", ("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length)),
             };
             if (r.GetValue(OmegaGrid) is string grid)
             {

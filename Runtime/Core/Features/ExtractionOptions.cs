@@ -40,6 +40,19 @@ namespace MotionStyle.Core.Features
         Exhaustive,
     }
 
+    /// <summary>Which ratio becomes the set's temporal feature <see cref="SecondaryFeatureSet.Temporal"/>.</summary>
+    public enum TemporalRatio
+    {
+        /// <summary>
+        /// Default. The ratio of mean gait-cycle periods where both clips are gaits, else Eq. 14. The whole-take ratio says
+        /// little about cadence when the takes hold different numbers of cycles (dataset 1's neutrals hold one, its styled
+        /// takes 4-7).
+        /// </summary>
+        Cycle,
+        /// <summary>The paper's Eq. 14, m_Y / m_N (take durations in seconds), for every action.</summary>
+        Length,
+    }
+
     /// <summary>Settings of an extraction. Defaults follow the architecture's conventions.</summary>
     public sealed class ExtractionOptions
     {
@@ -71,6 +84,11 @@ namespace MotionStyle.Core.Features
         public AlignmentMode Alignment { get; set; } = AlignmentMode.Auto;
         /// <summary>DOF weight of a joint's DOFs (default: the paper's gait weights).</summary>
         public Func<string, double>? WeightOfJoint { get; set; }
+        /// <summary>
+        /// The temporal feature: cycle-period ratio for gaits (default) or the paper's Eq. 14 length ratio. The speed
+        /// ratio (<see cref="SecondaryFeatureSet.SpeedRatio"/>) is measured either way.
+        /// </summary>
+        public TemporalRatio Temporal { get; set; } = TemporalRatio.Cycle;
         /// <summary>Harmonics of the gait frequency kept in the cycle form.</summary>
         public int CycleHarmonics { get; set; } = CycleFolding.DefaultHarmonics;
 

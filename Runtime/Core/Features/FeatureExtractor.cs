@@ -11,7 +11,8 @@ namespace MotionStyle.Core.Features
     /// <summary>
     /// Etemad and Arya's extraction: choose the neutral by G after CoTW (Eq. 3), find omega (Eq. 9) by J or J_seq,
     /// movement Y - Y_approx (Eq. 10), posture per segment (Eq. 12) smoothed (Eq. 13) and averaged (Eq. 11),
-    /// temporal ratio (Eq. 14, in seconds) and the cycle-based ratio, and for gaits the cycle form.
+    /// temporal ratio (Eq. 14, in seconds) and the cycle-based ratio (which one is the set's Temporal: <see cref="ExtractionOptions.Temporal"/>),
+    /// and for gaits the cycle form.
     /// </summary>
     public static class FeatureExtractor
     {
@@ -126,6 +127,7 @@ namespace MotionStyle.Core.Features
             // Temporal: Eq. 14 in seconds, and the ratio of gait-cycle periods.
             double temporalLength = styleSeconds / neutralSeconds[best];
             double? temporalCycle = stylePhase != null && neutralPhase != null ? stylePhase.PeriodSeconds / neutralPhase.PeriodSeconds : (double?)null;
+            bool useCycleRatio = options.Temporal == TemporalRatio.Cycle && temporalCycle.HasValue;
 
             bool usePhase = options.Alignment == AlignmentMode.Phase || (options.Alignment == AlignmentMode.Auto && stylePhase != null && neutralPhase != null);
             if (usePhase && (stylePhase == null || neutralPhase == null))
@@ -169,8 +171,8 @@ namespace MotionStyle.Core.Features
                 FrameCount = m,
                 TemporalLength = temporalLength,
                 TemporalCycle = temporalCycle,
-                Temporal = temporalCycle ?? temporalLength,
-                TemporalSource = temporalCycle.HasValue ? "cycle" : "length",
+                Temporal = useCycleRatio ? temporalCycle!.Value : temporalLength,
+                TemporalSource = useCycleRatio ? "cycle" : "length",
                 SpeedRatio = neutralSpeeds != null && neutralSpeeds[best] > MinTravelCmPerSecond && styleSpeed > MinTravelCmPerSecond ? styleSpeed / neutralSpeeds[best] : (double?)null,
                 Dofs = dofFeatures,
                 Movement = Transpose(movement),

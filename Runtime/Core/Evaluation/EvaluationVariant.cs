@@ -1,0 +1,54 @@
+using System;
+using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
+using MotionStyle.Core.Signal;
+using MotionStyle.Core.Translation;
+
+namespace MotionStyle.Core.Evaluation
+{
+    /// <summary>The method variants the README's evaluation table compares (one row each).</summary>
+    public enum EvaluationVariant
+    {
+        /// <summary>The package's defaults: log-map DOFs, gait phase, least-squares cues, cycle cadence, speed-based duration.</summary>
+        Default,
+        /// <summary>The defaults with CoTW alignment instead of gait phase, in extraction and translation.</summary>
+        CotwAlignment,
+        /// <summary>
+        /// The paper taken literally: unwrapped Euler DOFs, CoTW alignment, interpolating cue splines, the temporal feature by
+        /// Eq. 14 (take-length ratio) and uniform retiming of the target by it.
+        /// </summary>
+        PaperLiteral,
+    }
+
+    /// <summary>Builds the evaluation settings of a <see cref="EvaluationVariant"/>.</summary>
+    public static class EvaluationVariants
+    {
+        /// <summary>Sets <paramref name="options"/>' method settings to those of <paramref name="variant"/> and returns it.</summary>
+        public static CorpusEvaluationOptions Configure(CorpusEvaluationOptions options, EvaluationVariant variant)
+        {
+            if (options == null) throw new ArgumentNullException(nameof(options));
+            ExtractionOptions e = options.Extraction;
+            TranslationOptions t = options.Translation;
+            switch (variant)
+            {
+                case EvaluationVariant.Default:
+                    break;
+                case EvaluationVariant.CotwAlignment:
+                    e.Alignment = AlignmentMode.Cotw;
+                    t.Alignment = AlignmentMode.Cotw;
+                    break;
+                case EvaluationVariant.PaperLiteral:
+                    e.RotationMode = RotationMode.Euler;
+                    e.Alignment = AlignmentMode.Cotw;
+                    t.Alignment = AlignmentMode.Cotw;
+                    e.CueFit = CueFit.Interpolating;
+                    e.Temporal = TemporalRatio.Length;
+                    t.GaitDuration = GaitDuration.Cadence; // uniform retiming by the set's Temporal, here Eq. 14
+                    break;
+                default:
+                    throw new ArgumentOutOfRangeException(nameof(variant), variant, "Unknown evaluation variant.");
+            }
+            return options;
+        }
+    }
+}
