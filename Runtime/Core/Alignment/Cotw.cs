@@ -10,8 +10,9 @@ namespace MotionStyle.Core.Alignment
     /// <remarks>
     /// Both clips are cut into the same number of segments, each at its own nominal length (reference boundaries
     /// round(i (m_ref - 1) / N), nominal sample boundaries likewise); the end points stay fixed. Each interior sample
-    /// boundary may move up to slack frames from its nominal position and each sample segment may change its nominal
-    /// length by up to slack frames (COW's slack). Dynamic programming maximises the sum over segments of the weighted
+    /// segment may change its nominal length by up to slack frames (COW's slack); each interior sample boundary may move
+    /// up to slack frames from its nominal position (<see cref="CotwSlackMode.PerBoundary"/>, default) or up to the sum
+    /// of the shifts, min(i, N - i) x slack (<see cref="CotwSlackMode.Cumulative"/>, Nielsen's form). Dynamic programming maximises the sum over segments of the weighted
     /// correlation (Eq. 3 form, weights normalised) between the reference segment and the sample segment linearly
     /// interpolated onto it. Configurations with a segment shorter than slack + 4 frames are infeasible.
     /// <para>
@@ -52,7 +53,7 @@ namespace MotionStyle.Core.Alignment
             Validate(reference, sample, weights, frameRate);
             options ??= new CotwOptions();
             int[] lengths = options.SegmentLengths(frameRate), slacks = options.Slacks(frameRate);
-            var problem = new CotwProblem(reference, sample, weights);
+            var problem = new CotwProblem(reference, sample, weights, options.Kernel == CotwKernelPath.Scalar);
             int q = Math.Max(1, (int)Math.Round(frameRate / 30, MidpointRounding.AwayFromZero));
             int mR = problem.ReferenceFrames, mS = problem.SampleFrames;
 
@@ -66,7 +67,7 @@ namespace MotionStyle.Core.Alignment
                 int count = CotwSegmentation.CountFor(mR, length);
                 if (count == lastCount) continue; // the same segmentation as the previous length: already searched
                 lastCount = count;
-                var seg = new CotwSegmentation(mR, mS, count);
+                var seg = new CotwSegmentation(mR, mS, count, options.SlackMode);
                 int maxSlack = -1;
                 foreach (int slack in slacks)
                     if (seg.Allows(slack)) maxSlack = Math.Max(maxSlack, slack);

@@ -23,13 +23,14 @@ namespace MotionStyle.Core.Alignment
         /// Sum over DOFs d of scale[d] * S_xy / sqrt(S_ss): x the centred reference <paramref name="y"/> (rows of
         /// <paramref name="stride"/> from <paramref name="yBase"/>), s the sample at point t interpolated between
         /// frame-major offsets index[t] and index[t] + stride with fraction[t]. A DOF whose interpolated values are
-        /// constant contributes 0, as in <see cref="Correlation.Pearson"/>.
+        /// constant contributes 0, as in <see cref="Correlation.Pearson"/>. <paramref name="scalarOnly"/> forces the scalar code.
         /// </summary>
         public static double WeightedCorrelation(double[] sample, int stride, int[] index, double[] fraction, int count,
-            double[] y, int yBase, double[] scale, int scaleBase)
+            double[] y, int yBase, double[] scale, int scaleBase, bool scalarOnly = false)
         {
             double threshold = Correlation.ConstantVariance * count, invCount = 1.0 / count;
-            if (Simd)
+            // The stride is a multiple of 4 on either path, so the scalar code can always run (CotwKernelPath.Scalar).
+            if (Simd && !scalarOnly)
                 return Vectorised(sample, stride, index, fraction, count, y, yBase, scale, scaleBase, invCount, threshold);
             double total = 0;
             for (int d = 0; d < stride; d += 4)

@@ -3,6 +3,32 @@ using System.Collections.Generic;
 
 namespace MotionStyle.Core.Alignment
 {
+    /// <summary>How far CoTW's sample boundaries may move from their nominal positions.</summary>
+    public enum CotwSlackMode
+    {
+        /// <summary>
+        /// Default. Every interior boundary stays within slack of its nominal position (and every segment changes its
+        /// length by at most slack): the whole warp never leaves the uniform map by more than slack frames. Stricter than
+        /// Nielsen's COW; cheap, and enough where the two takes keep a steady relative pace.
+        /// </summary>
+        PerBoundary,
+        /// <summary>
+        /// Nielsen's COW: each segment changes its length by at most slack, and these shifts add up, so boundary i may
+        /// lie up to min(i, N - i) x slack from nominal (N segments; the ends fixed). Follows timing that drifts
+        /// further than one slack (a slower stretch mid-take); costs more, as boundaries have more candidate positions.
+        /// </summary>
+        Cumulative,
+    }
+
+    /// <summary>Which inner-loop implementation CoTW uses.</summary>
+    public enum CotwKernelPath
+    {
+        /// <summary>SIMD where the runtime accelerates System.Numerics vectors (.NET), unrolled scalar code otherwise.</summary>
+        Auto,
+        /// <summary>Always the unrolled scalar code that Unity's Mono and IL2CPP run: reproduces their results on .NET.</summary>
+        Scalar,
+    }
+
     /// <summary>
     /// CoTW settings, in frames at the signals' rate. A value left null is searched over the grid of the conventions,
     /// given at 30 Hz and scaled by frameRate / 30 (rounded half away from zero):
@@ -26,10 +52,16 @@ namespace MotionStyle.Core.Alignment
         public int? SegmentLengthFrames { get; set; }
 
         /// <summary>
-        /// Slack, frames: how far each interior sample boundary may move from its nominal position, and how much each
-        /// sample segment may change its nominal length; null searches the grid.
+        /// Slack, frames: how much each sample segment may change its nominal length, and (see <see cref="SlackMode"/>)
+        /// how far each interior sample boundary may move from its nominal position; null searches the grid.
         /// </summary>
         public int? SlackFrames { get; set; }
+
+        /// <summary>Whether boundary shifts are bounded per boundary (default) or add up across segments (Nielsen's COW).</summary>
+        public CotwSlackMode SlackMode { get; set; } = CotwSlackMode.PerBoundary;
+
+        /// <summary>The inner loop's implementation (results agree to rounding).</summary>
+        public CotwKernelPath Kernel { get; set; } = CotwKernelPath.Auto;
 
         /// <summary>Segment lengths to try at <paramref name="frameRate"/> Hz, ascending.</summary>
         internal int[] SegmentLengths(double frameRate)

@@ -13,8 +13,9 @@ namespace MotionStyle.Core.Alignment
         readonly double[] _path, _fraction, _centredReference, _referenceScale;
         readonly int[] _index;
 
-        public CotwProblem(double[][] reference, double[][] sample, double[] weights)
+        public CotwProblem(double[][] reference, double[][] sample, double[] weights, bool scalarKernel = false)
         {
+            ScalarKernel = scalarKernel;
             Reference = reference;
             Sample = sample;
             Weights = weights;
@@ -45,6 +46,8 @@ namespace MotionStyle.Core.Alignment
             _fraction = new double[ReferenceFrames];
         }
 
+        /// <summary>Use the scalar kernel even where SIMD is accelerated.</summary>
+        public bool ScalarKernel { get; }
         public double[][] Reference { get; }
         public double[][] Sample { get; }
         public double[] Weights { get; }
@@ -75,7 +78,7 @@ namespace MotionStyle.Core.Alignment
                 _fraction[r] = p - j;
             }
             double g = CotwKernel.WeightedCorrelation(SampleFrameMajor, Padded, _index, _fraction, ReferenceFrames,
-                _centredReference, 0, _referenceScale, 0);
+                _centredReference, 0, _referenceScale, 0, ScalarKernel);
             return Math.Max(-1, Math.Min(1, g));
         }
 

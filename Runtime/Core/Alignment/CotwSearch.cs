@@ -16,8 +16,10 @@ namespace MotionStyle.Core.Alignment
         readonly CotwSegmentScorer _coarseScorer, _fineScorer;
         CotwSegmentation? _seg;
         CotwTable? _coarse, _fine;
-        double[] _fineCache = Array.Empty<double>(); // [segment][x0 - (nominal - maxSlack)][x1 - (nominal - maxSlack)]; NaN = not yet
-        int _cacheSide, _maxSlack;
+        // [segment][x0 - (nominal - maxWindow)][(x1 - x0) - (nominal length - maxSlack)]; NaN = not yet. Banded in the
+        // length change, so cumulative slack's wide boundary windows cost memory linear in the window, not quadratic.
+        double[] _fineCache = Array.Empty<double>();
+        int _startSide, _lengthSide, _maxSlack, _maxWindow;
         int[] _coarseBoundaries = Array.Empty<int>();
 
         public CotwSearch(CotwProblem problem, int q)
@@ -37,12 +39,19 @@ namespace MotionStyle.Core.Alignment
             if (_coarseBoundaries.Length != n + 1) _coarseBoundaries = new int[n + 1];
             if (n == 1) return;
 
-            int reach = maxSlack / _q;
+            _maxWindow = seg.MaxWindow(maxSlack);
+            int reach = _maxWindow / _q;
             _coarse = Table(_coarse, n, 2 * reach + 1);
             _coarse.ResetPositions(_problem.SampleFrames);
             for (int i = 1; i < n; i++)
+            {
+                int window = seg.Window(i, maxSlack);
                 for (int t = -reach; t <= reach; t++)
-                    _coarse.Positions[i * _coarse.Slots + t + reach] = seg.Nominal[i] + t * _q;
+                {
+                    int x = seg.Nominal[i] + t * _q;
+                    _coarse.Positions[i * _coarse.Slots + t + reach] = Math.Abs(t * _q) <= window && x > 0 && x < _problem.SampleFrames - 1 ? x : CotwTable.Invalid;
+                }
+            }
             _coarseScorer.Prepare(seg, _q);
             _coarse.FillScores(seg, maxSlack, _coarseScorer.Score);
 
@@ -50,8 +59,9 @@ namespace MotionStyle.Core.Alignment
             {
                 _fineScorer.Prepare(seg, 1);
                 _fine = Table(_fine, n, 2 * _q - 1);
-                _cacheSide = 2 * maxSlack + 1;
-                int cells = n * _cacheSide * _cacheSide;
+                _startSide = 2 * _maxWindow + 1;
+                _lengthSide = 2 * maxSlack + 1;
+                int cells = n * _startSide * _lengthSide;
                 if (_fineCache.Length < cells) _fineCache = new double[cells];
                 Array.Fill(_fineCache, double.NaN, 0, cells);
             }
@@ -84,7 +94,7 @@ namespace MotionStyle.Core.Alignment
                 for (int t = -reach; t <= reach; t++)
                 {
                     int x = _coarseBoundaries[i] + t;
-                    fine.Positions[i * k + t + reach] = Math.Abs(x - seg.Nominal[i]) <= slack ? x : CotwTable.Invalid;
+                    fine.Positions[i * k + t + reach] = Math.Abs(x - seg.Nominal[i]) <= seg.Window(i, slack) && x > 0 && x < _problem.SampleFrames - 1 ? x : CotwTable.Invalid;
                 }
             fine.FillScores(seg, slack, FineScore);
             if (!fine.Solve(seg, slack, boundaries))
@@ -94,8 +104,8 @@ namespace MotionStyle.Core.Alignment
 
         double FineScore(int segment, int x0, int x1)
         {
-            int lo0 = _seg!.Nominal[segment] - _maxSlack, lo1 = _seg.Nominal[segment + 1] - _maxSlack;
-            int cell = (segment * _cacheSide + (x0 - lo0)) * _cacheSide + (x1 - lo1);
+            int lo0 = _seg!.Nominal[segment] - _maxWindow, loLength = _seg.NominalLength(segment) - _maxSlack;
+            int cell = (segment * _startSide + (x0 - lo0)) * _lengthSide + (x1 - x0 - loLength);
             double v = _fineCache[cell];
             if (double.IsNaN(v))
             {

@@ -84,7 +84,7 @@ namespace MotionStyle.Core.Alignment
                 _fraction[t] = rel - j;
             }
             return CotwKernel.WeightedCorrelation(_p.SampleFrameMajor, dp, _index, _fraction, count,
-                _centred, _offset[segment], _scale, segment * dp);
+                _centred, _offset[segment], _scale, segment * dp, _p.ScalarKernel);
         }
 
         static T[] Grow<T>(T[] a, int n) => a.Length >= n ? a : new T[Math.Max(n, a.Length * 3 / 2)];

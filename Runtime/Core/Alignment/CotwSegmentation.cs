@@ -8,9 +8,10 @@ namespace MotionStyle.Core.Alignment
     /// </summary>
     internal sealed class CotwSegmentation
     {
-        public CotwSegmentation(int referenceFrames, int sampleFrames, int segmentCount)
+        public CotwSegmentation(int referenceFrames, int sampleFrames, int segmentCount, CotwSlackMode mode = CotwSlackMode.PerBoundary)
         {
             SegmentCount = segmentCount;
+            Mode = mode;
             Reference = Boundaries(referenceFrames, segmentCount);
             Nominal = Boundaries(sampleFrames, segmentCount);
             MinReferenceLength = MinLength(Reference);
@@ -18,6 +19,7 @@ namespace MotionStyle.Core.Alignment
         }
 
         public int SegmentCount { get; }
+        public CotwSlackMode Mode { get; }
         public int[] Reference { get; }
         public int[] Nominal { get; }
         public int MinReferenceLength { get; }
@@ -27,6 +29,24 @@ namespace MotionStyle.Core.Alignment
         public bool Allows(int slack) => SegmentCount == 1 || (MinReferenceLength >= slack + 4 && MinNominalLength >= slack + 4);
 
         public int NominalLength(int segment) => Nominal[segment + 1] - Nominal[segment];
+
+        /// <summary>
+        /// How far sample boundary <paramref name="boundary"/> may lie from nominal: slack, or with cumulative slack the
+        /// sum of the length changes reachable from the nearer fixed end, min(i, N - i) x slack. The ends: 0.
+        /// </summary>
+        public int Window(int boundary, int slack)
+        {
+            if (boundary <= 0 || boundary >= SegmentCount) return 0;
+            return Mode == CotwSlackMode.PerBoundary ? slack : Math.Min(boundary, SegmentCount - boundary) * slack;
+        }
+
+        /// <summary>The largest <see cref="Window"/> over the interior boundaries.</summary>
+        public int MaxWindow(int slack)
+        {
+            int w = 0;
+            for (int i = 1; i < SegmentCount; i++) w = Math.Max(w, Window(i, slack));
+            return w;
+        }
 
         /// <summary>round((m_ref - 1) / length), at least 1.</summary>
         public static int CountFor(int referenceFrames, int segmentLength) =>

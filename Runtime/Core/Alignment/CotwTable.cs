@@ -62,8 +62,8 @@ namespace MotionStyle.Core.Alignment
         }
 
         /// <summary>
-        /// Maximises the sum of segment scores over paths whose interior boundaries lie within <paramref name="slack"/>
-        /// of nominal and whose segments change length by at most <paramref name="slack"/>. Ties go to the predecessor
+        /// Maximises the sum of segment scores over paths whose interior boundaries lie within their window
+        /// (<see cref="CotwSegmentation.Window"/> of <paramref name="slack"/>) of nominal and whose segments change length by at most <paramref name="slack"/>. Ties go to the predecessor
         /// nearer its nominal position, so flat objectives (constant signals) give the uniform warp. Writes the sample
         /// boundaries into <paramref name="boundaries"/>; false if no path is feasible.
         /// </summary>
@@ -78,7 +78,7 @@ namespace MotionStyle.Core.Alignment
                 for (int b = 0; b < k; b++)
                 {
                     int x1 = Positions[(i + 1) * k + b];
-                    if (x1 == Invalid || Math.Abs(x1 - seg.Nominal[i + 1]) > slack) continue;
+                    if (x1 == Invalid || Math.Abs(x1 - seg.Nominal[i + 1]) > seg.Window(i + 1, slack)) continue;
                     double best = double.NegativeInfinity;
                     int arg = -1, argShift = int.MaxValue;
                     for (int a = 0; a < k; a++)

@@ -105,7 +105,7 @@ namespace MotionStyle.Core.Features
             var scores = new NeutralScore[n.Length];
             bool searched = options.Cotw.SegmentLengthFrames == null || options.Cotw.SlackFrames == null;
             bool screen = searched && options.NeutralSearch == NeutralSearch.Screened && n.Length > 1;
-            CotwOptions selection = screen ? ScreeningCotw(y.FrameRate) : options.Cotw;
+            CotwOptions selection = screen ? ScreeningCotw(y.FrameRate, options.Cotw) : options.Cotw;
             CotwResult? bestWarp = null;
             int best = 0;
             for (int i = 0; i < n.Length; i++)
@@ -217,10 +217,14 @@ namespace MotionStyle.Core.Features
         const double MinTravelCmPerSecond = 5.0;
 
         /// <summary>The fixed CoTW configuration neutral candidates are screened with: 20 frames at 30 Hz (0.67 s) and slack 3, scaled to the rate.</summary>
-        internal static CotwOptions ScreeningCotw(double frameRate)
+        internal static CotwOptions ScreeningCotw(double frameRate, CotwOptions searched)
         {
             double scale = frameRate / 30.0;
-            return new CotwOptions { SegmentLengthFrames = Math.Max(8, (int)Math.Round(20 * scale)), SlackFrames = Math.Max(1, (int)Math.Round(3 * scale)) };
+            return new CotwOptions
+            {
+                SegmentLengthFrames = Math.Max(8, (int)Math.Round(20 * scale)), SlackFrames = Math.Max(1, (int)Math.Round(3 * scale)),
+                SlackMode = searched.SlackMode, Kernel = searched.Kernel,
+            };
         }
 
         static CotwResult AlignOrUniform(DofMatrix y, DofMatrix neutral, CotwOptions options, CotwOptions fallback)
