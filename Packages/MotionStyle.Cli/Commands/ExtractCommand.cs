@@ -28,11 +28,12 @@ public static class ExtractCommand
         public Option<string?> OmegaGrid { get; } = new("--omega-grid") { Description = "min:step:max in Hz (default 0.5:0.25:15)." };
         public Option<int?> Segment { get; } = new("--cotw-segment") { Description = "CoTW segment length, frames at the analysis rate (default: searched)." };
         public Option<int?> Slack { get; } = new("--cotw-slack") { Description = "CoTW slack, frames (default: searched)." };
+        public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => "boundary" };
         public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => "screened" };
         public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => "cycle" };
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
 
-        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, NeutralSearch, Temporal, Weights };
+        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Weights };
 
         public ExtractionOptions Build(ParseResult r)
         {
@@ -43,7 +44,11 @@ public static class ExtractCommand
                 OmegaMode = Parse(r.GetValue(OmegaMode)!, "--omega-mode", ("perdof", Core.Features.OmegaMode.PerDof), ("sequence", Core.Features.OmegaMode.Sequence)),
                 CueFit = Parse(r.GetValue(CueFit)!, "--cue-fit", ("leastsquares", Core.Signal.CueFit.LeastSquares), ("interpolating", Core.Signal.CueFit.Interpolating)),
                 Alignment = Parse(r.GetValue(Alignment)!, "--alignment", ("auto", AlignmentMode.Auto), ("phase", AlignmentMode.Phase), ("cotw", AlignmentMode.Cotw)),
-                Cotw = new CotwOptions { SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack) },
+                Cotw = new CotwOptions
+                {
+                    SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack),
+                    SlackMode = Parse(r.GetValue(SlackMode)!, "--cotw-slack-mode", ("boundary", CotwSlackMode.PerBoundary), ("cumulative", CotwSlackMode.Cumulative)),
+                },
                 NeutralSearch = Parse(r.GetValue(NeutralSearch)!, "--neutral-search", ("screened", Core.Features.NeutralSearch.Screened), ("exhaustive", Core.Features.NeutralSearch.Exhaustive)),
                 Temporal = Parse(r.GetValue(Temporal)!, "--temporal", ("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length)),
             };
