@@ -3,12 +3,15 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
 using MotionStyle.Core.Mathematics;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Core.Motion
 {
     /// <summary>
     /// Reads BVH files: any channel order per joint, End Sites, any frame count. Every structural problem
-    /// throws <see cref="MotionFormatException"/> naming the file and line.
+    /// throws <see cref="MotionFormatException"/> naming the file and line. Memory is bounded by the file, not by its
+    /// header: a frame count the text cannot hold is refused before anything is allocated, and the frame buffer grows
+    /// as frames are read.
     /// </summary>
     /// <remarks>The parser is hand-written over spans (no Split, no per-value strings) because reading the
     /// corpus is on the batch path; it reads about as fast as the disk delivers (see README).</remarks>
@@ -18,10 +21,14 @@ namespace MotionStyle.Core.Motion
         public const int MaxJoints = 4096, MaxDepth = 256, MaxFrames = 10_000_000;
         /// <summary>Frame times outside this range (seconds) are rejected as absurd.</summary>
         public const double MinFrameTime = 1e-4, MaxFrameTime = 10.0;
+        /// <summary>Frames the buffer holds before it first grows: small clips never resize.</summary>
+        const int InitialFrameCapacity = 1024;
 
         /// <summary>Reads a BVH file from disk; the clip is named after the file.</summary>
         public static MotionClip ReadFile(string path)
         {
+            if (Directory.Exists(path))
+                throw new MotionFormatException(path, 0, "is a folder, not a BVH file");
             string text;
             try { text = File.ReadAllText(path); }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
@@ -41,7 +48,7 @@ namespace MotionStyle.Core.Motion
             var names = new HashSet<string>(StringComparer.Ordinal);
             string rootKeyword = lexer.Next();
             if (rootKeyword != "ROOT")
-                throw lexer.Error($"expected ROOT, found '{rootKeyword}'");
+                throw lexer.Error($"expected ROOT, found '{ErrorText.Cut(rootKeyword)}'");
             ParseJoint(lexer, joints, names, -1, 1);
             string token = lexer.Next();
             while (token == "ROOT")
@@ -50,7 +57,7 @@ namespace MotionStyle.Core.Motion
                 token = lexer.Next();
             }
             if (token != "MOTION")
-                throw lexer.Error($"expected MOTION or ROOT after the hierarchy, found '{token}'");
+                throw lexer.Error($"expected MOTION or ROOT after the hierarchy, found '{ErrorText.Cut(token)}'");
 
             Skeleton skeleton;
             try { skeleton = new Skeleton(joints); }
@@ -60,7 +67,7 @@ namespace MotionStyle.Core.Motion
             int frameLine = lexer.Line;
             string framesToken = lexer.Next();
             if (!int.TryParse(framesToken, NumberStyles.Integer, CultureInfo.InvariantCulture, out int frames) || frames < 0)
-                throw lexer.Error($"Frames must be a non-negative integer, found '{framesToken}'");
+                throw lexer.Error($"Frames must be a non-negative integer, found '{ErrorText.Cut(framesToken)}'");
             if (frames == 0)
                 throw new MotionFormatException(sourceName, frameLine, "the clip has zero frames");
             if (frames > MaxFrames)
@@ -75,8 +82,7 @@ namespace MotionStyle.Core.Motion
             long total = (long)frames * channels;
             if (total > 512L * 1024 * 1024)
                 throw lexer.Error($"{frames} frames x {channels} channels is too large to load");
-            var values = new double[total];
-            lexer.ReadFrames(values, frames, channels);
+            double[] values = lexer.ReadFrames(frames, channels, frameLine);
             // Rates are stored as 1 / frame time, rounded to a whole Hz when within rounding of one
             // (0.0333333 s means 30 Hz, not 30.0000003 Hz).
             double rate = 1.0 / frameTime;
@@ -94,7 +100,9 @@ namespace MotionStyle.Core.Motion
             bool braceOnNameLine = name.EndsWith("{", StringComparison.Ordinal);
             if (braceOnNameLine) name = name.Substring(0, name.Length - 1).TrimEnd();
             if (name.Length == 0) throw lexer.Error("joint without a name");
-            if (!names.Add(name)) throw lexer.Error($"duplicate joint name '{name}'");
+            if (name.IndexOfAny(UnwritableNameChars) >= 0)
+                throw lexer.Error($"joint name '{ErrorText.Cut(name)}' contains a brace or a control character, which BVH files cannot hold (the written file would not read back)");
+            if (!names.Add(name)) throw lexer.Error($"duplicate joint name '{ErrorText.Cut(name)}'");
             if (!braceOnNameLine) lexer.Expect("{");
             lexer.Expect("OFFSET");
             Vec3 offset = new Vec3(lexer.NextNumber("OFFSET x"), lexer.NextNumber("OFFSET y"), lexer.NextNumber("OFFSET z"));
@@ -105,16 +113,16 @@ namespace MotionStyle.Core.Motion
             {
                 string countToken = lexer.Next();
                 if (!int.TryParse(countToken, NumberStyles.Integer, CultureInfo.InvariantCulture, out int count) || count < 0 || count > 6)
-                    throw lexer.Error($"CHANNELS count must be 0..6, found '{countToken}'");
+                    throw lexer.Error($"CHANNELS count must be 0..6, found '{ErrorText.Cut(countToken)}'");
                 channels = new ChannelKind[count];
                 for (int c = 0; c < count; c++)
                 {
                     string channelToken = lexer.Next();
                     if (!TryParseChannel(channelToken, out channels[c]))
-                        throw lexer.Error($"unknown channel '{channelToken}' for joint '{name}' (declared {count} channels)");
+                        throw lexer.Error($"unknown channel '{ErrorText.Cut(channelToken)}' for joint '{ErrorText.Cut(name)}' (declared {count} channels)");
                     for (int p = 0; p < c; p++)
                         if (channels[p] == channels[c])
-                            throw lexer.Error($"joint '{name}' lists channel {channels[c]} twice");
+                            throw lexer.Error($"joint '{ErrorText.Cut(name)}' lists channel {channels[c]} twice");
                 }
                 token = lexer.Next();
             }
@@ -133,13 +141,28 @@ namespace MotionStyle.Core.Motion
                     lexer.Expect("}");
                 }
                 else if (token.Length == 0)
-                    throw lexer.Error($"file ends inside joint '{name}'");
+                    throw lexer.Error($"file ends inside joint '{ErrorText.Cut(name)}'");
                 else
-                    throw lexer.Error($"unexpected '{token}' inside joint '{name}'");
+                    throw lexer.Error($"unexpected '{ErrorText.Cut(token)}' inside joint '{ErrorText.Cut(name)}'");
                 token = lexer.Next();
             }
             if (endSite.HasValue)
                 joints[index] = new Joint(name, parent, offset, channels, endSite);
+        }
+
+        /// <summary>
+        /// Characters a joint name may not hold: the writer puts the name on the line before the joint's '{' and
+        /// the reader strips a trailing '{', so a brace in a name cannot round-trip; control characters would break
+        /// the line. Spaces inside a name do round-trip (the name is the rest of the line).
+        /// </summary>
+        public static readonly char[] UnwritableNameChars = BuildUnwritable();
+
+        static char[] BuildUnwritable()
+        {
+            var chars = new List<char> { '{', '}' };
+            for (char c = '\0'; c < ' '; c++) if (c != '\t') chars.Add(c);
+            chars.Add('\u007f');
+            return chars.ToArray();
         }
 
         static bool TryParseChannel(string token, out ChannelKind kind)
@@ -193,7 +216,7 @@ namespace MotionStyle.Core.Motion
             {
                 string token = Next();
                 if (!string.Equals(token, keyword, StringComparison.Ordinal))
-                    throw Error(token.Length == 0 ? $"file ends where '{keyword}' was expected" : $"expected '{keyword}', found '{Truncate(token)}'");
+                    throw Error(token.Length == 0 ? $"file ends where '{keyword}' was expected" : $"expected '{keyword}', found '{ErrorText.Cut(token)}'");
             }
 
             /// <summary>The rest of the current line, trimmed (joint names may contain spaces).</summary>
@@ -218,28 +241,44 @@ namespace MotionStyle.Core.Motion
                 if (token.Length == 0)
                     throw new MotionFormatException(_source, line, $"file ends where {what} was expected");
                 if (!double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out double value))
-                    throw new MotionFormatException(_source, line, $"{what}: '{Truncate(token.ToString())}' is not a number");
+                    throw new MotionFormatException(_source, line, $"{what}: '{ErrorText.Cut(token.ToString())}' is not a number");
                 if (double.IsNaN(value) || double.IsInfinity(value))
-                    throw new MotionFormatException(_source, line, $"{what}: '{token.ToString()}' is not finite");
+                    throw new MotionFormatException(_source, line, $"{what}: '{ErrorText.Cut(token.ToString())}' is not finite");
                 return value;
             }
 
-            /// <summary>Reads frame lines: each must hold exactly <paramref name="channels"/> numbers.</summary>
-            public void ReadFrames(double[] values, int frames, int channels)
+            /// <summary>
+            /// Reads frame lines: each must hold exactly <paramref name="channels"/> numbers. The buffer grows by doubling
+            /// as frames are actually read, never past what the rest of the text can hold (every value needs a character
+            /// and a separator), so a header claiming more frames than the file has costs only what the file holds.
+            /// </summary>
+            public double[] ReadFrames(int frames, int channels, int frameLine)
             {
-                int frame = 0;
                 // Move past the end of the Frame Time line.
                 while (_pos < _text.Length && _text[_pos] != '\n') _pos++;
+                long holdable = channels == 0 ? frames : (_text.Length - _pos) / (2L * channels);
+                int limit = (int)Math.Min(frames, holdable);
+                int capacity = Math.Min(limit, InitialFrameCapacity);
+                var values = new double[(long)capacity * channels];
+                int frame = 0;
                 while (frame < frames)
                 {
                     if (_pos >= _text.Length)
-                        throw Error($"file ends after {frame} of {frames} frames (truncated)");
+                        throw Error($"file ends after {frame} of {frames} frames (truncated)"
+                            + (frames > holdable ? $"; the text after the Frames line (line {frameLine}) can hold at most {holdable}" : ""));
                     _pos++; // the '\n'
                     Line++;
                     int lineStart = _pos;
                     while (_pos < _text.Length && _text[_pos] != '\n') _pos++;
                     ReadOnlySpan<char> line = _text.AsSpan(lineStart, _pos - lineStart);
                     if (line.Trim().Length == 0) continue;
+                    if (frame == capacity)
+                    {
+                        capacity = (int)Math.Min(limit, 2L * capacity);
+                        Array.Resize(ref values, capacity * channels);
+                    }
+                    // Past what the text can hold only a short line can remain: count its values, store none.
+                    bool store = frame < capacity;
                     int count = 0, offset = frame * channels;
                     int i = 0;
                     while (true)
@@ -248,11 +287,11 @@ namespace MotionStyle.Core.Motion
                         if (i >= line.Length) break;
                         int s = i;
                         while (i < line.Length && !char.IsWhiteSpace(line[i])) i++;
-                        if (count < channels)
+                        if (store && count < channels)
                             values[offset + count] = ParseNumber(line.Slice(s, i - s), $"frame {frame}, channel {count}", Line);
                         count++;
                     }
-                    if (count != channels)
+                    if (count != channels || !store)
                         throw Error($"frame {frame} has {count} values, expected {channels}");
                     frame++;
                 }
@@ -265,9 +304,9 @@ namespace MotionStyle.Core.Motion
                         throw Error($"data after the {frames} frames the header declares");
                     _pos++;
                 }
+                return values;
             }
 
-            static string Truncate(string s) => s.Length > 40 ? s.Substring(0, 40) + "..." : s;
         }
     }
 }

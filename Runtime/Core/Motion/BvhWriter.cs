@@ -53,6 +53,9 @@ namespace MotionStyle.Core.Motion
         static void WriteJoint(StringBuilder sb, Skeleton skeleton, int j, int depth)
         {
             Joint joint = skeleton.Joints[j];
+            // The reader would reject or alter such a name, so writing it would make a file that does not read back.
+            if (joint.Name.Length == 0 || joint.Name != joint.Name.Trim() || joint.Name.IndexOfAny(BvhReader.UnwritableNameChars) >= 0)
+                throw new ArgumentException($"Joint {j} '{ErrorText.Cut(joint.Name)}' cannot be written to BVH: names must be non-empty, without surrounding spaces, braces or control characters.", nameof(skeleton));
             string indent = new string(' ', depth * 2);
             sb.Append(indent).Append(depth == 0 ? "ROOT " : "JOINT ").Append(joint.Name).Append('\n');
             sb.Append(indent).Append("{\n");

@@ -63,7 +63,7 @@ namespace MotionStyle.Core.Serialization
         }
 
         /// <summary>Reads an SF set; <paramref name="sourceName"/> names the file in errors.</summary>
-        /// <exception cref="JsonException">Malformed JSON, a missing or mistyped field, or inconsistent sizes (the message gives the JSON path).</exception>
+        /// <exception cref="JsonException">Malformed JSON, a missing or mistyped field, inconsistent sizes or a field out of its physical range (<see cref="SfSetValidation"/>; the message gives the JSON path).</exception>
         public static SecondaryFeatureSet Read(string text, string sourceName)
         {
             JsonValue o = JsonReader.Parse(text, sourceName);
@@ -127,41 +127,16 @@ namespace MotionStyle.Core.Serialization
                     Alignment = Optional(st, "alignment")?.AsString() ?? "phase",
                     NeutralSearch = Optional(st, "neutralSearch")?.AsString() ?? "exhaustive",
                 };
-            Validate(set, o);
+            SfSetValidation.Check(set, o);
             return set;
         }
 
         /// <summary>Reads an SF set file.</summary>
-        public static SecondaryFeatureSet ReadFile(string path) => Read(System.IO.File.ReadAllText(path), path);
+        public static SecondaryFeatureSet ReadFile(string path) =>
+            System.IO.Directory.Exists(path) ? throw new JsonException(path, 0, 0, null, "is a folder, not an SF set file") : Read(System.IO.File.ReadAllText(path), path);
 
         /// <summary>Writes an SF set file atomically.</summary>
         public static void WriteFile(SecondaryFeatureSet set, string path) => AtomicFile.WriteAllText(path, Write(set));
-
-        static void Validate(SecondaryFeatureSet set, JsonValue o)
-        {
-            if (!(set.FrameRate > 0)) throw o.Get("fps").CreateError("fps must be positive");
-            if (set.FrameCount < 2) throw o.Get("frames").CreateError("frames must be at least 2");
-            if (!(set.Temporal > 0)) throw o.Get("temporal").CreateError("temporal must be positive");
-            int dofs = set.Dofs.Length;
-            CheckMatrix(o.Get("movement"), set.Movement, set.FrameCount, dofs);
-            CheckMatrix(o.Get("posture"), set.Posture, set.FrameCount, dofs);
-            if (set.PostureAverage.Length != dofs) throw o.Get("postureAverage").CreateError($"expected {dofs} values, found {set.PostureAverage.Length}");
-            if (set.Cycle != null)
-            {
-                JsonValue c = o.Get("cycle");
-                CheckMatrix(c.Get("movement"), set.Cycle.Movement, set.Cycle.Movement.Length, dofs);
-                CheckMatrix(c.Get("posture"), set.Cycle.Posture, set.Cycle.Movement.Length, dofs);
-                if (set.Cycle.Samples < 4) throw c.CreateError("a cycle form needs at least 4 phase samples");
-            }
-            if (set.Skeleton.Joints.Length == 0) throw o.Get("skeleton").CreateError("the skeleton has no joints");
-        }
-
-        static void CheckMatrix(JsonValue where, double[][] m, int rows, int columns)
-        {
-            if (m.Length != rows) throw where.CreateError($"expected {rows} rows, found {m.Length}");
-            for (int r = 0; r < m.Length; r++)
-                if (m[r].Length != columns) throw where.CreateError($"row {r} has {m[r].Length} values, expected {columns} (one per DOF)");
-        }
 
         static JsonValue WriteSkeleton(SkeletonDescription s)
         {
