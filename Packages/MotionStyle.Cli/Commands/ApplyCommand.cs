@@ -48,7 +48,7 @@ public static class ApplyCommand
                     var other => throw new ArgumentException($"--alignment '{other}' is not auto, phase or cotw."),
                 },
             };
-            TranslationResult result = StyleTranslator.Apply(blend, target, options);
+            TranslationResult result = CliErrors.Naming($"{string.Join(", ", r.GetValue(features)!)} on {r.GetValue(neutral)}", () => StyleTranslator.Apply(blend, target, options));
             BvhWriter.WriteFile(result.Clip, r.GetValue(output)!, 6);
             JsonObject summary = Summary(result, set);
             Console.WriteLine(r.GetValue(json) ? summary.ToJsonString(new JsonSerializerOptions { WriteIndented = true })

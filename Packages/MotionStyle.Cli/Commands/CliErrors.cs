@@ -1,6 +1,7 @@
 using System;
 using System.IO;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Cli.Commands;
 
@@ -24,11 +25,36 @@ public static class CliErrors
         }
     }
 
-    /// <summary>The message on one line ("Actual value was" folded in, the parameter name kept).</summary>
+    /// <summary>
+    /// Runs <paramref name="body"/>; an expected failure is raised again with <paramref name="place"/> (the files involved)
+    /// in front, for steps such as binding a set to a clip whose errors know the JSON path but not the file.
+    /// </summary>
+    public static T Naming<T>(string place, Func<T> body)
+    {
+        try
+        {
+            return body();
+        }
+        catch (Exception e) when (IsExpected(e) && e is not CliInputException)
+        {
+            string message = OneLine(e);
+            throw new CliInputException(message.StartsWith(place, StringComparison.Ordinal) ? message : place + ": " + message, e);
+        }
+    }
+
+    /// <summary>The message on one line of at most <see cref="ErrorText.MaxMessageLength"/> characters ("Actual value was" folded in, the parameter name kept).</summary>
     public static string OneLine(Exception e) =>
-        e.Message.Replace("\r\n", " ").Replace('\n', ' ').Replace("Actual value was", "got").TrimEnd();
+        ErrorText.OneLine(e.Message.Replace("\r\n", " ").Replace("Actual value was", "got"));
 
     /// <summary>Failures that come from the input rather than from a bug.</summary>
     public static bool IsExpected(Exception e) =>
-        e is MotionFormatException || e is FormatException || e is ArgumentException || e is IOException || e is UnauthorizedAccessException || e is InvalidOperationException;
+        e is MotionFormatException || e is FormatException || e is ArgumentException || e is IOException || e is UnauthorizedAccessException
+        || e is InvalidOperationException || e is CliInputException;
+}
+
+/// <summary>An input error whose message already names the files and place (see <see cref="CliErrors.Naming{T}"/>).</summary>
+public sealed class CliInputException : Exception
+{
+    /// <summary>Creates the exception.</summary>
+    public CliInputException(string message, Exception inner) : base(message, inner) { }
 }

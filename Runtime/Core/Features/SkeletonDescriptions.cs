@@ -1,4 +1,5 @@
 using System;
+using MotionStyle.Core.Serialization;
 using System.Collections.Generic;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Mathematics;
@@ -46,20 +47,23 @@ namespace MotionStyle.Core.Features
         {
             SkeletonDescription d = set.Skeleton;
             if (d.Joints.Length != skeleton.JointCount)
-                throw new ArgumentException($"The SF set's skeleton has {d.Joints.Length} joints, the clip's {skeleton.JointCount}.", nameof(skeleton));
+                throw new ArgumentException($"$.skeleton.joints: the SF set's skeleton has {d.Joints.Length} joints, the clip's {skeleton.JointCount}.", nameof(skeleton));
             for (int j = 0; j < skeleton.JointCount; j++)
             {
                 Joint joint = skeleton.Joints[j];
-                if (joint.Name != d.Joints[j] || joint.Parent != d.Parents[j])
-                    throw new ArgumentException($"Joint {j} is '{joint.Name}' in the clip but '{d.Joints[j]}' in the SF set.", nameof(skeleton));
+                // Messages name the set's JSON path: the caller knows the file, and names alone can agree while parents differ.
+                if (joint.Name != d.Joints[j])
+                    throw new ArgumentException($"$.skeleton.joints[{j}]: joint {j} is '{ErrorText.Cut(joint.Name)}' in the clip but '{ErrorText.Cut(d.Joints[j])}' in the SF set.", nameof(skeleton));
+                if (joint.Parent != d.Parents[j])
+                    throw new ArgumentException($"$.skeleton.parents[{j}]: joint {j} '{ErrorText.Cut(joint.Name)}' hangs from joint {joint.Parent} in the clip but from joint {d.Parents[j]} in the SF set.", nameof(skeleton));
                 string[] channels = Array.ConvertAll(joint.Channels, c => c.ToString());
                 if (string.Join(" ", channels) != string.Join(" ", d.Channels[j]))
-                    throw new ArgumentException($"Joint '{joint.Name}' has channels '{string.Join(" ", channels)}' in the clip but '{string.Join(" ", d.Channels[j])}' in the SF set.", nameof(skeleton));
+                    throw new ArgumentException($"$.skeleton.channels[{j}]: joint '{ErrorText.Cut(joint.Name)}' has channels '{string.Join(" ", channels)}' in the clip but '{ErrorText.Cut(string.Join(" ", d.Channels[j]))}' in the SF set.", nameof(skeleton));
             }
             var names = new string[set.Dofs.Length];
             for (int i = 0; i < names.Length; i++) names[i] = set.Dofs[i].Name;
             int root = skeleton.IndexOf(d.MotionRoot);
-            if (root < 0) throw new ArgumentException($"The SF set's motion root '{d.MotionRoot}' is not in the clip.", nameof(skeleton));
+            if (root < 0) throw new ArgumentException($"$.skeleton.motionRoot: the SF set's motion root '{ErrorText.Cut(d.MotionRoot)}' is not in the clip.", nameof(skeleton));
             return DofLayout.FromNames(skeleton, d.RotationMode, root, names, d.ReferenceQuats());
         }
     }

@@ -134,8 +134,8 @@ namespace MotionStyle.Core.Serialization
                 bool warpUsed = s.Cycle == null || s.Settings.Alignment == "cotw";
                 if (s.Cycle == null && s.NeutralSignals.Length < 2)
                     throw Fail("a set without a cycle form needs the neutral's signals (at least 2 frames) to be applied", "neutralSignals");
+                // Every set carries its warp: `apply --alignment cotw` uses it even on a gait set.
                 double[] warp = s.WarpPath;
-                if (warp.Length == 0 && !warpUsed) return;
                 if (warp.Length != s.FrameCount)
                     throw Fail($"expected {s.FrameCount} entries (one per frame), found {warp.Length}", "warpPath");
                 double last = Math.Max(0, s.NeutralFrameCount - 1);

@@ -1,0 +1,139 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Text;
+using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
+using NUnit.Framework;
+
+namespace MotionStyle.Core.Tests.Serialization
+{
+    /// <summary>
+    /// Every SF-set field out of its physical range is refused when the set is read, with a typed error naming the file
+    /// and the field's JSON path; edge values that are valid still load.
+    /// </summary>
+    public class SfSetValidationTests
+    {
+        static string? _sample;
+
+        /// <summary>A shipped gait set (phase-aligned, with cycle form, neutral signals and warp).</summary>
+        static string SampleText => _sample ??= File.ReadAllText(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset.json"));
+
+        static SecondaryFeatureSet Sample() => SfSetJson.Read(SampleText, "sample.sfset.json");
+
+        /// <summary>Named hostile edits: what the fuzzing found accepted, and one of every other range.</summary>
+        public static IEnumerable<TestCaseData> OutOfRange()
+        {
+            TestCaseData C(string name, string path, Action<SecondaryFeatureSet> edit) => new TestCaseData(edit, path).SetName("OutOfRange_" + name);
+            yield return C("FpsTiny", "$.fps", s => s.FrameRate = 1e-6);
+            yield return C("FpsDenormal", "$.fps", s => s.FrameRate = 5e-324);
+            yield return C("FpsHuge", "$.fps", s => s.FrameRate = 1e9);
+            yield return C("TemporalHuge", "$.temporal", s => s.Temporal = 1e300);
+            yield return C("TemporalZero", "$.temporal", s => s.Temporal = 0);
+            yield return C("TemporalLengthTiny", "$.temporalLength", s => s.TemporalLength = 1e-300);
+            yield return C("TemporalCycleNegative", "$.temporalCycle", s => s.TemporalCycle = -1);
+            yield return C("SpeedRatioZero", "$.speedRatio", s => s.SpeedRatio = 0);
+            yield return C("SpeedRatioNegative", "$.speedRatio", s => s.SpeedRatio = -1);
+            yield return C("SpeedRatioTiny", "$.speedRatio", s => s.SpeedRatio = 1e-300);
+            yield return C("MovementHuge", "$.movement[5][3]", s => s.Movement[5][3] = 1e300);
+            yield return C("PostureRotationOverThreeTurns", "$.posture[0][0]", s => s.Posture[0][0] = 1100);
+            yield return C("PostureAverageHuge", "$.postureAverage[2]", s => s.PostureAverage[2] = -1e12);
+            yield return C("ReferenceZero", "$.skeleton.reference[1]", s => s.Skeleton.Reference[1] = new double[] { 0, 0, 0, 0 });
+            yield return C("ReferenceHuge", "$.skeleton.reference[1][0]", s => s.Skeleton.Reference[1] = new double[] { 1e300, 0, 0, 0 });
+            yield return C("ReferenceNotUnit", "$.skeleton.reference[2]", s => s.Skeleton.Reference[2] = new double[] { 0.9, 0, 0, 0 });
+            yield return C("DofNameDuplicated", "$.dofs[5].name", s => s.Dofs[5].Name = s.Dofs[4].Name);
+            yield return C("DofWeightNegative", "$.dofs[2].weight", s => s.Dofs[2].Weight = -3);
+            yield return C("DofOmegaAboveFps", "$.dofs[2].omega", s => s.Dofs[2].Omega = 1e9);
+            yield return C("RotationModeContradictsDofs", "$.dofs[0].name", s => s.Skeleton.RotationMode = RotationMode.Euler);
+            yield return C("WarpFarBeforeTheNeutral", "$.warpPath[10]", s => s.WarpPath[10] = -1e6);
+            yield return C("WarpMissing", "$.warpPath", s => s.WarpPath = Array.Empty<double>());
+            yield return C("WarpBackwardsOnCotwSet", "$.warpPath[8]", s => s.Settings.Alignment = "cotw");
+            yield return C("CyclePeriodZero", "$.cycle.stylePeriodSeconds", s => s.Cycle!.StylePeriodSeconds = 0);
+            yield return C("CycleMovementHuge", "$.cycle.movement[3][1]", s => s.Cycle!.Movement[3][1] = 1e200);
+            yield return C("SimilarityOutsideG", "$.similarity[0].score", s => s.Similarity[0].Score = 1e10);
+            yield return C("JointDuplicated", "$.skeleton.joints[3]", s => s.Skeleton.Joints[3] = s.Skeleton.Joints[2]);
+            yield return C("JointNameEndsInBrace", "$.skeleton.joints[3]", s => s.Skeleton.Joints[3] += "{");
+            yield return C("ParentAfterChild", "$.skeleton.parents[2]", s => s.Skeleton.Parents[2] = 40);
+            yield return C("ChannelUnknown", "$.skeleton.channels[1][0]", s => s.Skeleton.Channels[1][0] = "Wrotation");
+            yield return C("OffsetHuge", "$.skeleton.offsets[1][0]", s => s.Skeleton.Offsets[1][0] = 1e200);
+            yield return C("MotionRootNotAJoint", "$.skeleton.motionRoot", s => s.Skeleton.MotionRoot = "Nobody");
+            yield return C("NeutralSignalHuge", "$.neutralSignals[4][0]", s => s.NeutralSignals[4][0] = 1e300);
+            yield return C("NoCycleAndNoNeutral", "$.neutralSignals", s => { s.Cycle = null; s.NeutralSignals = Array.Empty<double[]>(); s.NeutralFrameCount = 0; });
+            yield return C("PostureSmoothingZero", "$.settings.postureSmoothing", s => s.Settings.PostureSmoothing = 0);
+        }
+
+        [TestCaseSource(nameof(OutOfRange))]
+        public void FieldOutOfRange_IsTypedErrorNamingFileAndJsonPath(Action<SecondaryFeatureSet> edit, string path)
+        {
+            SecondaryFeatureSet set = Sample();
+            edit(set);
+            string text = SfSetJson.Write(set);
+            var e = Assert.Throws<JsonException>(() => SfSetJson.Read(text, "hostile.sfset.json"))!;
+            Assert.AreEqual(path, e.JsonPath, e.Message);
+            StringAssert.StartsWith("hostile.sfset.json:", e.Message);
+            Assert.Greater(e.Line, 0, "a set read from text is located by line: " + e.Message);
+            Assert.IsFalse(e.Message.Contains("\n"), "one line");
+            Assert.LessOrEqual(e.Message.Length, ErrorText.MaxMessageLength);
+        }
+
+        [TestCaseSource(nameof(OutOfRange))]
+        public void FieldOutOfRange_InASetBuiltInCode_NamesTheSameJsonPath(Action<SecondaryFeatureSet> edit, string path)
+        {
+            // The entry point the Unity asset and importer use: no document, the same path.
+            SecondaryFeatureSet set = Sample();
+            edit(set);
+            var e = Assert.Throws<JsonException>(() => SfSetValidation.Check(set, "Assets/Moods/Sad.asset"))!;
+            Assert.AreEqual(path, e.JsonPath);
+            StringAssert.StartsWith("Assets/Moods/Sad.asset: " + path, e.Message);
+        }
+
+        [Test]
+        public void EveryDofAtWeightZero_StillLoads()
+        {
+            SecondaryFeatureSet set = Sample();
+            foreach (DofFeature d in set.Dofs) d.Weight = 0;
+            SecondaryFeatureSet back = SfSetJson.Read(SfSetJson.Write(set), "weightless.sfset.json");
+            Assert.AreEqual(0.0, back.Dofs[7].Weight, 0.0);
+        }
+
+        [TestCase(1.0, TestName = "EdgeValues_RatiosAtOne")]
+        [TestCase(SfSetValidation.MaxSpeedRatio, TestName = "EdgeValues_RatiosAtTheLimit")]
+        [TestCase(1 / SfSetValidation.MaxSpeedRatio, TestName = "EdgeValues_RatiosAtTheLowerLimit")]
+        public void RatiosInsideTheRange_Load(double ratio)
+        {
+            SecondaryFeatureSet set = Sample();
+            set.Temporal = ratio; set.TemporalCycle = ratio; set.SpeedRatio = ratio;
+            Assert.AreEqual(ratio, SfSetJson.Read(SfSetJson.Write(set), "ratio.sfset.json").SpeedRatio!.Value, 0.0);
+        }
+
+        [Test]
+        public void Utf16FileWithByteOrderMark_Loads()
+        {
+            string path = Path.Combine(Path.GetTempPath(), "ms-utf16-" + Guid.NewGuid().ToString("N") + ".sfset.json");
+            try
+            {
+                File.WriteAllText(path, SampleText, new UnicodeEncoding(false, true));
+                Assert.AreEqual(Sample().DofCount, SfSetJson.ReadFile(path).DofCount);
+            }
+            finally { File.Delete(path); }
+        }
+
+        [Test]
+        public void UnknownFields_AreTolerated()
+        {
+            string text = SampleText.Replace("\"fps\":", "\"futureField\": {\"x\": [1e300]}, \"fps\":");
+            Assert.AreEqual(60.0, SfSetJson.Read(text, "future.sfset.json").FrameRate, 0.0);
+        }
+
+        [Test]
+        public void Folder_IsRefusedNamingIt()
+        {
+            string dir = Path.GetTempPath();
+            var e = Assert.Throws<JsonException>(() => SfSetJson.ReadFile(dir))!;
+            StringAssert.Contains("is a folder", e.Message);
+            StringAssert.StartsWith(dir, e.Message);
+        }
+    }
+}
