@@ -20,7 +20,7 @@ public sealed record BatchRow(string Style, string? Neutral, double? Score, doub
 /// <summary>
 /// Extracts every stylistic clip against a neutral library on all cores, writes one .sfset.json per clip and,
 /// when targets are given, the styled BVH of each clip on each target. A failing clip is reported and skipped;
-/// every other result is still written.
+/// every other result is still written. A neutral or target that cannot be read is reported as a failed row and left out.
 /// </summary>
 public static class BatchRunner
 {
@@ -30,9 +30,12 @@ public static class BatchRunner
     {
         if (neutralFiles.Count == 0) throw new ArgumentException("The neutral library is empty.");
         Directory.CreateDirectory(outputFolder);
-        // Neutrals and targets are read once; a broken neutral fails the whole batch with its own message.
-        List<MotionClip> neutrals = neutralFiles.Select(BvhReader.ReadFile).ToList();
-        List<MotionClip> targets = targetFiles.Select(BvhReader.ReadFile).ToList();
+        DeleteStaleTemporaries(outputFolder, styleFiles, targetFiles);
+        // Neutrals and targets are read once. One that cannot be read is a failed row of its own and is left out: every
+        // style is still extracted against the readable neutrals and applied to the readable targets.
+        var inputFailures = new List<BatchRow>();
+        List<MotionClip> neutrals = ReadInputs(neutralFiles, "neutral", inputFailures);
+        List<MotionClip> targets = ReadInputs(targetFiles, "target", inputFailures);
         var rows = new ConcurrentDictionary<int, BatchRow>();
         Parallel.For(0, styleFiles.Count, new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, parallelism), CancellationToken = cancel }, i =>
         {
@@ -40,7 +43,41 @@ public static class BatchRunner
             rows[i] = row;
             progress?.Invoke(row);
         });
-        return Enumerable.Range(0, styleFiles.Count).Select(i => rows[i]).ToList();
+        return inputFailures.Concat(Enumerable.Range(0, styleFiles.Count).Select(i => rows[i])).ToList();
+    }
+
+    static List<MotionClip> ReadInputs(IReadOnlyList<string> files, string role, List<BatchRow> failures)
+    {
+        var clips = new List<MotionClip>();
+        foreach (string file in files)
+        {
+            try { clips.Add(BvhReader.ReadFile(file)); }
+            catch (Exception e) when (Commands.CliErrors.IsExpected(e))
+            {
+                failures.Add(new BatchRow($"{role} {Path.GetFileNameWithoutExtension(file)}", null, null, null, null, 0, null, Commands.CliErrors.OneLine(e),
+                    Array.Empty<(string, string, double?, double?)>()));
+            }
+        }
+        return clips;
+    }
+
+    /// <summary>
+    /// A run killed between writing an output and renaming it leaves "OUTPUT.&lt;tag&gt;.tmp" (see <see cref="AtomicFile"/>); the
+    /// next run deletes those of the outputs it writes. Only its own: another batch may be writing into the same folder.
+    /// </summary>
+    static void DeleteStaleTemporaries(string folder, IReadOnlyList<string> styleFiles, IReadOnlyList<string> targetFiles)
+    {
+        var owned = new HashSet<string>(StringComparer.Ordinal) { "summary.md", "summary.json" };
+        foreach (string style in styleFiles)
+        {
+            string name = Path.GetFileNameWithoutExtension(style);
+            owned.Add(name + ".sfset.json");
+            foreach (string target in targetFiles) owned.Add($"{name}__on__{Path.GetFileNameWithoutExtension(target)}.bvh");
+        }
+        foreach (string temp in Directory.EnumerateFiles(folder, "*.tmp"))
+            if (AtomicFile.IsTemporaryOf(Path.GetFileName(temp), out string target) && owned.Contains(target))
+                try { File.Delete(temp); }
+                catch (IOException) { } // still open in another process: not stale, leave it
     }
 
     static BatchRow RunOne(string file, List<MotionClip> neutrals, List<MotionClip> targets, string outputFolder, ExtractionOptions options)
@@ -64,7 +101,8 @@ public static class BatchRunner
             double score = result.Set.Similarity.First(s => s.Neutral == result.Set.Neutral).Score;
             return new BatchRow(name, result.Set.Neutral, score, result.Set.Temporal, result.Set.TemporalSource, watch.Elapsed.TotalMilliseconds, setPath, null, applied);
         }
-        catch (Exception e) when (Commands.CliErrors.IsExpected(e))
+        // Out of memory on one clip (a limited container) fails that clip, not the batch: the others' results survive.
+        catch (Exception e) when (Commands.CliErrors.IsExpected(e) || e is OutOfMemoryException)
         {
             return new BatchRow(name, null, null, null, null, watch.Elapsed.TotalMilliseconds, null, Commands.CliErrors.OneLine(e), Array.Empty<(string, string, double?, double?)>());
         }
