@@ -8,7 +8,7 @@ namespace MotionStyle.Benchmarks
 {
     /// <summary>
     /// The per-frame work of one styled character, as the Unity style job and StylePlayer do it: advance a cross-fade
-    /// between two SF sets, blend their clip speed, map clip time to gait phase, sample and blend the two sets'
+    /// between two SF sets, blend their cadence and speed, advance the application model's clock and sample its phase, sample and blend the two sets'
     /// baked cycle forms (60 DOFs, 64 phase samples each), add the offsets to a 60-DOF pose, and plant both feet
     /// (contact weight lookup, foot lock, analytic two-bone IK). Target: under 1 microsecond, no allocation.
     /// </summary>
@@ -20,7 +20,8 @@ namespace MotionStyle.Benchmarks
 
         StyleMixer _mixer = null!;
         WeightFader _fader = null!;
-        PhaseMap _phaseMap = null!;
+        StyleApplication _model = null!;
+        StyleClock _clock;
         float[] _weights = null!, _offsets = null!, _contacts = null!;
         double[] _pose = null!, _styled = null!;
         Quat[] _reference = null!, _local = null!, _styledLocal = null!;
@@ -42,7 +43,9 @@ namespace MotionStyle.Benchmarks
             _fader.SetTarget(0, 0);
             _fader.SetTarget(1, 1);
             _fader.Begin(1e9); // always mid-fade: the costly case
-            _phaseMap = PhaseMap.FromSamples(new[] { 0.0, 0.48, 1.02, 1.5, 1.97 }, looped: true);
+            // A 2 s walk loop of about 2 cycles, phase sampled at 5 evenly spaced times; two sets with cycle and speed ratios.
+            _model = StyleApplication.ForGait(new[] { 1.2, 0.85 }, new double?[] { 0.7, 1.1 },
+                GaitLoop.Loop(new[] { 0.0, 0.48, 1.02, 1.5, 1.97 }), frameRate: 4 / 2.0);
             _weights = new[] { 0.6f, 0.4f }; // both sets live: a weight of 0 would skip its table
             _offsets = new float[Dofs];
             _pose = new double[Dofs];
@@ -132,14 +135,12 @@ namespace MotionStyle.Benchmarks
             return PlantFeet(_playTime * 0.93);
         }
 
+        // StylePlayer's update: the fade, the rates, the clock and the model's sample (StylePlayback.Step).
         double MainThread(out double clipTime)
         {
-            _fader.Step(Dt);
-            _fader.CopyTo(new ArrayBuffer<float>(_weights));
-            double speed = _mixer.Speed(_weights, 1f);
-            _playTime += Dt * speed / 2.0; // a 2 s clip
-            clipTime = _playTime - Math.Floor(_playTime);
-            return _phaseMap.PhaseAt(_playTime);
+            StylePlayback.Step(_model, _fader, ref _clock, Dt, 1.0, new ArrayBuffer<float>(_weights), out StyleRates rates, out StyleFrame frame);
+            clipTime = frame.Pose.FrameA / (_model.TargetFrames - 1);
+            return frame.Pose.PhaseCycles + 1e-9 * rates.RootMotionScale;
         }
 
         double PlantFeet(double phase)

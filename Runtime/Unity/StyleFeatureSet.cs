@@ -41,6 +41,10 @@ namespace MotionStyle
         bool m_HasTemporalCycle;
         [SerializeField, Tooltip("Gait-cycle period ratio, style over neutral, above 0.")]
         double m_TemporalCycle;
+        [SerializeField, Tooltip("Whether the walking-speed ratio was measured (gaits).")]
+        bool m_HasSpeedRatio;
+        [SerializeField, Tooltip("Walking-speed ratio, style over neutral (gaits: the ground speed the player covers), above 0.")]
+        double m_SpeedRatio;
         [SerializeField, Tooltip("Which ratio the temporal feature is: \"cycle\" or \"length\".")]
         string m_TemporalSource = "length";
         [SerializeField, Tooltip("DOF bindings: humanoid muscle names, or generic 'bone/path.rx|ry|rz' rotation-vector components in degrees.")]
@@ -121,6 +125,8 @@ namespace MotionStyle
             m_HasTemporalCycle = set.TemporalCycle.HasValue;
             m_TemporalCycle = set.TemporalCycle ?? 0;
             m_TemporalSource = set.TemporalSource ?? "length";
+            m_HasSpeedRatio = set.SpeedRatio.HasValue;
+            m_SpeedRatio = set.SpeedRatio ?? 0;
             m_DofNames = new string[dofs];
             m_DofWeights = new double[dofs];
             m_DofOmegas = new double[dofs];
@@ -160,6 +166,7 @@ namespace MotionStyle
                 TemporalLength = m_TemporalLength,
                 TemporalCycle = m_HasTemporalCycle ? m_TemporalCycle : (double?)null,
                 TemporalSource = m_TemporalSource,
+                SpeedRatio = m_HasSpeedRatio ? m_SpeedRatio : (double?)null,
                 Dofs = dofFeatures,
                 Movement = FlatArrays.Unflatten(m_Movement, dofs == 0 ? 0 : m_Movement.Length / dofs, dofs),
                 Posture = FlatArrays.Unflatten(m_Posture, dofs == 0 ? 0 : m_Posture.Length / dofs, dofs),
@@ -214,6 +221,7 @@ namespace MotionStyle
             if (m_Version > CurrentVersion) return $"asset version {m_Version} is newer than this package reads (1..{CurrentVersion}); update Motion Style";
             if (!(m_FrameRate > 0) || double.IsInfinity(m_FrameRate)) return $"the analysis rate is {m_FrameRate} Hz; it must be positive";
             if (!(m_Temporal > 0) || double.IsInfinity(m_Temporal)) return $"the temporal ratio is {m_Temporal}; it must be positive";
+            if (m_HasSpeedRatio && (!(m_SpeedRatio > 0) || double.IsInfinity(m_SpeedRatio))) return $"the speed ratio is {m_SpeedRatio}; it must be positive";
             int dofs = m_DofNames.Length;
             if (dofs == 0) return "the set has no DOFs";
             if (m_DofWeights.Length != dofs || m_DofOmegas.Length != dofs)

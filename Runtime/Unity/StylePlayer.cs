@@ -14,8 +14,9 @@ namespace MotionStyle
     /// Plays a neutral clip with one or more SF sets added: a PlayableGraph (clip -&gt; style job -&gt; the
     /// Animator) built in <c>OnEnable</c> and destroyed, with every native array, in <c>OnDisable</c>. The job adds
     /// posture and movement at the clip's gait phase (cyclic sets) or normalised time, times each set's weight and
-    /// the <see cref="Intensity"/>; the temporal feature sets the clip's speed (and so the root motion's); the feet
-    /// are planted from the neutral's contacts. Switching moods (<see cref="SetStyle"/>) only changes weights inside
+    /// the <see cref="Intensity"/>; timing is Core's one application model (the clip steps at the style's cadence,
+    /// root motion is scaled to its ground speed); the root height is played; the feet are planted from the neutral's
+    /// contacts. Switching moods (<see cref="SetStyle"/>) only changes weights inside
     /// the job: no graph rewire, no <c>Animator.Rebind</c>, so other animation jobs keep their state.
     /// </summary>
     [AddComponentMenu("Motion Style/Style Player")]
@@ -56,7 +57,9 @@ namespace MotionStyle
         AnimationClipPlayable m_ClipPlayable;
         AnimationScriptPlayable m_ScriptPlayable;
         Animator m_Animator;
-        PhaseMap m_PhaseMap;
+        StyleApplication m_Model;
+        StyleClock m_Clock;
+        StyleRates m_Rates = StyleRates.Neutral;
         double m_Speed = 1;
         Vector3 m_LastPosition;
         bool m_WarnedAboutMovement;
@@ -119,10 +122,13 @@ namespace MotionStyle
         /// <summary>True while a cross-fade is under way.</summary>
         public bool IsFading => m_Fader.IsFading;
         /// <summary>
-        /// The clip's current speed factor from the temporal feature (1 neutral, below 1 slower). A character moved by
-        /// script rather than root motion should scale its speed by this, or its feet slide.
+        /// The style's current ground speed over the neutral's (the blended speed ratio: 1 neutral, elderly about 0.66).
+        /// Root motion is scaled to it; a character moved by script rather than root motion should scale its speed by
+        /// this, or its feet slide.
         /// </summary>
-        public float SpeedFactor => (float)m_Speed;
+        public float SpeedFactor => (float)m_Rates.SpeedRatio;
+        /// <summary>The neutral clip's current playback speed: 1 / the blended cycle ratio (the style's cadence).</summary>
+        public float CadenceFactor => (float)m_Speed;
         /// <summary>The neutral's current gait phase, cycles (0 = left mid-swing).</summary>
         public double Phase => m_Binder != null ? m_Binder.Job.Phase : 0;
         /// <summary>Number of sets in the blend.</summary>
@@ -246,6 +252,7 @@ namespace MotionStyle
             // The baked binding goes in before the job data is built, so enabling builds the arrays once.
             ApplyNeutralBinding();
             m_Binder = new StyleJobBinder();
+            m_Clock = default; // a new graph starts the clip at 0
             Bind();
             m_Graph = PlayableGraph.Create(name + ".StylePlayer");
             m_Graph.SetTimeUpdateMode(DirectorUpdateMode.GameTime);
@@ -280,18 +287,17 @@ namespace MotionStyle
         {
             if (!m_Graph.IsValid() || m_Binder == null) return;
             bool wasFading = m_Fader.IsFading;
-            m_Fader.Step(deltaSeconds);
+            // The one application model (Core): fade, rates, clock and phase, exactly as `motionstyle apply --runtime` steps it.
             var weights = new NativeBuffer<float>(m_Binder.Weights);
-            m_Fader.CopyTo(weights);
-            m_Speed = m_ApplyTemporal ? SpeedBlend.Speed(weights, m_Binder.Temporal, m_Sets.Count, m_Intensity) : 1.0;
+            StylePlayback.Step(m_Model, m_Fader, ref m_Clock, deltaSeconds, m_ApplyTemporal ? m_Intensity : 0f, weights, out m_Rates, out StyleFrame frame);
+            // The clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
+            m_Speed = 1 / m_Rates.CadenceScale;
             m_ClipPlayable.SetSpeed(m_Speed);
 
-            // The graph advances the clip by dt x speed before the job runs this frame: predict that time.
-            double length = Math.Max(1e-6, m_NeutralClip.length);
-            double playTime = (m_ClipPlayable.GetTime() + deltaSeconds * m_Speed) / length;
             StyleJob job = m_Binder.Job;
-            job.Phase = m_PhaseMap.PhaseAt(playTime);
-            job.ClipTime = m_NeutralClip.isLooping ? playTime - Math.Floor(playTime) : Math.Min(1.0, Math.Max(0.0, playTime));
+            job.Phase = frame.Pose.PhaseCycles;
+            job.ClipTime = m_Model.TargetFrames > 1 ? frame.Pose.FrameA / (m_Model.TargetFrames - 1) : 0;
+            job.RootMotionScale = (float)m_Rates.RootMotionScale;
             job.Intensity = m_Intensity;
             // The IK corrects what the style changes: it fades in and out with the style's influence, so a weight
             // of 0 leaves the neutral pose exactly as the clip has it (the soft IK limit would otherwise nudge it).
@@ -365,8 +371,12 @@ namespace MotionStyle
         {
             bool looped = m_NeutralClip.isLooping;
             m_Binder.Build(m_Animator, m_Sets, m_Binding, looped, m_LeftLeg, m_RightLeg, m_NeutralClip.name);
-            double[] phase = m_Binding.PhaseCycles;
-            m_PhaseMap = phase != null ? PhaseMap.FromSamples(phase, looped) : PhaseMap.Linear(Math.Max(0.01, m_CyclesPerPlay), m_PhaseAtStart, looped);
+            // The clip playable loops the authored clip itself, so the model wraps it (GaitLoop.Loop); its "frames" are
+            // the bound phase samples over one play. The clock is kept across rebinds: the gait runs on.
+            double[] phase = m_Binding.PhaseCycles ?? new[] { (double)m_PhaseAtStart, m_PhaseAtStart + Math.Max(0.01, m_CyclesPerPlay) };
+            double length = Math.Max(1e-6, m_NeutralClip.length);
+            m_Model = StyleApplication.ForGait(m_Sets.Count > 0 ? m_Binder.Cadence : new[] { 1.0 }, m_Sets.Count > 0 ? m_Binder.Speed : new double?[] { null },
+                GaitLoop.Loop(phase), (phase.Length - 1) / length);
             if (m_Sets.Count > 0 && m_Binder.Channels == 0)
                 Debug.LogWarning(m_Animator.isHuman
                     ? "StylePlayer: none of the sets' DOFs is a humanoid muscle; were they extracted from a generic rig?"
@@ -375,12 +385,11 @@ namespace MotionStyle
                 Debug.LogWarning($"StylePlayer: {m_Binder.UnboundDofs} DOF(s) of the sets drive nothing on this rig and are ignored.", this);
         }
 
-        // Speed mismatch between root motion and legs is the commonest cause of foot sliding: say so once when the
-        // character moves while the Animator does not apply root motion and the style changes the speed.
+        // Speed mismatch between root motion and legs is the commonest cause of foot sliding: warn once.
         void WarnIfMovedWithoutRootMotion(float deltaSeconds)
         {
             Vector3 position = transform.position;
-            if (!m_WarnedAboutMovement && !m_Animator.applyRootMotion && deltaSeconds > 0 && Math.Abs(m_Speed - 1) > 0.01
+            if (!m_WarnedAboutMovement && !m_Animator.applyRootMotion && deltaSeconds > 0 && Math.Abs(m_Rates.SpeedRatio - 1) > 0.01
                 && (position - m_LastPosition).sqrMagnitude > 1e-8f)
             {
                 m_WarnedAboutMovement = true;

@@ -11,7 +11,7 @@ using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Cli.Commands;
 
-/// <summary><c>motionstyle apply --features F.sfset.json --neutral N.bvh -o OUT.bvh [--weight W]</c>.</summary>
+/// <summary><c>motionstyle apply --features F.sfset.json --neutral N.bvh -o OUT.bvh [--weight W] [--runtime [--fps F] [--dt-jitter J]]</c>.</summary>
 public static class ApplyCommand
 {
     /// <summary>Builds the command.</summary>
@@ -24,9 +24,12 @@ public static class ApplyCommand
         var weight = new Option<double>("--weight", "-w") { Description = "Style weight: 0 neutral, 1 as extracted, >1 exaggerates.", DefaultValueFactory = _ => 1.0 };
         var noIk = new Option<bool>("--no-foot-ik") { Description = "Do not correct foot skate." };
         var alignment = new Option<string>("--alignment") { Description = "auto, phase or cotw.", DefaultValueFactory = _ => "auto" };
-        var fps = new Option<double?>("--fps") { Description = "Output frame rate, Hz (default: the neutral's)." };
+        var fps = new Option<double?>("--fps") { Description = "Output frame rate, Hz (default: the neutral's); with --runtime, the rate the player is stepped at." };
+        var runtime = new Option<bool>("--runtime") { Description = "Step the runtime player's per-frame code (as Unity plays it) instead of the offline loop." };
+        var jitter = new Option<double>("--dt-jitter") { Description = "With --runtime: relative jitter of each time step, 0..0.9 (0.3: steps of 0.7..1.3 frames).", DefaultValueFactory = _ => 0.0 };
+        var seed = new Option<int>("--seed") { Description = "With --runtime: seed of the time-step jitter.", DefaultValueFactory = _ => 1 };
         var json = new Option<bool>("--json") { Description = "Print a JSON summary." };
-        var command = new Command("apply", "Apply an SF set to a neutral clip (style translation), with foot-plant correction.") { features, mix, neutral, output, weight, noIk, alignment, fps, json };
+        var command = new Command("apply", "Apply an SF set to a neutral clip (style translation), with foot-plant correction.") { features, mix, neutral, output, weight, noIk, alignment, fps, runtime, jitter, seed, json };
         command.SetAction(r => CliErrors.Run(() =>
         {
             SecondaryFeatureSet[] all = r.GetValue(features)!.Select(SfSetJson.ReadFile).ToArray();
@@ -48,7 +51,10 @@ public static class ApplyCommand
                     var other => throw new ArgumentException($"--alignment '{other}' is not auto, phase or cotw."),
                 },
             };
-            TranslationResult result = StyleTranslator.Apply(blend, target, options);
+            if (!r.GetValue(runtime) && r.GetValue(jitter) != 0) throw new ArgumentException("--dt-jitter needs --runtime.");
+            TranslationResult result = r.GetValue(runtime)
+                ? StyleTranslator.ApplyRuntime(blend, target, options, r.GetValue(fps), r.GetValue(jitter), r.GetValue(seed))
+                : StyleTranslator.Apply(blend, target, options);
             BvhWriter.WriteFile(result.Clip, r.GetValue(output)!, 6);
             JsonObject summary = Summary(result, set);
             Console.WriteLine(r.GetValue(json) ? summary.ToJsonString(new JsonSerializerOptions { WriteIndented = true })
@@ -65,6 +71,7 @@ public static class ApplyCommand
         ["frames"] = result.Clip.FrameCount,
         ["fps"] = result.Clip.FrameRate,
         ["timeScale"] = result.TimeScale,
+        ["cadenceScale"] = result.CadenceScale,
         ["alignment"] = result.Alignment,
         ["skateBeforeCmPerFrame"] = result.SkateBefore?.Overall.MeanSlideCmPerFrame,
         ["skateAfterCmPerFrame"] = result.SkateAfter?.Overall.MeanSlideCmPerFrame,

@@ -1,42 +1,72 @@
+#nullable enable
 using System;
+using System.Collections.Generic;
 using MotionStyle.Core.Alignment;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
     /// Binds a non-cyclic SF set to a neutral clip it was not extracted from, once, at bind time: the clip is
-    /// aligned to the set's reference neutral by CoTW (as <c>StyleTranslator</c> does offline), and the result is
+    /// aligned to the set's reference neutral by CoTW (the same composition the translator and the bake use), and the result is
     /// turned around into "which style frame belongs to each clip frame", which is what playback reads.
     /// </summary>
     public static class ClipAlignment
     {
         /// <summary>
+        /// For every frame of the set's style clip, the target frame aligned to it: style frame y -&gt; the set's neutral
+        /// frame <c>WarpPath[y]</c> -&gt; the target frame CoTW aligns to that neutral frame. The one composition of
+        /// "target -&gt; neutral -&gt; style frame" every caller uses (translation, bake, playback binding).
+        /// </summary>
+        /// <param name="set">The SF set (its neutral signals and warp).</param>
+        /// <param name="targetSignals">The target, DOF-major <c>[dof][frame]</c> in the set's DOF order at the set's rate; a null row is a DOF the target lacks (left out of the alignment).</param>
+        /// <param name="options">CoTW settings; null for the defaults.</param>
+        /// <exception cref="ArgumentException">The set holds no neutral signals, the DOF counts differ, or no DOF is shared.</exception>
+        public static double[] TargetFramesOfStyleFrames(SecondaryFeatureSet set, double[]?[] targetSignals, CotwOptions? options = null)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            if (targetSignals == null) throw new ArgumentNullException(nameof(targetSignals));
+            if (set.NeutralSignals.Length < 2)
+                throw new ArgumentException("The SF set holds no neutral signals to align the target to (CoTW path).", nameof(set));
+            if (targetSignals.Length != set.DofCount)
+                throw new ArgumentException($"The target has {targetSignals.Length} DOFs, the SF set {set.DofCount}.", nameof(targetSignals));
+            var reference = new List<double[]>();
+            var sample = new List<double[]>();
+            var weights = new List<double>();
+            for (int d = 0; d < set.DofCount; d++)
+            {
+                double[]? signal = targetSignals[d];
+                if (signal == null) continue;
+                var column = new double[set.NeutralSignals.Length];
+                for (int f = 0; f < column.Length; f++) column[f] = set.NeutralSignals[f][d];
+                reference.Add(column);
+                sample.Add(signal);
+                weights.Add(set.Dofs[d].Weight);
+            }
+            if (sample.Count == 0) throw new ArgumentException("The target shares no DOF with the SF set.", nameof(targetSignals));
+            CotwResult warp = Cotw.Align(reference.ToArray(), sample.ToArray(), weights.ToArray(), set.FrameRate, options ?? new CotwOptions());
+            double[] targetFrameOfNeutralFrame = warp.SampleFrameOfReferenceFrame;
+            var result = new double[Math.Max(1, set.FrameCount)];
+            for (int y = 0; y < result.Length; y++)
+            {
+                double g = y < set.WarpPath.Length ? set.WarpPath[y] : y * (set.NeutralFrameCount - 1) / (double)Math.Max(1, set.FrameCount - 1);
+                result[y] = LinearInterpolation.At(targetFrameOfNeutralFrame, g);
+            }
+            return result;
+        }
+
+        /// <summary>
         /// For every frame of <paramref name="clipSignals"/> (the bound neutral, DOF-major <c>[dof][frame]</c>, the
-        /// set's DOFs at the set's frame rate), the set's fractional frame aligned to it.
+        /// set's DOFs at the set's frame rate), the set's fractional frame aligned to it: the inverse of
+        /// <see cref="TargetFramesOfStyleFrames"/>.
         /// </summary>
         /// <exception cref="ArgumentException">The set holds no neutral signals, or the DOF counts differ.</exception>
         public static double[] StyleFramesOfClipFrames(SecondaryFeatureSet set, double[][] clipSignals, CotwOptions? options = null)
         {
-            if (set == null) throw new ArgumentNullException(nameof(set));
             if (clipSignals == null) throw new ArgumentNullException(nameof(clipSignals));
-            if (set.NeutralSignals.Length < 2)
-                throw new ArgumentException("The SF set holds no neutral signals to align the clip to.", nameof(set));
-            if (clipSignals.Length != set.DofCount)
-                throw new ArgumentException($"The clip has {clipSignals.Length} DOFs, the SF set {set.DofCount}.", nameof(clipSignals));
-            double[][] neutral = FeatureExtractor.Transpose(set.NeutralSignals);
-            var weights = new double[set.DofCount];
-            for (int d = 0; d < weights.Length; d++) weights[d] = set.Dofs[d].Weight;
-            CotwResult warp = Cotw.Align(neutral, clipSignals, weights, set.FrameRate, options);
-            double[] clipFrameOfNeutralFrame = warp.SampleFrameOfReferenceFrame;
-            // Style frame y -> neutral frame WarpPath[y] -> clip frame; then invert the monotone result.
-            var clipFrameOfStyleFrame = new double[set.FrameCount];
-            for (int y = 0; y < clipFrameOfStyleFrame.Length; y++)
-            {
-                double g = y < set.WarpPath.Length ? set.WarpPath[y] : y * (set.NeutralFrameCount - 1) / (double)Math.Max(1, set.FrameCount - 1);
-                clipFrameOfStyleFrame[y] = Interpolate(clipFrameOfNeutralFrame, g);
-            }
-            return Invert(clipFrameOfStyleFrame, clipSignals[0].Length);
+            double[] clipFrameOfStyleFrame = TargetFramesOfStyleFrames(set, clipSignals, options);
+            return Invert(clipFrameOfStyleFrame, clipSignals.Length > 0 ? clipSignals[0].Length : 0);
         }
 
         /// <summary>
@@ -63,14 +93,6 @@ namespace MotionStyle.Core.Playback
                 }
             }
             return result;
-        }
-
-        static double Interpolate(double[] values, double at)
-        {
-            if (values.Length == 1 || at <= 0) return values[0];
-            if (at >= values.Length - 1) return values[values.Length - 1];
-            int k = (int)at;
-            return values[k] + (values[k + 1] - values[k]) * (at - k);
         }
     }
 }

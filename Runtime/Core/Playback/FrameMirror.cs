@@ -29,12 +29,27 @@ namespace MotionStyle.Core.Playback
             }
         }
 
+        /// <summary>
+        /// The factor from a BVH DOF's unit to the imported rig's: translations (the root height, position channels) go from
+        /// centimetres to metres as <see cref="Authoring.BvhClipConversion.DefaultScale"/> imports them; rotations keep degrees.
+        /// </summary>
+        public static double UnitOf(string dofName)
+        {
+            int dot = dofName.LastIndexOf('.');
+            string part = dot >= 0 ? dofName.Substring(dot + 1) : dofName;
+            switch (part)
+            {
+                case "height": case "Xposition": case "Yposition": case "Zposition": return Authoring.BvhClipConversion.DefaultScale;
+                default: return 1;
+            }
+        }
+
         /// <summary>A mirrored deep copy of the parts a player uses (features, cycle form, neutral, references), marked unframed.</summary>
         public static SecondaryFeatureSet BvhToUnity(SecondaryFeatureSet set)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             var sign = new double[set.DofCount];
-            for (int d = 0; d < sign.Length; d++) sign[d] = SignOf(set.Dofs[d].Name);
+            for (int d = 0; d < sign.Length; d++) sign[d] = SignOf(set.Dofs[d].Name) * UnitOf(set.Dofs[d].Name);
             var copy = new SecondaryFeatureSet
             {
                 Version = set.Version, FrameRate = set.FrameRate, FrameCount = set.FrameCount, Temporal = set.Temporal,

@@ -60,8 +60,5 @@ namespace MotionStyle.Core.Playback
             StyleBlend.Mix(new ArrayBuffer<StyleSlot>(_slots), new ArrayBuffer<float>(_tables), new ArrayBuffer<float>(weights), Channels,
                 phaseCycles, clipTime, intensity, new ArrayBuffer<float>(output));
         }
-
-        /// <summary>The clip speed for <paramref name="weights"/> (see <see cref="SpeedBlend"/>).</summary>
-        public double Speed(float[] weights, float intensity) => SpeedBlend.Speed(new ArrayBuffer<float>(weights), Temporal, Count, intensity);
     }
 }

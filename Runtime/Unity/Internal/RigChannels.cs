@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Authoring;
 using MotionStyle.Core.Playback;
 using UnityEngine;
 using UnityEngine.Animations;
@@ -9,7 +10,7 @@ namespace MotionStyle.Internal
     /// <summary>
     /// Which of the sets' DOFs drive something on this rig, resolved once at bind time: the union of their names
     /// that are humanoid muscles (humanoid rigs) or rotation components of bones found under the animator
-    /// (generic rigs), and what each channel drives.
+    /// (generic rigs), plus the root height, and what each channel drives.
     /// </summary>
     sealed class RigChannels
     {
@@ -18,6 +19,10 @@ namespace MotionStyle.Internal
         public Transform[] Bones = Array.Empty<Transform>();
         public int[] BoneChannels = Array.Empty<int>();
         public Quaternion[] BoneReferences = Array.Empty<Quaternion>();
+        /// <summary>The channel of the root-height DOF ("RootT.y" on humanoids, "joint.height" on generic rigs), or -1.</summary>
+        public int HeightChannel = -1;
+        /// <summary>Generic rigs: the bone whose local height the root-height channel moves (null on humanoids).</summary>
+        public Transform HeightBone;
         /// <summary>DOFs (counted over every set) that bind to nothing on this rig.</summary>
         public int UnboundDofs;
 
@@ -44,9 +49,14 @@ namespace MotionStyle.Internal
             var byName = new Dictionary<string, MuscleHandle>(handles.Length, StringComparer.Ordinal);
             foreach (MuscleHandle h in handles)
                 if (!byName.ContainsKey(h.name)) byName.Add(h.name, h);
-            var result = new RigChannels { Names = DofNames.Union(names, byName.ContainsKey) };
+            // The root height is played as the body's height (AnimationHumanStream.bodyLocalPosition), not as a muscle.
+            var result = new RigChannels { Names = DofNames.Union(names, n => byName.ContainsKey(n) || n == HumanoidCurveNames.RootHeight) };
             result.Muscles = new MuscleHandle[result.Names.Length];
-            for (int c = 0; c < result.Names.Length; c++) result.Muscles[c] = byName[result.Names[c]];
+            for (int c = 0; c < result.Names.Length; c++)
+            {
+                if (result.Names[c] == HumanoidCurveNames.RootHeight) { result.HeightChannel = c; continue; }
+                result.Muscles[c] = byName[result.Names[c]];
+            }
             return result;
         }
 
@@ -62,7 +72,8 @@ namespace MotionStyle.Internal
                 }
                 return t;
             }
-            bool Bindable(string dof) => DofNames.TryParseRotation(dof, out string joint, out _) && Resolve(joint) != null;
+            bool Bindable(string dof) => DofNames.TryParseRotation(dof, out string joint, out _) ? Resolve(joint) != null
+                : TryParseHeight(dof, out string heightJoint) && Resolve(heightJoint) != null;
 
             var result = new RigChannels { Names = DofNames.Union(names, Bindable) };
             var bones = new List<Transform>();
@@ -71,6 +82,12 @@ namespace MotionStyle.Internal
             var boneOfJoint = new Dictionary<string, int>(StringComparer.Ordinal);
             for (int c = 0; c < result.Names.Length; c++)
             {
+                if (TryParseHeight(result.Names[c], out string heightJoint))
+                {
+                    result.HeightChannel = c;
+                    result.HeightBone = Resolve(heightJoint);
+                    continue;
+                }
                 DofNames.TryParseRotation(result.Names[c], out string joint, out int axis);
                 if (!boneOfJoint.TryGetValue(joint, out int b))
                 {
@@ -97,6 +114,15 @@ namespace MotionStyle.Internal
                         ? new Quaternion((float)x, (float)-y, (float)-z, (float)w) // BVH is right-handed: mirror as FrameMirror does
                         : new Quaternion((float)x, (float)y, (float)z, (float)w);
             return Quaternion.identity;
+        }
+
+        // "joint.height": the motion root's height (the generic encoding's and the BVH layout's name for it).
+        static bool TryParseHeight(string dof, out string joint)
+        {
+            const string suffix = ".height";
+            bool ok = dof.EndsWith(suffix, StringComparison.Ordinal) && dof.Length > suffix.Length;
+            joint = ok ? dof.Substring(0, dof.Length - suffix.Length) : null;
+            return ok;
         }
 
         static Transform FindByName(Transform parent, string name)

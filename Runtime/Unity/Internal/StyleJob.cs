@@ -40,7 +40,12 @@ namespace MotionStyle.Internal
         public NativeArray<TransformStreamHandle> Legs;
         public FootPlantSettings PlantSettings;
 
+        // Root height: the channel (-1 none); generic rigs move this bone's local height, humanoids the body's.
+        public int HeightChannel;
+        public TransformStreamHandle HeightBone;
+
         // Written by the main thread every frame.
+        public float RootMotionScale;
         public double Phase;
         public double ClipTime;
         public float Intensity;
@@ -50,8 +55,12 @@ namespace MotionStyle.Internal
 
         public void ProcessRootMotion(AnimationStream stream)
         {
-            // Nothing to do: the temporal feature is the clip playable's speed, so the root motion the clip
-            // streams is already scaled by the same factor as the legs (a separate scale here would skate the feet).
+            // The clip plays at the style's cadence (its speed is 1 / cycle ratio), so the root motion it streams covers
+            // ground at the cadence's rate; the style's speed needs the stride ratio on top (speed ratio x cycle ratio:
+            // elderly 0.66 x 0.95, shorter steps). AnimationStream.velocity is the avatar velocity of the evaluated frame,
+            // settable (https://docs.unity3d.com/ScriptReference/Animations.AnimationStream-velocity.html); the feet stay
+            // planted because the IK pins them to the neutral's contacts.
+            if (RootMotionScale != 1f && RootMotionScale > 0f) stream.velocity = stream.velocity * RootMotionScale;
         }
 
         public void ProcessAnimation(AnimationStream stream)
@@ -76,9 +85,17 @@ namespace MotionStyle.Internal
             for (int c = 0; c < Channels; c++)
             {
                 float offset = Offsets[c];
-                if (offset == 0f) continue;
+                if (offset == 0f || c == HeightChannel) continue;
                 MuscleHandle muscle = Muscles[c];
                 human.SetMuscle(muscle, human.GetMuscle(muscle) + offset);
+            }
+            if (HeightChannel >= 0 && Offsets[HeightChannel] != 0f)
+            {
+                // RootT.y is the body centre of mass height; the stream's body position relative to the root is the same
+                // quantity (https://docs.unity3d.com/ScriptReference/Animations.AnimationHumanStream-bodyLocalPosition.html).
+                Vector3 body = human.bodyLocalPosition;
+                body.y += Offsets[HeightChannel];
+                human.bodyLocalPosition = body;
             }
             if (!ik) return;
             PlantHumanFoot(human, AvatarIKGoal.LeftFoot, LegRig.LeftIndex, neutralLeft);
@@ -117,6 +134,12 @@ namespace MotionStyle.Internal
                 Quat local = UnityConversions.ToCore(bone.GetLocalRotation(stream));
                 Quat styled = RotationOffset.Apply(UnityConversions.ToCore(BoneReferences[b]), local, new Vec3(x, y, z));
                 bone.SetLocalRotation(stream, UnityConversions.ToUnity(styled));
+            }
+            if (HeightChannel >= 0 && Offsets[HeightChannel] != 0f)
+            {
+                Vector3 local = HeightBone.GetLocalPosition(stream);
+                local.y += Offsets[HeightChannel];
+                HeightBone.SetLocalPosition(stream, local);
             }
             if (!ik) return;
             PlantGenericLeg(stream, LegRig.LeftIndex, neutralLeft);

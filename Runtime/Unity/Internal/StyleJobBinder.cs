@@ -28,8 +28,10 @@ namespace MotionStyle.Internal
 
         /// <summary>The job data (scalars are updated by the player each frame).</summary>
         public StyleJob Job;
-        /// <summary>Temporal ratio per set, in list order.</summary>
-        public double[] Temporal = Array.Empty<double>();
+        /// <summary>Cycle ratio (temporal feature) per set, in list order.</summary>
+        public double[] Cadence = Array.Empty<double>();
+        /// <summary>Walking-speed ratio per set (null: not measured, the ground speed follows the cadence).</summary>
+        public double?[] Speed = Array.Empty<double?>();
         /// <summary>The current blend weight per set, shared with the job.</summary>
         public NativeArray<float> Weights => m_Weights;
         /// <summary>DOFs of the sets that drive nothing on this rig.</summary>
@@ -53,7 +55,8 @@ namespace MotionStyle.Internal
             int channels = rig.Names.Length;
 
             var tables = new List<StyleTable>(sets.Count);
-            Temporal = new double[sets.Count];
+            Cadence = new double[sets.Count];
+            Speed = new double?[sets.Count];
             bool anyCyclic = false;
             FootContacts referenceContacts = null;
             double referenceRate = 0;
@@ -65,7 +68,8 @@ namespace MotionStyle.Internal
                 var names = new string[core.DofCount];
                 for (int d = 0; d < names.Length; d++) names[d] = core.Dofs[d].Name;
                 tables.Add(StyleTable.Bake(core, DofNames.Map(names, rig.Names), channels, looped, binding.AlignmentOf(sets[i])));
-                Temporal[i] = core.Temporal;
+                Cadence[i] = core.Temporal;
+                Speed[i] = core.SpeedRatio;
                 anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
                 if (referenceContacts == null && sets[i].HasNeutralContacts && sets[i].NeutralName == clipName)
                 {
@@ -120,6 +124,9 @@ namespace MotionStyle.Internal
                 Feet = m_Feet,
                 Legs = m_Legs,
                 PlantSettings = FootPlantSettings.Default,
+                HeightChannel = rig.HeightChannel,
+                HeightBone = rig.HeightBone != null ? animator.BindStreamTransform(rig.HeightBone) : default,
+                RootMotionScale = 1f,
             };
         }
 

@@ -18,6 +18,7 @@ namespace UnityEngine.Animations
     public partial struct AnimationStream
     {
         public bool isValid => throw null;
+        public Vector3 velocity { get => throw null; set => throw null; }
         public AnimationHumanStream AsHuman() => throw null;
     }
 
@@ -32,6 +33,7 @@ namespace UnityEngine.Animations
         public void SetGoalWeightPosition(AvatarIKGoal index, float value) => throw null;
         public void SetGoalWeightRotation(AvatarIKGoal index, float value) => throw null;
         public void SolveIK() => throw null;
+        public Vector3 bodyLocalPosition { get => throw null; set => throw null; }
     }
 
     public partial struct MuscleHandle
@@ -48,6 +50,8 @@ namespace UnityEngine.Animations
         public Quaternion GetLocalRotation(AnimationStream stream) => throw null;
         public void SetLocalRotation(AnimationStream stream, Quaternion rotation) => throw null;
         public void GetGlobalTR(AnimationStream stream, out Vector3 position, out Quaternion rotation) => throw null;
+        public Vector3 GetLocalPosition(AnimationStream stream) => throw null;
+        public void SetLocalPosition(AnimationStream stream, Vector3 position) => throw null;
     }
 
     public static partial class AnimatorJobExtensions

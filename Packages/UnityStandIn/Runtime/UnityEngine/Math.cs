@@ -11,6 +11,7 @@ namespace UnityEngine
         public static float Distance(Vector3 a, Vector3 b) => throw null;
         public static Vector3 operator +(Vector3 a, Vector3 b) => throw null;
         public static Vector3 operator -(Vector3 a, Vector3 b) => throw null;
+        public static Vector3 operator *(Vector3 a, float d) => throw null;
     }
 
     public partial struct Quaternion

@@ -1,0 +1,146 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
+
+namespace MotionStyle.Core.Translation
+{
+    /// <summary>
+    /// SF sets bound to one target's DOFs, once: the application model (<see cref="StyleApplication"/>: timing,
+    /// looping, alignment), the sets' baked offset tables (<see cref="StyleTable"/>, the same tables the Unity job
+    /// reads) and the target sampled per instant. <see cref="Pose"/> is the per-frame step every caller runs, offline at
+    /// the analysis rate or at run time at any frame rate; it allocates nothing.
+    /// </summary>
+    public sealed class BoundStyle
+    {
+        readonly CubicFrames _target;
+        readonly float[] _offsets;
+
+        BoundStyle(StyleApplication model, StyleMixer mixer, DofMatrix target, float[] shares, string[] unstyled)
+        {
+            Model = model;
+            Mixer = mixer;
+            Target = target;
+            Shares = shares;
+            UnstyledDofs = unstyled;
+            _target = new CubicFrames(target.Signals);
+            _offsets = new float[target.DofCount];
+        }
+
+        /// <summary>The timing model.</summary>
+        public StyleApplication Model { get; }
+        /// <summary>The sets' offset tables, one channel per target DOF.</summary>
+        public StyleMixer Mixer { get; }
+        /// <summary>The target at the sets' analysis rate.</summary>
+        public DofMatrix Target { get; }
+        /// <summary>The blend share of each set, as bound (the intensity multiplies them).</summary>
+        public float[] Shares { get; }
+        /// <summary>Target DOFs no set has features for (played unstyled).</summary>
+        public string[] UnstyledDofs { get; }
+
+        /// <summary>
+        /// Binds <paramref name="sets"/> to <paramref name="target"/> (any rate; DOFs matched by name).
+        /// </summary>
+        /// <param name="sets">The sets and their blend shares; several need cycle forms and the same DOFs.</param>
+        /// <param name="target">The neutral's DOFs.</param>
+        /// <param name="targetPhase">The target's gait phase per frame at its own rate, cycles; null when it is not a gait.</param>
+        /// <param name="alignment">Auto takes the gait path when every set has a cycle form (and was not extracted by CoTW) and the target's phase is known.</param>
+        /// <param name="gaitDuration">Whether gaits cover ground at the sets' speed ratio or stretch with their cadence.</param>
+        /// <param name="movementScale">Factor on the movement feature.</param>
+        /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, or a path whose data is missing.</exception>
+        public static BoundStyle Bind(IReadOnlyList<WeightedFeatureSet> sets, DofMatrix target, double[]? targetPhase,
+            AlignmentMode alignment, GaitDuration gaitDuration, double movementScale)
+        {
+            if (sets == null || sets.Count == 0) throw new ArgumentException("At least one SF set is needed.", nameof(sets));
+            if (target == null) throw new ArgumentNullException(nameof(target));
+            if (target.FrameCount < 2) throw new ArgumentException($"The target has {target.FrameCount} frame(s); at least 2 are needed.", nameof(target));
+            SecondaryFeatureSet first = sets[0].Set ?? throw new ArgumentNullException(nameof(sets));
+            if (!(first.FrameRate > 0)) throw new ArgumentException("The SF set has no frame rate.", nameof(sets));
+            foreach (WeightedFeatureSet ws in sets)
+            {
+                if (ws.Set == null) throw new ArgumentNullException(nameof(sets));
+                if (!(ws.Weight >= 0) || ws.Weight > 10) throw new ArgumentOutOfRangeException(nameof(sets), ws.Weight, $"Weight of '{ws.Set.StyleClip}' must be in [0, 10].");
+                if (ws.Set.DofCount != first.DofCount) throw new ArgumentException($"'{ws.Set.StyleClip}' has {ws.Set.DofCount} DOFs, '{first.StyleClip}' {first.DofCount}: blended sets need the same DOFs.", nameof(sets));
+                for (int d = 0; d < first.DofCount; d++)
+                    if (ws.Set.Dofs[d].Name != first.Dofs[d].Name) throw new ArgumentException($"DOF {d} is '{ws.Set.Dofs[d].Name}' in '{ws.Set.StyleClip}' but '{first.Dofs[d].Name}' in '{first.StyleClip}'.", nameof(sets));
+            }
+
+            double rate = first.FrameRate;
+            DofMatrix t = Math.Abs(target.FrameRate - rate) < 1e-9 ? target : target.Resample(rate);
+            var setNames = new string[first.DofCount];
+            for (int d = 0; d < setNames.Length; d++) setNames[d] = first.Dofs[d].Name;
+            int[] channelOfDof = DofNames.Map(setNames, t.Names);
+            int[] dofOfChannel = DofNames.Map(t.Names, setNames);
+            var unstyled = new List<string>();
+            for (int c = 0; c < dofOfChannel.Length; c++) if (dofOfChannel[c] < 0) unstyled.Add(t.Names[c]);
+            if (unstyled.Count == t.DofCount)
+                throw new ArgumentException("The target shares no DOF with the SF set: is it of the same rig (humanoid or the same skeleton)?", nameof(target));
+
+            bool allCyclic = true;
+            foreach (WeightedFeatureSet ws in sets) allCyclic &= ws.Set.Cycle != null && ws.Set.Cycle.Samples > 0;
+            bool usePhase = alignment == AlignmentMode.Phase || sets.Count > 1
+                || (alignment == AlignmentMode.Auto && allCyclic && targetPhase != null && first.Settings?.Alignment != "cotw");
+            if (sets.Count > 1 && alignment == AlignmentMode.Cotw)
+                throw new ArgumentException("Several sets blend only on the gait path (by phase); CoTW alignment takes one set.", nameof(alignment));
+            if (usePhase && (!allCyclic || targetPhase == null))
+                throw new ArgumentException(!allCyclic ? "The SF set has no cycle form (its source was not a gait)." : "The target is not a gait (its phase is unknown): phase alignment is impossible.", nameof(alignment));
+
+            var tables = new StyleTable[sets.Count];
+            var shares = new float[sets.Count];
+            StyleApplication model;
+            if (usePhase)
+            {
+                var cadence = new double[sets.Count];
+                var speed = new double?[sets.Count];
+                for (int i = 0; i < sets.Count; i++)
+                {
+                    SecondaryFeatureSet s = sets[i].Set;
+                    cadence[i] = s.Temporal;
+                    speed[i] = gaitDuration == GaitDuration.Speed ? s.SpeedRatio : null;
+                    tables[i] = StyleTable.FromPhaseMajor(s.Cycle!.Posture, s.Cycle.Movement, channelOfDof, t.DofCount, s.Temporal, movementScale);
+                    shares[i] = (float)sets[i].Weight;
+                }
+                model = StyleApplication.ForGait(cadence, speed, GaitLoop.Open(PhaseAtRate(targetPhase!, target.FrameRate, rate, t.FrameCount)), rate);
+            }
+            else
+            {
+                var signals = new double[]?[first.DofCount];
+                for (int d = 0; d < signals.Length; d++) signals[d] = channelOfDof[d] >= 0 ? t.Signals[channelOfDof[d]] : null;
+                double[] map = ClipAlignment.TargetFramesOfStyleFrames(first, signals);
+                model = StyleApplication.ForTimeline(first.Temporal, map, t.FrameCount, rate);
+                tables[0] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, first.Temporal, movementScale);
+                shares[0] = (float)sets[0].Weight;
+            }
+            return new BoundStyle(model, new StyleMixer(tables), t, shares, unstyled.ToArray());
+        }
+
+        /// <summary>
+        /// The styled DOFs at <paramref name="frame"/>: the target at the frame's pose frames (blended across a loop
+        /// seam) plus the sets' offsets at its phase or timeline position, each set weighted by
+        /// <paramref name="weights"/> times <paramref name="intensity"/>. Writes <see cref="DofMatrix.DofCount"/> values of
+        /// <see cref="Target"/> to <paramref name="output"/>.
+        /// </summary>
+        public void Pose(in StyleFrame frame, float[] weights, float intensity, double[] output)
+        {
+            Mixer.Evaluate(frame.Pose.PhaseCycles, frame.Progress, weights, intensity, _offsets);
+            PoseSample p = frame.Pose;
+            for (int d = 0; d < _offsets.Length; d++)
+            {
+                double a = _target.At(d, p.FrameA);
+                double value = p.BlendB > 0 ? a + p.BlendB * (_target.At(d, p.FrameB) - a) : a;
+                output[d] = value + _offsets[d];
+            }
+        }
+
+        // The target's phase at each analysis-rate frame.
+        static double[] PhaseAtRate(double[] phase, double targetRate, double rate, int frames)
+        {
+            var result = new double[frames];
+            var spline = new CubicFrames(new[] { phase });
+            for (int i = 0; i < frames; i++) result[i] = spline.At(0, i * targetRate / rate);
+            return result;
+        }
+    }
+}
