@@ -42,6 +42,7 @@ namespace MotionStyle.Tests
                 TemporalLength = 1.2345678901234567,
                 TemporalCycle = 0.987654321,
                 TemporalSource = "cycle",
+                SpeedRatio = 0.6623668374120777,
                 Dofs = new[]
                 {
                     new DofFeature { Name = "Hips.rx", Weight = 2, Omega = 0.5 },

@@ -66,9 +66,10 @@ namespace MotionStyle.Core.Translation
         /// <param name="frameRate">Frames per second the game runs at; null is the target's rate.</param>
         /// <param name="dtJitter">Relative jitter of each time step, 0..0.9 (0.3: steps between 0.7 and 1.3 frames).</param>
         /// <param name="seed">Seed of the jitter.</param>
+        /// <param name="beforeStep">Called before each step with the output time (s) and the fader, to start fades as gameplay would (a mood switch); null for none.</param>
         /// <exception cref="ArgumentOutOfRangeException">The rate or jitter is out of range.</exception>
         public static TranslationResult ApplyRuntime(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options = null,
-            double? frameRate = null, double dtJitter = 0, int seed = 1)
+            double? frameRate = null, double dtJitter = 0, int seed = 1, Action<double, WeightFader>? beforeStep = null)
         {
             double fps = frameRate ?? target?.FrameRate ?? 0;
             if (!(fps > 0 && fps <= 1000)) throw new ArgumentOutOfRangeException(nameof(frameRate), fps, "The frame rate must be in (0, 1000] Hz.");
@@ -94,6 +95,7 @@ namespace MotionStyle.Core.Translation
                 if (clock.Seconds >= end - 1e-9) break;
                 double dt = nominal * (1 + dtJitter * (2 * random.NextDouble() - 1));
                 if (clock.Seconds + dt > end) dt = end - clock.Seconds; // the last frame lands where the path ends
+                beforeStep?.Invoke(clock.Seconds, fader);
                 StylePlayback.Step(model, fader, ref clock, dt, p.Options.Weight, buffer, out rates, out frame);
             }
             int frames = Math.Max(2, (int)Math.Round(end * fps) + 1);

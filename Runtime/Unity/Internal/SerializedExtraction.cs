@@ -17,6 +17,8 @@ namespace MotionStyle.Internal
         int m_CotwSegmentFrames;
         [SerializeField, Tooltip("CoTW slack, frames.")]
         int m_CotwSlackFrames;
+        [SerializeField, Tooltip("\"screened\" or \"exhaustive\": how the neutral was searched.")]
+        string m_NeutralSearch = "screened";
         [SerializeField, Tooltip("Posture smoothing r of Eq. 13, 0..1.")]
         double m_PostureSmoothing = 0.01;
         [SerializeField, Tooltip("\"phase\" or \"cotw\": how the features map onto a target.")]
@@ -42,6 +44,7 @@ namespace MotionStyle.Internal
             m_CotwSegmentFrames = s.CotwSegmentFrames;
             m_CotwSlackFrames = s.CotwSlackFrames;
             m_PostureSmoothing = s.PostureSmoothing;
+            m_NeutralSearch = s.NeutralSearch;
             m_Alignment = s.Alignment;
             m_HasOmegaCurves = set.Omega != null;
             m_OmegaHz = set.Omega != null ? (double[])set.Omega.OmegaHz.Clone() : Array.Empty<double>();
@@ -59,6 +62,7 @@ namespace MotionStyle.Internal
                 CotwSegmentFrames = m_CotwSegmentFrames,
                 CotwSlackFrames = m_CotwSlackFrames,
                 PostureSmoothing = m_PostureSmoothing,
+                NeutralSearch = m_NeutralSearch,
                 Alignment = m_Alignment,
             };
             int grid = m_OmegaHz.Length;

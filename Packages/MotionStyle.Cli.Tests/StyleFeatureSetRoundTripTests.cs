@@ -1,0 +1,52 @@
+using System.IO;
+using System.Linq;
+using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
+using MotionStyle.Core.Serialization;
+using NUnit.Framework;
+
+namespace MotionStyle.Cli.Tests;
+
+/// <summary>
+/// The <see cref="StyleFeatureSet"/> asset keeps every field of a real set: <c>.sfset.json</c> -&gt; asset -&gt;
+/// <c>.sfset.json</c> gives the same text (every value written with round-trip precision), on the shipped sample sets
+/// and on a set extracted here. The asset's conversion is plain C#; in .NET it runs against the compile-only Unity
+/// stand-in, so CI checks it without an Editor.
+/// </summary>
+public class StyleFeatureSetRoundTripTests
+{
+    static string SampleSet(string style) => Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset.json");
+
+    [TestCase("elderly")]
+    [TestCase("feminine")]
+    public void ShippedSet_JsonToAssetToJson_KeepsEveryValue(string style)
+    {
+        SecondaryFeatureSet set = SfSetJson.ReadFile(SampleSet(style));
+        Assert.IsNotNull(set.SpeedRatio, "the sample carries a speed ratio");
+        Assert.IsNotEmpty(set.Skeleton.CoordinateFrame, "and a coordinate frame");
+        AssertRoundTrip(set);
+    }
+
+    [Test]
+    public void FreshlyExtractedSet_JsonToAssetToJson_KeepsEveryValue()
+    {
+        MotionClip style = BvhReader.ReadFile(Repo.SampleClip("dataset-2_walk_masculine_001.bvh"));
+        MotionClip[] neutrals = { BvhReader.ReadFile(Repo.SampleClip("dataset-2_walk_normal_001.bvh")) };
+        SecondaryFeatureSet set = FeatureExtractor.Extract(style, neutrals).Set;
+        Assert.IsNotNull(set.Cycle);
+        AssertRoundTrip(set);
+    }
+
+    static void AssertRoundTrip(SecondaryFeatureSet set)
+    {
+        string json = SfSetJson.Write(set);
+        var asset = new StyleFeatureSet();
+        asset.LoadJson(json, "test.sfset.json");
+        Assert.IsTrue(asset.IsValid(out string message), message);
+        string back = asset.ToJson();
+        if (back == json) return;
+        string[] a = json.Split('\n'), b = back.Split('\n');
+        int line = Enumerable.Range(0, System.Math.Min(a.Length, b.Length)).FirstOrDefault(i => a[i] != b[i]);
+        Assert.Fail($"JSON differs after the asset, first at line {line + 1}: '{a.ElementAtOrDefault(line)}' became '{b.ElementAtOrDefault(line)}'");
+    }
+}
