@@ -70,8 +70,12 @@ namespace MotionStyle.Editor
             report.TimeScale = baked.TimeScale;
             if (baked.UnstyledDofs.Length > 0) report.Notes.Add($"{baked.UnstyledDofs.Length} DOF(s) of the neutral have no features in the set and play unstyled.");
 
+            // Pose-like curves follow the pose frames (the style's cadence); the ground covered (root motion's
+            // horizontal position) follows the path frames (the style's speed), as the runtime's root-motion scale does.
             var sourceSeconds = new double[baked.TargetFrames.Length];
+            var pathSeconds = new double[baked.PathFrames.Length];
             for (int i = 0; i < sourceSeconds.Length; i++) sourceSeconds[i] = Math.Min(baked.TargetFrames[i] / rate, neutral.length);
+            for (int i = 0; i < pathSeconds.Length; i++) pathSeconds[i] = Math.Min(baked.PathFrames[i] / rate, neutral.length);
             var clip = new AnimationClip { frameRate = neutral.frameRate };
             var written = new HashSet<string>(StringComparer.Ordinal);
             DofMatrix output = baked.Output;
@@ -129,7 +133,8 @@ namespace MotionStyle.Editor
                 if (humanoid && !settings.FootCorrection && IsFootGoal(b)) continue;
                 AnimationCurve source = AnimationUtility.GetEditorCurve(neutral, b);
                 if (source == null) continue;
-                AnimationUtility.SetEditorCurve(clip, b, CurveWriting.Retimed(source, sourceSeconds, rate));
+                bool ground = b.type == typeof(Animator) && (b.propertyName == "RootT.x" || b.propertyName == "RootT.z");
+                AnimationUtility.SetEditorCurve(clip, b, CurveWriting.Retimed(source, ground ? pathSeconds : sourceSeconds, rate));
             }
 
             AnimationClipSettings clipSettings = AnimationUtility.GetAnimationClipSettings(neutral);

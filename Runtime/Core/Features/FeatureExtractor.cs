@@ -54,10 +54,15 @@ namespace MotionStyle.Core.Features
         /// <summary>
         /// Extracts from DOF matrices (e.g. sampled Unity clips) with the same DOF names. Gait phases, where known, are given
         /// per frame of each matrix (at its own rate); without them the CoTW path is used and no cycle form is made.
+        /// Ground speeds, where measured (mean horizontal root speed in cm/s, e.g. from root motion), give the set its
+        /// speed ratio, which sets how fast a translated gait covers ground.
         /// </summary>
         public static ExtractionResult Extract(DofMatrix style, IReadOnlyList<DofMatrix> neutrals, ExtractionOptions? options, string styleName,
-            IReadOnlyList<string> neutralNames, GaitPhase? stylePhase = null, IReadOnlyList<GaitPhase?>? neutralPhases = null)
+            IReadOnlyList<string> neutralNames, GaitPhase? stylePhase = null, IReadOnlyList<GaitPhase?>? neutralPhases = null,
+            double? styleSpeedCmPerSecond = null, IReadOnlyList<double>? neutralSpeedsCmPerSecond = null)
         {
+            if (neutralSpeedsCmPerSecond != null && neutrals != null && neutralSpeedsCmPerSecond.Count != neutrals.Count)
+                throw new ArgumentException($"{neutralSpeedsCmPerSecond.Count} neutral speeds for {neutrals.Count} neutrals.", nameof(neutralSpeedsCmPerSecond));
             options ??= new ExtractionOptions();
             options.Validate();
             if (style == null) throw new ArgumentNullException(nameof(style));
@@ -84,8 +89,14 @@ namespace MotionStyle.Core.Features
             }
             var names = new string[neutralNames.Count];
             for (int i = 0; i < names.Length; i++) names[i] = neutralNames[i];
+            double[]? speeds = null;
+            if (styleSpeedCmPerSecond.HasValue && neutralSpeedsCmPerSecond != null)
+            {
+                speeds = new double[neutralSpeedsCmPerSecond.Count];
+                for (int i = 0; i < speeds.Length; i++) speeds[i] = neutralSpeedsCmPerSecond[i];
+            }
             return Run(y, n, options, styleName, names, PhaseInfo.From(stylePhase, style.FrameRate, y), phases, style.DurationSeconds, durations,
-                new SkeletonDescription(), watch);
+                new SkeletonDescription(), watch, speeds != null ? styleSpeedCmPerSecond!.Value : 0, speeds);
         }
 
         static ExtractionResult Run(DofMatrix y, DofMatrix[] neutrals, ExtractionOptions options, string styleName, string[] neutralNames,
