@@ -24,7 +24,7 @@ namespace MotionStyle.Authoring
     public sealed class BvhClipConversion
     {
         /// <summary>The scale from BVH centimetres to Unity metres.</summary>
-        public const double DefaultScale = 0.01;
+        public const double DefaultScale = MotionStyle.Core.Playback.FrameMirror.BvhImportScale;
 
         /// <summary>
         /// A local translation departs from the OFFSET beyond this, BVH units (1e-4 cm = 1 micrometre): exporters write

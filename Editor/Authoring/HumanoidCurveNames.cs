@@ -11,7 +11,7 @@ namespace MotionStyle.Authoring
     public static class HumanoidCurveNames
     {
         /// <summary>The root's height curve (body centre of mass height, in the humanoid's normalised units).</summary>
-        public const string RootHeight = "RootT.y";
+        public const string RootHeight = MotionStyle.Core.Playback.DofNames.HumanoidRootHeight;
         /// <summary>Left foot IK goal height.</summary>
         public const string LeftFootHeight = "LeftFootT.y";
         /// <summary>Right foot IK goal height.</summary>

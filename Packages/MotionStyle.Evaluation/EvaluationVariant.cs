@@ -4,7 +4,7 @@ using MotionStyle.Core.Features;
 using MotionStyle.Core.Signal;
 using MotionStyle.Core.Translation;
 
-namespace MotionStyle.Core.Evaluation
+namespace MotionStyle.Evaluation
 {
     /// <summary>The method variants the README's evaluation table compares (one row each).</summary>
     public enum EvaluationVariant

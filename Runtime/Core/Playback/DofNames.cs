@@ -11,6 +11,10 @@ namespace MotionStyle.Core.Playback
     /// </summary>
     public static class DofNames
     {
+        /// <summary>A humanoid set's root-height DOF: the body centre of mass height curve "RootT.y" (normalised humanoid
+        /// units). Played as the body position's height at run time.</summary>
+        public const string HumanoidRootHeight = "RootT.y";
+
         /// <summary>Suffixes of the three rotation-vector components, in axis order.</summary>
         public static readonly string[] RotationSuffixes = { ".rx", ".ry", ".rz" };
 

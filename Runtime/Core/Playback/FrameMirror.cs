@@ -29,12 +29,31 @@ namespace MotionStyle.Core.Playback
             }
         }
 
+        /// <summary>Metres per BVH centimetre: the scale the editor's BVH importer applies by default (here, in the player
+        /// core, because mirroring needs it at bind time; the Editor-only importer refers to it).</summary>
+        public const double BvhImportScale = 0.01;
+
+        /// <summary>
+        /// The factor from a BVH DOF's unit to the imported rig's: translations (the root height, position channels) go from
+        /// centimetres to metres as the BVH importer scales them (<see cref="BvhImportScale"/>); rotations keep degrees.
+        /// </summary>
+        public static double UnitOf(string dofName)
+        {
+            int dot = dofName.LastIndexOf('.');
+            string part = dot >= 0 ? dofName.Substring(dot + 1) : dofName;
+            switch (part)
+            {
+                case "height": case "Xposition": case "Yposition": case "Zposition": return BvhImportScale;
+                default: return 1;
+            }
+        }
+
         /// <summary>A mirrored deep copy of the parts a player uses (features, cycle form, neutral, references), marked unframed.</summary>
         public static SecondaryFeatureSet BvhToUnity(SecondaryFeatureSet set)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             var sign = new double[set.DofCount];
-            for (int d = 0; d < sign.Length; d++) sign[d] = SignOf(set.Dofs[d].Name);
+            for (int d = 0; d < sign.Length; d++) sign[d] = SignOf(set.Dofs[d].Name) * UnitOf(set.Dofs[d].Name);
             var copy = new SecondaryFeatureSet
             {
                 Version = set.Version, FrameRate = set.FrameRate, FrameCount = set.FrameCount, Temporal = set.Temporal,
