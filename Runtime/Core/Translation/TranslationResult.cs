@@ -1,3 +1,4 @@
+#nullable enable
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 

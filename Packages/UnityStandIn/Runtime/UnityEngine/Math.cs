@@ -45,6 +45,7 @@ namespace UnityEngine
     {
         internal Debug() { }
         public static void Log(object message) => throw null;
+        public static void Log(object message, Object context) => throw null;
         public static void LogError(object message) => throw null;
         public static void LogError(object message, Object context) => throw null;
         public static void LogWarning(object message) => throw null;
