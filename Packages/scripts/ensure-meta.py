@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""Gives every file and folder Unity sees (package root files, Runtime/, Editor/, Tests/) a .meta with a
-stable, unique GUID, and deletes orphan .meta files. Packages/, Samples~ and dot-folders are left alone:
-Unity ignores them. Run from anywhere: python3 Packages/scripts/ensure-meta.py"""
-import hashlib, os, sys
+"""Gives every file and folder Unity sees (package root files, Runtime/, Editor/, Tests/, Packages/) a .meta with a
+stable, unique GUID, and deletes orphan .meta files. Samples~ and dot-folders are left alone: Unity ignores them.
+Packages/ (the .NET build) needs metas too: a git-installed package is immutable, and Unity logs a warning for every
+path in it without a .meta (and writes the missing metas into an embedded or local checkout). Its asmdef's impossible
+define constraint keeps Unity from compiling any of it. Paths git ignores (local build or test output) are skipped:
+a git install never contains them. Run from anywhere: python3 Packages/scripts/ensure-meta.py"""
+import hashlib, os, subprocess, sys
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TOP_FILES = ["package.json", "README.md", "CHANGELOG.md", "LICENSE.md"]
-TOP_FOLDERS = ["Runtime", "Editor", "Tests", "Documentation~"]
+TOP_FOLDERS = ["Runtime", "Editor", "Tests", "Packages"]
 
 def guid_for(rel):
     return hashlib.md5(("com.motionstyle.features/" + rel).encode()).hexdigest()
@@ -28,20 +31,33 @@ def meta_text(path, rel):
 def visible(name):
     return not (name.startswith(".") or name.endswith("~") or name.endswith(".meta"))
 
+def ignored_by_git():
+    """Relative paths git ignores under ROOT (folders end with '/'); empty outside a git checkout."""
+    try:
+        out = subprocess.run(["git", "-C", ROOT, "ls-files", "-z", "--others", "--ignored", "--exclude-standard", "--directory"],
+                             capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return set()
+    return {p for p in out.split("\0") if p}
+
 def main():
     created = removed = 0
     assets = []
+    ignored = ignored_by_git()
+    def wanted(rel, is_dir):
+        return (rel + "/" if is_dir else rel) not in ignored
     for f in TOP_FILES:
         if os.path.exists(os.path.join(ROOT, f)): assets.append(f)
     for top in TOP_FOLDERS:
         base = os.path.join(ROOT, top)
-        if not os.path.isdir(base) or top.endswith("~"): continue
+        if not os.path.isdir(base): continue
         assets.append(top)
         for dirpath, dirnames, filenames in os.walk(base):
-            dirnames[:] = sorted(d for d in dirnames if visible(d))
-            for n in dirnames + sorted(filenames):
+            rel_dir = os.path.relpath(dirpath, ROOT)
+            dirnames[:] = sorted(d for d in dirnames if visible(d) and wanted(os.path.join(rel_dir, d), True))
+            for n in dirnames + sorted(f for f in filenames if wanted(os.path.join(rel_dir, f), False)):
                 if visible(n):
-                    assets.append(os.path.relpath(os.path.join(dirpath, n), ROOT))
+                    assets.append(os.path.join(rel_dir, n))
             for n in filenames:
                 if n.endswith(".meta") and not os.path.exists(os.path.join(dirpath, n[:-5])):
                     os.remove(os.path.join(dirpath, n)); removed += 1

@@ -9,13 +9,15 @@ namespace MotionStyle.Cli.Tests.PackageTree;
 
 /// <summary>
 /// What a Unity package installed from a git URL needs of its tree: a .meta with a unique GUID beside every file
-/// and folder Unity sees, the assembly definitions the architecture names, nothing compiled from Packages/, and no
-/// build output where Unity looks.
+/// and folder Unity sees (Packages/ included: Unity warns once per meta-less path in an immutable package), the
+/// assembly definitions the architecture names, nothing compiled from Packages/, and no build output where Unity
+/// looks. Paths git ignores are skipped (a git install never has them), except bin/ and obj/, which are always wrong.
 /// </summary>
 public static class PackageTreeCheck
 {
     static readonly string[] TopFiles = { "package.json", "README.md", "CHANGELOG.md", "LICENSE.md" };
-    static readonly string[] TopFolders = { "Runtime", "Editor", "Tests" };
+    static readonly string[] TopFolders = { "Runtime", "Editor", "Tests", "Packages" };
+    const string DotNetBuildOnlyAsmdef = "Packages/MotionStyle.DotNetBuildOnly.asmdef";
     static readonly Regex GuidLine = new(@"^guid: ([0-9a-f]{32})\s*$", RegexOptions.Multiline);
 
     /// <summary>Every problem found under <paramref name="root"/>; empty when the tree is sound.</summary>
@@ -23,6 +25,7 @@ public static class PackageTreeCheck
     {
         var problems = new List<string>();
         var assets = new List<string>();
+        HashSet<string> ignored = GitIgnored(root);
         foreach (string f in TopFiles)
         {
             if (File.Exists(Path.Combine(root, f))) assets.Add(f);
@@ -33,7 +36,7 @@ public static class PackageTreeCheck
             string dir = Path.Combine(root, top);
             if (!Directory.Exists(dir)) { problems.Add($"missing folder {top}/"); continue; }
             assets.Add(top);
-            CollectVisible(root, dir, assets, problems);
+            CollectVisible(root, dir, ignored, assets, problems);
         }
 
         var guids = new Dictionary<string, string>();
@@ -47,8 +50,6 @@ public static class PackageTreeCheck
             else guids[m.Groups[1].Value] = rel;
         }
 
-        if (File.Exists(Path.Combine(root, "Packages.meta")))
-            problems.Add("Packages.meta exists: Unity would import the .NET build folder");
         CheckAsmdefs(root, problems);
         CheckPackageJson(root, problems);
         return problems;
@@ -56,7 +57,25 @@ public static class PackageTreeCheck
 
     static bool Visible(string name) => !(name.StartsWith('.') || name.EndsWith('~') || name.EndsWith(".meta", StringComparison.Ordinal));
 
-    static void CollectVisible(string root, string dir, List<string> assets, List<string> problems)
+    /// <summary>Paths (relative, '/'-separated, folders ending in '/') git ignores under <paramref name="root"/>; empty outside a git checkout.</summary>
+    static HashSet<string> GitIgnored(string root)
+    {
+        var set = new HashSet<string>(StringComparer.Ordinal);
+        if (!Directory.Exists(Path.Combine(root, ".git")) && !File.Exists(Path.Combine(root, ".git"))) return set;
+        try
+        {
+            var psi = new System.Diagnostics.ProcessStartInfo("git", "ls-files -z --others --ignored --exclude-standard --directory")
+            { WorkingDirectory = root, RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+            using var git = System.Diagnostics.Process.Start(psi)!;
+            string output = git.StandardOutput.ReadToEnd();
+            git.WaitForExit();
+            if (git.ExitCode == 0) set.UnionWith(output.Split('\0', StringSplitOptions.RemoveEmptyEntries));
+        }
+        catch (System.ComponentModel.Win32Exception) { } // no git: nothing is treated as ignored
+        return set;
+    }
+
+    static void CollectVisible(string root, string dir, HashSet<string> ignored, List<string> assets, List<string> problems)
     {
         foreach (string entry in Directory.EnumerateFileSystemEntries(dir).OrderBy(e => e, StringComparer.Ordinal))
         {
@@ -71,12 +90,14 @@ public static class PackageTreeCheck
             string rel = Path.GetRelativePath(root, entry).Replace('\\', '/');
             if (Directory.Exists(entry))
             {
-                if (name is "bin" or "obj") problems.Add($"build output folder {rel} where Unity looks");
+                if (name is "bin" or "obj") { problems.Add($"build output folder {rel} where Unity looks"); continue; }
+                if (ignored.Contains(rel + "/")) continue;
                 assets.Add(rel);
-                CollectVisible(root, entry, assets, problems);
+                CollectVisible(root, entry, ignored, assets, problems);
             }
             else
             {
+                if (ignored.Contains(rel)) continue;
                 if (name.EndsWith(".dll", StringComparison.OrdinalIgnoreCase)) problems.Add($"{rel}: a DLL where Unity looks");
                 if (name.EndsWith(".cs", StringComparison.Ordinal) && FindAsmdef(root, Path.GetDirectoryName(entry)!) == null)
                     problems.Add($"{rel} is not covered by any .asmdef (Unity would not compile it)");
@@ -111,6 +132,15 @@ public static class PackageTreeCheck
         {
             if (core.GetProperty("name").GetString() != "MotionStyle.Core") problems.Add("Core asmdef is not named MotionStyle.Core");
             if (!Flag(core, "noEngineReferences")) problems.Add("MotionStyle.Core must set noEngineReferences: true");
+        }
+        if (Read(DotNetBuildOnlyAsmdef) is JsonElement dotnetOnly)
+        {
+            // Unity skips an assembly whose define constraints are not all defined (CustomScriptAssembly.IsDefineConstraintsCompatible):
+            // a symbol nobody defines keeps the CLI and the UnityEngine stand-in out of every Unity compilation.
+            string[] constraints = Strings(dotnetOnly, "defineConstraints");
+            if (constraints.Length == 0 || constraints.Any(c => !c.Contains("NEVER_DEFINED", StringComparison.Ordinal)))
+                problems.Add($"{DotNetBuildOnlyAsmdef} must carry a define constraint that is never defined (MOTIONSTYLE_NEVER_DEFINED_...), or Unity compiles Packages/");
+            if (Flag(dotnetOnly, "autoReferenced")) problems.Add($"{DotNetBuildOnlyAsmdef} must not be auto-referenced");
         }
         if (Read("Runtime/Unity/MotionStyle.Runtime.asmdef") is JsonElement runtime && runtime.GetProperty("name").GetString() != "MotionStyle.Runtime")
             problems.Add("Runtime/Unity asmdef is not named MotionStyle.Runtime");

@@ -44,10 +44,45 @@ public class PackageTreeTests
         finally { Directory.Delete(copy, true); }
     }
 
+    [Test]
+    public void APackagesPathWithoutMeta_IsCaught()
+    {
+        // A git install is immutable: Unity warns once for each such path (and for the folder itself).
+        string copy = CopyTree();
+        try
+        {
+            File.Delete(Path.Combine(copy, "Packages.meta"));
+            File.Delete(Path.Combine(copy, "Packages", "MotionStyle.Cli", "Program.cs.meta"));
+            File.Delete(Path.Combine(copy, "Packages", "scripts.meta"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Has.Some.EqualTo("no .meta for Packages"));
+            Assert.That(problems, Has.Some.EqualTo("no .meta for Packages/MotionStyle.Cli/Program.cs"));
+            Assert.That(problems, Has.Some.EqualTo("no .meta for Packages/scripts"));
+            Assert.That(problems, Has.Count.EqualTo(3), string.Join("\n", problems));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
+    [Test]
+    public void BuildOutputUnderPackages_AndACompilablePackagesAsmdef_AreCaught()
+    {
+        string copy = CopyTree();
+        try
+        {
+            Directory.CreateDirectory(Path.Combine(copy, "Packages", "MotionStyle.Core", "obj"));
+            string asmdef = Path.Combine(copy, "Packages", "MotionStyle.DotNetBuildOnly.asmdef");
+            File.WriteAllText(asmdef, File.ReadAllText(asmdef).Replace("\"MOTIONSTYLE_NEVER_DEFINED_DOTNET_BUILD_ONLY\"", ""));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Has.Some.EqualTo("build output folder Packages/MotionStyle.Core/obj where Unity looks"));
+            Assert.That(problems, Has.Some.StartsWith("Packages/MotionStyle.DotNetBuildOnly.asmdef must carry a define constraint"));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
     static string CopyTree()
     {
         string dest = Path.Combine(Path.GetTempPath(), "motionstyle-tree-" + Guid.NewGuid().ToString("N"));
-        foreach (string top in new[] { "Runtime", "Editor", "Tests", "Samples~" })
+        foreach (string top in new[] { "Runtime", "Editor", "Tests", "Packages", "Samples~" })
             CopyDir(Path.Combine(Repo.Root, top), Path.Combine(dest, top));
         foreach (string f in Directory.GetFiles(Repo.Root).Where(f => !Path.GetFileName(f).StartsWith('.')))
             File.Copy(f, Path.Combine(dest, Path.GetFileName(f)));
@@ -56,6 +91,7 @@ public class PackageTreeTests
 
     static void CopyDir(string from, string to)
     {
+        if (Path.GetFileName(from) is "bin" or "obj" or "TestResults") return; // local output a git install never has
         Directory.CreateDirectory(to);
         foreach (string f in Directory.GetFiles(from)) File.Copy(f, Path.Combine(to, Path.GetFileName(f)));
         foreach (string d in Directory.GetDirectories(from)) CopyDir(d, Path.Combine(to, Path.GetFileName(d)));
