@@ -85,7 +85,7 @@ namespace MotionStyle.Editor
         public static readonly GUIContent InspectorSummary = new GUIContent("Summary");
         public static readonly GUIContent InspectorPreview = new GUIContent("Preview", "Posture and movement of one DOF over the stylistic clip's time (s).");
         public static readonly GUIContent StoredValues = new GUIContent("Stored values");
-        public static readonly GUIContent ExportJson = new GUIContent("Export .sfset.json…", "Write the features as a .sfset.json file (the CLI's format).");
+        public static readonly GUIContent ExportJson = new GUIContent("Export .sfset…", "Write the features as a .sfset file (the CLI's JSON format).");
 
         // Messages
         public const string NoStyleClips = "Add at least one stylistic clip.";

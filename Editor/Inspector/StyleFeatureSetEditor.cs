@@ -12,7 +12,7 @@ namespace MotionStyle.Editor
     /// <summary>
     /// Inspector of <see cref="StyleFeatureSet"/>: a summary (source, neutral and score, temporal ratio, DOFs, omega
     /// range, cycle form), validation messages, a small preview of one DOF's posture and movement, the stored scalars,
-    /// and export to <c>.sfset.json</c>. The features are read through Core's type, converted once per change.
+    /// and export to <c>.sfset</c>. The features are read through Core's type, converted once per change.
     /// </summary>
     [CustomEditor(typeof(StyleFeatureSet))]
     public sealed class StyleFeatureSetEditor : UnityEditor.Editor
@@ -101,7 +101,7 @@ namespace MotionStyle.Editor
         void Export()
         {
             var asset = (StyleFeatureSet)target;
-            string path = EditorUtility.SaveFilePanel(Content.ExportJson.text, "", AssetNaming.SanitizeFileName(AssetNaming.StyleNameOf(asset.name)) + AssetNaming.StyleSetJsonExtension, "json");
+            string path = EditorUtility.SaveFilePanel(Content.ExportJson.text, "", AssetNaming.SanitizeFileName(AssetNaming.StyleNameOf(asset.name)) + AssetNaming.StyleSetFileExtension, "sfset");
             if (string.IsNullOrEmpty(path)) return;
             try
             {

@@ -23,7 +23,7 @@ public class CliPipelineTests
     [Test]
     public void ExtractJson_ReportsNeutralScoresBothRatiosAndElapsedMs()
     {
-        string set = Path.Combine(_dir, "active.sfset.json");
+        string set = Path.Combine(_dir, "active.sfset");
         var (code, stdout, stderr) = Run("extract", "--style", Repo.SampleClip("dataset-2_walk_active_001.bvh"),
             "--neutral", Repo.SampleClip("dataset-2_walk_normal_001.bvh"), "--neutral", Repo.SampleClip("dataset-2_walk_normal_002.bvh"), "-o", set, "--json");
         Assert.AreEqual(0, code, stderr);
@@ -67,8 +67,8 @@ public class CliPipelineTests
         string output = Path.Combine(_dir, "out");
         var (code, stdout, stderr) = Run("batch", "--styles", styles, "--neutrals", neutrals, "-o", output, "-j", "2");
         Assert.AreEqual(1, code, "a failed clip makes the batch exit non-zero");
-        Assert.IsTrue(File.Exists(Path.Combine(output, "good.sfset.json")));
-        Assert.IsFalse(File.Exists(Path.Combine(output, "broken.sfset.json")));
+        Assert.IsTrue(File.Exists(Path.Combine(output, "good.sfset")));
+        Assert.IsFalse(File.Exists(Path.Combine(output, "broken.sfset")));
         StringAssert.Contains("broken", stderr);
         StringAssert.Contains("failed: broken: ", stderr);
         StringAssert.Contains("broken.bvh:", stderr, "the error names the file and line");
@@ -82,7 +82,7 @@ public class CliPipelineTests
     {
         var (code, stdout, stderr) = Run("demo", "-o", _dir);
         Assert.AreEqual(0, code, stderr);
-        Assert.AreEqual(4, Directory.GetFiles(_dir, "*.sfset.json").Length);
+        Assert.AreEqual(4, Directory.GetFiles(_dir, "*.sfset").Length);
         Assert.AreEqual(4, Directory.GetFiles(_dir, "*__on__*.bvh").Length);
         StringAssert.Contains("4 of 4 clips done", stdout);
         Assert.IsTrue(File.Exists(Path.Combine(_dir, "report", "index.html")), "the demo writes a playable report");

@@ -18,6 +18,8 @@ public static class PackageTreeCheck
     static readonly string[] TopFiles = { "package.json", "README.md", "CHANGELOG.md", "LICENSE.md" };
     static readonly string[] TopFolders = { "Runtime", "Editor", "Tests", "Packages" };
     const string DotNetBuildOnlyAsmdef = "Packages/MotionStyle.DotNetBuildOnly.asmdef";
+    // [ScriptedImporter(version, "ext")] or [ScriptedImporter(version, new[] { "a", "b" })]: the extension strings.
+    static readonly Regex ImporterAttribute = new(@"\[ScriptedImporter\(\s*\d+\s*,\s*(?:new\s*(?:string)?\s*\[\]\s*\{(?<list>[^}]*)\}|(?<one>""[^""]*""))", RegexOptions.Compiled);
     static readonly Regex GuidLine = new(@"^guid: ([0-9a-f]{32})\s*$", RegexOptions.Multiline);
 
     /// <summary>Every problem found under <paramref name="root"/>; empty when the tree is sound.</summary>
@@ -50,6 +52,7 @@ public static class PackageTreeCheck
             else guids[m.Groups[1].Value] = rel;
         }
 
+        CheckImporterExtensions(root, problems);
         CheckAsmdefs(root, problems);
         CheckPackageJson(root, problems);
         return problems;
@@ -114,6 +117,24 @@ public static class PackageTreeCheck
             if (asmdef != null) return asmdef;
         }
         return null;
+    }
+
+    /// <summary>
+    /// Before Unity 6000.3 a scripted importer is matched on a file's last extension only, so an extension with a
+    /// period ("sfset.json") is never picked there; a leading period is not allowed at all (ScriptedImporterAttribute docs).
+    /// </summary>
+    static void CheckImporterExtensions(string root, List<string> problems)
+    {
+        string editor = Path.Combine(root, "Editor");
+        if (!Directory.Exists(editor)) return;
+        foreach (string file in Directory.EnumerateFiles(editor, "*.cs", SearchOption.AllDirectories).OrderBy(f => f, StringComparer.Ordinal))
+            foreach (Match m in ImporterAttribute.Matches(File.ReadAllText(file)))
+            {
+                string list = m.Groups["list"].Success ? m.Groups["list"].Value : m.Groups["one"].Value;
+                foreach (Match ext in Regex.Matches(list, "\"([^\"]*)\""))
+                    if (ext.Groups[1].Value.Contains('.'))
+                        problems.Add($"{Path.GetRelativePath(root, file).Replace('\\', '/')}: importer extension \"{ext.Groups[1].Value}\" has a period; Unity before 6000.3 never picks it");
+            }
     }
 
     static void CheckAsmdefs(string root, List<string> problems)

@@ -79,6 +79,22 @@ public class PackageTreeTests
         finally { Directory.Delete(copy, true); }
     }
 
+    [Test]
+    public void AnImporterExtensionWithAPeriod_IsCaught()
+    {
+        string copy = CopyTree();
+        try
+        {
+            string importer = Path.Combine(copy, "Editor", "Import", "SfSetImporter.cs");
+            string text = File.ReadAllText(importer);
+            Assert.That(text, Does.Contain("[ScriptedImporter(1, \"sfset\")]"));
+            File.WriteAllText(importer, text.Replace("[ScriptedImporter(1, \"sfset\")]", "[ScriptedImporter(1, new[] { \"sfset\", \"sfset.json\" })]"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Is.EqualTo(new[] { "Editor/Import/SfSetImporter.cs: importer extension \"sfset.json\" has a period; Unity before 6000.3 never picks it" }));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
     static string CopyTree()
     {
         string dest = Path.Combine(Path.GetTempPath(), "motionstyle-tree-" + Guid.NewGuid().ToString("N"));

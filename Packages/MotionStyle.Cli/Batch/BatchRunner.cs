@@ -18,7 +18,7 @@ public sealed record BatchRow(string Style, string? Neutral, double? Score, doub
     IReadOnlyList<(string Target, string Path, double? SkateBefore, double? SkateAfter)> Applied);
 
 /// <summary>
-/// Extracts every stylistic clip against a neutral library on all cores, writes one .sfset.json per clip and,
+/// Extracts every stylistic clip against a neutral library on all cores, writes one .sfset per clip and,
 /// when targets are given, the styled BVH of each clip on each target. A failing clip is reported and skipped;
 /// every other result is still written.
 /// </summary>
@@ -51,7 +51,7 @@ public static class BatchRunner
         {
             MotionClip style = BvhReader.ReadFile(file);
             ExtractionResult result = FeatureExtractor.Extract(style, neutrals, options);
-            string setPath = Path.Combine(outputFolder, name + ".sfset.json");
+            string setPath = Path.Combine(outputFolder, name + ".sfset");
             SfSetJson.WriteFile(result.Set, setPath);
             var applied = new List<(string, string, double?, double?)>();
             foreach (MotionClip target in targets)

@@ -11,13 +11,13 @@ using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Cli.Commands;
 
-/// <summary><c>motionstyle apply --features F.sfset.json --neutral N.bvh -o OUT.bvh [--weight W]</c>.</summary>
+/// <summary><c>motionstyle apply --features F.sfset --neutral N.bvh -o OUT.bvh [--weight W]</c>.</summary>
 public static class ApplyCommand
 {
     /// <summary>Builds the command.</summary>
     public static Command Create()
     {
-        var features = new Option<string[]>("--features", "-f") { Description = "The .sfset.json file (repeat to blend several sets).", Required = true, AllowMultipleArgumentsPerToken = true };
+        var features = new Option<string[]>("--features", "-f") { Description = "The .sfset (or .sfset.json) file (repeat to blend several sets).", Required = true, AllowMultipleArgumentsPerToken = true };
         var mix = new Option<string?>("--mix") { Description = "Blend weights of the sets, comma-separated (default: 1 each for one set, equal shares for several)." };
         var neutral = new Option<string>("--neutral") { Description = "The neutral BVH clip to style.", Required = true };
         var output = new Option<string>("--output", "-o") { Description = "The styled BVH file to write.", Required = true };

@@ -14,7 +14,7 @@ using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Cli.Commands;
 
-/// <summary><c>motionstyle extract --style S.bvh --neutral N1.bvh [--neutral N2.bvh ...] -o F.sfset.json</c>.</summary>
+/// <summary><c>motionstyle extract --style S.bvh --neutral N1.bvh [--neutral N2.bvh ...] -o F.sfset</c>.</summary>
 public static class ExtractCommand
 {
     /// <summary>Options shared by extract and batch.</summary>
@@ -83,7 +83,7 @@ public static class ExtractCommand
     {
         var style = new Option<string>("--style") { Description = "The stylistic BVH clip.", Required = true };
         var neutral = new Option<string[]>("--neutral") { Description = "Neutral BVH clips (repeatable; the best is chosen).", Required = true, AllowMultipleArgumentsPerToken = true };
-        var output = new Option<string>("--output", "-o") { Description = "The .sfset.json file to write.", Required = true };
+        var output = new Option<string>("--output", "-o") { Description = "The .sfset file to write.", Required = true };
         var json = new Option<bool>("--json") { Description = "Print a JSON summary." };
         var shared = new Shared();
         var command = new Command("extract", "Extract the secondary features (movement, posture, temporal) of a stylistic clip against a neutral library.") { style, neutral, output, json };

@@ -16,6 +16,9 @@ namespace MotionStyle.Core.Authoring
         public const string StyleSetExtension = ".sfset.asset";
         /// <summary>Extension of SF set JSON files.</summary>
         public const string StyleSetJsonExtension = ".sfset.json";
+
+        /// <summary>The SF set file the CLI writes and Unity imports (JSON text); <see cref="StyleSetJsonExtension"/> files are still read.</summary>
+        public const string StyleSetFileExtension = ".sfset";
         /// <summary>Extension of animation clips.</summary>
         public const string ClipExtension = ".anim";
         /// <summary>Highest suffix tried before giving up.</summary>

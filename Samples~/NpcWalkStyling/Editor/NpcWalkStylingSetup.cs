@@ -20,8 +20,8 @@ namespace MotionStyle.Samples.NpcWalkStyling
         public const string MenuPath = "Tools/Motion Style/Samples/Set Up NPC Walk Styling";
 
         const string NeutralName = "dataset-2_walk_normal_003";
-        const string ElderlyFile = "walk_elderly.sfset.json";
-        const string FeminineFile = "walk_feminine.sfset.json";
+        const string ElderlyFile = "walk_elderly.sfset";
+        const string FeminineFile = "walk_feminine.sfset";
         const float BlendWeight = 0.5f;
         const float Intensity = 1f;
         const string UndoName = "Set Up NPC Walk Styling";
@@ -46,7 +46,7 @@ namespace MotionStyle.Samples.NpcWalkStyling
         static GameObject Create()
         {
             string bvhPath = FindNeutralBvh();
-            // The sample's root: Clips/ holds the .bvh files, Styles/ the .sfset.json files.
+            // The sample's root: Clips/ holds the .bvh files, Styles/ the .sfset files.
             string sampleFolder = Path.GetDirectoryName(Path.GetDirectoryName(bvhPath)).Replace('\\', '/');
             var prefab = AssetDatabase.LoadMainAssetAtPath(bvhPath) as GameObject;
             AnimationClip clip = ClipAt(bvhPath);
@@ -144,7 +144,7 @@ namespace MotionStyle.Samples.NpcWalkStyling
         static StyleFeatureSet StyleAt(string path)
         {
             var set = AssetDatabase.LoadAssetAtPath<StyleFeatureSet>(path);
-            if (set == null) throw new FileNotFoundException($"No Style Feature Set at '{path}': the .sfset.json files import as StyleFeatureSet assets through the package's importer.");
+            if (set == null) throw new FileNotFoundException($"No Style Feature Set at '{path}': the .sfset files import as StyleFeatureSet assets through the package's importer (SfSetImporter).");
             return set;
         }
     }

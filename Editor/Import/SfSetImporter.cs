@@ -6,11 +6,13 @@ using UnityEditor.AssetImporters;
 namespace MotionStyle.Editor
 {
     /// <summary>
-    /// Imports <c>.sfset.json</c> files (the CLI's output) as read-only <see cref="StyleFeatureSet"/> assets, so command-line
-    /// results drop straight into a project. A malformed file is an import error naming the JSON path of the problem.
+    /// Imports <c>.sfset</c> files (the CLI's output, JSON text) as read-only <see cref="StyleFeatureSet"/> assets, so
+    /// command-line results drop straight into a project. A malformed file is an import error naming the JSON path of the
+    /// problem. One extension without a period: Unity matches importers on the last extension only before 6000.3, so a
+    /// "sfset.json" importer would never be picked on 2021.3-6000.2 (the file would import as a TextAsset).
     /// </summary>
-    [ScriptedImporter(1, "sfset.json")]
-    public sealed class SfSetJsonImporter : ScriptedImporter
+    [ScriptedImporter(1, "sfset")]
+    public sealed class SfSetImporter : ScriptedImporter
     {
         /// <inheritdoc/>
         public override void OnImportAsset(AssetImportContext ctx)
