@@ -37,22 +37,41 @@ namespace MotionStyle.Core.Tests
             return dir!;
         }
 
-        static string FindPackageRoot()
+        /// <summary>The package's name in package.json and in Unity's virtual <c>Packages/</c> path.</summary>
+        internal const string PackageName = "com.motionstyle.features";
+
+        static string FindPackageRoot() =>
+            FindPackageRoot(Path.GetFullPath, TestContext.CurrentContext.TestDirectory, Directory.GetCurrentDirectory());
+
+        /// <summary>
+        /// The package root: first the virtual path "Packages/com.motionstyle.features" through <paramref name="fullPath"/>,
+        /// then walking up from each of <paramref name="walkStarts"/>. In Unity the working directory is the project root and
+        /// <c>Path.GetFullPath</c> resolves the virtual path to wherever the package lives, including a git or registry
+        /// install in Library/PackageCache/ (Manual, "Resolving absolute paths"), which no walk from
+        /// Library/ScriptAssemblies would reach; under dotnet test the walk from the test assembly finds the repository.
+        /// </summary>
+        internal static string FindPackageRoot(Func<string, string> fullPath, params string[] walkStarts)
         {
-            foreach (string start in new[] { TestContext.CurrentContext.TestDirectory, Directory.GetCurrentDirectory() })
+            string resolved = fullPath("Packages/" + PackageName);
+            if (IsThePackage(resolved)) return resolved;
+            foreach (string start in walkStarts)
             {
                 var dir = new DirectoryInfo(start);
                 while (dir != null)
                 {
-                    string manifest = Path.Combine(dir.FullName, "package.json");
-                    if (File.Exists(manifest) && File.ReadAllText(manifest).Contains("\"com.motionstyle.features\""))
-                        return dir.FullName;
-                    string embedded = Path.Combine(dir.FullName, "Packages", "com.motionstyle.features");
-                    if (File.Exists(Path.Combine(embedded, "package.json"))) return embedded;
+                    if (IsThePackage(dir.FullName)) return dir.FullName;
+                    string embedded = Path.Combine(dir.FullName, "Packages", PackageName);
+                    if (IsThePackage(embedded)) return embedded;
                     dir = dir.Parent;
                 }
             }
-            throw new DirectoryNotFoundException("Cannot find the com.motionstyle.features package root above the test directory.");
+            throw new DirectoryNotFoundException($"Cannot find the {PackageName} package root: neither Packages/{PackageName} nor above {string.Join(", ", walkStarts)}.");
+        }
+
+        static bool IsThePackage(string dir)
+        {
+            string manifest = Path.Combine(dir, "package.json");
+            return File.Exists(manifest) && File.ReadAllText(manifest).Contains("\"" + PackageName + "\"");
         }
     }
 }
