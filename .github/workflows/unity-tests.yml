@@ -3,6 +3,9 @@
 # (the .ulf file's contents), UNITY_EMAIL and UNITY_PASSWORD (Settings > Secrets and variables > Actions; see
 # game.ci's "activation" guide). Without them the test job is skipped, not failed, so forks stay green.
 # The .NET build (stand-in compile of Runtime/Unity, Editor and these tests, plus the Core tests) runs in the main CI.
+# The package is checked out into package/ and a minimal Unity project is written beside it (unity-project/) that
+# references it by a file: path and lists it in "testables": game-ci's packageMode would create its temporary
+# project inside the package root, where Unity scans its Library/ and ProjectSettings/ as package content.
 name: Unity tests
 
 on:
@@ -41,14 +44,35 @@ jobs:
         # The supported versions (package.json "unity": "2021.3"): the three LTS lines the stand-in is checked against.
         unityVersion: [2021.3.45f1, 2022.3.55f1, 6000.0.32f1]
         testMode: [EditMode, PlayMode]
+    env:
+      PROJECT: unity-project
     steps:
       - uses: actions/checkout@v4
         with:
           lfs: true
+          path: package
+      - name: Write a minimal test project outside the package
+        run: |
+          mkdir -p "$PROJECT/Assets" "$PROJECT/Packages" "$PROJECT/ProjectSettings"
+          printf 'm_EditorVersion: %s\n' "${{ matrix.unityVersion }}" > "$PROJECT/ProjectSettings/ProjectVersion.txt"
+          # file: paths are relative to the Packages/ folder; MathNet.Numerics comes from UnityNuGet (org.nuget.*),
+          # as the README's manifest block says.
+          cat > "$PROJECT/Packages/manifest.json" <<'JSON'
+          {
+            "dependencies": {
+              "com.motionstyle.features": "file:../../package",
+              "com.unity.test-framework": "1.1.33"
+            },
+            "scopedRegistries": [
+              { "name": "Unity NuGet", "url": "https://unitynuget-registry.openupm.com", "scopes": ["org.nuget"] }
+            ],
+            "testables": ["com.motionstyle.features"]
+          }
+          JSON
       - uses: actions/cache@v4
         with:
-          path: Library
-          key: Library-${{ matrix.unityVersion }}-${{ matrix.testMode }}-${{ hashFiles('package.json') }}
+          path: ${{ env.PROJECT }}/Library
+          key: Library-${{ matrix.unityVersion }}-${{ matrix.testMode }}-${{ hashFiles('package/package.json') }}
           restore-keys: Library-${{ matrix.unityVersion }}-
       - uses: game-ci/unity-test-runner@v4
         id: tests
@@ -57,16 +81,16 @@ jobs:
           UNITY_EMAIL: ${{ secrets.UNITY_EMAIL }}
           UNITY_PASSWORD: ${{ secrets.UNITY_PASSWORD }}
         with:
-          packageMode: true
-          projectPath: .
+          projectPath: ${{ env.PROJECT }}
           unityVersion: ${{ matrix.unityVersion }}
           testMode: ${{ matrix.testMode }}
-          # MathNet.Numerics reaches Unity from the UnityNuGet registry (org.nuget.*), as the README's manifest block says.
-          scopedRegistryUrl: https://unitynuget-registry.openupm.com
-          registryScopes: org.nuget
           artifactsPath: artifacts-${{ matrix.unityVersion }}-${{ matrix.testMode }}
           githubToken: ${{ secrets.GITHUB_TOKEN }}
           checkName: Unity ${{ matrix.unityVersion }} ${{ matrix.testMode }} results
+      - name: Unity wrote nothing into the package (every path already had its .meta)
+        run: |
+          changes="$(git -C package status --porcelain --untracked-files=all)"
+          if [ -n "$changes" ]; then echo "Unity created or changed files in the package:"; echo "$changes"; exit 1; fi
       - uses: actions/upload-artifact@v4
         if: always()
         with:
