@@ -8,6 +8,7 @@ using Object = UnityEngine.Object;
 namespace MotionStyle.Tests
 {
     /// <summary>PlayMode: a <see cref="StylePlayer"/> with a baked <see cref="StyleNeutralBinding"/> plays from its data.</summary>
+    [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
     public class NeutralBindingPlayerTests
     {
         const double BakedPhaseAtStart = 0.25;
@@ -22,7 +23,6 @@ namespace MotionStyle.Tests
             m_Rig?.Dispose();
             m_Rig = null;
             if (m_Binding != null) Object.Destroy(m_Binding);
-            if (m_OtherClip != null) Object.Destroy(m_OtherClip);
         }
 
         // The rig binds contacts by code; forget them, so whatever the player reports comes from the asset (or the fallback).
@@ -84,8 +84,7 @@ namespace MotionStyle.Tests
         public IEnumerator ABindingBakedForAnotherClip_IsIgnored()
         {
             m_Rig = UnboundRig();
-            m_OtherClip = new AnimationClip { name = "Other" };
-            m_OtherClip.SetCurve("Hips", typeof(Transform), "localPosition.y", AnimationCurve.Constant(0f, 3f, 0.9f));
+            m_OtherClip = TestClipAssets.Load(TestClipAssets.Other);
             m_Binding = Baked(m_OtherClip);
             m_Rig.Player.NeutralBinding = m_Binding;
             m_Rig.Enable(); // warns once that the binding belongs to "Other"

@@ -7,8 +7,9 @@ using Object = UnityEngine.Object;
 namespace MotionStyle.Tests
 {
     /// <summary>
-    /// A small generic biped built in code (no assets): pelvis, two legs of hip - knee - ankle - toe with the knees
-    /// slightly bent, a neutral clip that stands still for <see cref="ClipSeconds"/>, and a cyclic "sway" SF set
+    /// A small generic biped built in code: pelvis, two legs of hip - knee - ankle - toe with the knees slightly bent,
+    /// a neutral clip that stands still for <see cref="ClipSeconds"/> (<see cref="TestClipAssets.Standing"/>, built in
+    /// the Editor before the run), and a cyclic "sway" SF set
     /// that rocks the pelvis by <see cref="SwayDegrees"/> about X once a second. Standing still, the neutral's feet
     /// are planted throughout, so any foot motion comes from the style and is what the foot IK must remove.
     /// </summary>
@@ -38,7 +39,7 @@ namespace MotionStyle.Tests
             Animator animator = Root.AddComponent<Animator>();
             animator.avatar = AvatarBuilder.BuildGenericAvatar(Root, "");
             animator.applyRootMotion = false;
-            Clip = StandingClip();
+            Clip = TestClipAssets.Load(TestClipAssets.Standing);
             Sway = StyleFeatureSet.Create(CyclicSet("Hips.rx", SwayDegrees, 1.0, 1.25));
             Sway.name = "Sway";
             Lean = StyleFeatureSet.Create(CyclicSet("Hips.rz", 5, 0.0, 0.8));
@@ -69,16 +70,6 @@ namespace MotionStyle.Tests
             leg[1] = Bone(side + "Leg", leg[0], new Vector3(0f, -0.4f, 0.08f));   // knee forward: a bent leg, clear of the IK's soft limit
             leg[2] = Bone(side + "Foot", leg[1], new Vector3(0f, -0.4f, -0.08f));
             leg[3] = Bone(side + "ToeBase", leg[2], new Vector3(0f, -0.05f, 0.12f));
-        }
-
-        // Animates the pelvis height (constant) so the clip has a binding; legs stay in their rest pose.
-        static AnimationClip StandingClip()
-        {
-            var clip = new AnimationClip { name = "Standing" };
-            clip.SetCurve("Hips", typeof(Transform), "localPosition.x", AnimationCurve.Constant(0f, ClipSeconds, 0f));
-            clip.SetCurve("Hips", typeof(Transform), "localPosition.y", AnimationCurve.Constant(0f, ClipSeconds, 0.9f));
-            clip.SetCurve("Hips", typeof(Transform), "localPosition.z", AnimationCurve.Constant(0f, ClipSeconds, 0f));
-            return clip;
         }
 
         static FootContacts BothFeetDown()
@@ -118,8 +109,7 @@ namespace MotionStyle.Tests
 
         public void Dispose()
         {
-            Object.Destroy(Root);
-            Object.Destroy(Clip);
+            Object.Destroy(Root); // Clip is an asset (TestClipAssets): destroying it is not allowed
             Object.Destroy(Sway);
             Object.Destroy(Lean);
         }

@@ -8,6 +8,7 @@ using Is = UnityEngine.TestTools.Constraints.Is;
 namespace MotionStyle.Tests
 {
     /// <summary>PlayMode tests of <see cref="StylePlayer"/> on a code-built generic biped (see <see cref="StylePlayerTestRig"/>).</summary>
+    [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
     public class StylePlayerTests
     {
         const float FrameSeconds = 1f / 60f;       // fixed frame time (Time.captureDeltaTime) makes fades frame-exact

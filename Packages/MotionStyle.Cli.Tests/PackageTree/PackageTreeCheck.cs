@@ -53,6 +53,7 @@ public static class PackageTreeCheck
         }
 
         CheckImporterExtensions(root, problems);
+        CheckEditorOnlyCalls(root, problems);
         CheckAsmdefs(root, problems);
         CheckPackageJson(root, problems);
         return problems;
@@ -135,6 +136,34 @@ public static class PackageTreeCheck
                     if (ext.Groups[1].Value.Contains('.'))
                         problems.Add($"{Path.GetRelativePath(root, file).Replace('\\', '/')}: importer extension \"{ext.Groups[1].Value}\" has a period; Unity before 6000.3 never picks it");
             }
+    }
+
+    /// <summary>
+    /// Code that also runs in players (Runtime/Unity, Tests/Runtime) calls <c>AnimationClip.SetCurve</c> only under
+    /// <c>#if UNITY_EDITOR</c>: "SetCurve will only work at runtime for legacy animation clips; for non-legacy
+    /// AnimationClips it is an editor-only function" (Scripting API).
+    /// </summary>
+    static void CheckEditorOnlyCalls(string root, List<string> problems)
+    {
+        foreach (string top in new[] { "Runtime/Unity", "Tests/Runtime" })
+        {
+            string dir = Path.Combine(root, top);
+            if (!Directory.Exists(dir)) continue;
+            foreach (string file in Directory.EnumerateFiles(dir, "*.cs", SearchOption.AllDirectories).OrderBy(f => f, StringComparer.Ordinal))
+            {
+                var editorOnly = new Stack<bool>();
+                string[] lines = File.ReadAllLines(file);
+                for (int i = 0; i < lines.Length; i++)
+                {
+                    string line = lines[i].Trim();
+                    if (line.StartsWith("#if", StringComparison.Ordinal)) editorOnly.Push(line.Contains("UNITY_EDITOR") && !line.Contains("!UNITY_EDITOR"));
+                    else if (line.StartsWith("#else", StringComparison.Ordinal) || line.StartsWith("#elif", StringComparison.Ordinal)) { if (editorOnly.Count > 0) { editorOnly.Pop(); editorOnly.Push(false); } }
+                    else if (line.StartsWith("#endif", StringComparison.Ordinal)) { if (editorOnly.Count > 0) editorOnly.Pop(); }
+                    else if (line.Contains(".SetCurve(") && !line.StartsWith("//", StringComparison.Ordinal) && !line.StartsWith("///", StringComparison.Ordinal) && !editorOnly.Contains(true))
+                        problems.Add($"{Path.GetRelativePath(root, file).Replace('\\', '/')}:{i + 1}: AnimationClip.SetCurve outside #if UNITY_EDITOR (editor-only for non-legacy clips; players fail)");
+                }
+            }
+        }
     }
 
     static void CheckAsmdefs(string root, List<string> problems)

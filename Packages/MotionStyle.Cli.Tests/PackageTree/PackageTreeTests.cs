@@ -95,6 +95,22 @@ public class PackageTreeTests
         finally { Directory.Delete(copy, true); }
     }
 
+    [Test]
+    public void ARuntimeSetCurveOutsideUnityEditor_IsCaught()
+    {
+        string copy = CopyTree();
+        try
+        {
+            string assets = Path.Combine(copy, "Tests", "Runtime", "TestClipAssets.cs");
+            string text = File.ReadAllText(assets);
+            File.WriteAllText(assets, text.Replace("        public void Cleanup()\n        {", "        public void Cleanup()\n        {\n            new AnimationClip().SetCurve(\"\", typeof(Transform), \"x\", null);"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Has.Count.EqualTo(1), string.Join("\n", problems));
+            Assert.That(problems[0], Does.StartWith("Tests/Runtime/TestClipAssets.cs:").And.Contains("SetCurve outside #if UNITY_EDITOR"));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
     static string CopyTree()
     {
         string dest = Path.Combine(Path.GetTempPath(), "motionstyle-tree-" + Guid.NewGuid().ToString("N"));

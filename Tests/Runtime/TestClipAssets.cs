@@ -1,0 +1,77 @@
+using System;
+using UnityEngine;
+using UnityEngine.TestTools;
+#if UNITY_EDITOR
+using UnityEditor;
+#endif
+
+namespace MotionStyle.Tests
+{
+    /// <summary>
+    /// The PlayMode tests' clips, built in the Editor before the run and loaded from a Resources folder, so the tests
+    /// also run in a player: <c>AnimationClip.SetCurve</c> is editor-only for non-legacy clips, and a player has no
+    /// AssetDatabase. Built rather than shipped so the package puts no Resources folder into users' builds; the Test
+    /// Framework calls <see cref="Setup"/> before entering Play Mode or building the test player, and
+    /// <see cref="Cleanup"/> after (test classes opt in with [PrebuildSetup]/[PostBuildCleanup] naming this type).
+    /// </summary>
+    public sealed class TestClipAssets : IPrebuildSetup, IPostBuildCleanup
+    {
+        /// <summary>Stands still for <see cref="StylePlayerTestRig.ClipSeconds"/>: constant Hips position (0, 0.9, 0) m.</summary>
+        public const string Standing = "Standing";
+
+        /// <summary>Another clip (3 s, constant Hips height 0.9 m), for bindings baked against the wrong clip.</summary>
+        public const string Other = "Other";
+
+        const string ResourcesPath = "MotionStyleTestClips";
+        const string RootFolder = "Assets/MotionStyleTestClips";
+
+        /// <summary>A clip made by <see cref="Setup"/>; throws when the run did not call it.</summary>
+        public static AnimationClip Load(string name)
+        {
+            var clip = Resources.Load<AnimationClip>(ResourcesPath + "/" + name);
+            if (clip == null)
+                throw new InvalidOperationException($"Test clip '{name}' not found in Resources/{ResourcesPath}: the test class needs [PrebuildSetup(typeof(TestClipAssets))].");
+            return clip;
+        }
+
+        /// <inheritdoc/>
+        public void Setup()
+        {
+#if UNITY_EDITOR
+            if (AssetDatabase.IsValidFolder(RootFolder)) AssetDatabase.DeleteAsset(RootFolder);
+            AssetDatabase.CreateFolder("Assets", "MotionStyleTestClips");
+            AssetDatabase.CreateFolder(RootFolder, "Resources");
+            AssetDatabase.CreateFolder(RootFolder + "/Resources", ResourcesPath);
+            string folder = RootFolder + "/Resources/" + ResourcesPath;
+            Save(HipsClip(Standing, StylePlayerTestRig.ClipSeconds, true), folder);
+            Save(HipsClip(Other, 3f, false), folder);
+            AssetDatabase.SaveAssets();
+#endif
+        }
+
+        /// <inheritdoc/>
+        public void Cleanup()
+        {
+#if UNITY_EDITOR
+            if (AssetDatabase.IsValidFolder(RootFolder)) AssetDatabase.DeleteAsset(RootFolder);
+#endif
+        }
+
+#if UNITY_EDITOR
+        static void Save(AnimationClip clip, string folder) => AssetDatabase.CreateAsset(clip, folder + "/" + clip.name + ".anim");
+
+        // Animates the pelvis (constant) so the clip has a binding; the legs stay in their rest pose.
+        static AnimationClip HipsClip(string name, float seconds, bool allAxes)
+        {
+            var clip = new AnimationClip { name = name };
+            clip.SetCurve("Hips", typeof(Transform), "localPosition.y", AnimationCurve.Constant(0f, seconds, 0.9f));
+            if (allAxes)
+            {
+                clip.SetCurve("Hips", typeof(Transform), "localPosition.x", AnimationCurve.Constant(0f, seconds, 0f));
+                clip.SetCurve("Hips", typeof(Transform), "localPosition.z", AnimationCurve.Constant(0f, seconds, 0f));
+            }
+            return clip;
+        }
+#endif
+    }
+}
