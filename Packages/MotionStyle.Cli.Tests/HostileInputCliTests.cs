@@ -85,7 +85,7 @@ public class HostileInputCliTests
         File.Copy(Repo.SampleClip("dataset-2_walk_normal_003.bvh"), Path.Combine(targets, "normal_003.bvh"));
         File.WriteAllText(Path.Combine(targets, "hostile_target.bvh"), HostileHeader(1, 3_000_000));
         // What a run killed between write and rename leaves: a complete temporary beside a missing output.
-        string stale = Path.Combine(output, "feminine.sfset.json.0123abcd.tmp");
+        string stale = Path.Combine(output, "feminine.sfset.0123abcd.tmp");
         File.WriteAllText(stale, "{}");
         string foreign = Path.Combine(output, "notes.txt.0123abcd.tmp");
         File.WriteAllText(foreign, "not ours to delete");
@@ -93,7 +93,7 @@ public class HostileInputCliTests
         var (code, stdout, stderr) = RunLimited("batch", "--styles", styles, "--neutrals", neutrals, "--targets", targets, "-o", output, "-j", "2");
 
         Assert.AreEqual(1, code, "some inputs failed: " + stderr);
-        Assert.IsTrue(File.Exists(Path.Combine(output, "feminine.sfset.json")), stdout + stderr);
+        Assert.IsTrue(File.Exists(Path.Combine(output, "feminine.sfset")), stdout + stderr);
         Assert.IsTrue(File.Exists(Path.Combine(output, "feminine__on__normal_003.bvh")), stdout + stderr);
         string summary = File.ReadAllText(Path.Combine(output, "summary.md"));
         foreach (string failed in new[] { "hostile_style", "neutral hostile_neutral", "target hostile_target" })
@@ -131,7 +131,7 @@ public class HostileInputCliTests
         string text = File.ReadAllText(Repo.SampleClip("dataset-2_walk_normal_003.bvh"));
         File.WriteAllText(clip, clipFrom == null ? text : text.Replace(clipFrom, clipTo!));
         string set = Path.Combine(_dir, "style.sfset.json");
-        var json = JsonNode.Parse(File.ReadAllText(Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset.json")))!.AsObject();
+        var json = JsonNode.Parse(File.ReadAllText(Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset")))!.AsObject();
         if (setEdits != null)
             foreach (var edit in JsonNode.Parse(setEdits)!.AsObject().ToList()) json[edit.Key] = edit.Value?.DeepClone();
         File.WriteAllText(set, json.ToJsonString());

@@ -15,7 +15,7 @@ namespace MotionStyle.Cli.Tests;
 /// </summary>
 public class StyleFeatureSetRoundTripTests
 {
-    static string SampleSet(string style) => Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset.json");
+    static string SampleSet(string style) => Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset");
 
     [TestCase("elderly")]
     [TestCase("feminine")]

@@ -27,7 +27,7 @@ namespace MotionStyle.Evaluation.Tests
 
         static MotionClip Clip(string name) => BvhReader.ReadFile(TestData.SampleClip($"dataset-2_walk_{name}.bvh"));
         static SecondaryFeatureSet SampleSet(string style) =>
-            SfSetJson.ReadFile(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset.json"));
+            SfSetJson.ReadFile(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset"));
 
         static readonly Lazy<MotionClip> Target = new Lazy<MotionClip>(() => Clip("normal_003"));
         static readonly Lazy<SecondaryFeatureSet> Elderly = new Lazy<SecondaryFeatureSet>(() => SampleSet("elderly"));

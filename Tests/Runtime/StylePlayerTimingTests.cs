@@ -10,13 +10,14 @@ namespace MotionStyle.Tests
     /// <summary>
     /// PlayMode: the player's timing is Core's application model. A walker whose clip moves its hips forward at 1 m/s
     /// (root motion, generic avatar with "Hips" as root-motion node) covers a fixed path; with the elderly sample's
-    /// ratios (cycle 0.9504, speed 0.6624, from Samples~/NpcWalkStyling/Styles/walk_elderly.sfset.json) it takes
+    /// ratios (cycle 0.9504, speed 0.6624, from Samples~/NpcWalkStyling/Styles/walk_elderly.sfset) it takes
     /// 1 / 0.6624 = 1.51 times as long as the neutral.
     /// </summary>
+    [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
     public class StylePlayerTimingTests
     {
         const float FrameSeconds = 1f / 60f;
-        const float PathMetres = 3f, ClipSeconds = 10f, MetresPerSecond = 1f;
+        const float PathMetres = 3f, ClipSeconds = TestClipAssets.WalkSeconds;
         const double ElderlyCycleRatio = 0.9504, ElderlySpeedRatio = 0.6624;
         // 5 %: the bound on ground speed; a frame at 60 Hz is 0.6 % of the 3 s neutral walk.
         const double Tolerance = 0.05;
@@ -37,7 +38,6 @@ namespace MotionStyle.Tests
         public void TearDown()
         {
             if (m_Root != null) Object.Destroy(m_Root);
-            if (m_Clip != null) Object.Destroy(m_Clip);
             if (m_Set != null) Object.Destroy(m_Set);
             Time.captureDeltaTime = m_SavedCaptureDeltaTime;
         }
@@ -67,10 +67,7 @@ namespace MotionStyle.Tests
             animator.applyRootMotion = true;
             if (m_Clip == null)
             {
-                m_Clip = new AnimationClip { name = "WalkForward" };
-                m_Clip.SetCurve("Hips", typeof(Transform), "localPosition.x", AnimationCurve.Constant(0f, ClipSeconds, 0f));
-                m_Clip.SetCurve("Hips", typeof(Transform), "localPosition.y", AnimationCurve.Constant(0f, ClipSeconds, 0.9f));
-                m_Clip.SetCurve("Hips", typeof(Transform), "localPosition.z", AnimationCurve.Linear(0f, 0f, ClipSeconds, MetresPerSecond * ClipSeconds));
+                m_Clip = TestClipAssets.Load(TestClipAssets.WalkForward); // an asset: not destroyed in TearDown
                 SecondaryFeatureSet elderly = StylePlayerTestRig.CyclicSet("Hips.rx", 2, 0, ElderlyCycleRatio);
                 elderly.SpeedRatio = ElderlySpeedRatio;
                 m_Set = StyleFeatureSet.Create(elderly);

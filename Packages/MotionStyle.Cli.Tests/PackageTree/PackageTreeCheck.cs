@@ -9,13 +9,17 @@ namespace MotionStyle.Cli.Tests.PackageTree;
 
 /// <summary>
 /// What a Unity package installed from a git URL needs of its tree: a .meta with a unique GUID beside every file
-/// and folder Unity sees, the assembly definitions the architecture names, nothing compiled from Packages/, and no
-/// build output where Unity looks.
+/// and folder Unity sees (Packages/ included: Unity warns once per meta-less path in an immutable package), the
+/// assembly definitions the architecture names, nothing compiled from Packages/, and no build output where Unity
+/// looks. Paths git ignores are skipped (a git install never has them), except bin/ and obj/, which are always wrong.
 /// </summary>
 public static class PackageTreeCheck
 {
     static readonly string[] TopFiles = { "package.json", "README.md", "CHANGELOG.md", "LICENSE.md" };
-    static readonly string[] TopFolders = { "Runtime", "Editor", "Tests" };
+    static readonly string[] TopFolders = { "Runtime", "Editor", "Tests", "Packages" };
+    const string DotNetBuildOnlyAsmdef = "Packages/MotionStyle.DotNetBuildOnly.asmdef";
+    // [ScriptedImporter(version, "ext")] or [ScriptedImporter(version, new[] { "a", "b" })]: the extension strings.
+    static readonly Regex ImporterAttribute = new(@"\[ScriptedImporter\(\s*\d+\s*,\s*(?:new\s*(?:string)?\s*\[\]\s*\{(?<list>[^}]*)\}|(?<one>""[^""]*""))", RegexOptions.Compiled);
     static readonly Regex GuidLine = new(@"^guid: ([0-9a-f]{32})\s*$", RegexOptions.Multiline);
 
     /// <summary>Every problem found under <paramref name="root"/>; empty when the tree is sound.</summary>
@@ -23,6 +27,7 @@ public static class PackageTreeCheck
     {
         var problems = new List<string>();
         var assets = new List<string>();
+        HashSet<string> ignored = GitIgnored(root);
         foreach (string f in TopFiles)
         {
             if (File.Exists(Path.Combine(root, f))) assets.Add(f);
@@ -33,7 +38,7 @@ public static class PackageTreeCheck
             string dir = Path.Combine(root, top);
             if (!Directory.Exists(dir)) { problems.Add($"missing folder {top}/"); continue; }
             assets.Add(top);
-            CollectVisible(root, dir, assets, problems);
+            CollectVisible(root, dir, ignored, assets, problems);
         }
 
         var guids = new Dictionary<string, string>();
@@ -47,8 +52,8 @@ public static class PackageTreeCheck
             else guids[m.Groups[1].Value] = rel;
         }
 
-        if (File.Exists(Path.Combine(root, "Packages.meta")))
-            problems.Add("Packages.meta exists: Unity would import the .NET build folder");
+        CheckImporterExtensions(root, problems);
+        CheckEditorOnlyCalls(root, problems);
         CheckAsmdefs(root, problems);
         CheckPackageJson(root, problems);
         return problems;
@@ -56,7 +61,25 @@ public static class PackageTreeCheck
 
     static bool Visible(string name) => !(name.StartsWith('.') || name.EndsWith('~') || name.EndsWith(".meta", StringComparison.Ordinal));
 
-    static void CollectVisible(string root, string dir, List<string> assets, List<string> problems)
+    /// <summary>Paths (relative, '/'-separated, folders ending in '/') git ignores under <paramref name="root"/>; empty outside a git checkout.</summary>
+    static HashSet<string> GitIgnored(string root)
+    {
+        var set = new HashSet<string>(StringComparer.Ordinal);
+        if (!Directory.Exists(Path.Combine(root, ".git")) && !File.Exists(Path.Combine(root, ".git"))) return set;
+        try
+        {
+            var psi = new System.Diagnostics.ProcessStartInfo("git", "ls-files -z --others --ignored --exclude-standard --directory")
+            { WorkingDirectory = root, RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+            using var git = System.Diagnostics.Process.Start(psi)!;
+            string output = git.StandardOutput.ReadToEnd();
+            git.WaitForExit();
+            if (git.ExitCode == 0) set.UnionWith(output.Split('\0', StringSplitOptions.RemoveEmptyEntries));
+        }
+        catch (System.ComponentModel.Win32Exception) { } // no git: nothing is treated as ignored
+        return set;
+    }
+
+    static void CollectVisible(string root, string dir, HashSet<string> ignored, List<string> assets, List<string> problems)
     {
         foreach (string entry in Directory.EnumerateFileSystemEntries(dir).OrderBy(e => e, StringComparer.Ordinal))
         {
@@ -71,12 +94,14 @@ public static class PackageTreeCheck
             string rel = Path.GetRelativePath(root, entry).Replace('\\', '/');
             if (Directory.Exists(entry))
             {
-                if (name is "bin" or "obj") problems.Add($"build output folder {rel} where Unity looks");
+                if (name is "bin" or "obj") { problems.Add($"build output folder {rel} where Unity looks"); continue; }
+                if (ignored.Contains(rel + "/")) continue;
                 assets.Add(rel);
-                CollectVisible(root, entry, assets, problems);
+                CollectVisible(root, entry, ignored, assets, problems);
             }
             else
             {
+                if (ignored.Contains(rel)) continue;
                 if (name.EndsWith(".dll", StringComparison.OrdinalIgnoreCase)) problems.Add($"{rel}: a DLL where Unity looks");
                 if (name.EndsWith(".cs", StringComparison.Ordinal) && FindAsmdef(root, Path.GetDirectoryName(entry)!) == null)
                     problems.Add($"{rel} is not covered by any .asmdef (Unity would not compile it)");
@@ -95,6 +120,52 @@ public static class PackageTreeCheck
         return null;
     }
 
+    /// <summary>
+    /// Before Unity 6000.3 a scripted importer is matched on a file's last extension only, so an extension with a
+    /// period ("sfset.json") is never picked there; a leading period is not allowed at all (ScriptedImporterAttribute docs).
+    /// </summary>
+    static void CheckImporterExtensions(string root, List<string> problems)
+    {
+        string editor = Path.Combine(root, "Editor");
+        if (!Directory.Exists(editor)) return;
+        foreach (string file in Directory.EnumerateFiles(editor, "*.cs", SearchOption.AllDirectories).OrderBy(f => f, StringComparer.Ordinal))
+            foreach (Match m in ImporterAttribute.Matches(File.ReadAllText(file)))
+            {
+                string list = m.Groups["list"].Success ? m.Groups["list"].Value : m.Groups["one"].Value;
+                foreach (Match ext in Regex.Matches(list, "\"([^\"]*)\""))
+                    if (ext.Groups[1].Value.Contains('.'))
+                        problems.Add($"{Path.GetRelativePath(root, file).Replace('\\', '/')}: importer extension \"{ext.Groups[1].Value}\" has a period; Unity before 6000.3 never picks it");
+            }
+    }
+
+    /// <summary>
+    /// Code that also runs in players (Runtime/Unity, Tests/Runtime) calls <c>AnimationClip.SetCurve</c> only under
+    /// <c>#if UNITY_EDITOR</c>: "SetCurve will only work at runtime for legacy animation clips; for non-legacy
+    /// AnimationClips it is an editor-only function" (Scripting API).
+    /// </summary>
+    static void CheckEditorOnlyCalls(string root, List<string> problems)
+    {
+        foreach (string top in new[] { "Runtime/Unity", "Tests/Runtime" })
+        {
+            string dir = Path.Combine(root, top);
+            if (!Directory.Exists(dir)) continue;
+            foreach (string file in Directory.EnumerateFiles(dir, "*.cs", SearchOption.AllDirectories).OrderBy(f => f, StringComparer.Ordinal))
+            {
+                var editorOnly = new Stack<bool>();
+                string[] lines = File.ReadAllLines(file);
+                for (int i = 0; i < lines.Length; i++)
+                {
+                    string line = lines[i].Trim();
+                    if (line.StartsWith("#if", StringComparison.Ordinal)) editorOnly.Push(line.Contains("UNITY_EDITOR") && !line.Contains("!UNITY_EDITOR"));
+                    else if (line.StartsWith("#else", StringComparison.Ordinal) || line.StartsWith("#elif", StringComparison.Ordinal)) { if (editorOnly.Count > 0) { editorOnly.Pop(); editorOnly.Push(false); } }
+                    else if (line.StartsWith("#endif", StringComparison.Ordinal)) { if (editorOnly.Count > 0) editorOnly.Pop(); }
+                    else if (line.Contains(".SetCurve(") && !line.StartsWith("//", StringComparison.Ordinal) && !line.StartsWith("///", StringComparison.Ordinal) && !editorOnly.Contains(true))
+                        problems.Add($"{Path.GetRelativePath(root, file).Replace('\\', '/')}:{i + 1}: AnimationClip.SetCurve outside #if UNITY_EDITOR (editor-only for non-legacy clips; players fail)");
+                }
+            }
+        }
+    }
+
     static void CheckAsmdefs(string root, List<string> problems)
     {
         JsonElement? Read(string rel)
@@ -111,6 +182,15 @@ public static class PackageTreeCheck
         {
             if (core.GetProperty("name").GetString() != "MotionStyle.Core") problems.Add("Core asmdef is not named MotionStyle.Core");
             if (!Flag(core, "noEngineReferences")) problems.Add("MotionStyle.Core must set noEngineReferences: true");
+        }
+        if (Read(DotNetBuildOnlyAsmdef) is JsonElement dotnetOnly)
+        {
+            // Unity skips an assembly whose define constraints are not all defined (CustomScriptAssembly.IsDefineConstraintsCompatible):
+            // a symbol nobody defines keeps the CLI and the UnityEngine stand-in out of every Unity compilation.
+            string[] constraints = Strings(dotnetOnly, "defineConstraints");
+            if (constraints.Length == 0 || constraints.Any(c => !c.Contains("NEVER_DEFINED", StringComparison.Ordinal)))
+                problems.Add($"{DotNetBuildOnlyAsmdef} must carry a define constraint that is never defined (MOTIONSTYLE_NEVER_DEFINED_...), or Unity compiles Packages/");
+            if (Flag(dotnetOnly, "autoReferenced")) problems.Add($"{DotNetBuildOnlyAsmdef} must not be auto-referenced");
         }
         if (Read("Runtime/Unity/MotionStyle.Runtime.asmdef") is JsonElement runtime && runtime.GetProperty("name").GetString() != "MotionStyle.Runtime")
             problems.Add("Runtime/Unity asmdef is not named MotionStyle.Runtime");

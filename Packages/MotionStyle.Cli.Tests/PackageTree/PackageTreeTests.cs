@@ -44,10 +44,77 @@ public class PackageTreeTests
         finally { Directory.Delete(copy, true); }
     }
 
+    [Test]
+    public void APackagesPathWithoutMeta_IsCaught()
+    {
+        // A git install is immutable: Unity warns once for each such path (and for the folder itself).
+        string copy = CopyTree();
+        try
+        {
+            File.Delete(Path.Combine(copy, "Packages.meta"));
+            File.Delete(Path.Combine(copy, "Packages", "MotionStyle.Cli", "Program.cs.meta"));
+            File.Delete(Path.Combine(copy, "Packages", "scripts.meta"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Has.Some.EqualTo("no .meta for Packages"));
+            Assert.That(problems, Has.Some.EqualTo("no .meta for Packages/MotionStyle.Cli/Program.cs"));
+            Assert.That(problems, Has.Some.EqualTo("no .meta for Packages/scripts"));
+            Assert.That(problems, Has.Count.EqualTo(3), string.Join("\n", problems));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
+    [Test]
+    public void BuildOutputUnderPackages_AndACompilablePackagesAsmdef_AreCaught()
+    {
+        string copy = CopyTree();
+        try
+        {
+            Directory.CreateDirectory(Path.Combine(copy, "Packages", "MotionStyle.Core", "obj"));
+            string asmdef = Path.Combine(copy, "Packages", "MotionStyle.DotNetBuildOnly.asmdef");
+            File.WriteAllText(asmdef, File.ReadAllText(asmdef).Replace("\"MOTIONSTYLE_NEVER_DEFINED_DOTNET_BUILD_ONLY\"", ""));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Has.Some.EqualTo("build output folder Packages/MotionStyle.Core/obj where Unity looks"));
+            Assert.That(problems, Has.Some.StartsWith("Packages/MotionStyle.DotNetBuildOnly.asmdef must carry a define constraint"));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
+    [Test]
+    public void AnImporterExtensionWithAPeriod_IsCaught()
+    {
+        string copy = CopyTree();
+        try
+        {
+            string importer = Path.Combine(copy, "Editor", "Import", "SfSetImporter.cs");
+            string text = File.ReadAllText(importer);
+            Assert.That(text, Does.Contain("[ScriptedImporter(1, \"sfset\")]"));
+            File.WriteAllText(importer, text.Replace("[ScriptedImporter(1, \"sfset\")]", "[ScriptedImporter(1, new[] { \"sfset\", \"sfset.json\" })]"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Is.EqualTo(new[] { "Editor/Import/SfSetImporter.cs: importer extension \"sfset.json\" has a period; Unity before 6000.3 never picks it" }));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
+    [Test]
+    public void ARuntimeSetCurveOutsideUnityEditor_IsCaught()
+    {
+        string copy = CopyTree();
+        try
+        {
+            string assets = Path.Combine(copy, "Tests", "Runtime", "TestClipAssets.cs");
+            string text = File.ReadAllText(assets);
+            File.WriteAllText(assets, text.Replace("        public void Cleanup()\n        {", "        public void Cleanup()\n        {\n            new AnimationClip().SetCurve(\"\", typeof(Transform), \"x\", null);"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Has.Count.EqualTo(1), string.Join("\n", problems));
+            Assert.That(problems[0], Does.StartWith("Tests/Runtime/TestClipAssets.cs:").And.Contains("SetCurve outside #if UNITY_EDITOR"));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
     static string CopyTree()
     {
         string dest = Path.Combine(Path.GetTempPath(), "motionstyle-tree-" + Guid.NewGuid().ToString("N"));
-        foreach (string top in new[] { "Runtime", "Editor", "Tests", "Samples~" })
+        foreach (string top in new[] { "Runtime", "Editor", "Tests", "Packages", "Samples~" })
             CopyDir(Path.Combine(Repo.Root, top), Path.Combine(dest, top));
         foreach (string f in Directory.GetFiles(Repo.Root).Where(f => !Path.GetFileName(f).StartsWith('.')))
             File.Copy(f, Path.Combine(dest, Path.GetFileName(f)));
@@ -56,6 +123,7 @@ public class PackageTreeTests
 
     static void CopyDir(string from, string to)
     {
+        if (Path.GetFileName(from) is "bin" or "obj" or "TestResults") return; // local output a git install never has
         Directory.CreateDirectory(to);
         foreach (string f in Directory.GetFiles(from)) File.Copy(f, Path.Combine(to, Path.GetFileName(f)));
         foreach (string d in Directory.GetDirectories(from)) CopyDir(d, Path.Combine(to, Path.GetFileName(d)));

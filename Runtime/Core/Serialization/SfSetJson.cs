@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Dofs;
@@ -12,6 +13,10 @@ namespace MotionStyle.Core.Serialization
     /// </summary>
     public static class SfSetJson
     {
+        /// <summary>The file extension SF sets are written with (one period: Unity's ScriptedImporter matches only the
+        /// last extension before 6000.3). Files named ".sfset.json" by earlier versions read the same.</summary>
+        public const string FileExtension = ".sfset";
+
         /// <summary>The JSON text of <paramref name="set"/> (indented; numeric rows on one line each).</summary>
         public static string Write(SecondaryFeatureSet set)
         {

@@ -19,7 +19,7 @@ namespace MotionStyle.Core.Tests.Serialization
         static string? _sample;
 
         /// <summary>A shipped gait set (phase-aligned, with cycle form, neutral signals and warp).</summary>
-        static string SampleText => _sample ??= File.ReadAllText(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset.json"));
+        static string SampleText => _sample ??= File.ReadAllText(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset"));
 
         static SecondaryFeatureSet Sample() => SfSetJson.Read(SampleText, "sample.sfset.json");
 
