@@ -201,14 +201,19 @@ namespace MotionStyle
         }
 
         /// <summary>
-        /// Aligns a non-cyclic <paramref name="set"/> to the neutral clip once, by CoTW (Core), and caches the result:
-        /// <paramref name="clipSignals"/> are the neutral's DOFs in the set's DOF order and analysis rate, DOF-major.
+        /// Caches a non-cyclic <paramref name="set"/>'s alignment to the neutral clip: the set's (fractional) frame for
+        /// each frame of the clip at the set's analysis rate, as <c>ClipAlignment.StyleFramesOfClipFrames</c> computes
+        /// it by CoTW in the editor (the Neutral Binding bake does this; CoTW is extraction code and not in players).
         /// </summary>
-        /// <exception cref="ArgumentException">The set holds no neutral signals or the DOFs differ.</exception>
-        public void BindAlignment(StyleFeatureSet set, double[][] clipSignals)
+        /// <exception cref="ArgumentException">The frames are empty or not finite.</exception>
+        public void BindAlignment(StyleFeatureSet set, double[] styleFrameOfClipFrame)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
-            m_Binding.SetAlignment(set, ClipAlignment.StyleFramesOfClipFrames(set.ToFeatureSet(), clipSignals));
+            if (styleFrameOfClipFrame == null || styleFrameOfClipFrame.Length == 0)
+                throw new ArgumentException("The alignment holds no frames.", nameof(styleFrameOfClipFrame));
+            foreach (double f in styleFrameOfClipFrame)
+                if (double.IsNaN(f) || double.IsInfinity(f)) throw new ArgumentException("The alignment holds a frame that is not finite.", nameof(styleFrameOfClipFrame));
+            m_Binding.SetAlignment(set, styleFrameOfClipFrame);
             Rebind();
         }
 

@@ -95,6 +95,10 @@ namespace MotionStyle.Core.Features
     /// <summary>Features folded onto gait phase and averaged over the style's cycles.</summary>
     public sealed class CycleForm
     {
+        /// <summary>Phase samples per cycle that extraction stores by default (the runtime's fallback contact table
+        /// uses the same resolution).</summary>
+        public const int DefaultSamples = 64;
+
         /// <summary>Phase samples per cycle: sample k is at phase k / Samples (0 = left mid-swing).</summary>
         public int Samples => Movement.Length;
         /// <summary>Movement by phase, phase-major <c>[sample][dof]</c>.</summary>

@@ -97,7 +97,7 @@ namespace MotionStyle.Core.Playback
             double unwrapped = _hi + (raw - _last) * _cyclesPerFrame;
             double k = Math.Ceiling((unwrapped - _hi) / _lap);
             double inLap = unwrapped - k * _lap;
-            sample.FrameA = sample.FrameB = GaitPhase.FrameAtPhase(_phase, inLap);
+            sample.FrameA = sample.FrameB = LinearInterpolation.FrameOf(_phase, inLap);
             sample.PhaseCycles = unwrapped;
             if (inLap > _hi - SeamCycles) Seam(inLap, ref sample);
         }
@@ -107,7 +107,7 @@ namespace MotionStyle.Core.Playback
             double t = (inLap - (_hi - SeamCycles)) / SeamCycles;
             t = t < 0 ? 0 : t > 1 ? 1 : t;
             sample.BlendB = t * t * (3 - 2 * t);
-            sample.FrameB = GaitPhase.FrameAtPhase(_phase, inLap - _lap);
+            sample.FrameB = LinearInterpolation.FrameOf(_phase, inLap - _lap);
         }
 
         static void Check(double[] phaseCycles)

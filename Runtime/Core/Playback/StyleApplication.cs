@@ -74,7 +74,7 @@ namespace MotionStyle.Core.Playback
         /// <summary>
         /// The timeline (CoTW) path for one set of temporal ratio <paramref name="temporal"/>:
         /// <paramref name="targetFrameOfStyleFrame"/> is the target frame aligned to each of the style's frames
-        /// (<see cref="ClipAlignment.TargetFramesOfStyleFrames"/>); the target has <paramref name="targetFrames"/> frames.
+        /// (<c>ClipAlignment.TargetFramesOfStyleFrames</c>, offline, Editor-only); the target has <paramref name="targetFrames"/> frames.
         /// </summary>
         /// <exception cref="ArgumentException">Fewer than 2 target frames, an empty map, or a rate that is not positive.</exception>
         public static StyleApplication ForTimeline(double temporal, double[] targetFrameOfStyleFrame, int targetFrames, double frameRate)

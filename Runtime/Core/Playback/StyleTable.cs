@@ -47,7 +47,7 @@ namespace MotionStyle.Core.Playback
         /// <param name="looped">Whether the neutral clip loops (open timelines are then seam-blended, see <see cref="SeamBlend"/>).</param>
         /// <param name="styleFrameAtClipSample">
         /// Timeline sets only: the set's frame for each of a number of evenly spaced samples of the neutral clip's
-        /// normalised time (from <see cref="ClipAlignment"/>); null stretches the set uniformly over the clip.
+        /// normalised time (from <c>ClipAlignment</c>, baked in the editor); null stretches the set uniformly over the clip.
         /// </param>
         /// <param name="movementScale">Factor on the movement feature (1 as extracted).</param>
         /// <exception cref="ArgumentException">The mapping does not match the set, or the set holds no features.</exception>

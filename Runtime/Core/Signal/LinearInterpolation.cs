@@ -32,5 +32,27 @@ namespace MotionStyle.Core.Signal
                 throw new ArgumentException($"Result has {result.Length} samples, positions {frames.Length}.", nameof(result));
             for (int i = 0; i < frames.Length; i++) result[i] = At(signal, frames[i]);
         }
+
+        /// <summary>
+        /// The inverse of <see cref="At"/> on a non-decreasing signal: the fractional frame at which it reaches
+        /// <paramref name="value"/>, by binary search and linear interpolation; clamped to the ends. (The gait phase of
+        /// a frame and the frame of a phase are this pair.)
+        /// </summary>
+        /// <exception cref="ArgumentException">The signal is empty.</exception>
+        public static double FrameOf(ReadOnlySpan<double> nonDecreasing, double value)
+        {
+            ReadOnlySpan<double> p = nonDecreasing;
+            if (p.Length == 0) throw new ArgumentException("Cannot invert an empty signal.", nameof(nonDecreasing));
+            if (!(value > p[0])) return 0;
+            if (value >= p[p.Length - 1]) return p.Length - 1;
+            int lo = 0, hi = p.Length - 1;
+            while (hi - lo > 1)
+            {
+                int mid = (lo + hi) >> 1;
+                if (p[mid] <= value) lo = mid; else hi = mid;
+            }
+            double span = p[hi] - p[lo];
+            return span > 0 ? lo + (value - p[lo]) / span : lo;
+        }
     }
 }

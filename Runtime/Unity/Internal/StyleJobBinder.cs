@@ -146,7 +146,7 @@ namespace MotionStyle.Internal
             }
             else if (anyCyclic)
             {
-                table = ContactTable.FromGaitPhase(CycleFolding.DefaultSamples, ContactTable.DefaultStanceFraction, ContactTable.DefaultBlendCycles, out slot);
+                table = ContactTable.FromGaitPhase(CycleForm.DefaultSamples, ContactTable.DefaultStanceFraction, ContactTable.DefaultBlendCycles, out slot);
                 ContactSource = "assumed from gait phase";
             }
             else ContactSource = "none";

@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Core.Features
 {
@@ -121,25 +122,6 @@ namespace MotionStyle.Core.Features
         /// Fractional frame of <paramref name="phaseCycles"/> (cycles, unwrapped) in this clip; phases beyond the clip's
         /// range are clamped to its ends.
         /// </summary>
-        public double FrameAtPhase(double phaseCycles) => FrameAtPhase(Phase, phaseCycles);
-
-        /// <summary>
-        /// Fractional index of <paramref name="phaseCycles"/> in a non-decreasing per-frame phase, by binary search and
-        /// linear interpolation; clamped to the ends.
-        /// </summary>
-        public static double FrameAtPhase(double[] phase, double phaseCycles)
-        {
-            double[] p = phase;
-            if (phaseCycles <= p[0]) return 0;
-            if (phaseCycles >= p[p.Length - 1]) return p.Length - 1;
-            int lo = 0, hi = p.Length - 1;
-            while (hi - lo > 1)
-            {
-                int mid = (lo + hi) >> 1;
-                if (p[mid] <= phaseCycles) lo = mid; else hi = mid;
-            }
-            double span = p[hi] - p[lo];
-            return span > 0 ? lo + (phaseCycles - p[lo]) / span : lo;
-        }
+        public double FrameAtPhase(double phaseCycles) => LinearInterpolation.FrameOf(Phase, phaseCycles);
     }
 }

@@ -15,7 +15,7 @@ namespace MotionStyle.Core.Features
         /// <summary>Harmonics of the gait frequency kept by default.</summary>
         public const int DefaultHarmonics = 6;
         /// <summary>Phase samples per cycle stored in SF sets.</summary>
-        public const int DefaultSamples = 64;
+        public const int DefaultSamples = CycleForm.DefaultSamples;
         /// <summary>Tikhonov regularisation of the harmonic fit, relative to the frame count (keeps short clips stable).</summary>
         public const double Ridge = 1e-3;
 

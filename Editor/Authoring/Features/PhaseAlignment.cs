@@ -1,3 +1,4 @@
+using MotionStyle.Core.Signal;
 using System;
 
 namespace MotionStyle.Core.Features
@@ -26,7 +27,7 @@ namespace MotionStyle.Core.Features
                 if (candidate < n0) candidate += Math.Ceiling(n0 - candidate);
                 if (candidate > n1) candidate -= Math.Ceiling(candidate - n1);
                 if (candidate < n0) candidate = n0; // the neutral spans less than a cycle
-                frames[i] = GaitPhase.FrameAtPhase(neutralPhase, candidate);
+                frames[i] = LinearInterpolation.FrameOf(neutralPhase, candidate);
             }
             return frames;
         }
