@@ -200,12 +200,12 @@ namespace MotionStyle.Core.Serialization
                     int keyLine = _line, keyColumn = _pos - _lineStart + 1;
                     string name = ParseString();
                     if (members.IndexOf(name) >= 0)
-                        throw new JsonException(_source, keyLine, keyColumn, node.Path, $"duplicate key '{name}'");
+                        throw new JsonException(_source, keyLine, keyColumn, node.Path, $"duplicate key '{ErrorText.Cut(name)}'");
                     SkipWhitespace();
                     if (_pos >= _text.Length)
-                        throw Error(_pos, $"unexpected end of input: expected ':' after key '{name}'");
+                        throw Error(_pos, $"unexpected end of input: expected ':' after key '{ErrorText.Cut(name)}'");
                     if (_text[_pos] != ':')
-                        throw Error(_pos, $"expected ':' after key '{name}' but found {DescribeChar(_pos)}");
+                        throw Error(_pos, $"expected ':' after key '{ErrorText.Cut(name)}' but found {DescribeChar(_pos)}");
                     _pos++;
                     SkipWhitespace();
                     members.Append(name, ParseValue(node, name, -1, depth));
@@ -328,7 +328,7 @@ namespace MotionStyle.Core.Serialization
                 try { value = double.Parse(span, NumberStyles.Float, CultureInfo.InvariantCulture); }
                 catch (OverflowException) { value = double.PositiveInfinity; } // older runtimes throw instead of returning ±∞
                 if (double.IsInfinity(value))
-                    throw Error(start, $"number {span.ToString()} is too large for a double");
+                    throw Error(start, $"number {ErrorText.Cut(span.ToString())} is too large for a double");
                 return value;
             }
 
@@ -364,8 +364,8 @@ namespace MotionStyle.Core.Serialization
                     while (end < _text.Length && end - at < 32 && IsLetter(_text[end])) end++;
                     string word = _text.Substring(at, end - at);
                     if (word == "NaN" || word == "Infinity")
-                        return Error(at, $"'{word}' is not valid JSON: JSON has no NaN or Infinity");
-                    return Error(at, $"unexpected '{word}': expected a value (true, false and null are lowercase; strings need double quotes)");
+                        return Error(at, $"'{ErrorText.Cut(word)}' is not valid JSON: JSON has no NaN or Infinity");
+                    return Error(at, $"unexpected '{ErrorText.Cut(word)}': expected a value (true, false and null are lowercase; strings need double quotes)");
                 }
                 switch (c)
                 {

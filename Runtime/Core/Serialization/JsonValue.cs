@@ -293,7 +293,7 @@ namespace MotionStyle.Core.Serialization
                     var v = chain[i];
                     if (v._key == null) sb.Append('[').Append(v._index.ToString(CultureInfo.InvariantCulture)).Append(']');
                     else if (IsIdentifier(v._key)) sb.Append('.').Append(v._key);
-                    else { sb.Append('['); JsonWriter.AppendString(sb, v._key); sb.Append(']'); }
+                    else { sb.Append('['); JsonWriter.AppendString(sb, ErrorText.Cut(v._key)); sb.Append(']'); } // a 1 MB key must not make a 1 MB message
                 }
                 return sb.ToString();
             }

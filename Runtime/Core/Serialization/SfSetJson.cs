@@ -69,7 +69,7 @@ namespace MotionStyle.Core.Serialization
             JsonValue o = JsonReader.Parse(text, sourceName);
             if (o.Kind != JsonKind.Object) throw o.CreateError("an SF set must be a JSON object");
             string format = o.Get("format").AsString();
-            if (format != SecondaryFeatureSet.FormatName) throw o.Get("format").CreateError($"format is '{format}', expected '{SecondaryFeatureSet.FormatName}'");
+            if (format != SecondaryFeatureSet.FormatName) throw o.Get("format").CreateError($"format is '{ErrorText.Cut(format)}', expected '{SecondaryFeatureSet.FormatName}'");
             int version = o.Get("version").AsInt();
             if (version < 1 || version > SecondaryFeatureSet.CurrentVersion)
                 throw o.Get("version").CreateError($"version {version} is not supported (this build reads 1..{SecondaryFeatureSet.CurrentVersion})");
@@ -162,7 +162,7 @@ namespace MotionStyle.Core.Serialization
             var channels = new List<string[]>();
             foreach (JsonValue c in s.Get("channels").Items) channels.Add(StringArray(c));
             string mode = s.Get("rotationMode").AsString();
-            if (mode != "logMap" && mode != "euler") throw s.Get("rotationMode").CreateError($"rotationMode '{mode}' is not 'logMap' or 'euler'");
+            if (mode != "logMap" && mode != "euler") throw s.Get("rotationMode").CreateError($"rotationMode '{ErrorText.Cut(mode)}' is not 'logMap' or 'euler'");
             var d = new SkeletonDescription
             {
                 Joints = StringArray(s.Get("joints")),
