@@ -116,21 +116,23 @@ namespace MotionStyle.Core.Dofs
             for (int i = 0; i < names.Length; i++)
             {
                 string name = names[i];
+                // Names come from an SF set: messages give the name's JSON path there, and cut the name.
+                string at = $"$.dofs[{i}].name: DOF '{Serialization.ErrorText.Cut(name)}'";
                 int dot = name.LastIndexOf('.');
-                if (dot <= 0) throw new ArgumentException($"DOF name '{name}' is not 'Joint.component'.", nameof(names));
+                if (dot <= 0) throw new ArgumentException($"{at} is not 'Joint.component'.", nameof(names));
                 string jointName = name.Substring(0, dot), part = name.Substring(dot + 1);
                 int j = skeleton.IndexOf(jointName);
-                if (j < 0) throw new ArgumentException($"DOF '{name}' names joint '{jointName}', which the skeleton lacks.", nameof(names));
+                if (j < 0) throw new ArgumentException($"{at} names a joint the clip's skeleton lacks.", nameof(names));
                 if (part.Length == 2 && part[0] == 'r' && part[1] >= 'x' && part[1] <= 'z')
                 {
-                    if (skeleton.RotationChannels(j).Length != 3) throw new ArgumentException($"DOF '{name}' needs three rotation channels on '{jointName}'.", nameof(names));
+                    if (skeleton.RotationChannels(j).Length != 3) throw new ArgumentException($"{at} needs three rotation channels on its joint.", nameof(names));
                     sources[i] = new DofSource(name, DofKind.RotationVector, j, part[1] - 'x', -1);
                     continue;
                 }
                 if (part == "height")
                 {
                     int c = skeleton.PositionChannel(j, 1);
-                    if (c < 0) throw new ArgumentException($"DOF '{name}' needs a Yposition channel on '{jointName}'.", nameof(names));
+                    if (c < 0) throw new ArgumentException($"{at} needs a Yposition channel on its joint.", nameof(names));
                     sources[i] = new DofSource(name, DofKind.Position, j, 1, c); used[c] = true;
                     continue;
                 }
@@ -138,7 +140,7 @@ namespace MotionStyle.Core.Dofs
                 Joint joint = skeleton.Joints[j];
                 for (int c = 0; c < joint.Channels.Length; c++)
                     if (joint.Channels[c].ToString() == part) channel = joint.FirstChannel + c;
-                if (channel < 0) throw new ArgumentException($"DOF '{name}': joint '{jointName}' has no channel '{part}'.", nameof(names));
+                if (channel < 0) throw new ArgumentException($"{at}: its joint has no such channel in the clip.", nameof(names));
                 used[channel] = true;
                 ChannelKind kind = joint.Channels[channel - joint.FirstChannel];
                 sources[i] = kind.IsRotation()
