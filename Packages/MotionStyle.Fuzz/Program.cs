@@ -24,6 +24,7 @@ public static class Program
 
     public static int Main(string[] args)
     {
+        if (args.Length > 0 && args[0] == "--measure") return Measure(args.Skip(1));
         double seconds = Arg(args, "--seconds", 120);
         int seed = (int)Arg(args, "--seed", 15);
         int applyEvery = (int)Arg(args, "--apply-every", 20);
@@ -56,6 +57,23 @@ public static class Program
         }
         stats.Print(watch.Elapsed.TotalSeconds, seed);
         return stats.Failed ? 1 : 0;
+    }
+
+    /// <summary><c>--measure FILE...</c>: bytes each file's read allocates (beyond its text), and how it ends.</summary>
+    static int Measure(IEnumerable<string> files)
+    {
+        foreach (string file in files)
+        {
+            string text = File.ReadAllText(file);
+            bool bvh = file.EndsWith(".bvh", StringComparison.OrdinalIgnoreCase);
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            string outcome;
+            try { outcome = bvh ? "read: " + BvhReader.Parse(text, file).FrameCount + " frames" : "read: " + SfSetJson.Read(text, file).FrameCount + " frames"; }
+            catch (Exception e) { outcome = e.GetType().Name + ": " + ErrorText.OneLine(e.Message); }
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            Console.WriteLine($"{file}: {new FileInfo(file).Length} bytes, read allocated {allocated} bytes; {outcome}");
+        }
+        return 0;
     }
 
     static object? Read(ReaderStats stats, string text, string source, Func<string, object> read)
