@@ -83,6 +83,13 @@ namespace MotionStyle.Core.Serialization
             public void Run()
             {
                 SecondaryFeatureSet s = _set;
+                // Sets built in code (a Unity asset) may hold nulls where a file holds arrays: refuse them by name, never by NullReferenceException.
+                if (s.Dofs == null || Array.IndexOf(s.Dofs, null) >= 0) throw Fail("a DOF is missing", "dofs");
+                if (s.Skeleton == null) throw Fail("the skeleton is missing", "skeleton");
+                if (s.Settings == null) throw Fail("the settings are missing", "settings");
+                if (s.Similarity == null || Array.IndexOf(s.Similarity, null) >= 0) throw Fail("a similarity entry is missing", "similarity");
+                if (s.WarpPath == null) throw Fail("the warp path is missing", "warpPath");
+                if (s.NeutralSignals == null) throw Fail("the neutral signals are missing", "neutralSignals");
                 Range(s.FrameRate, MinFrameRate, MaxFrameRate, "Hz", "fps");
                 if (s.FrameCount < 2 || s.FrameCount > BvhReader.MaxFrames)
                     throw Fail($"frames is {s.FrameCount}; it must be 2..{BvhReader.MaxFrames}", "frames");
@@ -150,6 +157,7 @@ namespace MotionStyle.Core.Serialization
 
             void CheckCycle(CycleForm c)
             {
+                if (c.Movement == null) throw Fail("missing", "cycle", "movement");
                 if (c.Samples < 4) throw Fail($"a cycle form needs at least 4 phase samples, found {c.Samples}", "cycle", "movement");
                 Matrix(c.Movement, c.Samples, true, "cycle", "movement");
                 Matrix(c.Posture, c.Samples, true, "cycle", "posture");
@@ -161,6 +169,8 @@ namespace MotionStyle.Core.Serialization
             void CheckSkeleton()
             {
                 SkeletonDescription k = _set.Skeleton;
+                if (k.Joints == null || k.Parents == null || k.Channels == null || k.Offsets == null || k.Reference == null)
+                    throw Fail("joints, parents, channels, offsets and reference are all needed", "skeleton");
                 int n = k.Joints.Length;
                 // Humanoid sets hold muscles, which need no skeleton; joint rotations do.
                 if (n == 0 && Array.Exists(_set.Dofs, d => IsRotationDof(d.Name)))
@@ -184,15 +194,17 @@ namespace MotionStyle.Core.Serialization
                     if (!(Math.Abs(norm - 1) <= UnitTolerance))
                         throw Fail($"reference rotation has norm {N(norm)}; it must be a unit quaternion", "skeleton", "reference", j);
                 }
-                if (k.MotionRoot.Length > 0 && !names.Contains(k.MotionRoot))
+                if (k.MotionRoot != null && k.MotionRoot.Length > 0 && !names.Contains(k.MotionRoot))
                     throw Fail($"motion root '{ErrorText.Cut(k.MotionRoot)}' is not one of the skeleton's joints", "skeleton", "motionRoot");
             }
 
             void CheckChannels(string[] channels, int joint)
             {
+                if (channels == null) throw Fail("missing", "skeleton", "channels", joint);
                 if (channels.Length > 6) throw Fail($"{channels.Length} channels; a joint has at most 6", "skeleton", "channels", joint);
                 for (int c = 0; c < channels.Length; c++)
                 {
+                    if (channels[c] == null) throw Fail("missing", "skeleton", "channels", joint, c);
                     if (!Enum.TryParse(channels[c], false, out ChannelKind kind) || !Enum.IsDefined(typeof(ChannelKind), kind) || kind.ToString() != channels[c])
                         throw Fail($"'{ErrorText.Cut(channels[c])}' is not a BVH channel (Xposition .. Zrotation)", "skeleton", "channels", joint, c);
                     for (int p = 0; p < c; p++)
@@ -213,6 +225,7 @@ namespace MotionStyle.Core.Serialization
 
             void CheckOmegaCurves(OmegaCurves w)
             {
+                if (w.OmegaHz == null || w.J == null || w.JSeq == null || Array.IndexOf(w.J, null) >= 0) throw Fail("omegaHz, j and jSeq are all needed", "omegaCurves");
                 for (int i = 0; i < w.OmegaHz.Length; i++) Range(w.OmegaHz[i], 0, _set.FrameRate, "Hz", "omegaCurves", "omegaHz", i);
                 for (int d = 0; d < w.J.Length; d++)
                     for (int i = 0; i < w.J[d].Length; i++) Finite(w.J[d][i], "omegaCurves", "j", d, i);
@@ -223,10 +236,12 @@ namespace MotionStyle.Core.Serialization
             void Matrix(double[][] m, int rows, bool features, string key, string? subKey = null)
             {
                 object[] at = subKey == null ? new object[] { key } : new object[] { key, subKey };
+                if (m == null) throw Fail("missing", at);
                 if (m.Length != rows) throw Fail($"expected {rows} rows, found {m.Length}", at);
                 int dofs = _set.Dofs.Length;
                 for (int r = 0; r < m.Length; r++)
                 {
+                    if (m[r] == null) throw Fail("row missing", Append(at, r));
                     if (m[r].Length != dofs) throw Fail($"row {r} has {m[r].Length} values, expected {dofs} (one per DOF)", Append(at, r));
                     for (int d = 0; d < dofs; d++)
                     {
@@ -239,6 +254,7 @@ namespace MotionStyle.Core.Serialization
 
             void Row(double[] values, string key)
             {
+                if (values == null) throw Fail("missing", key);
                 if (values.Length != _set.Dofs.Length) throw Fail($"expected {_set.Dofs.Length} values (one per DOF), found {values.Length}", key);
                 for (int d = 0; d < values.Length; d++)
                     if (!(Math.Abs(values[d]) <= _dofBound[d]))
@@ -247,6 +263,7 @@ namespace MotionStyle.Core.Serialization
 
             void Vector(double[] v, int length, double bound, params object[] at)
             {
+                if (v == null) throw Fail("missing", at);
                 if (v.Length != length) throw Fail($"expected {length} numbers, found {v.Length}", at);
                 for (int i = 0; i < v.Length; i++)
                     if (!(Math.Abs(v[i]) <= bound)) throw Fail($"{N(v[i])} is outside -{N(bound)}..{N(bound)}", Append(at, i));

@@ -89,6 +89,26 @@ namespace MotionStyle.Core.Tests.Serialization
             StringAssert.StartsWith("Assets/Moods/Sad.asset: " + path, e.Message);
         }
 
+        public static IEnumerable<TestCaseData> Missing()
+        {
+            TestCaseData C(string name, string path, Action<SecondaryFeatureSet> edit) => new TestCaseData(edit, path).SetName("Missing_" + name);
+            yield return C("Dof", "$.dofs", s => s.Dofs[3] = null!);
+            yield return C("MovementRow", "$.movement[2]", s => s.Movement[2] = null!);
+            yield return C("Skeleton", "$.skeleton", s => s.Skeleton = null!);
+            yield return C("ChannelName", "$.skeleton.channels[1][0]", s => s.Skeleton.Channels[1][0] = null!);
+            yield return C("ReferenceRow", "$.skeleton.reference[0]", s => s.Skeleton.Reference[0] = null!);
+            yield return C("CycleMovement", "$.cycle.movement", s => s.Cycle!.Movement = null!);
+        }
+
+        [TestCaseSource(nameof(Missing))]
+        public void NullInASetBuiltInCode_IsNamedNotCrashed(Action<SecondaryFeatureSet> edit, string path)
+        {
+            SecondaryFeatureSet set = Sample();
+            edit(set);
+            var e = Assert.Throws<JsonException>(() => SfSetValidation.Check(set, "Assets/Moods/Sad.asset"))!;
+            Assert.AreEqual(path, e.JsonPath, e.Message);
+        }
+
         [Test]
         public void EveryDofAtWeightZero_StillLoads()
         {
