@@ -31,7 +31,7 @@ public static class Program
         string root = PackageRoot();
         string clips = Path.Combine(root, "Samples~", "NpcWalkStyling", "Clips");
         List<string> bvhSeeds = Directory.GetFiles(clips, "*.bvh").OrderBy(f => f, StringComparer.Ordinal).Select(f => Shorten(File.ReadAllText(f), 20)).ToList();
-        List<string> setSeeds = Directory.GetFiles(Path.Combine(root, "Samples~", "NpcWalkStyling", "Styles"), "*.sfset.json").OrderBy(f => f, StringComparer.Ordinal).Select(File.ReadAllText).ToList();
+        List<string> setSeeds = Directory.GetFiles(Path.Combine(root, "Samples~", "NpcWalkStyling", "Styles"), "*.sfset*").Where(f => !f.EndsWith(".meta", StringComparison.Ordinal)).OrderBy(f => f, StringComparer.Ordinal).Select(File.ReadAllText).ToList();
         // Mutating and parsing a 2 MB set takes tens of milliseconds: fuzz mostly cropped copies (60 frames, 80 neutral frames).
         List<string> smallSets = setSeeds.Select(t => Crop(t, 60, 80)).ToList();
         MotionClip target = BvhReader.ReadFile(Path.Combine(clips, "dataset-2_walk_normal_003.bvh"));

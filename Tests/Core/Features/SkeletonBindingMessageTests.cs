@@ -11,8 +11,9 @@ namespace MotionStyle.Core.Tests.Features
     /// <summary>Binding a set to a clip of another skeleton says which entry of the set differs, by JSON path, once per name.</summary>
     public class SkeletonBindingMessageTests
     {
+        // The shipped set; its extension changed from .sfset.json to .sfset, so either is taken.
         static SecondaryFeatureSet Sample() => SfSetJson.Read(
-            File.ReadAllText(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset.json")), "sample.sfset.json");
+            File.ReadAllText(Directory.GetFiles(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles"), "walk_feminine.sfset*")[0]), "sample.sfset");
 
         static MotionClip Clip() => BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
 
