@@ -50,7 +50,7 @@ namespace MotionStyle.Editor
 
         // Actions
         public static readonly GUIContent Analyze = new GUIContent("Analyze", "Extract the selected stylistic clip without saving: chosen neutral, scores, J(omega), temporal ratio, previews.");
-        public static readonly GUIContent Extract = new GUIContent("Extract", "Write one SF set asset per stylistic clip, named after it (never overwriting: ' 1', ' 2' are added). Undoable.");
+        public static readonly GUIContent Extract = new GUIContent("Extract", "Write one SF set asset per stylistic clip, named after it (never overwriting: ' 1', ' 2' are added). Updates to existing assets are undoable; new ones are removed by deleting them.");
         public static readonly GUIContent Convert = new GUIContent("Convert folder", "Convert every clip of the style folder against the neutral library, in one asset-editing batch.");
         public static readonly GUIContent Bake = new GUIContent("Bake styled clip", "Write a new AnimationClip: the neutral with the style applied.");
 

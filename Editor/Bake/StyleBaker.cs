@@ -140,7 +140,8 @@ namespace MotionStyle.Editor
         }
 
         /// <summary>
-        /// Bakes and saves the clip as "&lt;neutral&gt; (&lt;style&gt;).anim" in <paramref name="folder"/> (a unique name; undoable).
+        /// Bakes and saves the clip as "&lt;neutral&gt; (&lt;style&gt;).anim" in <paramref name="folder"/> (a unique name). Created
+        /// through the AssetDatabase only, not registered with Undo (RegisterCreatedObjectUndo is for scene objects).
         /// </summary>
         public static AnimationClip BakeToAsset(SecondaryFeatureSet set, string styleName, AnimationClip neutral, BakeSettings settings, string folder, BakeReport report)
         {
@@ -148,7 +149,6 @@ namespace MotionStyle.Editor
             string dir = StyleSetAssets.EnsureFolder(folder);
             string path = AssetNaming.BakedClipPath(dir, neutral.name, styleName, StyleSetAssets.ExistsInProject);
             AssetDatabase.CreateAsset(clip, path);
-            Undo.RegisterCreatedObjectUndo(clip, MotionStyleContent.UndoBake);
             return clip;
         }
 

@@ -40,12 +40,13 @@ namespace MotionStyle.Editor
         /// clip's time (cyclic sets play by gait phase and need none). Alignments already stored for other sets are
         /// recomputed too, so a re-bake never leaves a stale one. What could not be measured is said in <paramref name="notes"/>.
         /// </summary>
-        /// <exception cref="ArgumentException">The clip cannot be read, or the rate is out of range.</exception>
+        /// <exception cref="ArgumentException">The clip cannot be read, plays mirrored or with a cycle offset (<see cref="RejectPlaybackSettings"/>), or the rate is out of range.</exception>
         public static void Fill(StyleNeutralBinding binding, AnimationClip clip, IReadOnlyList<StyleFeatureSet> sets, double sampleRate, List<string> notes)
         {
             if (binding == null) throw new ArgumentNullException(nameof(binding));
             if (clip == null) throw new ArgumentNullException(nameof(clip));
             notes ??= new List<string>();
+            RejectPlaybackSettings(clip);
             var toAlign = new List<StyleFeatureSet>();
             if (sets != null)
                 foreach (StyleFeatureSet s in sets)
@@ -81,7 +82,8 @@ namespace MotionStyle.Editor
         /// <summary>
         /// Bakes <paramref name="clip"/> and saves the binding: <paramref name="existing"/> (an asset) is updated in place,
         /// keeping its references; otherwise a new asset "&lt;clip&gt; Binding.asset" (unique) is written in
-        /// <paramref name="folder"/>, or next to the clip when null. Undoable.
+        /// <paramref name="folder"/>, or next to the clip when null. Updating is undoable; a new asset is created through
+        /// the AssetDatabase only (RegisterCreatedObjectUndo is for scene objects: undo would leave the file on disk).
         /// </summary>
         /// <exception cref="ArgumentException">The clip cannot be read, or the folder is not under Assets/.</exception>
         public static StyleNeutralBinding BakeToAsset(AnimationClip clip, IReadOnlyList<StyleFeatureSet> sets, StyleNeutralBinding existing,
@@ -108,8 +110,25 @@ namespace MotionStyle.Editor
                 Object.DestroyImmediate(created);
                 throw;
             }
-            Undo.RegisterCreatedObjectUndo(created, UndoName);
             return created;
+        }
+
+        /// <summary>
+        /// The binding is measured from the clip's raw curves, but an <c>AnimationClipPlayable</c> plays the clip with its
+        /// import settings: Mirror swaps left and right (contacts), Cycle Offset shifts the phase. Rather than bake a
+        /// binding that disagrees with what plays, clips using either are refused, saying which and how to fix it.
+        /// </summary>
+        /// <exception cref="ArgumentException">The clip is mirrored or has a cycle offset.</exception>
+        public static void RejectPlaybackSettings(AnimationClip clip)
+        {
+            AnimationClipSettings s = AnimationUtility.GetAnimationClipSettings(clip);
+            var used = new List<string>();
+            if (s.mirror) used.Add("Mirror");
+            if (s.cycleOffset != 0f) used.Add($"Cycle Offset {s.cycleOffset:0.###}");
+            if (used.Count > 0)
+                throw new ArgumentException($"Clip '{clip.name}' plays with {string.Join(" and ", used)} (its import settings), but a neutral binding is measured " +
+                    "from the raw curves, so its phase and foot contacts would not match what plays. Turn those settings off for the neutral clip " +
+                    "(or bake from a copy without them).", nameof(clip));
         }
 
         /// <summary>The first binding asset in the project baked for <paramref name="clip"/>, or null.</summary>

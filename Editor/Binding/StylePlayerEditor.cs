@@ -14,7 +14,7 @@ namespace MotionStyle.Editor
     {
         static readonly GUIContent BakeButton = new GUIContent("Bake Neutral Binding",
             "Measure the neutral clip once (gait phase, foot contacts, CoTW alignment of the non-cyclic sets listed) into a " +
-            "Style Neutral Binding asset next to the clip, and assign it. Re-baking updates the assigned asset in place. Undoable.");
+            "Style Neutral Binding asset next to the clip, and assign it. Re-baking updates the assigned asset in place (undoable).");
 
         /// <inheritdoc/>
         public override void OnInspectorGUI()

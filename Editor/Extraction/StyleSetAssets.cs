@@ -36,7 +36,9 @@ namespace MotionStyle.Editor
         /// <summary>
         /// Writes <paramref name="set"/> at <paramref name="assetPath"/>. An existing <see cref="StyleFeatureSet"/> there is
         /// updated in place (its GUID, and every reference to it, survive); otherwise a new asset is created. With
-        /// <paramref name="registerUndo"/> the creation or change can be undone.
+        /// <paramref name="registerUndo"/> a change to an existing asset can be undone. A new asset is created through the
+        /// AssetDatabase alone (undone by deleting it): <c>Undo.RegisterCreatedObjectUndo</c> is for scene objects, and
+        /// undoing it destroys the object while its .asset file stays on disk.
         /// </summary>
         /// <exception cref="ArgumentException">The set's arrays are ragged, or another kind of asset is at the path.</exception>
         public static StyleFeatureSet Write(SecondaryFeatureSet set, string assetPath, bool registerUndo)
@@ -54,7 +56,6 @@ namespace MotionStyle.Editor
                 throw new ArgumentException($"'{assetPath}' holds a {existing.GetType().Name}, not a Style Feature Set; it is left alone.", nameof(assetPath));
             StyleFeatureSet created = StyleFeatureSet.Create(set);
             AssetDatabase.CreateAsset(created, assetPath);
-            if (registerUndo) Undo.RegisterCreatedObjectUndo(created, MotionStyleContent.UndoExtract);
             return created;
         }
     }

@@ -6,6 +6,7 @@ using MotionStyle.Core.Playback;
 using MotionStyle.Internal;
 using UnityEngine;
 using UnityEngine.Animations;
+using UnityEngine.Experimental.Animations;
 using UnityEngine.Playables;
 
 namespace MotionStyle
@@ -25,6 +26,12 @@ namespace MotionStyle
     {
         /// <summary>Largest <see cref="Intensity"/>.</summary>
         public const float MaxIntensity = 2f;
+        /// <summary>
+        /// Sorting order of the player's output, set explicitly (as Animation Rigging's RigBuilder sets 1000): after the
+        /// Animator's own controller, so the style's pose replaces it even when a controller is assigned later, and
+        /// before Animation Rigging, so rigs constrain the styled pose.
+        /// </summary>
+        public const ushort OutputSortingOrder = 900;
 
         [SerializeField, Tooltip("The neutral clip the style is added to (a walk loop for cyclic sets).")]
         AnimationClip m_NeutralClip;
@@ -55,6 +62,7 @@ namespace MotionStyle
         PlayableGraph m_Graph;
         AnimationClipPlayable m_ClipPlayable;
         AnimationScriptPlayable m_ScriptPlayable;
+        AnimationPlayableOutput m_Output;
         Animator m_Animator;
         PhaseMap m_PhaseMap;
         double m_Speed = 1;
@@ -73,7 +81,9 @@ namespace MotionStyle
             {
                 if (m_NeutralClip == value) return;
                 m_NeutralClip = value;
-                if (isActiveAndEnabled) { OnDisable(); OnEnable(); }
+                // Play mode only: Unity calls OnEnable only while playing (no [ExecuteAlways]), so an editor script
+                // setting the clip must not build a graph and persistent arrays that nothing would free.
+                if (isActiveAndEnabled && Application.isPlaying) { OnDisable(); OnEnable(); }
             }
         }
 
@@ -131,6 +141,11 @@ namespace MotionStyle
         public int UnboundDofCount => m_Binder?.UnboundDofs ?? 0;
         /// <summary>Where the foot contacts come from: "bound neutral", "reference neutral", "assumed from gait phase" or "none".</summary>
         public string ContactSource => m_Binder?.ContactSource ?? "none";
+
+        /// <summary>The graph's output while playing (tests check its source and sorting order).</summary>
+        internal AnimationPlayableOutput Output => m_Output;
+        /// <summary>Transforms bound to the Animator's stream since enabling (tests check rebinding adds none).</summary>
+        internal int StreamBindings => m_Binder?.StreamBindings ?? 0;
 
         /// <summary>Set <paramref name="index"/> of the blend.</summary>
         public StyleFeatureSet GetStyle(int index) => m_Sets[index];
@@ -257,6 +272,10 @@ namespace MotionStyle
             m_ScriptPlayable.SetInputWeight(0, 1f);
             AnimationPlayableOutput output = AnimationPlayableOutput.Create(m_Graph, "Style", m_Animator);
             output.SetSourcePlayable(m_ScriptPlayable);
+            // The job starts from the clip's pose (DefaultValues, not the previous outputs'): the style replaces the pose.
+            output.SetAnimationStreamSource(AnimationStreamSource.DefaultValues);
+            output.SetSortingOrder(OutputSortingOrder);
+            m_Output = output;
             m_LastPosition = transform.position;
             Step(0f);
             m_Graph.Play();
@@ -312,7 +331,9 @@ namespace MotionStyle
             Usable(set, false);
             m_Sets.Add(set);
             m_Fader.Resize(m_Sets.Count);
-            Rebind();
+            // A bind that throws leaves the job on its old arrays (StyleJobBinder.Build); the list must match them again.
+            try { Rebind(); }
+            catch { m_Sets.RemoveAt(m_Sets.Count - 1); m_Fader.Resize(m_Sets.Count); throw; }
             return m_Sets.Count - 1;
         }
 

@@ -56,6 +56,23 @@ namespace MotionStyle.Tests
             }
         }
 
+        [TestCase(true, 0f, "Mirror")]
+        [TestCase(false, 0.25f, "Cycle Offset 0.25")]
+        public void AClipPlayedMirroredOrOffset_IsRefused_NamingTheSetting(bool mirror, float cycleOffset, string named)
+        {
+            // The binding is measured from raw curves; an AnimationClipPlayable applies these settings when it plays.
+            AnimationClip clip = Walk("Mirrored Walk");
+            AnimationClipSettings settings = AnimationUtility.GetAnimationClipSettings(clip);
+            settings.mirror = mirror;
+            settings.cycleOffset = cycleOffset;
+            AnimationUtility.SetAnimationClipSettings(clip, settings);
+            var binding = ScriptableObject.CreateInstance<StyleNeutralBinding>();
+            m_Created.Add(binding);
+            var e = Assert.Throws<ArgumentException>(() => NeutralBindingBaker.Fill(binding, clip, null, 60, new List<string>()));
+            StringAssert.Contains("'Mirrored Walk' plays with " + named, e.Message);
+            Assert.That(binding.HasPhase, Is.False, "nothing was measured");
+        }
+
         [Test]
         public void AClipWithoutFootGoals_BakesNoPhaseNorContacts_AndSaysSo()
         {

@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Authoring;
 using MotionStyle.Core.Playback;
 using UnityEngine;
 using UnityEngine.Animations;
@@ -37,13 +38,19 @@ namespace MotionStyle.Internal
             return result;
         }
 
-        static RigChannels Human(List<string[]> names)
+        // Sets name muscles as HumanTrait.MuscleName does ("Left Index 1 Stretched"); MuscleHandle.name is native and
+        // may give the clip-attribute form of finger muscles ("LeftHand.Index.1 Stretched"). Both are keyed by the
+        // muscle name, through the one mapping there is (HumanoidCurveNames), so either form binds.
+        internal static RigChannels Human(List<string[]> names)
         {
             var handles = new MuscleHandle[MuscleHandle.muscleHandleCount];
             MuscleHandle.GetMuscleHandles(handles);
             var byName = new Dictionary<string, MuscleHandle>(handles.Length, StringComparer.Ordinal);
             foreach (MuscleHandle h in handles)
-                if (!byName.ContainsKey(h.name)) byName.Add(h.name, h);
+            {
+                string muscle = HumanoidCurveNames.MuscleNameOf(h.name);
+                if (!byName.ContainsKey(muscle)) byName.Add(muscle, h);
+            }
             var result = new RigChannels { Names = DofNames.Union(names, byName.ContainsKey) };
             result.Muscles = new MuscleHandle[result.Names.Length];
             for (int c = 0; c < result.Names.Length; c++) result.Muscles[c] = byName[result.Names[c]];

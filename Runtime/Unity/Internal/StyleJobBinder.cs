@@ -25,6 +25,9 @@ namespace MotionStyle.Internal
         NativeArray<int> m_BoneChannels;
         NativeArray<Quaternion> m_BoneReferences;
         NativeArray<FootLockState> m_Feet;
+        // One BindStreamTransform per transform per enable: the Animator keeps every stream binding until it is
+        // rebound, so binding again on each rebuild would pile them up.
+        readonly Dictionary<Transform, TransformStreamHandle> m_StreamHandles = new Dictionary<Transform, TransformStreamHandle>();
 
         /// <summary>The job data (scalars are updated by the player each frame).</summary>
         public StyleJob Job;
@@ -38,15 +41,37 @@ namespace MotionStyle.Internal
         public int Channels => Job.Channels;
         /// <summary>Where the foot contacts came from, for the inspector and warnings.</summary>
         public string ContactSource { get; private set; } = "none";
+        /// <summary>Transforms bound to the Animator's stream since this binder was created (each once).</summary>
+        public int StreamBindings => m_StreamHandles.Count;
 
         /// <summary>
         /// (Re)builds every array for <paramref name="sets"/> on <paramref name="animator"/>. The feet's lock state
-        /// survives a rebuild, so switching the list mid-stance does not unplant a foot.
+        /// survives a rebuild, so switching the list mid-stance does not unplant a foot. Allocate new, swap, dispose
+        /// old: if anything throws, the previous arrays (which the playable's job data still holds) are kept, alive.
         /// </summary>
         public void Build(Animator animator, IReadOnlyList<StyleFeatureSet> sets, SerializedBinding binding, bool looped,
             LegBones left, LegBones right, string clipName)
         {
-            DisposeBinding();
+            StyleJob previous = Job;
+            (double[] temporal, int unbound, string source) kept = (Temporal, UnboundDofs, ContactSource);
+            DetachBinding();
+            try
+            {
+                BuildArrays(animator, sets, binding, looped, left, right, clipName);
+            }
+            catch
+            {
+                DisposeBinding();
+                AttachBinding(previous);
+                (Temporal, UnboundDofs, ContactSource) = kept;
+                throw;
+            }
+            DisposeArraysOf(previous);
+        }
+
+        void BuildArrays(Animator animator, IReadOnlyList<StyleFeatureSet> sets, SerializedBinding binding, bool looped,
+            LegBones left, LegBones right, string clipName)
+        {
             bool humanoid = animator.isHuman;
             RigChannels rig = RigChannels.Build(animator, sets, humanoid);
             UnboundDofs = rig.UnboundDofs;
@@ -92,7 +117,7 @@ namespace MotionStyle.Internal
             m_Offsets = Persistent(new float[channels]);
             m_Muscles = Persistent(rig.Muscles);
             var boneHandles = new TransformStreamHandle[rig.Bones.Length];
-            for (int b = 0; b < boneHandles.Length; b++) boneHandles[b] = animator.BindStreamTransform(rig.Bones[b]);
+            for (int b = 0; b < boneHandles.Length; b++) boneHandles[b] = BindOnce(animator, rig.Bones[b]);
             m_Bones = Persistent(boneHandles);
             m_BoneChannels = Persistent(rig.BoneChannels);
             m_BoneReferences = Persistent(rig.BoneReferences);
@@ -156,13 +181,20 @@ namespace MotionStyle.Internal
             for (int leg = 0; leg < 2; leg++)
             {
                 int at = leg * StyleJob.JointsPerLeg;
-                handles[at] = animator.BindStreamTransform(legs[leg].Upper);
-                handles[at + 1] = animator.BindStreamTransform(legs[leg].Lower);
-                handles[at + 2] = animator.BindStreamTransform(legs[leg].Foot);
-                handles[at + 3] = animator.BindStreamTransform(legs[leg].Toes);
+                handles[at] = BindOnce(animator, legs[leg].Upper);
+                handles[at + 1] = BindOnce(animator, legs[leg].Lower);
+                handles[at + 2] = BindOnce(animator, legs[leg].Foot);
+                handles[at + 3] = BindOnce(animator, legs[leg].Toes);
             }
             m_Legs = Persistent(handles);
             return true;
+        }
+
+        TransformStreamHandle BindOnce(Animator animator, Transform transform)
+        {
+            if (!m_StreamHandles.TryGetValue(transform, out TransformStreamHandle handle))
+                m_StreamHandles.Add(transform, handle = animator.BindStreamTransform(transform));
+            return handle;
         }
 
         static NativeArray<T> Persistent<T>(T[] items) where T : struct
@@ -177,7 +209,33 @@ namespace MotionStyle.Internal
         {
             DisposeBinding();
             if (m_Feet.IsCreated) m_Feet.Dispose();
+            m_StreamHandles.Clear();
             Job = default;
+        }
+
+        // The swap of Build: the current arrays live on in `previous` (the job data) while new ones are made. The
+        // feet's state is not swapped: it carries over.
+        void DetachBinding() => AttachBinding(new StyleJob { Feet = m_Feet });
+
+        void AttachBinding(StyleJob job)
+        {
+            m_Slots = job.Slots; m_Tables = job.Tables; m_Weights = job.Weights; m_Offsets = job.Offsets; m_Contacts = job.Contacts;
+            m_Muscles = job.Muscles; m_Bones = job.Bones; m_Legs = job.Legs; m_BoneChannels = job.BoneChannels; m_BoneReferences = job.BoneReferences;
+            Job = job;
+        }
+
+        static void DisposeArraysOf(StyleJob job)
+        {
+            if (job.Slots.IsCreated) job.Slots.Dispose();
+            if (job.Tables.IsCreated) job.Tables.Dispose();
+            if (job.Weights.IsCreated) job.Weights.Dispose();
+            if (job.Offsets.IsCreated) job.Offsets.Dispose();
+            if (job.Contacts.IsCreated) job.Contacts.Dispose();
+            if (job.Muscles.IsCreated) job.Muscles.Dispose();
+            if (job.Bones.IsCreated) job.Bones.Dispose();
+            if (job.Legs.IsCreated) job.Legs.Dispose();
+            if (job.BoneChannels.IsCreated) job.BoneChannels.Dispose();
+            if (job.BoneReferences.IsCreated) job.BoneReferences.Dispose();
         }
 
         void DisposeBinding()

@@ -39,5 +39,6 @@ namespace UnityEditor
         public bool keepOriginalPositionXZ;
         public bool heightFromFeet;
         public bool mirror;
+        public float cycleOffset;
     }
 }

@@ -76,3 +76,20 @@ namespace UnityEngine.Animations
         public PlayableOutputHandle GetHandle() => throw null;
     }
 }
+
+namespace UnityEngine.Experimental.Animations
+{
+    public enum AnimationStreamSource
+    {
+        DefaultValues,
+        PreviousInputs,
+    }
+
+    public static partial class AnimationPlayableOutputExtensions
+    {
+        public static AnimationStreamSource GetAnimationStreamSource(this UnityEngine.Animations.AnimationPlayableOutput output) => throw null;
+        public static void SetAnimationStreamSource(this UnityEngine.Animations.AnimationPlayableOutput output, AnimationStreamSource streamSource) => throw null;
+        public static ushort GetSortingOrder(this UnityEngine.Animations.AnimationPlayableOutput output) => throw null;
+        public static void SetSortingOrder(this UnityEngine.Animations.AnimationPlayableOutput output, ushort sortingOrder) => throw null;
+    }
+}
