@@ -7,6 +7,10 @@ assemblies. UnityEngine/UnityEditor come from the compile-only stand-in (Package
 Packages/UnityTestFrameworkStandIn, NUnit and MathNet.Numerics from the NuGet cache (versions from
 Directory.Packages.props).
 
+Assemblies that also go into players (no `includePlatforms: ["Editor"]`) are compiled a second time as a player build
+compiles them: without UNITY_EDITOR, against the stand-in's Runtime half only, so editor API outside `#if UNITY_EDITOR`
+fails here as it would fail a player build.
+
 Sources are discovered from the asmdef folders on every run, so new files are covered without editing this script.
 The solution build cannot catch these problems: its csproj files set Nullable and compile Tests/Runtime and Tests/Editor
 as one assembly.
@@ -20,8 +24,10 @@ import glob, json, os, re, shutil, subprocess, sys
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 OUT = os.path.join(ROOT, ".artifacts", "unity-compile")
 ASMDEF_TOPS = ["Runtime", "Editor", "Tests"]
-# Every Unity version the package supports defines these when compiling in the Editor.
+# Every Unity version the package supports defines these when compiling in the Editor; a player build drops UNITY_EDITOR.
 EDITOR_DEFINES = ["UNITY_EDITOR", "UNITY_2021_3_OR_NEWER", "UNITY_5_3_OR_NEWER"]
+PLAYER_DEFINES = ["UNITY_2021_3_OR_NEWER", "UNITY_5_3_OR_NEWER"]
+STANDIN_NOWARN = ("0067", "0649", "0169", "0414", "1591", "0626", "0824")  # as UnityStandIn.csproj: declarations only
 TEST_FRAMEWORK = {"UnityEngine.TestRunner", "UnityEditor.TestRunner"}
 
 
@@ -56,9 +62,13 @@ def framework_refs():
 
 
 def csc_path():
-    sdk = subprocess.run(["dotnet", "--list-sdks"], capture_output=True, text=True, check=True).stdout.split("\n")[-2]
-    version, base = sdk.split(" ", 1)
-    return os.path.join(base.strip("[]"), version, "Roslyn", "bincore", "csc.dll")
+    """The C# compiler of the SDK `dotnet` selects here (global.json honoured)."""
+    version = subprocess.run(["dotnet", "--version"], capture_output=True, text=True, check=True).stdout.strip()
+    for line in subprocess.run(["dotnet", "--list-sdks"], capture_output=True, text=True, check=True).stdout.splitlines():
+        v, base = line.split(" ", 1)
+        if v == version:
+            return os.path.join(base.strip("[]"), version, "Roslyn", "bincore", "csc.dll")
+    sys.exit(f"compile-as-unity: SDK {version} not found in dotnet --list-sdks")
 
 
 def sources_under(folder, other_asmdef_dirs):
@@ -88,11 +98,13 @@ def discover():
     return found
 
 
-def compile_assembly(csc, name, sources, refs, defines, nowarn=(), warnings_as_errors=False):
+def compile_assembly(csc, name, sources, refs, defines, nowarn=(), warnings_as_errors=False, folder=""):
     """Runs csc once; returns (ok, diagnostic lines, output path)."""
-    os.makedirs(OUT, exist_ok=True)
-    out = os.path.join(OUT, name + ".dll")
-    rsp = os.path.join(OUT, name + ".rsp")
+    out_dir = os.path.join(OUT, folder)
+    os.makedirs(out_dir, exist_ok=True)
+    out = os.path.join(out_dir, name + ".dll")
+    rsp = os.path.join(out_dir, name + ".rsp")
+    # 1701/1702 are assembly-unification notes (NUnit's netstandard2.0 facades), off by default in the .NET SDK too.
     args = ["-nologo", "-nostdlib+", "-target:library", "-langversion:9", "-deterministic", "-optimize-",
             "-warn:4", "-nullable:disable", "-nowarn:1701,1702", "-out:" + out]
     if defines:
@@ -117,11 +129,13 @@ def main():
     base = framework_refs()
     known = {"nunit.framework.dll": nuget_dll("NUnit", "nunit.framework.dll"),
              "MathNet.Numerics.dll": nuget_dll("MathNet.Numerics", "MathNet.Numerics.dll")}
-    failed, results, built = 0, [], {}
+    failed, results, built, built_player = 0, [], {}, {}
 
-    def run(name, sources, refs, defines):
+    def run(name, sources, refs, defines, player=False):
         nonlocal failed
-        ok, lines, out = compile_assembly(csc, name, sources, base + refs, defines, warnings_as_errors=not report)
+        ok, lines, out = compile_assembly(csc, name, sources, base + refs, defines, warnings_as_errors=not report,
+                                          folder="player" if player else "")
+        name = name + " (player)" if player else name
         warnings = sorted({l for l in lines if re.search(r"\bwarning CS\d+", l)})
         errors = sorted({l for l in lines if re.search(r"\berror CS\d+", l)})
         if not ok:
@@ -129,17 +143,19 @@ def main():
         results.append((name, len(sources), len(warnings), len(errors), ok))
         for l in (errors + warnings) if report else (errors + warnings)[:40]:
             print("  " + l)
-        built[name] = out
+        (built_player if player else built)[name.replace(" (player)", "")] = out
         return ok
 
     # The stand-ins first: the same sources and suppressions as their csproj files (they only declare signatures).
     standin_dir = os.path.join(ROOT, "Packages", "UnityStandIn")
     standin_src = sources_under(os.path.join(standin_dir, "Runtime"), set()) + sources_under(os.path.join(standin_dir, "Editor"), set())
-    ok1, lines, engine = compile_assembly(csc, "UnityEngine", standin_src, base, ["UNITY_EDITOR"], ("0067", "0649", "0169", "0414", "1591", "0626", "0824"))
+    ok1, lines, engine = compile_assembly(csc, "UnityEngine", standin_src, base, ["UNITY_EDITOR"], STANDIN_NOWARN)
+    ok0, lines0, engine_player = compile_assembly(csc, "UnityEngine", sources_under(os.path.join(standin_dir, "Runtime"), set()),
+                                                  base, [], STANDIN_NOWARN, folder="player")
     tf_src = sources_under(os.path.join(ROOT, "Packages", "UnityTestFrameworkStandIn"), set())
     ok2, lines2, runner = compile_assembly(csc, "UnityEngine.TestRunner", tf_src, base + [engine, known["nunit.framework.dll"]], [], ("1591",))
-    if not (ok1 and ok2):
-        print("\n".join(lines + lines2))
+    if not (ok0 and ok1 and ok2):
+        print("\n".join(lines0 + lines + lines2))
         print("compile-as-unity: the stand-ins do not compile")
         return 1
 
@@ -161,16 +177,21 @@ def main():
             if r in assemblies: refs.append(built[r])
             elif r in TEST_FRAMEWORK: refs.append(runner)
             else: problems.append(f"{a['asmdef']}: reference {r} is neither a package asmdef nor the Test Framework")
-        if not d.get("noEngineReferences", False): refs.append(engine)
         precompiled = d.get("precompiledReferences", []) if d.get("overrideReferences", False) else ["MathNet.Numerics.dll"]
         for p in precompiled:
             if p in known: refs.append(known[p])
             else: problems.append(f"{a['asmdef']}: unknown precompiled reference {p}")
         if problems:
             print("\n".join(problems)); failed += 1; continue
-        defines = EDITOR_DEFINES + [c for c in d.get("defineConstraints", []) if c == "UNITY_INCLUDE_TESTS"]
+        tests = [c for c in d.get("defineConstraints", []) if c == "UNITY_INCLUDE_TESTS"]
+        engine_refs = [] if d.get("noEngineReferences", False) else [engine]
         print(f"{name} ({a['asmdef']})")
-        run(name, a["sources"], refs, defines)
+        run(name, a["sources"], refs + engine_refs, EDITOR_DEFINES + tests)
+        # Engine-free assemblies cannot reach UnityEditor: for them a player pass would only repeat the compile.
+        if d.get("includePlatforms") != ["Editor"] and not d.get("noEngineReferences", False):
+            # The player builds of referenced package assemblies (engine-free ones have only their one build).
+            player_refs = [built_player.get(os.path.basename(r)[:-4], r) for r in refs]
+            run(name, a["sources"], player_refs + [engine_player], PLAYER_DEFINES + tests, player=True)
 
     # Samples~: imported under Assets/Samples/, so compiled into the predefined assemblies, which reference every
     # auto-referenced asmdef (editor-only ones from Assembly-CSharp-Editor only) and auto-referenced plugins (MathNet).
@@ -184,6 +205,8 @@ def main():
         common = [engine, known["MathNet.Numerics.dll"]]
         print("Assembly-CSharp (Samples~)")
         run("Assembly-CSharp", runtime, [built[n] for n in auto if n not in editor_only] + common, EDITOR_DEFINES)
+        run("Assembly-CSharp", runtime, [built_player.get(n, built[n]) for n in auto if n not in editor_only] + [engine_player, known["MathNet.Numerics.dll"]],
+            PLAYER_DEFINES, player=True)
         print("Assembly-CSharp-Editor (Samples~)")
         run("Assembly-CSharp-Editor", editor, [built[n] for n in auto] + [built["Assembly-CSharp"]] + common, EDITOR_DEFINES)
 
