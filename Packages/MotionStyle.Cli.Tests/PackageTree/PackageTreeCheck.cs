@@ -18,8 +18,6 @@ public static class PackageTreeCheck
     static readonly string[] TopFiles = { "package.json", "README.md", "CHANGELOG.md", "LICENSE.md" };
     static readonly string[] TopFolders = { "Runtime", "Editor", "Tests", "Packages" };
     const string DotNetBuildOnlyAsmdef = "Packages/MotionStyle.DotNetBuildOnly.asmdef";
-    // [ScriptedImporter(version, "ext")] or [ScriptedImporter(version, new[] { "a", "b" })]: the extension strings.
-    static readonly Regex ImporterAttribute = new(@"\[ScriptedImporter\(\s*\d+\s*,\s*(?:new\s*(?:string)?\s*\[\]\s*\{(?<list>[^}]*)\}|(?<one>""[^""]*""))", RegexOptions.Compiled);
     static readonly Regex GuidLine = new(@"^guid: ([0-9a-f]{32})\s*$", RegexOptions.Multiline);
 
     /// <summary>Every problem found under <paramref name="root"/>; empty when the tree is sound.</summary>
@@ -52,8 +50,7 @@ public static class PackageTreeCheck
             else guids[m.Groups[1].Value] = rel;
         }
 
-        CheckImporterExtensions(root, problems);
-        CheckEditorOnlyCalls(root, problems);
+        UnitySourceRules.Check(root, problems);
         CheckAsmdefs(root, problems);
         CheckPackageJson(root, problems);
         return problems;
@@ -118,52 +115,6 @@ public static class PackageTreeCheck
             if (asmdef != null) return asmdef;
         }
         return null;
-    }
-
-    /// <summary>
-    /// Before Unity 6000.3 a scripted importer is matched on a file's last extension only, so an extension with a
-    /// period ("sfset.json") is never picked there; a leading period is not allowed at all (ScriptedImporterAttribute docs).
-    /// </summary>
-    static void CheckImporterExtensions(string root, List<string> problems)
-    {
-        string editor = Path.Combine(root, "Editor");
-        if (!Directory.Exists(editor)) return;
-        foreach (string file in Directory.EnumerateFiles(editor, "*.cs", SearchOption.AllDirectories).OrderBy(f => f, StringComparer.Ordinal))
-            foreach (Match m in ImporterAttribute.Matches(File.ReadAllText(file)))
-            {
-                string list = m.Groups["list"].Success ? m.Groups["list"].Value : m.Groups["one"].Value;
-                foreach (Match ext in Regex.Matches(list, "\"([^\"]*)\""))
-                    if (ext.Groups[1].Value.Contains('.'))
-                        problems.Add($"{Path.GetRelativePath(root, file).Replace('\\', '/')}: importer extension \"{ext.Groups[1].Value}\" has a period; Unity before 6000.3 never picks it");
-            }
-    }
-
-    /// <summary>
-    /// Code that also runs in players (Runtime/Unity, Tests/Runtime) calls <c>AnimationClip.SetCurve</c> only under
-    /// <c>#if UNITY_EDITOR</c>: "SetCurve will only work at runtime for legacy animation clips; for non-legacy
-    /// AnimationClips it is an editor-only function" (Scripting API).
-    /// </summary>
-    static void CheckEditorOnlyCalls(string root, List<string> problems)
-    {
-        foreach (string top in new[] { "Runtime/Unity", "Tests/Runtime" })
-        {
-            string dir = Path.Combine(root, top);
-            if (!Directory.Exists(dir)) continue;
-            foreach (string file in Directory.EnumerateFiles(dir, "*.cs", SearchOption.AllDirectories).OrderBy(f => f, StringComparer.Ordinal))
-            {
-                var editorOnly = new Stack<bool>();
-                string[] lines = File.ReadAllLines(file);
-                for (int i = 0; i < lines.Length; i++)
-                {
-                    string line = lines[i].Trim();
-                    if (line.StartsWith("#if", StringComparison.Ordinal)) editorOnly.Push(line.Contains("UNITY_EDITOR") && !line.Contains("!UNITY_EDITOR"));
-                    else if (line.StartsWith("#else", StringComparison.Ordinal) || line.StartsWith("#elif", StringComparison.Ordinal)) { if (editorOnly.Count > 0) { editorOnly.Pop(); editorOnly.Push(false); } }
-                    else if (line.StartsWith("#endif", StringComparison.Ordinal)) { if (editorOnly.Count > 0) editorOnly.Pop(); }
-                    else if (line.Contains(".SetCurve(") && !line.StartsWith("//", StringComparison.Ordinal) && !line.StartsWith("///", StringComparison.Ordinal) && !editorOnly.Contains(true))
-                        problems.Add($"{Path.GetRelativePath(root, file).Replace('\\', '/')}:{i + 1}: AnimationClip.SetCurve outside #if UNITY_EDITOR (editor-only for non-legacy clips; players fail)");
-                }
-            }
-        }
     }
 
     static void CheckAsmdefs(string root, List<string> problems)

@@ -111,6 +111,22 @@ public class PackageTreeTests
         finally { Directory.Delete(copy, true); }
     }
 
+    [Test]
+    public void UndoRegisteringACreatedAsset_IsCaught()
+    {
+        string copy = CopyTree();
+        try
+        {
+            string baker = Path.Combine(copy, "Editor", "Bake", "StyleBaker.cs");
+            string text = File.ReadAllText(baker);
+            Assert.That(text, Does.Contain("AssetDatabase.CreateAsset(clip, path);"));
+            File.WriteAllText(baker, text.Replace("AssetDatabase.CreateAsset(clip, path);", "AssetDatabase.CreateAsset(clip, path);\n            Undo.RegisterCreatedObjectUndo(clip, \"Bake\");"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Is.EqualTo(new[] { "Editor/Bake/StyleBaker.cs: Undo.RegisterCreatedObjectUndo beside AssetDatabase.CreateAsset (an undo would leave the asset file on disk)" }));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
     static string CopyTree()
     {
         string dest = Path.Combine(Path.GetTempPath(), "motionstyle-tree-" + Guid.NewGuid().ToString("N"));
