@@ -22,7 +22,8 @@ Exit status 0 when every assembly compiles with no warning; the last line is `co
 import glob, json, os, re, shutil, subprocess, sys
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-OUT = os.path.join(ROOT, ".artifacts", "unity-compile")
+# One folder per run (removed at the end), so two runs in one checkout never delete each other's assemblies.
+OUT = os.path.join(ROOT, ".artifacts", "unity-compile", f"run-{os.getpid()}")
 ASMDEF_TOPS = ["Runtime", "Editor", "Tests"]
 # Every Unity version the package supports defines these when compiling in the Editor; a player build drops UNITY_EDITOR.
 EDITOR_DEFINES = ["UNITY_EDITOR", "UNITY_2021_3_OR_NEWER", "UNITY_5_3_OR_NEWER"]
@@ -123,9 +124,14 @@ def compile_assembly(csc, name, sources, refs, defines, nowarn=(), warnings_as_e
 
 def main():
     report = "--report" in sys.argv
+    try:
+        return compile_all(report)
+    finally:
+        shutil.rmtree(OUT, ignore_errors=True)
+
+
+def compile_all(report):
     csc = csc_path()
-    if os.path.isdir(OUT):
-        shutil.rmtree(OUT)
     base = framework_refs()
     known = {"nunit.framework.dll": nuget_dll("NUnit", "nunit.framework.dll"),
              "MathNet.Numerics.dll": nuget_dll("MathNet.Numerics", "MathNet.Numerics.dll")}

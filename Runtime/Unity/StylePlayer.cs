@@ -26,12 +26,7 @@ namespace MotionStyle
     {
         /// <summary>Largest <see cref="Intensity"/>.</summary>
         public const float MaxIntensity = 2f;
-        /// <summary>
-        /// Sorting order of the player's output, set explicitly (as Animation Rigging's RigBuilder sets 1000): after the
-        /// Animator's own controller, so the style's pose replaces it even when a controller is assigned later, and
-        /// before Animation Rigging, so rigs constrain the styled pose.
-        /// </summary>
-        public const ushort OutputSortingOrder = 900;
+        internal const ushort OutputSortingOrder = 900; // explicit, as Animation Rigging's 1000: after a controller (the style replaces its pose), before rigs
 
         [SerializeField, Tooltip("The neutral clip the style is added to (a walk loop for cyclic sets).")]
         AnimationClip m_NeutralClip;
@@ -62,7 +57,6 @@ namespace MotionStyle
         PlayableGraph m_Graph;
         AnimationClipPlayable m_ClipPlayable;
         AnimationScriptPlayable m_ScriptPlayable;
-        AnimationPlayableOutput m_Output;
         Animator m_Animator;
         PhaseMap m_PhaseMap;
         double m_Speed = 1;
@@ -81,9 +75,7 @@ namespace MotionStyle
             {
                 if (m_NeutralClip == value) return;
                 m_NeutralClip = value;
-                // Play mode only: Unity calls OnEnable only while playing (no [ExecuteAlways]), so an editor script
-                // setting the clip must not build a graph and persistent arrays that nothing would free.
-                if (isActiveAndEnabled && Application.isPlaying) { OnDisable(); OnEnable(); }
+                if (isActiveAndEnabled && Application.isPlaying) { OnDisable(); OnEnable(); } // no graph outside Play mode
             }
         }
 
@@ -142,11 +134,7 @@ namespace MotionStyle
         /// <summary>Where the foot contacts come from: "bound neutral", "reference neutral", "assumed from gait phase" or "none".</summary>
         public string ContactSource => m_Binder?.ContactSource ?? "none";
 
-        /// <summary>The graph's output while playing (tests check its source and sorting order).</summary>
-        internal AnimationPlayableOutput Output => m_Output;
-        /// <summary>Transforms bound to the Animator's stream since enabling (tests check rebinding adds none).</summary>
-        internal int StreamBindings => m_Binder?.StreamBindings ?? 0;
-
+        internal AnimationPlayableOutput Output { get; private set; } // the graph's output (tests check source and order)
         /// <summary>Set <paramref name="index"/> of the blend.</summary>
         public StyleFeatureSet GetStyle(int index) => m_Sets[index];
 
@@ -270,12 +258,10 @@ namespace MotionStyle
             m_ScriptPlayable = AnimationScriptPlayable.Create(m_Graph, m_Binder.Job, 1);
             m_Graph.Connect(m_ClipPlayable, 0, m_ScriptPlayable, 0);
             m_ScriptPlayable.SetInputWeight(0, 1f);
-            AnimationPlayableOutput output = AnimationPlayableOutput.Create(m_Graph, "Style", m_Animator);
+            AnimationPlayableOutput output = Output = AnimationPlayableOutput.Create(m_Graph, "Style", m_Animator);
             output.SetSourcePlayable(m_ScriptPlayable);
-            // The job starts from the clip's pose (DefaultValues, not the previous outputs'): the style replaces the pose.
             output.SetAnimationStreamSource(AnimationStreamSource.DefaultValues);
             output.SetSortingOrder(OutputSortingOrder);
-            m_Output = output;
             m_LastPosition = transform.position;
             Step(0f);
             m_Graph.Play();
@@ -331,8 +317,7 @@ namespace MotionStyle
             Usable(set, false);
             m_Sets.Add(set);
             m_Fader.Resize(m_Sets.Count);
-            // A bind that throws leaves the job on its old arrays (StyleJobBinder.Build); the list must match them again.
-            try { Rebind(); }
+            try { Rebind(); } // a bind that throws keeps the job on its old arrays: the list must match them again
             catch { m_Sets.RemoveAt(m_Sets.Count - 1); m_Fader.Resize(m_Sets.Count); throw; }
             return m_Sets.Count - 1;
         }

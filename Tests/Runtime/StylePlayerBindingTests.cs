@@ -1,5 +1,4 @@
 using System;
-using MotionStyle.Core.Kinematics;
 using MotionStyle.Internal;
 using NUnit.Framework;
 using UnityEngine;
@@ -39,18 +38,29 @@ namespace MotionStyle.Tests
         }
 
         [Test]
-        public void Rebinding_BindsEachTransformToTheStreamOnce()
+        public void Rebuilding_BindsEachTransformToTheStreamOnce()
         {
             m_Rig = new StylePlayerTestRig(1f);
             m_Rig.Enable();
-            Assert.AreEqual(RigTransforms, m_Rig.Player.StreamBindings);
-            // Each of these rebuilds the job's data.
-            m_Rig.Player.SetLeg(LegRig.LeftIndex, m_Rig.Left[0], m_Rig.Left[1], m_Rig.Left[2], m_Rig.Left[3]);
-            m_Rig.Player.SetWeight(m_Rig.Lean, 0.5f, 0f);
-            m_Rig.Player.ClearBinding();
-            m_Rig.Player.BindNeutralPhase(new double[] { 0, StylePlayerTestRig.ClipSeconds });
-            Assert.AreEqual(RigTransforms, m_Rig.Player.StreamBindings);
-            Assert.AreEqual(2, m_Rig.Player.StyleCount);
+            Animator animator = m_Rig.Root.GetComponent<Animator>();
+            var left = new LegBones();
+            left.Set(m_Rig.Left[0], m_Rig.Left[1], m_Rig.Left[2], m_Rig.Left[3]);
+            var right = new LegBones();
+            right.Set(m_Rig.Right[0], m_Rig.Right[1], m_Rig.Right[2], m_Rig.Right[3]);
+            var binder = new StyleJobBinder();
+            try
+            {
+                // What the player does on each change of sets, legs or binding.
+                for (int build = 0; build < 4; build++)
+                {
+                    StyleFeatureSet[] sets = build % 2 == 0 ? new[] { m_Rig.Sway } : new[] { m_Rig.Sway, m_Rig.Lean };
+                    binder.Build(animator, sets, new SerializedBinding(), true, left, right, m_Rig.Clip.name);
+                    Assert.AreEqual(RigTransforms, binder.StreamBindings, $"build {build}");
+                }
+                Assert.That(binder.Job.FootIk, Is.True, "the legs were bound");
+            }
+            finally { binder.Dispose(); }
+            Assert.AreEqual(0, binder.StreamBindings, "a new enable binds afresh");
         }
 
         [Test]
