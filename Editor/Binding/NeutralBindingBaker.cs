@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using System.Globalization;
 using System.IO;
 using MotionStyle.Core.Authoring;
 using MotionStyle.Core.Features;
@@ -124,7 +125,7 @@ namespace MotionStyle.Editor
             AnimationClipSettings s = AnimationUtility.GetAnimationClipSettings(clip);
             var used = new List<string>();
             if (s.mirror) used.Add("Mirror");
-            if (s.cycleOffset != 0f) used.Add($"Cycle Offset {s.cycleOffset:0.###}");
+            if (s.cycleOffset != 0f) used.Add("Cycle Offset " + s.cycleOffset.ToString("0.###", CultureInfo.InvariantCulture));
             if (used.Count > 0)
                 throw new ArgumentException($"Clip '{clip.name}' plays with {string.Join(" and ", used)} (its import settings), but a neutral binding is measured " +
                     "from the raw curves, so its phase and foot contacts would not match what plays. Turn those settings off for the neutral clip " +
