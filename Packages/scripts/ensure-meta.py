@@ -54,7 +54,10 @@ def main():
         assets.append(top)
         for dirpath, dirnames, filenames in os.walk(base):
             rel_dir = os.path.relpath(dirpath, ROOT)
-            dirnames[:] = sorted(d for d in dirnames if visible(d) and wanted(os.path.join(rel_dir, d), True))
+            for d in dirnames:
+                if d in ("bin", "obj"):  # build output belongs in .artifacts/; the tree test fails on it, so no meta
+                    print(f"ensure-meta: warning: build output folder {os.path.join(rel_dir, d)} where Unity looks; delete it")
+            dirnames[:] = sorted(d for d in dirnames if visible(d) and d not in ("bin", "obj") and wanted(os.path.join(rel_dir, d), True))
             for n in dirnames + sorted(f for f in filenames if wanted(os.path.join(rel_dir, f), False)):
                 if visible(n):
                     assets.append(os.path.join(rel_dir, n))
