@@ -18,7 +18,7 @@ namespace MotionStyle.Authoring
         public const string StyleSetJsonExtension = ".sfset.json";
 
         /// <summary>The SF set file the CLI writes and Unity imports (JSON text); <see cref="StyleSetJsonExtension"/> files are still read.</summary>
-        public const string StyleSetFileExtension = ".sfset";
+        public const string StyleSetFileExtension = MotionStyle.Core.Serialization.SfSetJson.FileExtension;
         /// <summary>Extension of animation clips.</summary>
         public const string ClipExtension = ".anim";
         /// <summary>Highest suffix tried before giving up.</summary>

@@ -1,4 +1,5 @@
 using System;
+using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Authoring
 {
@@ -17,53 +18,17 @@ namespace MotionStyle.Authoring
         /// <summary>Right foot IK goal height.</summary>
         public const string RightFootHeight = "RightFootT.y";
 
-        static readonly string[] Fingers = { "Thumb", "Index", "Middle", "Ring", "Little" };
-
         /// <summary>
         /// The clip attribute of a muscle name: finger muscles rewritten ("Left Index 1 Stretched" -&gt;
-        /// "LeftHand.Index.1 Stretched", "Right Thumb Spread" -&gt; "RightHand.Thumb.Spread"), every other name unchanged.
+        /// "LeftHand.Index.1 Stretched"), every other name unchanged. The mapping lives in the player core
+        /// (<see cref="HumanoidMuscleNames"/>) because the runtime binds muscle handles through it too.
         /// </summary>
         /// <exception cref="ArgumentNullException"><paramref name="muscleName"/> is null.</exception>
-        public static string ClipAttributeOf(string muscleName)
-        {
-            if (muscleName == null) throw new ArgumentNullException(nameof(muscleName));
-            string side;
-            string rest;
-            if (muscleName.StartsWith("Left ", StringComparison.Ordinal)) { side = "Left"; rest = muscleName.Substring(5); }
-            else if (muscleName.StartsWith("Right ", StringComparison.Ordinal)) { side = "Right"; rest = muscleName.Substring(6); }
-            else return muscleName;
-            foreach (string finger in Fingers)
-            {
-                if (!rest.StartsWith(finger + " ", StringComparison.Ordinal)) continue;
-                string motion = rest.Substring(finger.Length + 1); // "1 Stretched" or "Spread"
-                return side + "Hand." + finger + "." + motion;
-            }
-            return muscleName;
-        }
+        public static string ClipAttributeOf(string muscleName) => HumanoidMuscleNames.ClipAttributeOf(muscleName);
 
-        /// <summary>
-        /// The muscle name (<c>HumanTrait.MuscleName</c> form) of a clip attribute; the inverse of
-        /// <see cref="ClipAttributeOf"/>. Also accepts "LeftHand.Index Spread", which some exporters write. Names that are
-        /// not finger attributes come back unchanged.
-        /// </summary>
+        /// <summary>The muscle name (<c>HumanTrait.MuscleName</c> form) of a clip attribute; see <see cref="HumanoidMuscleNames.MuscleNameOf"/>.</summary>
         /// <exception cref="ArgumentNullException"><paramref name="clipAttribute"/> is null.</exception>
-        public static string MuscleNameOf(string clipAttribute)
-        {
-            if (clipAttribute == null) throw new ArgumentNullException(nameof(clipAttribute));
-            string side;
-            string rest;
-            if (clipAttribute.StartsWith("LeftHand.", StringComparison.Ordinal)) { side = "Left"; rest = clipAttribute.Substring(9); }
-            else if (clipAttribute.StartsWith("RightHand.", StringComparison.Ordinal)) { side = "Right"; rest = clipAttribute.Substring(10); }
-            else return clipAttribute;
-            foreach (string finger in Fingers)
-            {
-                if (!rest.StartsWith(finger, StringComparison.Ordinal) || rest.Length <= finger.Length) continue;
-                char sep = rest[finger.Length];
-                if (sep != '.' && sep != ' ') continue;
-                return side + " " + finger + " " + rest.Substring(finger.Length + 1);
-            }
-            return clipAttribute;
-        }
+        public static string MuscleNameOf(string clipAttribute) => HumanoidMuscleNames.MuscleNameOf(clipAttribute);
 
         /// <summary>
         /// True for root-motion and IK-goal curves ("RootT.x", "RootQ.w", "MotionT.z", "LeftFootT.y", "RightHandQ.x"):

@@ -6,6 +6,7 @@ using MotionStyle.Core.Playback;
 using MotionStyle.Internal;
 using UnityEngine;
 using UnityEngine.Animations;
+using UnityEngine.Experimental.Animations;
 using UnityEngine.Playables;
 
 namespace MotionStyle
@@ -26,6 +27,7 @@ namespace MotionStyle
     {
         /// <summary>Largest <see cref="Intensity"/>.</summary>
         public const float MaxIntensity = 2f;
+        internal const ushort OutputSortingOrder = 900; // explicit, as Animation Rigging's 1000: after a controller (the style replaces its pose), before rigs
 
         [SerializeField, Tooltip("The neutral clip the style is added to (a walk loop for cyclic sets).")]
         AnimationClip m_NeutralClip;
@@ -76,7 +78,7 @@ namespace MotionStyle
             {
                 if (m_NeutralClip == value) return;
                 m_NeutralClip = value;
-                if (isActiveAndEnabled) { OnDisable(); OnEnable(); }
+                if (isActiveAndEnabled && Application.isPlaying) { OnDisable(); OnEnable(); } // no graph outside Play mode
             }
         }
 
@@ -138,6 +140,7 @@ namespace MotionStyle
         /// <summary>Where the foot contacts come from: "bound neutral", "reference neutral", "assumed from gait phase" or "none".</summary>
         public string ContactSource => m_Binder?.ContactSource ?? "none";
 
+        internal AnimationPlayableOutput Output { get; private set; } // the graph's output (tests check source and order)
         /// <summary>Set <paramref name="index"/> of the blend.</summary>
         public StyleFeatureSet GetStyle(int index) => m_Sets[index];
 
@@ -267,8 +270,10 @@ namespace MotionStyle
             m_ScriptPlayable = AnimationScriptPlayable.Create(m_Graph, m_Binder.Job, 1);
             m_Graph.Connect(m_ClipPlayable, 0, m_ScriptPlayable, 0);
             m_ScriptPlayable.SetInputWeight(0, 1f);
-            AnimationPlayableOutput output = AnimationPlayableOutput.Create(m_Graph, "Style", m_Animator);
+            AnimationPlayableOutput output = Output = AnimationPlayableOutput.Create(m_Graph, "Style", m_Animator);
             output.SetSourcePlayable(m_ScriptPlayable);
+            output.SetAnimationStreamSource(AnimationStreamSource.DefaultValues);
+            output.SetSortingOrder(OutputSortingOrder);
             m_LastPosition = transform.position;
             Step(0f);
             m_Graph.Play();
@@ -323,7 +328,8 @@ namespace MotionStyle
             Usable(set, false);
             m_Sets.Add(set);
             m_Fader.Resize(m_Sets.Count);
-            Rebind();
+            try { Rebind(); } // a bind that throws keeps the job on its old arrays: the list must match them again
+            catch { m_Sets.RemoveAt(m_Sets.Count - 1); m_Fader.Resize(m_Sets.Count); throw; }
             return m_Sets.Count - 1;
         }
 

@@ -41,13 +41,19 @@ namespace MotionStyle.Internal
             return result;
         }
 
-        static RigChannels Human(List<string[]> names)
+        // Sets name muscles as HumanTrait.MuscleName does ("Left Index 1 Stretched"); MuscleHandle.name is native and
+        // may give the clip-attribute form of finger muscles ("LeftHand.Index.1 Stretched"). Both are keyed by the
+        // muscle name, through the one mapping there is (HumanoidCurveNames), so either form binds.
+        internal static RigChannels Human(List<string[]> names)
         {
             var handles = new MuscleHandle[MuscleHandle.muscleHandleCount];
             MuscleHandle.GetMuscleHandles(handles);
             var byName = new Dictionary<string, MuscleHandle>(handles.Length, StringComparer.Ordinal);
             foreach (MuscleHandle h in handles)
-                if (!byName.ContainsKey(h.name)) byName.Add(h.name, h);
+            {
+                string muscle = HumanoidMuscleNames.MuscleNameOf(h.name);
+                if (!byName.ContainsKey(muscle)) byName.Add(muscle, h);
+            }
             // The root height is played as the body's height (AnimationHumanStream.bodyLocalPosition), not as a muscle.
             var result = new RigChannels { Names = DofNames.Union(names, n => byName.ContainsKey(n) || n == DofNames.HumanoidRootHeight) };
             result.Muscles = new MuscleHandle[result.Names.Length];
