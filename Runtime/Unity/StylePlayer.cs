@@ -60,7 +60,6 @@ namespace MotionStyle
         StyleApplication m_Model;
         StyleClock m_Clock;
         StyleRates m_Rates = StyleRates.Neutral;
-        double m_Speed = 1;
         Vector3 m_LastPosition;
         bool m_WarnedAboutMovement;
         bool m_WarnedAboutNeutralBinding;
@@ -127,8 +126,6 @@ namespace MotionStyle
         /// this, or its feet slide.
         /// </summary>
         public float SpeedFactor => (float)m_Rates.SpeedRatio;
-        /// <summary>The neutral clip's current playback speed: 1 / the blended cycle ratio (the style's cadence).</summary>
-        public float CadenceFactor => (float)m_Speed;
         /// <summary>The neutral's current gait phase, cycles (0 = left mid-swing).</summary>
         public double Phase => m_Binder != null ? m_Binder.Job.Phase : 0;
         /// <summary>Number of sets in the blend.</summary>
@@ -291,8 +288,7 @@ namespace MotionStyle
             var weights = new NativeBuffer<float>(m_Binder.Weights);
             StylePlayback.Step(m_Model, m_Fader, ref m_Clock, deltaSeconds, m_ApplyTemporal ? m_Intensity : 0f, weights, out m_Rates, out StyleFrame frame);
             // The clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
-            m_Speed = 1 / m_Rates.CadenceScale;
-            m_ClipPlayable.SetSpeed(m_Speed);
+            m_ClipPlayable.SetSpeed(1 / m_Rates.CadenceScale);
 
             StyleJob job = m_Binder.Job;
             job.Phase = frame.Pose.PhaseCycles;
