@@ -80,6 +80,19 @@ namespace MotionStyle.Core.Kinematics
         static void SolveLeg(double[] values, MotionClip clip, int f, LegJoints leg, PlantSchedule schedule, in FootPlantSettings settings,
             Vec3[] positions, Quat[] rotations)
         {
+            var goal = new FootPlantGoal { AnkleTarget = positions[leg.Ankle] + schedule.Offset[f], ContactWeight = schedule.Weight[f] };
+            SolveLegFrame(values, clip, f, leg, goal, settings, positions, rotations);
+        }
+
+        /// <summary>
+        /// Solves one leg of frame <paramref name="f"/> toward <paramref name="goal"/> and writes the hip, knee and ankle
+        /// channels into <paramref name="values"/> (the foot keeps its world orientation); <paramref name="positions"/> and
+        /// <paramref name="rotations"/> are the frame's world pose. Shared by this whole-clip correction and the runtime's
+        /// per-frame plant on BVH.
+        /// </summary>
+        internal static void SolveLegFrame(double[] values, MotionClip clip, int f, LegJoints leg, in FootPlantGoal goal, in FootPlantSettings settings,
+            Vec3[] positions, Quat[] rotations)
+        {
             var pose = new LegPose
             {
                 HipPosition = positions[leg.Hip],
@@ -90,7 +103,6 @@ namespace MotionStyle.Core.Kinematics
                 KneeRotation = rotations[leg.Knee],
                 AnkleRotation = rotations[leg.Ankle],
             };
-            var goal = new FootPlantGoal { AnkleTarget = pose.AnklePosition + schedule.Offset[f], ContactWeight = schedule.Weight[f] };
             FootPlantSolver.Solve(pose, goal, settings, out LegCorrection solved);
 
             // A change of a joint's world rotation turns its whole subtree, so the parents of knee and ankle (the

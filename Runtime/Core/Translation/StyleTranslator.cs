@@ -42,23 +42,25 @@ namespace MotionStyle.Core.Translation
             StyleRates rates = p.Style.Model.Rates(shares, p.Options.Weight);
             double rate = p.Style.Target.FrameRate;
             int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(rates) * rate) + 1);
-            var recorder = new Recorder(p, m);
+            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
             var clock = new StyleClock();
             for (int i = 0; i < m; i++)
             {
                 if (i > 0) p.Style.Model.Advance(ref clock, 1.0 / rate, rates);
                 p.Style.Model.Sample(clock, rates, out StyleFrame frame);
-                recorder.Record(i, frame, p.Style.Shares, (float)p.Options.Weight);
+                recorder.Record(frame, p.Style.Shares, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.ToClip(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate);
+            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate, null);
         }
 
         /// <summary>
         /// Applies the blend as the runtime player does: the model stepped frame by frame by <see cref="StylePlayback"/>
         /// at <paramref name="frameRate"/> with time steps jittered by up to <paramref name="dtJitter"/> of a frame
         /// (uniform, seeded), the weights held by a <see cref="WeightFader"/> at the sets' shares, until the style has
-        /// covered the target. The recorded frames are resampled linearly onto a uniform grid at
-        /// <paramref name="frameRate"/>, as a capture of the game would be.
+        /// covered the target. With foot correction the feet are planted frame by frame as the player's job does
+        /// (<see cref="FootLock"/> and two-bone IK at the played instants, no look-ahead) instead of the whole-clip
+        /// correction. The played frames are resampled linearly onto a uniform grid at <paramref name="frameRate"/>, as a
+        /// capture of the game would be.
         /// </summary>
         /// <param name="sets">The sets and shares.</param>
         /// <param name="target">The neutral.</param>
@@ -85,13 +87,20 @@ namespace MotionStyle.Core.Translation
             var random = new Random(seed);
             double nominal = 1.0 / fps;
             var times = new List<double>();
-            var recorder = new Recorder(p, 16);
+            var ikWeights = new List<double>();
+            LegRig? legs = TryLegs(target!.Skeleton);
+            bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
+            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
             StylePlayback.Step(model, fader, ref clock, 0, p.Options.Weight, buffer, out StyleRates rates, out StyleFrame frame);
             double end = model.DurationSeconds(rates);
             for (int k = 0; ; k++)
             {
-                recorder.Record(k, frame, weights, (float)p.Options.Weight);
+                recorder.Record(frame, weights, (float)p.Options.Weight);
                 times.Add(clock.Seconds);
+                // The player's IK fades with the style's influence (StylePlayer.Step), so intensity 0 leaves the neutral alone.
+                double influence = 0;
+                for (int i = 0; i < weights.Length; i++) influence += Math.Abs(weights[i]);
+                ikWeights.Add(Math.Min(1.0, influence * p.Options.Weight));
                 if (clock.Seconds >= end - 1e-9) break;
                 double dt = nominal * (1 + dtJitter * (2 * random.NextDouble() - 1));
                 if (clock.Seconds + dt > end) dt = end - clock.Seconds; // the last frame lands where the path ends
@@ -99,9 +108,47 @@ namespace MotionStyle.Core.Translation
                 StylePlayback.Step(model, fader, ref clock, dt, p.Options.Weight, buffer, out rates, out frame);
             }
             int frames = Math.Max(2, (int)Math.Round(end * fps) + 1);
-            MotionClip clip = recorder.ToUniformClip(times, fps, frames);
             double[] poseFrames = Uniform(times, recorder.PoseFrames, fps, frames);
-            return Finish(p, clip, poseFrames, fps, rates, fps);
+            MotionClip played = recorder.Styled(fps);
+            MotionClip? planted = null;
+            if (plant)
+            {
+                // The job's foot plant, frame by frame at the played (jittered) instants, then captured on the uniform grid.
+                MotionClip feet = played.WithName(played.Name);
+                RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
+                planted = ResampleByTime(p, feet, times, fps, frames);
+            }
+            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, rates, fps, planted);
+        }
+
+        // The neutral's contact weights (ContactTable, as the player binds them) at each played pose frame.
+        static double[][] ContactWeights(Prepared p, LegRig legs, double[] poseFrames)
+        {
+            FootContacts contacts = FootContactDetector.Detect(p.Target, legs);
+            float[] table = ContactTable.FromContacts(contacts, RuntimeContactBlendSeconds, false, out StyleSlot slot);
+            var buffer = new ArrayBuffer<float>(table);
+            double toTarget = p.Target.FrameRate / p.Style.Target.FrameRate, last = Math.Max(1, p.Target.FrameCount - 1);
+            var result = new double[poseFrames.Length][];
+            for (int k = 0; k < result.Length; k++)
+            {
+                double u = poseFrames[k] * toTarget / last;
+                result[k] = new double[] { TableSampling.Sample(slot, buffer, ContactTable.Channels, 0, u), TableSampling.Sample(slot, buffer, ContactTable.Channels, 1, u) };
+            }
+            return result;
+        }
+
+        /// <summary>Ease time of the runtime's contact weights, seconds: the player's (StyleJobBinder) and the offline correction's default.</summary>
+        const double RuntimeContactBlendSeconds = 0.1;
+
+        // A clip played at increasing (jittered) times, captured on frames k / fps: DOFs and root resampled linearly.
+        static MotionClip ResampleByTime(Prepared p, MotionClip played, List<double> times, double fps, int frames)
+        {
+            EncodedMotion e = DofEncoder.Encode(played, p.Layout);
+            var signals = new double[e.Dofs.DofCount][];
+            for (int c = 0; c < signals.Length; c++) signals[c] = Uniform(times, e.Dofs.Signals[c], fps, frames);
+            var root = new RootTrack(Uniform(times, e.Root.X, fps, frames), Uniform(times, e.Root.Z, fps, frames), Uniform(times, e.Root.HeadingDegrees, fps, frames));
+            var dofs = new DofMatrix(e.Dofs.Names, e.Dofs.Weights, fps, signals);
+            return DofEncoder.Decode(dofs, root, p.Layout, p.Target, p.Target.Name + "_styled");
         }
 
         sealed class Prepared
@@ -131,70 +178,6 @@ namespace MotionStyle.Core.Translation
             return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames) };
         }
 
-        // Collects the styled DOFs and root per recorded frame.
-        sealed class Recorder
-        {
-            readonly Prepared _p;
-            readonly double[] _pose;
-            readonly List<double[]> _dofs = new List<double[]>();
-            readonly List<double> _x = new List<double>(), _z = new List<double>(), _heading = new List<double>(), _poseFrames = new List<double>();
-
-            public Recorder(Prepared p, int capacity)
-            {
-                _p = p;
-                _pose = new double[p.Style.Target.DofCount];
-                _dofs.Capacity = capacity;
-            }
-
-            public double[] PoseFrames => _poseFrames.ToArray();
-
-            public void Record(int index, in StyleFrame frame, float[] weights, float intensity)
-            {
-                _p.Style.Pose(frame, weights, intensity, _pose);
-                _dofs.Add((double[])_pose.Clone());
-                double toTarget = _p.Target.FrameRate / _p.Style.Target.FrameRate;
-                _p.Root.Sample(frame.PathFrame * toTarget, frame.Pose, toTarget, out double x, out double z, out double heading);
-                _x.Add(x); _z.Add(z); _heading.Add(heading);
-                _poseFrames.Add(frame.Pose.BlendB < 0.5 ? frame.Pose.FrameA : frame.Pose.FrameB);
-            }
-
-            public MotionClip ToClip(double rate) => Decode(_dofs, _x.ToArray(), _z.ToArray(), _heading.ToArray(), rate);
-
-            public MotionClip ToUniformClip(List<double> times, double fps, int frames)
-            {
-                var dofs = new List<double[]>(frames);
-                int d = _pose.Length;
-                var columns = new double[d][];
-                for (int c = 0; c < d; c++)
-                {
-                    var column = new double[_dofs.Count];
-                    for (int k = 0; k < column.Length; k++) column[k] = _dofs[k][c];
-                    columns[c] = Uniform(times, column, fps, frames);
-                }
-                for (int k = 0; k < frames; k++)
-                {
-                    var row = new double[d];
-                    for (int c = 0; c < d; c++) row[c] = columns[c][k];
-                    dofs.Add(row);
-                }
-                return Decode(dofs, Uniform(times, _x.ToArray(), fps, frames), Uniform(times, _z.ToArray(), fps, frames), Uniform(times, _heading.ToArray(), fps, frames), fps);
-            }
-
-            MotionClip Decode(List<double[]> rows, double[] x, double[] z, double[] heading, double rate)
-            {
-                int d = _pose.Length, m = rows.Count;
-                var signals = new double[d][];
-                for (int c = 0; c < d; c++)
-                {
-                    signals[c] = new double[m];
-                    for (int k = 0; k < m; k++) signals[c][k] = rows[k][c];
-                }
-                DofMatrix t = _p.Style.Target;
-                var dofs = new DofMatrix(t.Names, t.Weights, rate, signals);
-                return DofEncoder.Decode(dofs, new RootTrack(x, z, heading), _p.Layout, _p.Target, _p.Target.Name + "_styled");
-            }
-        }
-
         // Linear resampling of values recorded at increasing times onto frames k / fps.
         static double[] Uniform(List<double> times, double[] values, double fps, int frames)
         {
@@ -213,7 +196,7 @@ namespace MotionStyle.Core.Translation
             return result;
         }
 
-        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate)
+        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime)
         {
             MotionClip target = p.Target;
             if (Math.Abs(styled.FrameRate - outRate) > 1e-9) styled = ClipResampling.Resample(styled, outRate).WithName(target.Name + "_styled");
@@ -226,7 +209,12 @@ namespace MotionStyle.Core.Translation
                 FootContacts targetContacts = FootContactDetector.Detect(target, legs);
                 contacts = MapContacts(targetContacts, poseFrames, poseFramesRate, target.FrameRate / analysis, styled.FrameCount, outRate);
                 before = SkateMetric.Measure(styled, legs, contacts);
-                if (p.Options.FootCorrection && p.Options.Weight > 0)
+                if (plantedAtRuntime != null)
+                {
+                    styled = plantedAtRuntime;
+                    after = SkateMetric.Measure(styled, legs, contacts);
+                }
+                else if (p.Options.FootCorrection && p.Options.Weight > 0)
                 {
                     styled = FootPlantCorrection.Apply(styled, legs, contacts, new CorrectionOptions());
                     after = SkateMetric.Measure(styled, legs, contacts);

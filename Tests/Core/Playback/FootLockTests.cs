@@ -66,5 +66,19 @@ namespace MotionStyle.Core.Tests.Playback
                 Assert.AreEqual(Vec3.Distance(hip, knee), Vec3.Distance(hip, corrected.KneePosition), 1e-9, "the thigh keeps its length");
             }
         }
+
+        // Root motion scaled to a shorter stride (the elderly style) moves the character less than the clip's legs push:
+        // the neutral ankle then slides in world space during a stance. The lock holds the styled foot where it landed.
+        [Test]
+        public void Stance_HoldsItsWorldPlace_WhenTheNeutralFootSlides()
+        {
+            var state = new FootLockState();
+            FootPlantGoal first = FootLock.Step(ref state, 1, new Vec3(0, 8, 0), new Vec3(2, 9, 1), 1);
+            for (int f = 1; f < 20; f++)
+            {
+                FootPlantGoal goal = FootLock.Step(ref state, 1, new Vec3(0, 8, -1.0 * f), new Vec3(2, 9, 1 - 1.0 * f), 1);
+                Assert.AreEqual(first.AnkleTarget, goal.AnkleTarget, $"frame {f}: the place it locked, not the neutral foot's slide");
+            }
+        }
     }
 }

@@ -55,17 +55,21 @@ namespace MotionStyle.Core.Tests.Translation
             Assert.Less(error, MaxMeanErrorCm, "mean body-frame error, cm");
         }
 
+        // The runtime plants the feet as the job does (FootLock + two-bone IK, frame by frame, no look-ahead); the offline
+        // correction plans each stance over the whole clip (heel-to-toe roll, root skate removal). Measured on this clip
+        // at 30 fps with 30 % jitter: skate 0.68 -> 0.19 cm/frame at run time (offline 0.70 -> 0.00; the real neutral's own
+        // 0.13), and 0.46 cm mean body-frame distance between the two corrected results. The bounds leave ~2x room.
         [Test]
-        public void Runtime_WithFootCorrection_StaysCloseToOffline()
+        public void RuntimeFootPlant_CutsTheSkate_AndStaysNearTheOfflineCorrection()
         {
-            // Both correct the feet with the same whole-clip correction on the same contacts; what differs is the timing
-            // grid. Reported so the difference with the feet is known; held to the same bound.
             var options = new TranslationOptions { OutputFrameRate = 30 };
             TranslationResult offline = StyleTranslator.Apply(Blend("elderly"), Target.Value, options);
             TranslationResult runtime = StyleTranslator.ApplyRuntime(Blend("elderly"), Target.Value, options, 30, 0.3, seed: 3);
             double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.Uniform, MatchCycles = false }).MeanCm;
-            TestContext.WriteLine($"with foot correction: mean body-frame error {error:F4} cm; skate after {runtime.SkateAfter?.Overall.MeanSlideCmPerFrame:F3} vs {offline.SkateAfter?.Overall.MeanSlideCmPerFrame:F3} cm/frame");
-            Assert.Less(error, MaxMeanErrorCm);
+            double before = runtime.SkateBefore!.Overall.MeanSlideCmPerFrame, after = runtime.SkateAfter!.Overall.MeanSlideCmPerFrame;
+            TestContext.WriteLine($"runtime foot plant: skate {before:F3} -> {after:F3} cm/frame (offline -> {offline.SkateAfter!.Overall.MeanSlideCmPerFrame:F3}); mean body-frame distance to offline {error:F3} cm");
+            Assert.Less(after, 0.5 * before, "the per-frame lock removes most of the skate");
+            Assert.Less(error, 1.0, "cm: the two corrections stay within a centimetre of each other on average");
         }
 
         [Test]

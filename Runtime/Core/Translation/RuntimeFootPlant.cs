@@ -1,0 +1,47 @@
+using System;
+using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Mathematics;
+using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
+
+namespace MotionStyle.Core.Translation
+{
+    /// <summary>
+    /// The runtime's foot plant on BVH frames, frame by frame in play order, as the Unity style job does on a generic rig
+    /// (<c>StyleJob.PlantGenericLeg</c>): the neutral ankle at the same instant and the styled ankle go through
+    /// <see cref="FootLock.Step"/> with the neutral's contact weight, and the leg is solved by
+    /// <see cref="FootPlantSolver"/>, keeping the foot's world orientation. No look-ahead: each frame sees only the past.
+    /// </summary>
+    static class RuntimeFootPlant
+    {
+        /// <summary>Plants the feet of <paramref name="styled"/> in place (its values change).</summary>
+        /// <param name="styled">The played frames, styled.</param>
+        /// <param name="neutral">The same frames without the style (the clip's pose under the same root).</param>
+        /// <param name="legs">The legs.</param>
+        /// <param name="contactWeight">Per frame and foot (0 left, 1 right), the neutral's contact weight 0..1.</param>
+        /// <param name="ikWeight">Per frame, the IK's overall weight 0..1 (the player's, faded with the style's influence).</param>
+        public static void Apply(MotionClip styled, MotionClip neutral, LegRig legs, double[][] contactWeight, double[] ikWeight)
+        {
+            Skeleton skeleton = styled.Skeleton;
+            int joints = skeleton.JointCount;
+            var p = new Vec3[joints];
+            var q = new Quat[joints];
+            var np = new Vec3[joints];
+            var nq = new Quat[joints];
+            var feet = new FootLockState[legs.Count];
+            FootPlantSettings settings = FootPlantSettings.Default;
+            for (int f = 0; f < styled.FrameCount; f++)
+            {
+                ForwardKinematics.World(skeleton, neutral.Frame(f), np, nq);
+                ForwardKinematics.World(skeleton, styled.Frame(f), p, q);
+                for (int leg = 0; leg < legs.Count; leg++)
+                {
+                    LegJoints j = legs[leg];
+                    FootPlantGoal goal = FootLock.Step(ref feet[leg], contactWeight[f][leg], np[j.Ankle], p[j.Ankle], ikWeight[f]);
+                    if (!(goal.ContactWeight > 0)) continue;
+                    FootPlantCorrection.SolveLegFrame(styled.Values, styled, f, j, goal, settings, p, q);
+                }
+            }
+        }
+    }
+}
