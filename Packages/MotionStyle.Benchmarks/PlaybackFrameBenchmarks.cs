@@ -36,7 +36,7 @@ namespace MotionStyle.Benchmarks
         public void Setup()
         {
             var random = new Random(20240605);
-            _mixer = new StyleMixer(new[] { RandomTable(random, 1.2), RandomTable(random, 0.85) });
+            _mixer = new StyleMixer(new[] { RandomTable(random), RandomTable(random) });
             _fader = new WeightFader(2);
             _fader.SetTarget(0, 1);
             _fader.Begin(0);
@@ -66,7 +66,7 @@ namespace MotionStyle.Benchmarks
             _settings = FootPlantSettings.Default;
         }
 
-        static StyleTable RandomTable(Random random, double temporal)
+        static StyleTable RandomTable(Random random)
         {
             var posture = new double[Samples][];
             var movement = new double[Samples][];
@@ -82,7 +82,7 @@ namespace MotionStyle.Benchmarks
             }
             var map = new int[Dofs];
             for (int d = 0; d < Dofs; d++) map[d] = d;
-            return StyleTable.FromPhaseMajor(posture, movement, map, Dofs, temporal);
+            return StyleTable.FromPhaseMajor(posture, movement, map, Dofs);
         }
 
         // A bent leg, cm: hip 90 cm up, knee forward, ankle 10 cm up, toe ahead.

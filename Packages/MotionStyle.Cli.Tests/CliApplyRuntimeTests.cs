@@ -20,14 +20,16 @@ public class CliApplyRuntimeTests
 
     static string SampleSet(string style) => Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset.json");
 
+    // Without foot correction both run the same model; with it the runtime plants per frame as the job does (no
+    // look-ahead) and the offline loop plans each stance, 0.45 cm apart here (RuntimeApplicationTests holds that part).
     [Test]
     public void ApplyRuntime_WithJitteredSteps_MatchesApply_AndReportsTheElderlyTiming()
     {
         string offline = Path.Combine(_dir, "offline.bvh"), runtime = Path.Combine(_dir, "runtime.bvh");
         string neutral = Repo.SampleClip("dataset-2_walk_normal_003.bvh");
-        var a = CliRunner.Run("apply", "-f", SampleSet("elderly"), "--neutral", neutral, "-o", offline, "--fps", "60", "--json");
+        var a = CliRunner.Run("apply", "-f", SampleSet("elderly"), "--neutral", neutral, "-o", offline, "--fps", "60", "--no-foot-ik", "--json");
         Assert.AreEqual(0, a.code, a.stderr);
-        var b = CliRunner.Run("apply", "-f", SampleSet("elderly"), "--neutral", neutral, "-o", runtime, "--runtime", "--fps", "60", "--dt-jitter", "0.3", "--json");
+        var b = CliRunner.Run("apply", "-f", SampleSet("elderly"), "--neutral", neutral, "-o", runtime, "--runtime", "--fps", "60", "--dt-jitter", "0.3", "--no-foot-ik", "--json");
         Assert.AreEqual(0, b.code, b.stderr);
         JsonElement o = JsonDocument.Parse(b.stdout).RootElement;
         // The shipped elderly set: speed ratio 0.6624 (the walk lasts 1 / 0.6624 = 1.51 times as long), cycle ratio 0.9504.

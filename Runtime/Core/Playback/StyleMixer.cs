@@ -21,14 +21,12 @@ namespace MotionStyle.Core.Playback
             if (tables.Count == 0) throw new ArgumentException("At least one table is needed.", nameof(tables));
             Channels = tables[0].Channels;
             _slots = new StyleSlot[tables.Count];
-            Temporal = new double[tables.Count];
             int total = 0;
             for (int i = 0; i < tables.Count; i++)
             {
                 if (tables[i].Channels != Channels)
                     throw new ArgumentException($"Table {i} has {tables[i].Channels} channels, table 0 has {Channels}.", nameof(tables));
                 _slots[i] = tables[i].SlotAt(total);
-                Temporal[i] = tables[i].Temporal;
                 total += tables[i].Values.Length;
             }
             _tables = new float[total];
@@ -44,8 +42,6 @@ namespace MotionStyle.Core.Playback
         public StyleSlot[] Slots => _slots;
         /// <summary>The flat table the slots point into.</summary>
         public float[] Tables => _tables;
-        /// <summary>Temporal ratio per set.</summary>
-        public double[] Temporal { get; }
 
         /// <summary>
         /// Writes the blended offset per channel to <paramref name="output"/> (at least <see cref="Channels"/> long)

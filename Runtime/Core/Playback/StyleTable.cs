@@ -6,18 +6,18 @@ namespace MotionStyle.Core.Playback
     /// <summary>
     /// One SF set baked for playback on a bound neutral: posture plus movement per target channel, sample-major
     /// (<see cref="StyleSlot"/>), in floats, indexed by gait phase (cyclic sets) or by the neutral clip's normalised
-    /// time (everything else). Built once when a set is bound, never per frame.
+    /// time (everything else). Offsets only: timing is the application model's (<see cref="StyleApplication"/>). Built once
+    /// when a set is bound, never per frame.
     /// </summary>
     public sealed class StyleTable
     {
-        StyleTable(float[] values, int samples, int channels, bool periodic, TableCoordinate coordinate, double temporal)
+        StyleTable(float[] values, int samples, int channels, bool periodic, TableCoordinate coordinate)
         {
             Values = values;
             Samples = samples;
             Channels = channels;
             Periodic = periodic;
             Coordinate = coordinate;
-            Temporal = temporal;
         }
 
         /// <summary>Sample-major offsets, <see cref="Samples"/> x <see cref="Channels"/>; units of the DOFs (degrees, cm, or muscle units).</summary>
@@ -30,8 +30,6 @@ namespace MotionStyle.Core.Playback
         public bool Periodic { get; }
         /// <summary>What indexes the table.</summary>
         public TableCoordinate Coordinate { get; }
-        /// <summary>The set's temporal ratio (style duration over neutral duration; above 1 is slower).</summary>
-        public double Temporal { get; }
 
         /// <summary>The slot describing this table when it is stored from <paramref name="start"/> in a flat array.</summary>
         public StyleSlot SlotAt(int start) => new StyleSlot(start, Samples, Periodic, Coordinate);
@@ -56,8 +54,8 @@ namespace MotionStyle.Core.Playback
             if (set == null) throw new ArgumentNullException(nameof(set));
             bool phase = set.Cycle != null && set.Cycle.Samples > 0 && !string.Equals(set.Settings?.Alignment, "cotw", StringComparison.Ordinal);
             if (phase)
-                return FromPhaseMajor(set.Cycle!.Posture, set.Cycle.Movement, channelOfDof, channels, set.Temporal, movementScale);
-            return FromTimeline(set.Posture, set.Movement, channelOfDof, channels, looped, styleFrameAtClipSample, set.Temporal, movementScale);
+                return FromPhaseMajor(set.Cycle!.Posture, set.Cycle.Movement, channelOfDof, channels, movementScale);
+            return FromTimeline(set.Posture, set.Movement, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale);
         }
 
         /// <summary>
@@ -65,7 +63,7 @@ namespace MotionStyle.Core.Playback
         /// </summary>
         /// <exception cref="ArgumentException">Shapes differ or the mapping does not match.</exception>
         public static StyleTable FromPhaseMajor(double[][] posture, double[][] movement, int[] channelOfDof, int channels,
-            double temporal, double movementScale = 1)
+            double movementScale = 1)
         {
             int samples = CheckShapes(posture, movement, channelOfDof, channels);
             var values = new float[samples * channels];
@@ -76,7 +74,7 @@ namespace MotionStyle.Core.Playback
                     if (c < 0) continue;
                     values[k * channels + c] += (float)(posture[k][d] + movementScale * movement[k][d]);
                 }
-            return new StyleTable(values, samples, channels, true, TableCoordinate.GaitPhase, temporal);
+            return new StyleTable(values, samples, channels, true, TableCoordinate.GaitPhase);
         }
 
         /// <summary>
@@ -87,7 +85,7 @@ namespace MotionStyle.Core.Playback
         /// </summary>
         /// <exception cref="ArgumentException">Shapes differ or the mapping does not match.</exception>
         public static StyleTable FromTimeline(double[][] posture, double[][] movement, int[] channelOfDof, int channels, bool looped,
-            double[]? styleFrameAtClipSample, double temporal, double movementScale = 1)
+            double[]? styleFrameAtClipSample, double movementScale = 1)
         {
             int frames = CheckShapes(posture, movement, channelOfDof, channels);
             int samples = styleFrameAtClipSample?.Length ?? frames;
@@ -112,10 +110,10 @@ namespace MotionStyle.Core.Playback
                     values[k * channels + c] += (float)(a + (b - a) * t);
                 }
             }
-            if (!looped) return new StyleTable(values, samples, channels, false, TableCoordinate.ClipTime, temporal);
+            if (!looped) return new StyleTable(values, samples, channels, false, TableCoordinate.ClipTime);
             int window = (int)Math.Ceiling(SeamBlend.DefaultWindowFraction * samples);
             float[] periodic = SeamBlend.MakePeriodic(values, samples, channels, window);
-            return new StyleTable(periodic, samples - 1, channels, true, TableCoordinate.ClipTime, temporal);
+            return new StyleTable(periodic, samples - 1, channels, true, TableCoordinate.ClipTime);
         }
 
         static int CheckShapes(double[][] posture, double[][] movement, int[] channelOfDof, int channels)

@@ -99,7 +99,7 @@ namespace MotionStyle.Core.Translation
                     SecondaryFeatureSet s = sets[i].Set;
                     cadence[i] = s.Temporal;
                     speed[i] = gaitDuration == GaitDuration.Speed ? s.SpeedRatio : null;
-                    tables[i] = StyleTable.FromPhaseMajor(s.Cycle!.Posture, s.Cycle.Movement, channelOfDof, t.DofCount, s.Temporal, movementScale);
+                    tables[i] = StyleTable.FromPhaseMajor(s.Cycle!.Posture, s.Cycle.Movement, channelOfDof, t.DofCount, movementScale);
                     shares[i] = (float)sets[i].Weight;
                 }
                 model = StyleApplication.ForGait(cadence, speed, GaitLoop.Open(PhaseAtRate(targetPhase!, target.FrameRate, rate, t.FrameCount)), rate);
@@ -110,7 +110,7 @@ namespace MotionStyle.Core.Translation
                 for (int d = 0; d < signals.Length; d++) signals[d] = channelOfDof[d] >= 0 ? t.Signals[channelOfDof[d]] : null;
                 double[] map = ClipAlignment.TargetFramesOfStyleFrames(first, signals);
                 model = StyleApplication.ForTimeline(first.Temporal, map, t.FrameCount, rate);
-                tables[0] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, first.Temporal, movementScale);
+                tables[0] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, movementScale);
                 shares[0] = (float)sets[0].Weight;
             }
             return new BoundStyle(model, new StyleMixer(tables), t, shares, unstyled.ToArray());
