@@ -1,7 +1,11 @@
 using System;
 using MotionStyle.Core.Authoring;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Authoring
@@ -107,6 +111,30 @@ namespace MotionStyle.Core.Tests.Authoring
         public void PhaseAlignment_WithoutTargetPhase_IsRejected()
         {
             Assert.Throws<ArgumentException>(() => DofStyleBake.Apply(GaitSet(1, 0), Target(121), null, new DofBakeOptions { Alignment = AlignmentMode.Phase }));
+        }
+
+        // The bake and the CLI's apply are one model: on the shipped elderly set and neutral normal_003 (encoded as the
+        // translator encodes it), the bake has the translator's duration (1 / speed ratio), cadence and frames.
+        [Test]
+        public void Bake_OfTheElderlySample_HasTheTranslatorsTimingAndFrames()
+        {
+            SecondaryFeatureSet set = SfSetJson.ReadFile(System.IO.Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly.sfset.json"));
+            MotionClip target = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
+            EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
+            DofBakeResult baked = DofStyleBake.Apply(set, encoded.Dofs, GaitAnalysis.TryPhase(target));
+            TranslationResult applied = StyleTranslator.Apply(set, target, new TranslationOptions { FootCorrection = false, OutputFrameRate = set.FrameRate });
+            Assert.AreEqual(1 / set.SpeedRatio!.Value, baked.TimeScale, 1e-12);
+            Assert.AreEqual(applied.TimeScale, baked.TimeScale, 1e-12);
+            Assert.AreEqual(set.Temporal, baked.CadenceScale, 1e-12);
+            Assert.AreEqual(applied.Clip.FrameCount, baked.Output.FrameCount, "same frames at the analysis rate");
+            // The translator's DOFs are the bake's, decoded into a clip: encoding that clip again gives them back.
+            DofMatrix again = DofEncoder.Encode(applied.Clip, SkeletonDescriptions.LayoutFor(set, target.Skeleton)).Dofs;
+            double worst = 0;
+            for (int d = 0; d < again.DofCount; d++)
+                for (int f = 0; f < again.FrameCount; f++) worst = Math.Max(worst, Math.Abs(again.Signals[d][f] - baked.Output.Signals[d][f]));
+            TestContext.WriteLine($"largest DOF difference, bake vs apply: {worst:E2} (degrees or cm)");
+            // Measured 0.008: what decoding to Euler channels and encoding again costs (a different frame would differ by degrees).
+            Assert.Less(worst, 0.05, "degrees/cm: the same frames up to the BVH decode/encode round trip");
         }
     }
 }
