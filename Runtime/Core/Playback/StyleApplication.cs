@@ -18,6 +18,10 @@ namespace MotionStyle.Core.Playback
     /// strides and takes 1.5 times longer over the same path. Other actions: the style's own timeline, stretched by the
     /// temporal ratio, mapped to target frames through the set's warp and a CoTW of the target onto the set's neutral
     /// (computed once, at bind time). Built once; <see cref="Advance"/> and <see cref="Sample"/> do not allocate.
+    /// <para>Extension points: a per-frame additive term on the output's own time (movement the cycle fold cannot
+    /// explain) reads <see cref="StyleFrame.Seconds"/> and is added next to the offsets in <c>BoundStyle.Pose</c> and
+    /// the job's blend; a direction-of-travel key belongs in <see cref="StyleFrame"/>, set by <see cref="Sample"/> from
+    /// the clock, and selects which tables <see cref="StyleBlend"/> reads.</para>
     /// </remarks>
     public sealed class StyleApplication
     {
