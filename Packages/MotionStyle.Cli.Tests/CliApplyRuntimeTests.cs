@@ -1,7 +1,8 @@
 using System;
 using System.IO;
 using System.Text.Json;
-using MotionStyle.Core.Evaluation;
+using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 
@@ -18,7 +19,25 @@ public class CliApplyRuntimeTests
     [TearDown]
     public void TearDown() { if (Directory.Exists(_dir)) Directory.Delete(_dir, true); }
 
-    static string SampleSet(string style) => Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset.json");
+    // The shipped set: `.sfset`, or the older `.sfset.json` name.
+    static string SampleSet(string style)
+    {
+        string stem = Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}");
+        return File.Exists(stem + ".sfset") ? stem + ".sfset" : stem + ".sfset.json";
+    }
+
+    // Mean distance of every joint from its place in the other clip, both relative to the hips, frame by frame over
+    // the shorter clip, cm (what the body-frame error measures, without its time alignment: the two are in step).
+    static double MeanHipsRelativeDistanceCm(MotionClip a, MotionClip b)
+    {
+        Vec3[] p = ForwardKinematics.WorldPositions(a), q = ForwardKinematics.WorldPositions(b);
+        int joints = a.Skeleton.JointCount, hips = a.Skeleton.IndexOf("Hips"), frames = Math.Min(a.FrameCount, b.FrameCount);
+        double sum = 0;
+        for (int f = 0; f < frames; f++)
+            for (int j = 0; j < joints; j++)
+                sum += Vec3.Distance(p[f * joints + j] - p[f * joints + hips], q[f * joints + j] - q[f * joints + hips]);
+        return sum / (frames * joints);
+    }
 
     // Without foot correction both run the same model; with it the runtime plants per frame as the job does (no
     // look-ahead) and the offline loop plans each stance, 0.45 cm apart here (RuntimeApplicationTests holds that part).
@@ -38,9 +57,9 @@ public class CliApplyRuntimeTests
         MotionClip x = BvhReader.ReadFile(offline), y = BvhReader.ReadFile(runtime);
         Assert.AreEqual(60.0, y.FrameRate, 1e-9);
         Assert.AreEqual(x.FrameCount, y.FrameCount, 0.01 * x.FrameCount, "duration within 1 %");
-        double error = BodyFrameError.Measure(y, x, new BodyFrameErrorOptions { Alignment = TimeAlignment.Uniform, MatchCycles = false }).MeanCm;
-        TestContext.WriteLine($"apply --runtime vs apply, elderly, 60 fps, jitter 0.3: mean body-frame error {error:F4} cm");
-        Assert.Less(error, 0.3, "cm, mean body-frame error");
+        double error = MeanHipsRelativeDistanceCm(y, x);
+        TestContext.WriteLine($"apply --runtime vs apply, elderly, 60 fps, jitter 0.3: mean hips-relative joint distance {error:F4} cm");
+        Assert.Less(error, 0.3, "cm, mean joint distance (the issue's bound on the body-frame error)");
     }
 
     [Test]

@@ -118,7 +118,8 @@ namespace MotionStyle.Core.Tests.Authoring
         [Test]
         public void Bake_OfTheElderlySample_HasTheTranslatorsTimingAndFrames()
         {
-            SecondaryFeatureSet set = SfSetJson.ReadFile(System.IO.Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly.sfset.json"));
+            string stem = System.IO.Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly");
+            SecondaryFeatureSet set = SfSetJson.ReadFile(System.IO.File.Exists(stem + ".sfset") ? stem + ".sfset" : stem + ".sfset.json");
             MotionClip target = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
             EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
             DofBakeResult baked = DofStyleBake.Apply(set, encoded.Dofs, GaitAnalysis.TryPhase(target));
