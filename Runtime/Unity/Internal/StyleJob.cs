@@ -103,6 +103,9 @@ namespace MotionStyle.Internal
             human.SolveIK();
         }
 
+        // Goal and stream positions are world space (AnimationHumanStream.GetGoalPositionFromPose,
+        // TransformStreamHandle.GetPosition: "in world space", Unity scripting reference), so FootLock's world-space hold
+        // pins a stance foot while scaled root motion moves the character.
         void PlantHumanFoot(AnimationHumanStream human, AvatarIKGoal goal, int foot, Vector3 neutral)
         {
             Vector3 styled = human.GetGoalPositionFromPose(goal);
