@@ -23,6 +23,8 @@ namespace MotionStyle.Core.Tests.Translation
         const double MaxMeanErrorCm = 0.3;
         // Duration agreement allowed: 1 % (the runtime stops when the path is covered, the offline loop rounds to a frame).
         const double MaxDurationError = 0.01;
+        // Both results start at 0 s on the same frame grid, so frames are compared as they are (TimeAlignment.None): a
+        // uniform stretch between clips one frame apart in length would shift the middle by half a frame (~1 cm).
 
         static MotionClip Clip(string name) => BvhReader.ReadFile(TestData.SampleClip($"dataset-2_walk_{name}.bvh"));
         static SecondaryFeatureSet SampleSet(string style) =>
@@ -49,8 +51,30 @@ namespace MotionStyle.Core.Tests.Translation
             TranslationResult runtime = StyleTranslator.ApplyRuntime(Blend(sets), Target.Value, options, fps, jitter, seed: 7);
             double offlineSeconds = (offline.Clip.FrameCount - 1) / offline.Clip.FrameRate;
             double runtimeSeconds = (runtime.Clip.FrameCount - 1) / runtime.Clip.FrameRate;
-            double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.Uniform, MatchCycles = false }).MeanCm;
+            double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false }).MeanCm;
             TestContext.WriteLine($"{sets} at {fps} fps, jitter {jitter}: duration offline {offlineSeconds:F3} s, runtime {runtimeSeconds:F3} s; mean body-frame error {error:F4} cm");
+            Assert.AreEqual(offlineSeconds, runtimeSeconds, MaxDurationError * offlineSeconds, "duration");
+            Assert.Less(error, MaxMeanErrorCm, "mean body-frame error, cm");
+        }
+
+        // The shared corpus: sets extracted here from dataset-2 takes the samples do not ship (exhausted, youthful) against
+        // two neutrals, applied to a third neutral, alone and mixed, at 30 fps with jittered steps.
+        [TestCase("exhausted_001", null)]
+        [TestCase("exhausted_001", "youthful_001")]
+        public void Runtime_MatchesOffline_OnTheSharedCorpus(string style, string? other)
+        {
+            string dir = System.IO.Path.Combine(TestData.RequireSharedData(), "bandai-namco-2");
+            MotionClip Shared(string name) => BvhReader.ReadFile(System.IO.Path.Combine(dir, $"dataset-2_walk_{name}.bvh"));
+            MotionClip[] neutrals = { Shared("normal_001"), Shared("normal_002") };
+            var sets = new System.Collections.Generic.List<WeightedFeatureSet> { new WeightedFeatureSet(FeatureExtractor.Extract(Shared(style), neutrals).Set, other == null ? 1 : 0.5) };
+            if (other != null) sets.Add(new WeightedFeatureSet(FeatureExtractor.Extract(Shared(other), neutrals).Set, 0.5));
+            MotionClip target = Shared("normal_004");
+            var options = new TranslationOptions { FootCorrection = false, OutputFrameRate = 30 };
+            TranslationResult offline = StyleTranslator.Apply(sets, target, options);
+            TranslationResult runtime = StyleTranslator.ApplyRuntime(sets, target, options, 30, 0.3, seed: 5);
+            double offlineSeconds = (offline.Clip.FrameCount - 1) / offline.Clip.FrameRate, runtimeSeconds = (runtime.Clip.FrameCount - 1) / runtime.Clip.FrameRate;
+            double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false }).MeanCm;
+            TestContext.WriteLine($"{style}{(other != null ? " + " + other : "")} on normal_004: duration offline {offlineSeconds:F3} s, runtime {runtimeSeconds:F3} s; mean body-frame error {error:F4} cm");
             Assert.AreEqual(offlineSeconds, runtimeSeconds, MaxDurationError * offlineSeconds, "duration");
             Assert.Less(error, MaxMeanErrorCm, "mean body-frame error, cm");
         }
@@ -65,7 +89,7 @@ namespace MotionStyle.Core.Tests.Translation
             var options = new TranslationOptions { OutputFrameRate = 30 };
             TranslationResult offline = StyleTranslator.Apply(Blend("elderly"), Target.Value, options);
             TranslationResult runtime = StyleTranslator.ApplyRuntime(Blend("elderly"), Target.Value, options, 30, 0.3, seed: 3);
-            double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.Uniform, MatchCycles = false }).MeanCm;
+            double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false }).MeanCm;
             double before = runtime.SkateBefore!.Overall.MeanSlideCmPerFrame, after = runtime.SkateAfter!.Overall.MeanSlideCmPerFrame;
             TestContext.WriteLine($"runtime foot plant: skate {before:F3} -> {after:F3} cm/frame (offline -> {offline.SkateAfter!.Overall.MeanSlideCmPerFrame:F3}); mean body-frame distance to offline {error:F3} cm");
             Assert.Less(after, 0.5 * before, "the per-frame lock removes most of the skate");
