@@ -13,7 +13,10 @@ using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Cli.Batch;
 
-/// <summary>One row of a batch summary.</summary>
+/// <summary>
+/// One row of a batch summary. <see cref="Output"/> and the applied paths are file names in the output folder, so the
+/// summary of a batch does not depend on where it ran (shards on other machines merge to the same bytes).
+/// </summary>
 public sealed record BatchRow(string Style, string? Neutral, double? Score, double? Temporal, string? TemporalSource, double Milliseconds, string? Output, string? Error,
     IReadOnlyList<(string Target, string Path, double? SkateBefore, double? SkateAfter)> Applied);
 
@@ -24,68 +27,55 @@ public sealed record BatchRow(string Style, string? Neutral, double? Score, doub
 /// </summary>
 public static class BatchRunner
 {
-    /// <summary>Runs the batch; <paramref name="progress"/> is called once per finished clip (from worker threads).</summary>
+    /// <summary>Runs the batch over every file; <paramref name="progress"/> is called once per finished clip (from worker threads).</summary>
     public static IReadOnlyList<BatchRow> Run(IReadOnlyList<string> styleFiles, IReadOnlyList<string> neutralFiles, IReadOnlyList<string> targetFiles,
+        string outputFolder, ExtractionOptions options, int parallelism, Action<BatchRow>? progress = null, CancellationToken cancel = default) =>
+        Run(styleFiles.Select((f, i) => new BatchItem(i, f)).ToList(), neutralFiles, targetFiles, outputFolder, options, parallelism, progress, cancel);
+
+    /// <summary>Runs the batch over <paramref name="items"/> (all clips, or one shard's); rows come back in the items' order.</summary>
+    public static IReadOnlyList<BatchRow> Run(IReadOnlyList<BatchItem> items, IReadOnlyList<string> neutralFiles, IReadOnlyList<string> targetFiles,
         string outputFolder, ExtractionOptions options, int parallelism, Action<BatchRow>? progress = null, CancellationToken cancel = default)
     {
         if (neutralFiles.Count == 0) throw new ArgumentException("The neutral library is empty.");
         Directory.CreateDirectory(outputFolder);
-        // Neutrals and targets are read once; a broken neutral fails the whole batch with its own message.
-        List<MotionClip> neutrals = neutralFiles.Select(BvhReader.ReadFile).ToList();
+        // Neutrals and targets are read once, and the library prepared once (gait phases), for every clip of the batch;
+        // a broken neutral fails the whole batch with its own message.
+        var library = new NeutralLibrary(neutralFiles.Select(BvhReader.ReadFile).ToList());
         List<MotionClip> targets = targetFiles.Select(BvhReader.ReadFile).ToList();
         var rows = new ConcurrentDictionary<int, BatchRow>();
-        Parallel.For(0, styleFiles.Count, new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, parallelism), CancellationToken = cancel }, i =>
+        Parallel.For(0, items.Count, new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, parallelism), CancellationToken = cancel }, i =>
         {
-            BatchRow row = RunOne(styleFiles[i], neutrals, targets, outputFolder, options);
+            BatchRow row = RunOne(items[i].File, library, targets, outputFolder, options);
             rows[i] = row;
             progress?.Invoke(row);
         });
-        return Enumerable.Range(0, styleFiles.Count).Select(i => rows[i]).ToList();
+        return Enumerable.Range(0, items.Count).Select(i => rows[i]).ToList();
     }
 
-    static BatchRow RunOne(string file, List<MotionClip> neutrals, List<MotionClip> targets, string outputFolder, ExtractionOptions options)
+    static BatchRow RunOne(string file, NeutralLibrary library, List<MotionClip> targets, string outputFolder, ExtractionOptions options)
     {
         var watch = Stopwatch.StartNew();
         string name = Path.GetFileNameWithoutExtension(file);
         try
         {
             MotionClip style = BvhReader.ReadFile(file);
-            ExtractionResult result = FeatureExtractor.Extract(style, neutrals, options);
-            string setPath = Path.Combine(outputFolder, name + ".sfset.json");
-            SfSetJson.WriteFile(result.Set, setPath);
+            ExtractionResult result = FeatureExtractor.Extract(style, library, options);
+            string setFile = name + ".sfset.json";
+            SfSetJson.WriteFile(result.Set, Path.Combine(outputFolder, setFile));
             var applied = new List<(string, string, double?, double?)>();
             foreach (MotionClip target in targets)
             {
                 TranslationResult t = StyleTranslator.Apply(result.Set, target);
-                string outPath = Path.Combine(outputFolder, $"{name}__on__{target.Name}.bvh");
-                BvhWriter.WriteFile(t.Clip, outPath, 6);
-                applied.Add((target.Name, outPath, t.SkateBefore?.Overall.MeanSlideCmPerFrame, t.SkateAfter?.Overall.MeanSlideCmPerFrame));
+                string outFile = $"{name}__on__{target.Name}.bvh";
+                BvhWriter.WriteFile(t.Clip, Path.Combine(outputFolder, outFile), 6);
+                applied.Add((target.Name, outFile, t.SkateBefore?.Overall.MeanSlideCmPerFrame, t.SkateAfter?.Overall.MeanSlideCmPerFrame));
             }
             double score = result.Set.Similarity.First(s => s.Neutral == result.Set.Neutral).Score;
-            return new BatchRow(name, result.Set.Neutral, score, result.Set.Temporal, result.Set.TemporalSource, watch.Elapsed.TotalMilliseconds, setPath, null, applied);
+            return new BatchRow(name, result.Set.Neutral, score, result.Set.Temporal, result.Set.TemporalSource, watch.Elapsed.TotalMilliseconds, setFile, null, applied);
         }
         catch (Exception e) when (Commands.CliErrors.IsExpected(e))
         {
             return new BatchRow(name, null, null, null, null, watch.Elapsed.TotalMilliseconds, null, Commands.CliErrors.OneLine(e), Array.Empty<(string, string, double?, double?)>());
         }
     }
-
-    /// <summary>The summary as a markdown table.</summary>
-    public static string Markdown(IReadOnlyList<BatchRow> rows)
-    {
-        var lines = new List<string>
-        {
-            "| style clip | neutral chosen | G | temporal | ms | result |",
-            "| --- | --- | ---: | ---: | ---: | --- |",
-        };
-        foreach (BatchRow r in rows)
-        {
-            string result = r.Error != null ? "FAILED: " + r.Error.Replace("|", "\\|")
-                : string.Join("; ", new[] { Path.GetFileName(r.Output!) }.Concat(r.Applied.Select(a => $"{Path.GetFileName(a.Path)} (skate {F(a.SkateBefore)} -> {F(a.SkateAfter)} cm/frame)")));
-            lines.Add($"| {r.Style} | {r.Neutral ?? "-"} | {F(r.Score)} | {(r.Temporal.HasValue ? $"{r.Temporal:F3} ({r.TemporalSource})" : "-")} | {r.Milliseconds:F0} | {result} |");
-        }
-        return string.Join("\n", lines) + "\n";
-    }
-
-    static string F(double? v) => v.HasValue ? v.Value.ToString("F3", System.Globalization.CultureInfo.InvariantCulture) : "-";
 }

@@ -1,10 +1,10 @@
 using System;
+using System.Collections.Generic;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
 using MotionStyle.Cli.Batch;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Serialization;
 using Spectre.Console;
 
 namespace MotionStyle.Cli.Commands;
@@ -20,8 +20,9 @@ public static class BatchCommand
         var targets = new Option<string?>("--targets") { Description = "Folder or file of neutral clips to apply every style to (optional)." };
         var output = new Option<string>("--output", "-o") { Description = "Output folder.", Required = true };
         var jobs = new Option<int>("--jobs", "-j") { Description = "Parallel clips (default: all cores).", DefaultValueFactory = _ => Environment.ProcessorCount };
+        var shard = new Option<string?>("--shard") { Description = "K/N: process shard K of N (every N-th clip by file name, from the K-th); 'batch-merge' joins the shards." };
         var shared = new ExtractCommand.Shared();
-        var command = new Command("batch", "Extract SF sets from a folder of clips on all cores, optionally applying each to target neutrals; writes a summary.") { styles, neutrals, targets, output, jobs };
+        var command = new Command("batch", "Extract SF sets from a folder of clips on all cores, optionally applying each to target neutrals; writes a summary.") { styles, neutrals, targets, output, jobs, shard };
         foreach (Option o in shared.All) command.Options.Add(o);
         command.SetAction(r => CliErrors.Run(() =>
         {
@@ -30,35 +31,43 @@ public static class BatchCommand
             string[] neutralFiles = Clips(r.GetValue(neutrals)!).Where(f => !sameFolder || IsNeutral(f)).ToArray();
             string[] targetFiles = r.GetValue(targets) is string t ? Clips(t).ToArray() : Array.Empty<string>();
             if (styleFiles.Length == 0) throw new ArgumentException($"No stylistic .bvh clips in {r.GetValue(styles)}.");
-            return RunAndReport(styleFiles, neutralFiles, targetFiles, r.GetValue(output)!, shared.Build(r), Math.Clamp(r.GetValue(jobs), 1, 64));
+            (int k, int n)? part = r.GetValue(shard) is string text ? BatchPlan.ParseShard(text) : null;
+            return RunAndReport(styleFiles, neutralFiles, targetFiles, r.GetValue(output)!, shared.Build(r), Math.Clamp(r.GetValue(jobs), 1, 64), part);
         }));
         return command;
     }
 
-    /// <summary>Runs a batch with a progress bar, writes summary.md and summary.json, prints the table; exit 1 if any clip failed.</summary>
-    public static int RunAndReport(string[] styleFiles, string[] neutralFiles, string[] targetFiles, string output, ExtractionOptions options, int jobs)
+    /// <summary>
+    /// Runs a batch (or shard <paramref name="shard"/> of it) with a progress bar, writes summary.md, summary.json and
+    /// timings.json (a shard: its shard-K-of-N.json), prints the table; exit 1 if any clip failed.
+    /// </summary>
+    public static int RunAndReport(string[] styleFiles, string[] neutralFiles, string[] targetFiles, string output, ExtractionOptions options, int jobs,
+        (int Shard, int Shards)? shard = null)
     {
+        IReadOnlyList<BatchItem> all = BatchPlan.Order(styleFiles);
+        IReadOnlyList<BatchItem> items = shard is (int k, int n) ? BatchPlan.Shard(all, k, n) : all;
         var console = AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(Console.Error) });
-        System.Collections.Generic.IReadOnlyList<BatchRow> rows = Array.Empty<BatchRow>();
+        IReadOnlyList<BatchRow> rows = Array.Empty<BatchRow>();
         var watch = System.Diagnostics.Stopwatch.StartNew();
         if (Console.IsErrorRedirected)
-            rows = BatchRunner.Run(styleFiles, neutralFiles, targetFiles, output, options, jobs, row => Console.Error.WriteLine($"  {row.Style}: {(row.Error == null ? "ok" : "FAILED")} ({row.Milliseconds:F0} ms)"));
+            rows = BatchRunner.Run(items, neutralFiles, targetFiles, output, options, jobs, row => Console.Error.WriteLine($"  {row.Style}: {(row.Error == null ? "ok" : "FAILED")} ({row.Milliseconds:F0} ms)"));
         else
             console.Progress().AutoClear(true).Start(ctx =>
             {
-                ProgressTask task = ctx.AddTask($"extracting {styleFiles.Length} clips", maxValue: styleFiles.Length);
-                rows = BatchRunner.Run(styleFiles, neutralFiles, targetFiles, output, options, jobs, _ => task.Increment(1));
+                ProgressTask task = ctx.AddTask($"extracting {items.Count} clips", maxValue: Math.Max(1, items.Count));
+                rows = BatchRunner.Run(items, neutralFiles, targetFiles, output, options, jobs, _ => task.Increment(1));
             });
-        string markdown = BatchRunner.Markdown(rows);
-        AtomicFile.WriteAllText(Path.Combine(output, "summary.md"), markdown);
-        AtomicFile.WriteAllText(Path.Combine(output, "summary.json"), System.Text.Json.JsonSerializer.Serialize(rows.Select(x => new
+        string markdown;
+        if (shard is (int sk, int sn))
         {
-            style = x.Style, neutral = x.Neutral, score = x.Score, temporal = x.Temporal, temporalSource = x.TemporalSource, ms = Math.Round(x.Milliseconds, 1),
-            output = x.Output, error = x.Error, applied = x.Applied.Select(a => new { target = a.Target, path = a.Path, skateBefore = a.SkateBefore, skateAfter = a.SkateAfter }),
-        }), new System.Text.Json.JsonSerializerOptions { WriteIndented = true }));
+            BatchSummary.WriteShard(output, sk, sn, all.Count, items, rows);
+            markdown = BatchSummary.Markdown(rows);
+        }
+        else markdown = BatchSummary.WriteSummaries(output, rows);
         Console.Write(markdown);
         var failed = rows.Where(x => x.Error != null).ToList();
-        Console.WriteLine($"{rows.Count - failed.Count} of {rows.Count} clips done in {watch.Elapsed.TotalSeconds:F1} s on {jobs} thread(s); results in {output}");
+        string part = shard is (int pk, int pn) ? $" (shard {pk}/{pn} of {all.Count} clips; merge with 'motionstyle batch-merge')" : "";
+        Console.WriteLine($"{rows.Count - failed.Count} of {rows.Count} clips done in {watch.Elapsed.TotalSeconds:F1} s on {jobs} thread(s){part}; results in {output}");
         foreach (BatchRow f in failed) Console.Error.WriteLine($"failed: {f.Style}: {f.Error}");
         return failed.Count > 0 ? 1 : 0;
     }

@@ -14,6 +14,7 @@ public static partial class CommandRegistry
         list.Add(ReportCommand.Create());
         list.Add(BenchCommand.Create());
         list.Add(BatchCommand.Create());
+        list.Add(BatchMergeCommand.Create());
         list.Add(DemoCommand.Create());
     }
 }

@@ -23,6 +23,20 @@ namespace MotionStyle.Core.Features
             options.Validate();
             if (style == null) throw new ArgumentNullException(nameof(style));
             if (neutrals == null || neutrals.Count == 0) throw new ArgumentException("At least one neutral clip is needed.", nameof(neutrals));
+            return Extract(style, new NeutralLibrary(neutrals), options);
+        }
+
+        /// <summary>
+        /// Extracts against a <see cref="NeutralLibrary"/> prepared once, so a batch does not redo per clip what depends on
+        /// the neutrals alone; the result is the same as with the clips themselves.
+        /// </summary>
+        public static ExtractionResult Extract(MotionClip style, NeutralLibrary library, ExtractionOptions? options = null)
+        {
+            options ??= new ExtractionOptions();
+            options.Validate();
+            if (style == null) throw new ArgumentNullException(nameof(style));
+            if (library == null) throw new ArgumentNullException(nameof(library));
+            IReadOnlyList<MotionClip> neutrals = library.Clips;
             var watch = Stopwatch.StartNew();
             var all = new List<MotionClip>(neutrals.Count + 1) { style };
             all.AddRange(neutrals);
@@ -41,7 +55,7 @@ namespace MotionStyle.Core.Features
             {
                 EncodedMotion encoded = DofEncoder.Encode(neutrals[i], layout, options.WeightOfJoint);
                 n[i] = AtAnalysisRate(encoded.Dofs, options);
-                GaitPhase? gait = GaitAnalysis.TryPhase(neutrals[i]);
+                GaitPhase? gait = library.Gait(i);
                 neutralPhases[i] = PhaseInfo.From(gait, neutrals[i].FrameRate, n[i]);
                 durations[i] = neutrals[i].DurationSeconds;
                 speeds[i] = WalkingSpeed.MeanCmPerSecond(encoded.Root, neutrals[i].FrameRate, gait?.PeriodSeconds ?? SpeedWindowSeconds);

@@ -125,8 +125,19 @@ namespace MotionStyle.Core.Serialization
         static void Indent(StringBuilder sb, int depth) => sb.Append(' ', 2 * depth);
 
         /// <summary>
+        /// .NET Core 3.0 and later format "R" as the shortest text that round-trips (IEEE-correct), so the check by
+        /// parsing, which was half the time of writing a 3 MB SF set, is needed only on other runtimes (Mono, Unity).
+        /// </summary>
+        static readonly bool RoundTripIsExact = IsCoreClr(System.Runtime.InteropServices.RuntimeInformation.FrameworkDescription);
+
+        static bool IsCoreClr(string description) =>
+            description.StartsWith(".NET ", StringComparison.Ordinal) && !description.StartsWith(".NET Framework", StringComparison.Ordinal)
+            && !description.StartsWith(".NET Native", StringComparison.Ordinal) && !description.StartsWith(".NET Core 1", StringComparison.Ordinal)
+            && !description.StartsWith(".NET Core 2", StringComparison.Ordinal);
+
+        /// <summary>
         /// Appends the shortest text that parses back to exactly <paramref name="d"/> ("R", invariant culture; -0 as 0).
-        /// The result is verified, falling back to 17 significant digits, so it round-trips even on runtimes whose
+        /// The result is verified where <see cref="RoundTripIsExact"/> does not hold, falling back to 17 significant digits, so it round-trips even on runtimes whose
         /// "R" is not exact.
         /// </summary>
         internal static void AppendNumber(StringBuilder sb, double d)
@@ -136,7 +147,7 @@ namespace MotionStyle.Core.Serialization
                 throw new InvalidOperationException("JSON has no NaN or Infinity."); // unreachable: JsonValue.From rejects them
             Span<char> buffer = stackalloc char[32];
             if (!d.TryFormat(buffer, out int length, "R", CultureInfo.InvariantCulture)
-                || double.Parse(buffer.Slice(0, length), NumberStyles.Float, CultureInfo.InvariantCulture) != d)
+                || (!RoundTripIsExact && double.Parse(buffer.Slice(0, length), NumberStyles.Float, CultureInfo.InvariantCulture) != d))
             {
                 sb.Append(d.ToString("G17", CultureInfo.InvariantCulture));
                 return;
