@@ -22,18 +22,27 @@ public static class BenchCommand
     {
         var clips = new Option<string>("--clips") { Description = "Folder of Bandai-style clips (dataset-2_walk_*.bvh).", Required = true };
         var repeats = new Option<int>("--repeats") { Description = "Timed runs per case (median reported).", DefaultValueFactory = _ => 5 };
-        var command = new Command("bench", "Benchmark extraction (and how it scales) and BVH reading.") { clips, repeats };
-        command.SetAction(r => CliErrors.Run(() => Run(r.GetValue(clips)!, Math.Clamp(r.GetValue(repeats), 1, 100), Console.Out)));
+        var runs = new Option<int>("--runs") { Description = "Runs of each whole command timed from outside (median reported; 0 skips them).", DefaultValueFactory = _ => 3 };
+        var command = new Command("bench", "Benchmark whole commands as a user meets them (cold extract, batch per clip), extraction in-process (and how it scales) and BVH reading.") { clips, repeats, runs };
+        command.SetAction(r => CliErrors.Run(() => Run(r.GetValue(clips)!, Math.Clamp(r.GetValue(repeats), 1, 100), Console.Out, Math.Clamp(r.GetValue(runs), 0, 50))));
         return command;
     }
 
     /// <summary>Runs the benchmark and prints a table.</summary>
-    public static int Run(string folder, int repeats, TextWriter o)
+    public static int Run(string folder, int repeats, TextWriter o, int runs = 3)
     {
         string[] files = Directory.GetFiles(folder, "*.bvh").OrderBy(f => f, StringComparer.Ordinal).ToArray();
         string[] neutralFiles = files.Where(f => f.Contains("_normal_")).ToArray();
         string? styleFile = files.FirstOrDefault(f => !f.Contains("_normal_"));
         if (neutralFiles.Length == 0 || styleFile == null) throw new ArgumentException($"{folder} needs normal and styled clips.");
+
+        // First what a user meets: whole commands, in fresh processes, on the longest stylistic clip.
+        if (runs > 0)
+        {
+            string longest = files.Where(f => !f.Contains("_normal_")).OrderByDescending(f => new FileInfo(f).Length).First();
+            BenchWholeCommands.Run(longest, neutralFiles, runs, o);
+            o.WriteLine();
+        }
 
         // Reader throughput.
         long bytes = files.Sum(f => new FileInfo(f).Length);
