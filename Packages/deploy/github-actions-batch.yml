@@ -17,7 +17,7 @@ jobs:
       # The tool from a local pack of this package (or from your feed): ReadyToRun on linux-x64.
       - run: |
           dotnet pack path/to/motionstyle/Packages/MotionStyle.Cli -c Release -o feed
-          dotnet tool install --tool-path tools motionstyle --add-source feed
+          dotnet tool install --tool-path tools motionstyle --add-source feed --version 0.1.0
       - run: tools/motionstyle batch --styles clips/styles --neutrals clips/neutrals -o out/shard-${{ matrix.shard }} --shard ${{ matrix.shard }}/8
       - uses: actions/upload-artifact@v4
         with: { name: "shard-${{ matrix.shard }}", path: "out/shard-${{ matrix.shard }}" }
@@ -30,7 +30,7 @@ jobs:
         with: { dotnet-version: "10.0.x" }
       - run: |
           dotnet pack path/to/motionstyle/Packages/MotionStyle.Cli -c Release -o feed
-          dotnet tool install --tool-path tools motionstyle --add-source feed
+          dotnet tool install --tool-path tools motionstyle --add-source feed --version 0.1.0
       - uses: actions/download-artifact@v4
         with: { path: out, pattern: "shard-*" }
       - run: tools/motionstyle batch-merge out/shard-* -o out/all
