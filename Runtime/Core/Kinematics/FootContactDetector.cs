@@ -46,7 +46,7 @@ namespace MotionStyle.Core.Kinematics
                 for (int f = 0; f < frames; f++)
                 {
                     double ankleHeight = paths.Ankle[leg][f].Y - ankleFloor, toeHeight = paths.Toe[leg][f].Y - toeFloor;
-                    double ankleSpeed = Speed(paths.Ankle[leg], f, clip.FrameRate), toeSpeed = Speed(paths.Toe[leg], f, clip.FrameRate);
+                    double ankleSpeed = Speed(paths.Ankle[leg], f, clip.FrameRate, options.Speed), toeSpeed = Speed(paths.Toe[leg], f, clip.FrameRate, options.Speed);
                     inContact = inContact
                         ? thresholds.Holds(ankleHeight, ankleSpeed) || thresholds.Holds(toeHeight, toeSpeed)
                         : thresholds.Starts(ankleHeight, ankleSpeed) || thresholds.Starts(toeHeight, toeSpeed);
@@ -85,11 +85,14 @@ namespace MotionStyle.Core.Kinematics
             return FootTrajectories.Percentile(heights, percentile);
         }
 
-        // Horizontal speed, cm/s: central difference inside the clip, one-sided at its ends, 0 for a single frame.
-        internal static double Speed(Vec3[] path, int f, double frameRate)
+        // Horizontal speed, cm/s: central difference inside the clip (or the slower one-sided difference), one-sided at
+        // its ends, 0 for a single frame.
+        internal static double Speed(Vec3[] path, int f, double frameRate, ContactSpeed mode = ContactSpeed.Central)
         {
             if (path.Length < 2) return 0;
             int a = Math.Max(0, f - 1), b = Math.Min(path.Length - 1, f + 1);
+            if (mode == ContactSpeed.SlowerSide && a < f && f < b)
+                return Math.Min(FootTrajectories.Horizontal(path[f] - path[a]), FootTrajectories.Horizontal(path[b] - path[f])) * frameRate;
             return FootTrajectories.Horizontal(path[b] - path[a]) * frameRate / (b - a);
         }
 

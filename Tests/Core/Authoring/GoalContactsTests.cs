@@ -80,7 +80,10 @@ namespace MotionStyle.Core.Tests.Authoring
             FootContacts contacts = GoalContacts.Detect(left, right, Rate, new ContactOptions(), useSpeed: false);
             Assert.That(contacts.Left.InContact[20], Is.True, "the gap is shorter than MinGapSeconds");
             Assert.That(contacts.Left.InContact[CycleFrames - 17], Is.False, "a one-frame contact is shorter than MinContactSeconds");
-            Assert.AreEqual(truth.Count, contacts.Left.Intervals.Count);
+            // By height alone the last swing's landing (cycle frames 68-71, under 5 cm) starts a contact in the clip's
+            // last 4 frames: longer than MinContactSeconds (0.05 s, 3 frames at 60 Hz), so it is kept beside the known stances.
+            Assert.AreEqual(truth.Count + 1, contacts.Left.Intervals.Count);
+            Assert.AreEqual(new ContactInterval(Frames - 4, Frames - 1), contacts.Left.Intervals[truth.Count]);
         }
 
         [Test]

@@ -17,11 +17,11 @@ namespace MotionStyle.Core.Tests.Kinematics
         [Test]
         public void Detect_HandBuiltSteps_AppliesHeightHysteresisAndMinimumDuration()
         {
-            // Pelvis lift per frame: planted, raised, a 2-frame dip (too short), raised, hovering at 6 cm (between
+            // Pelvis lift per frame: planted, raised, a 1-frame dip (too short), raised, hovering at 6 cm (between
             // the thresholds, so no contact starts), planted, hovering at 6 cm again (the contact holds).
             var lifts = new List<double>();
             void Add(int n, double lift) { for (int i = 0; i < n; i++) lifts.Add(lift); }
-            Add(10, 0); Add(10, 20); Add(2, 0); Add(8, 20); Add(10, 6); Add(10, 0); Add(10, 6);
+            Add(10, 0); Add(10, 20); Add(1, 0); Add(9, 20); Add(10, 6); Add(10, 0); Add(10, 6);
             var standing = new StandingClip(lifts.Count);
             for (int f = 0; f < lifts.Count; f++) standing.MovePelvis(f, 0, lifts[f], 0);
 
@@ -44,10 +44,13 @@ namespace MotionStyle.Core.Tests.Kinematics
             Assert.That(contacts.Left.ContactFrameCount, Is.EqualTo(expectContact ? 20 : 0));
         }
 
-        [TestCase(30, 2, 0, TestName = "Detect_MinimumDuration_2FramesAt30Fps_Dropped")]
-        [TestCase(30, 3, 3, TestName = "Detect_MinimumDuration_3FramesAt30Fps_Kept")]
-        [TestCase(60, 5, 0, TestName = "Detect_MinimumDuration_5FramesAt60Fps_Dropped")]
-        [TestCase(60, 6, 6, TestName = "Detect_MinimumDuration_6FramesAt60Fps_Kept")]
+        // MinContactSeconds 0.05: 2 frames at 30 fps (a run's toe holds still 2-3 frames), 3 at 60, 6 at 120.
+        [TestCase(30, 1, 0, TestName = "Detect_MinimumDuration_1FrameAt30Fps_Dropped")]
+        [TestCase(30, 2, 2, TestName = "Detect_MinimumDuration_2FramesAt30Fps_Kept")]
+        [TestCase(60, 2, 0, TestName = "Detect_MinimumDuration_2FramesAt60Fps_Dropped")]
+        [TestCase(60, 3, 3, TestName = "Detect_MinimumDuration_3FramesAt60Fps_Kept")]
+        [TestCase(120, 5, 0, TestName = "Detect_MinimumDuration_5FramesAt120Fps_Dropped")]
+        [TestCase(120, 6, 6, TestName = "Detect_MinimumDuration_6FramesAt120Fps_Kept")]
         public void Detect_MinimumDuration_ScalesWithFrameRate(double rate, int touchFrames, int expectedContactFrames)
         {
             // Raised, touching down for touchFrames, raised again; a long planted stretch at the end fixes the floor.

@@ -7,8 +7,7 @@ using NUnit.Framework;
 namespace MotionStyle.Core.Tests.Kinematics
 {
     /// <summary>Contacts, skate and correction over every walk of the shared corpus (skipped where it is absent).</summary>
-    /// <remarks>Runs are left out: at 30 fps a running foot is under 20 cm/s for only 2-3 frames of its ground
-    /// contact, so the default thresholds (tuned for walking, as the architecture states) find few or no stances.</remarks>
+    /// <remarks>Runs have their own test (<see cref="SharedCorpusRunContactTests"/>).</remarks>
     public class SharedCorpusFootTests
     {
         [Test]
