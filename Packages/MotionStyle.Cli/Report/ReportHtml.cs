@@ -201,11 +201,11 @@ footer { margin-top: 36px; color: #5a6578; font-size: 12px; border-top: 1px soli
   function frameOf(c, t) { return Math.max(0, Math.min(c.frames - 1, Math.round(t * c.fps))); }
   function height(s) {
     if (s.height) return s.height;
-    var h = 1;
+    var h = 0;
     s.clips.forEach(function (c) {
       for (var i = 1; i < c.positions.length; i += 3) if (c.positions[i] > h) h = c.positions[i];
     });
-    s.height = h;
+    s.height = h > 0 ? h : 1; // any unit: a skeleton in metres is 1.7 high
     return h;
   }
 
@@ -223,7 +223,9 @@ footer { margin-top: 36px; color: #5a6578; font-size: 12px; border-top: 1px soli
     ctx.fillStyle = BACKGROUND;
     ctx.fillRect(0, 0, w, h);
     var panel = w / n, ground = h - 46;
-    var scale = Math.min((ground - 60) / (height(s) * 1.02), panel / 115);
+    // Fit the tallest skeleton: its height to the panel's height, and a stride's width (0.68 x height: 115 cm for a
+    // 170 cm body) to the panel's width, in the clip's own units (cm, inches, metres alike).
+    var scale = Math.min((ground - 60) / (height(s) * 1.02), panel / (0.68 * height(s)));
     var cos = Math.cos(state.yaw), sin = Math.sin(state.yaw);
     s.clips.forEach(function (c, k) {
       var f = frameOf(c, state.time), base = f * c.joints * 3, cx = panel * (k + 0.5);

@@ -38,7 +38,8 @@ namespace MotionStyle.Core.Authoring
         /// <summary>
         /// Body part of a generic-rig bone from its name or transform path (the last path segment counts; a namespace
         /// prefix such as "mixamorig:" is ignored). Conventions of the common rigs: Mixamo ("LeftUpLeg", "LeftLeg",
-        /// "LeftArm", "LeftForeArm"), Bandai/CMU ("LeftUpperLeg", "LeftLowerArm", "LHipJoint"), Blender ("thigh.L", "shin.L").
+        /// "LeftArm", "LeftForeArm"), Bandai/CMU ("LeftUpperLeg", "LeftLowerArm", "LHipJoint"), Biovision ("LeftHip", "LeftCollar"), Blender ("thigh.L", "shin.L").
+        /// This is the one name classifier: BVH joints reach it through <c>GaitWeights.ForJoint</c>.
         /// </summary>
         /// <exception cref="ArgumentNullException"><paramref name="bone"/> is null.</exception>
         public static BodyPart OfBone(string bone)
@@ -57,13 +58,17 @@ namespace MotionStyle.Core.Authoring
             if (Has(n, "forearm") || Has(n, "lowerarm") || Has(n, "elbow")) return BodyPart.Forearm;
             if (Has(n, "shoulder") || Has(n, "clavicle") || Has(n, "collar")) return BodyPart.Shoulder;
             if (Has(n, "upperarm") || Has(n, "humerus") || IsWord(n, "arm")) return BodyPart.UpperArm;
-            if (Has(n, "upleg") || Has(n, "upperleg") || Has(n, "thigh") || Has(n, "femur") || Has(n, "hipjoint")) return BodyPart.UpperLeg;
+            if (Has(n, "upleg") || Has(n, "upperleg") || Has(n, "thigh") || Has(n, "femur") || Has(n, "hipjoint") || IsSidedHip(n)) return BodyPart.UpperLeg;
             if (Has(n, "lowerleg") || Has(n, "shin") || Has(n, "calf") || Has(n, "knee") || Has(n, "tibia") || IsWord(n, "leg")) return BodyPart.LowerLeg;
             if (Has(n, "foot") || Has(n, "ankle")) return BodyPart.Foot;
             if (Has(n, "hip") || Has(n, "pelvis") || Has(n, "spine") || Has(n, "chest") || Has(n, "torso") || Has(n, "waist") || Has(n, "abdomen"))
                 return BodyPart.Torso;
             return BodyPart.Other;
         }
+
+        // A hip with a side ("LeftHip", "Hip_L", "lhip", "hip.R": the thigh in Biovision-style BVH, as LegDetection reads
+        // it), unlike the pelvis ("Hips", "Hip").
+        static bool IsSidedHip(string n) => Has(n, "hip") && !Has(n, "hips") && n != "hip";
 
         // "arm" and "leg" as the body of the name: "LeftArm", "arm.L", "R_Leg", but not "Armature" or "Legacy".
         static bool IsWord(string n, string word)
