@@ -6,20 +6,26 @@ namespace MotionStyle.Core.Kinematics
 {
     /// <summary>World positions of each foot's ankle and toe over a clip, and the choice of the point in contact.</summary>
     /// <remarks>
-    /// The point in contact is whichever of ankle and toe is nearer its own floor level: the ankle at heel strike,
-    /// the toe at push-off, either when the foot is flat (both are still then). Each point has its own floor because
-    /// a joint is not the sole: the Bandai ankle stands 11.7 cm up when the foot is flat, the toe 4.2 cm.
+    /// The point in contact is the toe once it is down (within <see cref="ToeDownCm"/> of its floor) and not rising,
+    /// else whichever of ankle and toe is nearer its own floor level: the ankle at heel strike, the toe at push-off. Each point has its
+    /// own floor because a joint is not the sole: the Bandai ankle stands 11.7 cm up when the foot is flat, the toe
+    /// 4.2 cm. A flat foot has both points down; on a styled (retimed, re-posed) leg they are not both still, and
+    /// pinning the heel there let the toe slide: on slow, shuffling walks (elderly applied to dataset-2 neutrals) the
+    /// stance toe slid at a median of 4.2 cm/s with the nearer-point rule alone, against 1.1-1.6 cm/s in real takes.
     /// </remarks>
     internal sealed class FootTrajectories
     {
-        FootTrajectories(Vec3[][] ankle, Vec3[][] toe, Vec3[] root, Quat[] rootParentRotation)
+        FootTrajectories(Vec3[][] ankle, Vec3[][] toe, Vec3[] root, Quat[] rootParentRotation, double toeDownCm)
         {
+            ToeDownCm = toeDownCm;
             Ankle = ankle;
             Toe = toe;
             Root = root;
             RootParentRotation = rootParentRotation;
         }
 
+        /// <summary>Toe height above its floor (cm, 1 for a 90 cm leg, scaled) below which the toe carries the foot.</summary>
+        public double ToeDownCm { get; }
         /// <summary>Ankle world positions, [leg][frame], cm.</summary>
         public Vec3[][] Ankle { get; }
         /// <summary>Toe world positions, [leg][frame], cm; the ankle's when the leg has no toe.</summary>
@@ -55,12 +61,21 @@ namespace MotionStyle.Core.Kinematics
                 rootPath[f] = positions[root];
                 rootParent[f] = rootParentIndex >= 0 ? rotations[rootParentIndex] : Quat.Identity;
             }
-            return new FootTrajectories(ankle, toe, rootPath, rootParent);
+            return new FootTrajectories(ankle, toe, rootPath, rootParent, ToeDownCmFor90CmLeg * legs.MeanLengthCm / 90);
         }
 
+        /// <summary>The toe height (cm above its floor, for a 90 cm leg) that counts as down: real stance toes stay within it.</summary>
+        const double ToeDownCmFor90CmLeg = 1.0;
+
         /// <summary>True when the toe rather than the ankle is the point in contact at <paramref name="frame"/>.</summary>
-        public bool ToeIsLower(int leg, int frame, double ankleFloorCm, double toeFloorCm) =>
-            Toe[leg][frame].Y - toeFloorCm < Ankle[leg][frame].Y - ankleFloorCm;
+        public bool ToeIsLower(int leg, int frame, double ankleFloorCm, double toeFloorCm)
+        {
+            double toeHeight = Toe[leg][frame].Y - toeFloorCm;
+            if (toeHeight < Ankle[leg][frame].Y - ankleFloorCm) return true;
+            // A toe that is down and not rising carries the foot; a rising toe is the foot pivoting up about its heel.
+            bool rising = frame > 0 && Toe[leg][frame].Y > Toe[leg][frame - 1].Y;
+            return toeHeight < ToeDownCm && !rising;
+        }
 
         /// <summary>
         /// Horizontal displacement (cm, Y zeroed) from <paramref name="frame"/> - 1 to <paramref name="frame"/> of the

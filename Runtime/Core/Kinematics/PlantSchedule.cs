@@ -13,7 +13,7 @@ namespace MotionStyle.Core.Kinematics
     /// each point stays still while it carries the foot and the foot still rolls from heel to toe. Shifting the
     /// ankle by the offset moves the toe with it because the foot's world rotation is kept. After the contact the
     /// last offset is held while the weight fades, so the released foot eases back to its animation; before it the
-    /// offset is zero and only the soft limit fades in.
+    /// offset is zero and only the soft limit fades in. Outside the contacts a foot below the floor is lifted onto it.
     /// </remarks>
     internal sealed class PlantSchedule
     {
@@ -60,7 +60,28 @@ namespace MotionStyle.Core.Kinematics
                     if (w > weight[f]) { offset[f] = last; weight[f] = w; }
                 }
             }
+            if (liftOutOfFloor) LiftFreeFrames(paths, contacts, leg, weight, offset);
             return new PlantSchedule(weight, offset);
+        }
+
+        /// <summary>
+        /// Raises the foot out of the floor on frames outside the contacts too. A styled leg often reaches the floor a few
+        /// frames before the neutral's contact starts (heel strike), and sank there by up to 1.7 cm (elderly on dataset-2
+        /// neutrals). A free frame gets weight 1 and a pure lift; a fading frame gets the lift added so that, scaled by
+        /// its weight, it still clears the floor. The lift is the penetration itself, so it is 0 where the foot crosses
+        /// the floor level and the correction starts and stops without a step.
+        /// </summary>
+        static void LiftFreeFrames(FootTrajectories paths, FootContacts contacts, int leg, double[] weight, Vec3[] offset)
+        {
+            FootContactTrack track = contacts[leg];
+            for (int f = 0; f < weight.Length; f++)
+            {
+                if (track.InContact[f]) continue; // lifted above
+                double lift = paths.Penetration(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
+                if (!(lift > 0)) continue;
+                if (weight[f] <= 0) { weight[f] = 1; offset[f] = new Vec3(0, lift, 0); }
+                else if (weight[f] * offset[f].Y < lift) offset[f] = new Vec3(offset[f].X, lift / weight[f], offset[f].Z);
+            }
         }
 
         // Smoothstep: zero slope at both ends, so the IK's influence starts and stops without a kink.
