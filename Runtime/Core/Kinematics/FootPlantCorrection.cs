@@ -80,6 +80,10 @@ namespace MotionStyle.Core.Kinematics
         static void SolveLeg(double[] values, MotionClip clip, int f, LegJoints leg, PlantSchedule schedule, in FootPlantSettings settings,
             Vec3[] positions, Quat[] rotations)
         {
+            // The schedule's turn of the foot about the vertical (heel held while the toe carries), scaled like the IK by the
+            // contact weight; applied to the foot's animated world rotation before the solve.
+            double yaw = schedule.FootYaw[f] * schedule.Weight[f];
+            Quat footRotation = yaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * rotations[leg.Ankle] : rotations[leg.Ankle];
             var pose = new LegPose
             {
                 HipPosition = positions[leg.Hip],
@@ -88,7 +92,7 @@ namespace MotionStyle.Core.Kinematics
                 ToePosition = leg.HasToe ? positions[leg.Toe] : positions[leg.Ankle],
                 HipRotation = rotations[leg.Hip],
                 KneeRotation = rotations[leg.Knee],
-                AnkleRotation = rotations[leg.Ankle],
+                AnkleRotation = footRotation,
             };
             var goal = new FootPlantGoal { AnkleTarget = pose.AnklePosition + schedule.Offset[f], ContactWeight = schedule.Weight[f] };
             FootPlantSolver.Solve(pose, goal, settings, out LegCorrection solved);

@@ -17,31 +17,51 @@ namespace MotionStyle.Core.Kinematics
     /// </remarks>
     internal sealed class PlantSchedule
     {
-        PlantSchedule(double[] weight, Vec3[] offset)
+        PlantSchedule(double[] weight, Vec3[] offset, double[] footYaw)
         {
             Weight = weight;
             Offset = offset;
+            FootYaw = footYaw;
         }
 
         /// <summary>Contact weight per frame, 0..1.</summary>
         public double[] Weight { get; }
         /// <summary>Planted minus animated ankle position per frame, world cm.</summary>
         public Vec3[] Offset { get; }
+        /// <summary>
+        /// Turn of the foot about the world vertical per frame, radians (applied before the IK weight): while the toe carries
+        /// the foot and the heel is down too, the foot is turned about the pinned toe so the heel stays where it came down.
+        /// </summary>
+        public double[] FootYaw { get; }
 
         public static PlantSchedule Build(FootTrajectories paths, FootContacts contacts, int leg, int blendInFrames, int blendOutFrames, bool liftOutOfFloor)
         {
             int frames = contacts.FrameCount;
             var weight = new double[frames];
             var offset = new Vec3[frames];
+            var yaw = new double[frames];
             foreach (ContactInterval contact in contacts[leg].Intervals)
             {
-                Vec3 slid = Vec3.Zero;
+                Vec3 slid = Vec3.Zero, heelPin = Vec3.Zero;
+                bool heelPinned = false;
                 for (int f = contact.StartFrame; f <= contact.EndFrame; f++)
                 {
                     if (f > contact.StartFrame) slid += paths.SlideStep(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
                     double lift = liftOutOfFloor ? paths.Penetration(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm) : 0;
                     weight[f] = 1;
                     offset[f] = new Vec3(-slid.X, lift, -slid.Z);
+                    double heelDown = paths.ToeIsLower(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm)
+                        ? HeelDownWeight(paths.Ankle[leg][f].Y - contacts.AnkleFloorCm, paths.ToeDownCm) : 0;
+                    if (heelDown <= 0) { heelPinned = false; continue; }
+                    // Both points down, the toe carrying: turn the foot about the pinned toe so the heel keeps its place.
+                    Vec3 ankle = paths.Ankle[leg][f], footVector = paths.Toe[leg][f] - ankle;
+                    Vec3 toe = paths.Toe[leg][f] + new Vec3(-slid.X, 0, -slid.Z);
+                    if (!heelPinned) { heelPin = ankle + new Vec3(-slid.X, 0, -slid.Z); heelPinned = true; }
+                    double turn = heelDown * YawFromTo(footVector, toe - heelPin);
+                    Vec3 turned = RotateAboutVertical(footVector, turn);
+                    Vec3 target = toe - turned;
+                    offset[f] = new Vec3(target.X - ankle.X, lift, target.Z - ankle.Z);
+                    yaw[f] = turn;
                 }
                 for (int k = 1; k <= blendInFrames; k++)
                 {
@@ -52,16 +72,17 @@ namespace MotionStyle.Core.Kinematics
                     if (w > weight[f]) { offset[f] = offset[f] * (weight[f] / w); weight[f] = w; }
                 }
                 Vec3 last = offset[contact.EndFrame];
+                double lastYaw = yaw[contact.EndFrame];
                 for (int k = 1; k <= blendOutFrames; k++)
                 {
                     int f = contact.EndFrame + k;
                     if (f >= frames) break;
                     double w = Ease(1.0 - (double)k / (blendOutFrames + 1));
-                    if (w > weight[f]) { offset[f] = last; weight[f] = w; }
+                    if (w > weight[f]) { offset[f] = last; yaw[f] = lastYaw; weight[f] = w; }
                 }
             }
             if (liftOutOfFloor) LiftFreeFrames(paths, contacts, leg, weight, offset);
-            return new PlantSchedule(weight, offset);
+            return new PlantSchedule(weight, offset, yaw);
         }
 
         /// <summary>
@@ -82,6 +103,25 @@ namespace MotionStyle.Core.Kinematics
                 if (weight[f] <= 0) { weight[f] = 1; offset[f] = new Vec3(0, lift, 0); }
                 else if (weight[f] * offset[f].Y < lift) offset[f] = new Vec3(offset[f].X, lift / weight[f], offset[f].Z);
             }
+        }
+
+        // 1 while the heel is within the toe's "down" height of its floor, easing to 0 at twice that: the turn fades in
+        // as the heel lands and out as it lifts, so the foot never jumps between pinning one point and both.
+        static double HeelDownWeight(double heelHeight, double downHeight) =>
+            downHeight > 0 ? Ease(2 - heelHeight / downHeight) : 0;
+
+        // Signed angle (radians) about +Y turning the horizontal part of a onto that of b; 0 when either is vertical.
+        static double YawFromTo(Vec3 a, Vec3 b)
+        {
+            double cross = a.Z * b.X - a.X * b.Z, dot = a.X * b.X + a.Z * b.Z;
+            return cross == 0 && dot == 0 ? 0 : Math.Atan2(cross, dot);
+        }
+
+        /// <summary>v turned by <paramref name="angle"/> radians about +Y (right-handed: +X goes to -Z at 90 degrees).</summary>
+        internal static Vec3 RotateAboutVertical(Vec3 v, double angle)
+        {
+            double c = Math.Cos(angle), s = Math.Sin(angle);
+            return new Vec3(v.X * c + v.Z * s, v.Y, -v.X * s + v.Z * c);
         }
 
         // Smoothstep: zero slope at both ends, so the IK's influence starts and stops without a kink.

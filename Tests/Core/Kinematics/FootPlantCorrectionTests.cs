@@ -117,15 +117,25 @@ namespace MotionStyle.Core.Tests.Kinematics
 
             var p0 = new Vec3[s.JointCount]; var q0 = new Quat[s.JointCount];
             var p1 = new Vec3[s.JointCount]; var q1 = new Quat[s.JointCount];
-            double worst = 0;
+            // The foot keeps its animated world orientation except for a turn about the world vertical: while the toe
+            // carries a flat foot, the foot is turned about it so the heel holds too (PlantSchedule.FootYaw).
+            double worstTilt = 0, worstTurn = 0;
             for (int f = 0; f < neutral.FrameCount; f++)
             {
                 ForwardKinematics.World(s, skating.Frame(f), p0, q0);
                 ForwardKinematics.World(s, corrected.Frame(f), p1, q1);
                 for (int leg = 0; leg < 2; leg++)
-                    worst = Math.Max(worst, Quat.AngleBetween(q0[legs[leg].Ankle], q1[legs[leg].Ankle]));
+                {
+                    Quat change = q1[legs[leg].Ankle] * q0[legs[leg].Ankle].Conjugate();
+                    worstTilt = Math.Max(worstTilt, Math.Max(Math.Abs(change.X), Math.Abs(change.Z)));
+                    worstTurn = Math.Max(worstTurn, Quat.AngleBetween(q0[legs[leg].Ankle], q1[legs[leg].Ankle]));
+                }
             }
-            Assert.That(worst, Is.LessThan(1e-9), "foot world orientation, radians");
+            TestContext.WriteLine($"largest foot turn about the vertical: {worstTurn:F3} rad");
+            Assert.That(worstTilt, Is.LessThan(1e-9), "the foot's pitch and roll are the animation's (the change is about Y only)");
+            // Measured 0.19 rad (11 degrees) on this skating clip (2026-12-17): the turn undoes the foot's own yaw while both
+            // its points are down, plus the injected sway. A bound, so a runaway turn (a degenerate foot vector) fails.
+            Assert.That(worstTurn, Is.LessThan(0.25), "foot turn, radians");
         }
 
         [Test]

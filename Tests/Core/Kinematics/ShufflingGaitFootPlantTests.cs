@@ -22,6 +22,7 @@ namespace MotionStyle.Core.Tests.Kinematics
         // Real takes never go below their floor by more than 0.1 cm; before lifting free frames the output sank 1.7 cm.
         // 0.5 cm leaves room for the IK's soft limit near full extension (measured up to 0.3 cm on this pair).
         const double MaxPenetrationCm = 0.5;
+        const double MaxHeelSlideCmPerSecond = 7.5;
 
         static MotionClip Clip(string name) => BvhReader.ReadFile(TestData.SampleClip($"dataset-2_walk_{name}.bvh"));
 
@@ -37,23 +38,35 @@ namespace MotionStyle.Core.Tests.Kinematics
             int joints = clip.Skeleton.JointCount;
             double toeFloor = result.Contacts!.ToeFloorCm, ankleFloor = result.Contacts.AnkleFloorCm;
             var toeSpeeds = new List<double>();
+            var heelSpeeds = new List<double>();
             double deepest = 0;
             for (int leg = 0; leg < 2; leg++)
                 for (int f = 0; f < clip.FrameCount; f++)
                 {
                     Vec3 toe = world[f * joints + legs[leg].Toe], ankle = world[f * joints + legs[leg].Ankle];
                     deepest = Math.Max(deepest, Math.Max(toeFloor - toe.Y, ankleFloor - ankle.Y));
-                    if (toe.Y - toeFloor >= StanceToeHeightCm) continue;
-                    int a = Math.Max(0, f - 1), b = Math.Min(clip.FrameCount - 1, f + 1);
-                    Vec3 d = world[b * joints + legs[leg].Toe] - world[a * joints + legs[leg].Toe];
-                    toeSpeeds.Add(Math.Sqrt(d.X * d.X + d.Z * d.Z) * clip.FrameRate / (b - a));
+                    if (ankle.Y - ankleFloor < StanceToeHeightCm) heelSpeeds.Add(Speed(world, joints, legs[leg].Ankle, f, clip));
+                    if (toe.Y - toeFloor < StanceToeHeightCm) toeSpeeds.Add(Speed(world, joints, legs[leg].Toe, f, clip));
                 }
             toeSpeeds.Sort();
-            double median = toeSpeeds[toeSpeeds.Count / 2];
-            TestContext.WriteLine($"stance toe frames {toeSpeeds.Count}, median slide {median:F2} cm/s, deepest {deepest:F2} cm below the floor");
+            heelSpeeds.Sort();
+            double median = toeSpeeds[toeSpeeds.Count / 2], heel = heelSpeeds[heelSpeeds.Count / 2];
+            TestContext.WriteLine($"stance toe frames {toeSpeeds.Count}, median slide {median:F2} cm/s; heel down {heelSpeeds.Count} frames, median {heel:F2} cm/s; deepest {deepest:F2} cm below the floor");
             Assert.That(toeSpeeds.Count, Is.GreaterThan(clip.FrameCount / 2), "both feet stand for a good share of a slow walk");
             Assert.That(median, Is.LessThanOrEqualTo(RealNeutralToeSlideCmPerSecond));
             Assert.That(deepest, Is.LessThanOrEqualTo(MaxPenetrationCm));
+            // Pinning the toe hands part of the slide to the heel (ankle within 1 cm of its floor): on this pair its median
+            // went 5.7 -> 7.1 cm/s (real elderly takes 4.6-4.8) while the toe's went 4.6 -> 0.0 (measured 2026-12-17).
+            // Turning the foot about the pinned toe removes the sideways part; the part along the foot (its animated roll)
+            // remains. The bound keeps that cost from growing.
+            Assert.That(heel, Is.LessThanOrEqualTo(MaxHeelSlideCmPerSecond));
+        }
+
+        static double Speed(Vec3[] world, int joints, int joint, int f, MotionClip clip)
+        {
+            int a = Math.Max(0, f - 1), b = Math.Min(clip.FrameCount - 1, f + 1);
+            Vec3 d = world[b * joints + joint] - world[a * joints + joint];
+            return Math.Sqrt(d.X * d.X + d.Z * d.Z) * clip.FrameRate / (b - a);
         }
     }
 }
