@@ -37,6 +37,23 @@ public class CliPipelineTests
     }
 
     [Test]
+    public void ExtractTemporalLength_MakesEq14TheSetsTemporal_AndRejectsAnUnknownValue()
+    {
+        string set = Path.Combine(_dir, "active.sfset.json");
+        var (code, stdout, stderr) = Run("extract", "--style", Repo.SampleClip("dataset-2_walk_active_001.bvh"),
+            "--neutral", Repo.SampleClip("dataset-2_walk_normal_001.bvh"), "-o", set, "--json", "--temporal", "length");
+        Assert.AreEqual(0, code, stderr);
+        JsonElement o = JsonDocument.Parse(stdout).RootElement;
+        Assert.AreEqual("length", o.GetProperty("temporalUsed").GetString());
+        Assert.AreEqual(o.GetProperty("temporalLength").GetDouble(), o.GetProperty("temporal").GetDouble(), 0.0, "Eq. 14 is the set's temporal");
+        Assert.AreEqual((207 - 1) / (273 - 1.0), SfSetJson.ReadFile(set).Temporal, 1e-12, "(m_Y - 1) / (m_N - 1) at one rate");
+        var bad = Run("extract", "--style", Repo.SampleClip("dataset-2_walk_active_001.bvh"),
+            "--neutral", Repo.SampleClip("dataset-2_walk_normal_001.bvh"), "-o", set, "--temporal", "stride");
+        Assert.AreEqual(2, bad.code);
+        StringAssert.Contains("--temporal", bad.stderr);
+    }
+
+    [Test]
     public void Apply_WritesAStyledClip_AndRejectsAnAbsurdWeight()
     {
         string set = Path.Combine(_dir, "e.sfset.json"), output = Path.Combine(_dir, "out.bvh");

@@ -10,7 +10,8 @@ namespace MotionStyle.Core.Alignment
     /// interpolated at given positions, for every DOF at once. Data are frame-major with a DOF stride that is a multiple
     /// of <see cref="Lanes"/>, so one frame of a block of DOFs is one contiguous run: SIMD where the runtime accelerates
     /// <see cref="Vector{T}"/> (.NET), unrolled scalar code otherwise (Unity's Mono and IL2CPP). The two paths agree
-    /// to rounding (they sum in different orders); run the tests with DOTNET_EnableHWIntrinsic=0 to cover the scalar one.
+    /// to rounding (they sum in different orders); <see cref="CotwKernelPath.Scalar"/> runs the scalar one on .NET too
+    /// (CotwCumulativeSlackTests runs both), or run the tests with DOTNET_EnableHWIntrinsic=0.
     /// </summary>
     internal static class CotwKernel
     {

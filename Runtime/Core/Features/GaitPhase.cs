@@ -94,7 +94,7 @@ namespace MotionStyle.Core.Features
                 else
                     phase[i] = at[e] + 0.5 * (i - extrema[e].frame) / (double)(extrema[e + 1].frame - extrema[e].frame);
             }
-            // Shift so the values are comparable across clips: phase 0 is a left mid-swing, keep the first frame in [-1, 0] or above.
+            // Shift by whole cycles so the values are comparable across clips: phase 0 is a left mid-swing, and the first frame lands in [0, 1).
             double shift = Math.Floor(phase[0]);
             for (int i = 0; i < n; i++) phase[i] -= shift;
 
