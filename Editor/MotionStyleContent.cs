@@ -1,5 +1,6 @@
 using MotionStyle.Authoring;
 using UnityEngine;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Editor
 {

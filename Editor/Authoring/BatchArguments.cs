@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Authoring
 {

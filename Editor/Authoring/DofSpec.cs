@@ -1,3 +1,4 @@
+using MotionStyle.Core.Dofs;
 namespace MotionStyle.Authoring
 {
     /// <summary>One DOF of a humanoid clip: its name in the DOF matrix and SF set, the clip curve it is read from, its body part and weight.</summary>

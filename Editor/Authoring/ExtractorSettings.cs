@@ -1,6 +1,7 @@
 using System;
 using MotionStyle.Core.Alignment;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Authoring
 {

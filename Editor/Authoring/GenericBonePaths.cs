@@ -14,12 +14,8 @@ namespace MotionStyle.Authoring
         public const string RootLabel = "(root)";
 
         /// <summary>The bone's own name: the last path segment ("Hips/Spine" -&gt; "Spine"); "" for the root.</summary>
-        public static string LeafName(string path)
-        {
-            if (path == null) throw new ArgumentNullException(nameof(path));
-            int slash = path.LastIndexOf('/');
-            return slash < 0 ? path : path.Substring(slash + 1);
-        }
+        /// <exception cref="ArgumentNullException"><paramref name="path"/> is null.</exception>
+        public static string LeafName(string path) => MotionStyle.Core.Playback.DofNames.LeafName(path);
 
         /// <summary>The parent's path ("Hips/Spine" -&gt; "Hips", "Hips" -&gt; ""), or null for the root ("").</summary>
         public static string? ParentPath(string path)

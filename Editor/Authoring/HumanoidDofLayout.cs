@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Authoring
 {

@@ -11,6 +11,7 @@ using MotionStyle.Core.Playback;
 using UnityEditor;
 using UnityEngine;
 using Object = UnityEngine.Object;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Editor
 {

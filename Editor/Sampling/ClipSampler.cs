@@ -6,6 +6,7 @@ using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using UnityEditor;
 using UnityEngine;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Editor
 {

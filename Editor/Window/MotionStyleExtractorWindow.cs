@@ -6,6 +6,7 @@ using UnityEditor;
 using UnityEngine;
 using Content = MotionStyle.Editor.MotionStyleContent;
 using Object = UnityEngine.Object;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Editor
 {

@@ -4,6 +4,7 @@ using NUnit.Framework;
 using UnityEditor;
 using UnityEngine;
 using Object = UnityEngine.Object;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Tests
 {

@@ -82,18 +82,22 @@ namespace MotionStyle.Core.Kinematics
             Vec3[] positions, Quat[] rotations)
         {
             var goal = new FootPlantGoal { AnkleTarget = positions[leg.Ankle] + schedule.Offset[f], ContactWeight = schedule.Weight[f] };
-            SolveLegFrame(values, clip, f, leg, goal, settings, positions, rotations);
+            // The schedule's turn of the foot about the vertical (heel held while the toe carries), scaled like the IK by
+            // the contact weight.
+            SolveLegFrame(values, clip, f, leg, goal, settings, positions, rotations, schedule.FootYaw[f] * schedule.Weight[f]);
         }
 
         /// <summary>
         /// Solves one leg of frame <paramref name="f"/> toward <paramref name="goal"/> and writes the hip, knee and ankle
-        /// channels into <paramref name="values"/> (the foot keeps its world orientation); <paramref name="positions"/> and
+        /// channels into <paramref name="values"/> (the foot keeps its world orientation, turned by
+        /// <paramref name="footYaw"/> radians about the vertical before the solve); <paramref name="positions"/> and
         /// <paramref name="rotations"/> are the frame's world pose. Shared by this whole-clip correction and the runtime's
         /// per-frame plant on BVH.
         /// </summary>
         internal static void SolveLegFrame(double[] values, MotionClip clip, int f, LegJoints leg, in FootPlantGoal goal, in FootPlantSettings settings,
-            Vec3[] positions, Quat[] rotations)
+            Vec3[] positions, Quat[] rotations, double footYaw = 0)
         {
+            Quat footRotation = footYaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), footYaw) * rotations[leg.Ankle] : rotations[leg.Ankle];
             var pose = new LegPose
             {
                 HipPosition = positions[leg.Hip],
@@ -102,7 +106,7 @@ namespace MotionStyle.Core.Kinematics
                 ToePosition = leg.HasToe ? positions[leg.Toe] : positions[leg.Ankle],
                 HipRotation = rotations[leg.Hip],
                 KneeRotation = rotations[leg.Knee],
-                AnkleRotation = rotations[leg.Ankle],
+                AnkleRotation = footRotation,
             };
             FootPlantSolver.Solve(pose, goal, settings, out LegCorrection solved);
 

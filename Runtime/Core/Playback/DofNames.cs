@@ -16,6 +16,15 @@ namespace MotionStyle.Core.Playback
         /// units). Played as the body position's height at run time.</summary>
         public const string HumanoidRootHeight = "RootT.y";
 
+        /// <summary>A bone's own name: the last segment of its transform path ("Hips/Spine" -&gt; "Spine"); "" for the root.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="path"/> is null.</exception>
+        public static string LeafName(string path)
+        {
+            if (path == null) throw new ArgumentNullException(nameof(path));
+            int slash = path.LastIndexOf('/');
+            return slash < 0 ? path : path.Substring(slash + 1);
+        }
+
         /// <summary>Suffixes of the three rotation-vector components, in axis order.</summary>
         public static readonly string[] RotationSuffixes = { ".rx", ".ry", ".rz" };
 

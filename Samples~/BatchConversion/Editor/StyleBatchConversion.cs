@@ -2,6 +2,7 @@ using MotionStyle.Authoring;
 using MotionStyle.Editor;
 using UnityEditor;
 using UnityEngine;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Samples.BatchConversion
 {

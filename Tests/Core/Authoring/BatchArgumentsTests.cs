@@ -1,6 +1,7 @@
 using MotionStyle.Authoring;
 using MotionStyle.Core.Features;
 using NUnit.Framework;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Core.Tests.Authoring
 {

@@ -1,5 +1,6 @@
 using MotionStyle.Authoring;
 using NUnit.Framework;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Core.Tests.Authoring
 {

@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring;
 using NUnit.Framework;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Core.Tests.Authoring
 {

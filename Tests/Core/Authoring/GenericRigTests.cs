@@ -4,6 +4,7 @@ using MotionStyle.Authoring;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Core.Tests.Authoring
 {

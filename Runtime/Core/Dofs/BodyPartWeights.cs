@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Authoring
+namespace MotionStyle.Core.Dofs
 {
     /// <summary>
     /// A DOF weight (Eq. 3's u) per <see cref="BodyPart"/>: what sampled clips get as <c>DofMatrix.Weights</c>.

@@ -1,4 +1,4 @@
-namespace MotionStyle.Authoring
+namespace MotionStyle.Core.Dofs
 {
     /// <summary>
     /// The body part a DOF belongs to: what DOF weight presets are keyed by. Humanoid muscles and generic-rig bones both
