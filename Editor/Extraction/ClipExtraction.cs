@@ -63,7 +63,15 @@ namespace MotionStyle.Editor
             if (inputs.DroppedDofs.Length > 0) notes.Add($"DOFs some neutral lacks, left out: {ClipSampler.Shorten(new List<string>(inputs.DroppedDofs))}.");
             if (inputs.ConstantDofs.Length > 0) notes.Add($"{inputs.ConstantDofs.Length} DOF(s) constant in the style, weight 0.");
 
-            ExtractionResult result = FeatureExtractor.Extract(inputs.Style, inputs.Neutrals, settings.ToExtractionOptions(), style.name, names, sampled.Phase, phases);
+            // Ground speeds from the clips' root motion (Motion.averageSpeed, "Modules/Animation/ScriptBindings/
+            // Motion.bindings.cs"): they give the set its speed ratio, so a set extracted here covers ground as the CLI's do.
+            var neutralVelocities = new (double X, double Z)[neutrals.Count];
+            for (int i = 0; i < neutrals.Count; i++) neutralVelocities[i] = (neutrals[i].Clip.averageSpeed.x, neutrals[i].Clip.averageSpeed.z);
+            bool moving = GroundSpeeds.TryFromAverageVelocities((style.averageSpeed.x, style.averageSpeed.z), neutralVelocities,
+                out double styleSpeed, out double[] neutralSpeeds);
+            if (!moving) notes.Add("A clip has no root motion (walks in place): no speed ratio; a translated gait covers ground at its cadence.");
+            ExtractionResult result = FeatureExtractor.Extract(inputs.Style, inputs.Neutrals, settings.ToExtractionOptions(), style.name, names, sampled.Phase, phases,
+                moving ? styleSpeed : (double?)null, moving ? neutralSpeeds : null);
             if (rig == RigType.Generic)
                 result.Set.Skeleton = GenericSkeleton(result.Set, sampled, library);
             watch.Stop();

@@ -6,6 +6,7 @@ namespace UnityEngine
     {
         protected Motion() { }
         public bool isLooping => throw null;
+        public Vector3 averageSpeed => throw null;
     }
 
     public sealed partial class AnimationClip : Motion
