@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.Diagnostics;
 using MotionStyle.Core.Alignment;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Signal;
 
@@ -63,8 +64,11 @@ namespace MotionStyle.Core.Features
                 speeds[i] = WalkingSpeed.MeanCmPerSecond(encoded.Root, neutrals[i].FrameRate, gait?.PeriodSeconds ?? SpeedWindowSeconds);
             }
             double styleSpeed = WalkingSpeed.MeanCmPerSecond(styleEncoded.Root, style.FrameRate, styleGait?.PeriodSeconds ?? SpeedWindowSeconds);
-            return Run(y, n, options, style.Name, Names(neutrals), PhaseInfo.From(styleGait, style.FrameRate, y), neutralPhases,
+            ExtractionResult result = Run(y, n, options, style.Name, Names(neutrals), PhaseInfo.From(styleGait, style.FrameRate, y), neutralPhases,
                 style.DurationSeconds, durations, SkeletonDescriptions.Describe(layout), watch, styleSpeed, speeds);
+            // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
+            result.Set.Travel = TravelDirections.Classify(style);
+            return result;
         }
 
         /// <summary>

@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 
@@ -39,6 +40,8 @@ namespace MotionStyle.Core.Translation
         public float[] Shares { get; }
         /// <summary>Target DOFs no set has features for (played unstyled).</summary>
         public string[] UnstyledDofs { get; }
+        /// <summary>What was left out because the target travels another way than a set's source (<see cref="DirectionRule.Note"/>), one line each; empty when all transferred.</summary>
+        public string[] DirectionNotes { get; private set; } = Array.Empty<string>();
 
         /// <summary>
         /// Binds <paramref name="sets"/> to <paramref name="target"/> (any rate; DOFs matched by name).
@@ -49,9 +52,10 @@ namespace MotionStyle.Core.Translation
         /// <param name="alignment">Auto takes the gait path when every set has a cycle form (and was not extracted by CoTW) and the target's phase is known.</param>
         /// <param name="gaitDuration">Whether gaits cover ground at the sets' speed ratio or stretch with their cadence.</param>
         /// <param name="movementScale">Factor on the movement feature.</param>
+        /// <param name="targetTravel">Which way the target travels relative to its facing (gait path: what of each set transfers, <see cref="DirectionRule"/>).</param>
         /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, or a path whose data is missing.</exception>
         public static BoundStyle Bind(IReadOnlyList<WeightedFeatureSet> sets, DofMatrix target, double[]? targetPhase,
-            AlignmentMode alignment, GaitDuration gaitDuration, double movementScale)
+            AlignmentMode alignment, GaitDuration gaitDuration, double movementScale, TravelDirection targetTravel = TravelDirection.Forward)
         {
             if (sets == null || sets.Count == 0) throw new ArgumentException("At least one SF set is needed.", nameof(sets));
             if (target == null) throw new ArgumentNullException(nameof(target));
@@ -88,6 +92,7 @@ namespace MotionStyle.Core.Translation
                 throw new ArgumentException(!allCyclic ? "The SF set has no cycle form (its source was not a gait)." : "The target is not a gait (its phase is unknown): phase alignment is impossible.", nameof(alignment));
 
             var tables = new StyleTable[sets.Count];
+            var notes = new List<string>();
             var shares = new float[sets.Count];
             StyleApplication model;
             if (usePhase)
@@ -99,7 +104,9 @@ namespace MotionStyle.Core.Translation
                     SecondaryFeatureSet s = sets[i].Set;
                     cadence[i] = s.Temporal;
                     speed[i] = gaitDuration == GaitDuration.Speed ? s.SpeedRatio : null;
-                    tables[i] = StyleTable.FromPhaseMajor(s.Cycle!.Posture, s.Cycle.Movement, channelOfDof, t.DofCount, movementScale);
+                    tables[i] = StyleTable.FromCycle(s, targetTravel, channelOfDof, t.DofCount, movementScale);
+                    string? note = DirectionRule.Note(s.Travel, targetTravel);
+                    if (note != null && !notes.Contains(note)) notes.Add(note);
                     shares[i] = (float)sets[i].Weight;
                 }
                 model = StyleApplication.ForGait(cadence, speed, GaitLoop.Open(PhaseAtRate(targetPhase!, target.FrameRate, rate, t.FrameCount)), rate);
@@ -113,7 +120,7 @@ namespace MotionStyle.Core.Translation
                 tables[0] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, movementScale);
                 shares[0] = (float)sets[0].Weight;
             }
-            return new BoundStyle(model, new StyleMixer(tables), t, shares, unstyled.ToArray());
+            return new BoundStyle(model, new StyleMixer(tables), t, shares, unstyled.ToArray()) { DirectionNotes = notes.ToArray() };
         }
 
         /// <summary>

@@ -160,6 +160,7 @@ namespace MotionStyle.Core.Translation
             public EncodedMotion Encoded = null!;
             public BoundStyle Style = null!;
             public RootPath Root = null!;
+            public TravelDirection Travel;
         }
 
         static Prepared Prepare(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options)
@@ -173,10 +174,12 @@ namespace MotionStyle.Core.Translation
             DofLayout layout = SkeletonDescriptions.LayoutFor(set, target.Skeleton);
             EncodedMotion encoded = DofEncoder.Encode(target, layout);
             GaitPhase? phase = options.Alignment == AlignmentMode.Cotw ? null : GaitAnalysis.TryPhase(target);
-            BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale);
+            // Measured once per target: the application model keys what of each set transfers to it (DirectionRule).
+            TravelDirection travel = TravelDirections.Classify(target);
+            BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel);
             // The path is split over one gait cycle (gaits); other actions keep the track whole.
             double cycleFrames = style.Model.UsesPhase && phase != null ? phase.PeriodSeconds * target.FrameRate : 1;
-            return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames) };
+            return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames), Travel = travel };
         }
 
         // Linear resampling of values recorded at increasing times onto frames k / fps.
@@ -222,7 +225,11 @@ namespace MotionStyle.Core.Translation
                 }
             }
             bool phase = p.Style.Model.UsesPhase;
-            return new TranslationResult(styled, phase ? "phase" : "cotw", 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after);
+            return new TranslationResult(styled, phase ? "phase" : "cotw", 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
+            {
+                Travel = p.Travel,
+                Warnings = p.Style.DirectionNotes,
+            };
         }
 
         // Contacts on the result's frames: each output frame takes the target contact of the pose frame it shows.

@@ -26,5 +26,9 @@ namespace MotionStyle.Core.Translation
         public SkateReport? SkateBefore { get; }
         /// <summary>Skate after foot correction (null when correction was off).</summary>
         public SkateReport? SkateAfter { get; }
+        /// <summary>Which way the target travels relative to its facing.</summary>
+        public TravelDirection Travel { get; internal set; }
+        /// <summary>What of the style was left out and why (e.g. "target walks backward; style from a forward walk: posture only (40 %)"); empty when all of it applied.</summary>
+        public string[] Warnings { get; internal set; } = System.Array.Empty<string>();
     }
 }

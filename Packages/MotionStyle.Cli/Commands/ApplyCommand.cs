@@ -57,6 +57,8 @@ public static class ApplyCommand
                 : StyleTranslator.Apply(blend, target, options));
             BvhWriter.WriteFile(result.Clip, r.GetValue(output)!, 6);
             JsonObject summary = Summary(result, set);
+            // Said on stderr too, so a plain run does not pass over what was left out.
+            foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
             Console.WriteLine(r.GetValue(json) ? summary.ToJsonString(new JsonSerializerOptions { WriteIndented = true })
                 : $"{set.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {result.Alignment}); skate {Skate(result.SkateBefore)} -> {Skate(result.SkateAfter ?? result.SkateBefore)} -> {r.GetValue(output)}");
             return 0;
@@ -76,6 +78,8 @@ public static class ApplyCommand
         ["skateBeforeCmPerFrame"] = result.SkateBefore?.Overall.MeanSlideCmPerFrame,
         ["skateAfterCmPerFrame"] = result.SkateAfter?.Overall.MeanSlideCmPerFrame,
         ["contactShare"] = result.SkateBefore?.Overall.ContactShare,
+        ["travel"] = TravelDirections.Name(result.Travel),
+        ["warnings"] = new JsonArray(result.Warnings.Select(w => (JsonNode?)System.Text.Json.Nodes.JsonValue.Create(w)).ToArray()),
     };
 
     static string Skate(SkateReport? r) => r == null ? "n/a" : $"{r.Overall.MeanSlideCmPerFrame:F3} cm/frame";

@@ -65,6 +65,12 @@ namespace MotionStyle.Core.Features
         public CycleForm? Cycle { get; set; }
         /// <summary>J(omega) curves: users want to see them.</summary>
         public OmegaCurves? Omega { get; set; }
+        /// <summary>
+        /// Which way the stylistic clip travels relative to its facing (measured by <see cref="Kinematics.TravelDirections"/>
+        /// at extraction); sets written before the field existed read as forward. Playback keys what it applies to it
+        /// (<see cref="Playback.DirectionRule"/>).
+        /// </summary>
+        public Kinematics.TravelDirection Travel { get; set; }
         /// <summary>The settings that produced the set.</summary>
         public ExtractionSettings Settings { get; set; } = new ExtractionSettings();
 

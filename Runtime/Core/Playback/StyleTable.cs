@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Kinematics;
 
 namespace MotionStyle.Core.Playback
 {
@@ -48,15 +49,31 @@ namespace MotionStyle.Core.Playback
         /// normalised time (from <c>ClipAlignment</c>, baked in the editor); null stretches the set uniformly over the clip.
         /// </param>
         /// <param name="movementScale">Factor on the movement feature (1 as extracted).</param>
+        /// <param name="targetTravel">Which way the neutral clip travels (cycle forms only, see <see cref="DirectionRule"/>).</param>
         /// <exception cref="ArgumentException">The mapping does not match the set, or the set holds no features.</exception>
         public static StyleTable Bake(SecondaryFeatureSet set, int[] channelOfDof, int channels, bool looped,
-            double[]? styleFrameAtClipSample = null, double movementScale = 1)
+            double[]? styleFrameAtClipSample = null, double movementScale = 1, TravelDirection targetTravel = TravelDirection.Forward)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             bool phase = set.Cycle != null && set.Cycle.Samples > 0 && !string.Equals(set.Settings?.Alignment, "cotw", StringComparison.Ordinal);
             if (phase)
-                return FromPhaseMajor(set.Cycle!.Posture, set.Cycle.Movement, channelOfDof, channels, movementScale);
+                return FromCycle(set, targetTravel, channelOfDof, channels, movementScale);
             return FromTimeline(set.Posture, set.Movement, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale);
+        }
+
+        /// <summary>
+        /// The periodic gait-phase table of <paramref name="set"/>'s cycle form on a target travelling
+        /// <paramref name="targetTravel"/>: what transfers from the set's own direction, by <see cref="DirectionRule"/>.
+        /// </summary>
+        /// <exception cref="ArgumentException">The set has no cycle form, or the mapping does not match.</exception>
+        public static StyleTable FromCycle(SecondaryFeatureSet set, TravelDirection targetTravel, int[] channelOfDof, int channels, double movementScale = 1)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            if (set.Cycle == null || set.Cycle.Samples == 0) throw new ArgumentException("The SF set has no cycle form.", nameof(set));
+            double[][] offsets = DirectionRule.Offsets(set.Cycle, DirectionRule.For(set.Travel, targetTravel), movementScale);
+            var zero = new double[offsets.Length][];
+            for (int k = 0; k < zero.Length; k++) zero[k] = new double[channelOfDof.Length];
+            return FromPhaseMajor(offsets, zero, channelOfDof, channels);
         }
 
         /// <summary>

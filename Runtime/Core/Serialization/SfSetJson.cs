@@ -59,6 +59,8 @@ namespace MotionStyle.Core.Serialization
                     .Set("posture", set.Cycle.Posture));
             if (set.Omega != null)
                 o.Set("omegaCurves", JsonValue.NewObject().Set("omegaHz", set.Omega.OmegaHz).Set("j", set.Omega.J).Set("jSeq", set.Omega.JSeq));
+            // Forward (the default) is left out, so forward sets stay as they were written.
+            if (set.Travel != Kinematics.TravelDirection.Forward) o.Set("travel", Kinematics.TravelDirections.Name(set.Travel));
             ExtractionSettings st = set.Settings;
             o.Set("settings", JsonValue.NewObject()
                 .Set("omegaMode", st.OmegaMode).Set("cueFit", st.CueFit)
@@ -132,6 +134,12 @@ namespace MotionStyle.Core.Serialization
                     Alignment = Optional(st, "alignment")?.AsString() ?? "phase",
                     NeutralSearch = Optional(st, "neutralSearch")?.AsString() ?? "exhaustive",
                 };
+            if (Optional(o, "travel") is JsonValue travel)
+            {
+                if (!Kinematics.TravelDirections.TryParse(travel.AsString(), out Kinematics.TravelDirection direction))
+                    throw travel.CreateError($"travel '{ErrorText.Cut(travel.AsString())}' is not forward, backward, left, right or inPlace");
+                set.Travel = direction;
+            }
             SfSetValidation.Check(set, o);
             return set;
         }

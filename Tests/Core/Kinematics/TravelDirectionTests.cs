@@ -1,0 +1,125 @@
+#nullable enable
+using System;
+using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Mathematics;
+using MotionStyle.Core.Motion;
+using NUnit.Framework;
+
+namespace MotionStyle.Core.Tests.Kinematics
+{
+    /// <summary>
+    /// The direction-of-travel classifier on a shipped forward walk and on that walk changed exactly: played backward
+    /// (frames reversed), its facing turned a quarter about the vertical with the path kept (a strafe), the whole take
+    /// turned (path and facing, so still forward) and its root held still (in place).
+    /// </summary>
+    public class TravelDirectionTests
+    {
+        // How far the measured angle of a straight take may sit from its exact value, degrees: the Bandai walks sway
+        // sideways about 3 cm per step over 100+ cm of travel per second, and their path is not exactly straight
+        // (dataset-1 forward neutrals measure -3.0 and +2.2 degrees); 10 degrees is well inside the 45-degree sectors.
+        const double AngleToleranceDegrees = 10;
+
+        static MotionClip Walk => KinematicsTestData.Clip(KinematicsTestData.Neutral);
+
+        [Test]
+        public void ShippedWalk_IsForward()
+        {
+            TravelDirection d = TravelDirections.Classify(Walk, out double angle, out double speed);
+            TestContext.WriteLine($"{Walk.Name}: {d}, {angle:F2} deg, {speed:F1} cm/s");
+            Assert.AreEqual(TravelDirection.Forward, d);
+            Assert.AreEqual(0, angle, AngleToleranceDegrees);
+            Assert.Greater(speed, 50, "a walk covers well over 50 cm/s");
+        }
+
+        [Test]
+        public void PlayedBackward_IsBackward_AtTheSameSpeed()
+        {
+            TravelDirections.Classify(Walk, out _, out double forwardSpeed);
+            MotionClip reversed = Reverse(Walk);
+            TravelDirection d = TravelDirections.Classify(reversed, out double angle, out double speed);
+            TestContext.WriteLine($"reversed: {d}, {angle:F2} deg, {speed:F1} cm/s");
+            Assert.AreEqual(TravelDirection.Backward, d);
+            Assert.AreEqual(180, Math.Abs(angle), AngleToleranceDegrees);
+            // The same frames in reverse order: the same displacements, negated, summed in the same heading frames.
+            Assert.AreEqual(forwardSpeed, speed, 1e-9 * forwardSpeed);
+        }
+
+        // Facing turned by +90 degrees about Y (counter-clockwise seen from above: +Z facing becomes +X) while the path stays:
+        // the body's left is then the old -Z, so travelling +Z goes to its right; -90 degrees to its left.
+        [TestCase(90, TravelDirection.Right, -90)]
+        [TestCase(-90, TravelDirection.Left, 90)]
+        public void FacingTurnedAQuarter_PathKept_IsSideways(double degrees, TravelDirection expected, double expectedAngle)
+        {
+            MotionClip turned = Turn(Walk, degrees, keepPath: true);
+            TravelDirection d = TravelDirections.Classify(turned, out double angle, out _);
+            TestContext.WriteLine($"facing {degrees:+0;-0} deg: {d}, {angle:F2} deg");
+            Assert.AreEqual(expected, d);
+            Assert.AreEqual(expectedAngle, angle, AngleToleranceDegrees);
+        }
+
+        [Test]
+        public void WholeTakeTurned_StaysForward()
+        {
+            TravelDirections.Classify(Walk, out double original, out _);
+            TravelDirection d = TravelDirections.Classify(Turn(Walk, 90, keepPath: false), out double angle, out _);
+            Assert.AreEqual(TravelDirection.Forward, d);
+            // Relative to the facing nothing changed: the angle is the original's up to rounding of the rotation.
+            Assert.AreEqual(original, angle, 1e-6);
+        }
+
+        [Test]
+        public void RootHeldStill_IsInPlace()
+        {
+            MotionClip clip = Walk.WithName("in_place");
+            int hips = MotionRoot.Find(Walk);
+            int cx = clip.Skeleton.PositionChannel(hips, 0), cz = clip.Skeleton.PositionChannel(hips, 2);
+            double x0 = clip[0, cx], z0 = clip[0, cz];
+            for (int f = 0; f < clip.FrameCount; f++) { clip.Frame(f)[cx] = x0; clip.Frame(f)[cz] = z0; }
+            Assert.AreEqual(TravelDirection.InPlace, TravelDirections.Classify(clip));
+        }
+
+        [Test]
+        public void Names_RoundTrip()
+        {
+            for (var d = TravelDirection.Forward; d <= TravelDirection.InPlace; d++)
+            {
+                Assert.IsTrue(TravelDirections.TryParse(TravelDirections.Name(d), out TravelDirection back));
+                Assert.AreEqual(d, back);
+            }
+            Assert.IsFalse(TravelDirections.TryParse("sideways", out _));
+        }
+
+        static MotionClip Reverse(MotionClip clip)
+        {
+            int n = clip.FrameCount, c = clip.ChannelCount;
+            var values = new double[clip.Values.Length];
+            for (int f = 0; f < n; f++) Array.Copy(clip.Values, (n - 1 - f) * c, values, f * c, c);
+            return new MotionClip(clip.Name + "_reversed", clip.Skeleton, clip.FrameRate, n, values);
+        }
+
+        // Turns the top joint (joint_Root, whose channels are all zero in the Bandai takes) about Y; with keepPath the
+        // motion root's positions are turned back, so the world path is unchanged and only the facing turns.
+        static MotionClip Turn(MotionClip source, double degrees, bool keepPath)
+        {
+            MotionClip clip = source.WithName(source.Name + "_turned");
+            Skeleton s = clip.Skeleton;
+            int yChannel = -1;
+            ReadOnlySpan<int> axes = s.RotationAxes(0), channels = s.RotationChannels(0);
+            for (int i = 0; i < axes.Length; i++) if (axes[i] == 1) yChannel = channels[i];
+            Assert.GreaterOrEqual(yChannel, 0, "the top joint has a Y rotation channel");
+            int hips = MotionRoot.Find(source);
+            Quat back = Quat.FromAxisAngle(Vec3.Up, -degrees * Math.PI / 180);
+            int cx = s.PositionChannel(hips, 0), cy = s.PositionChannel(hips, 1), cz = s.PositionChannel(hips, 2);
+            for (int f = 0; f < clip.FrameCount; f++)
+            {
+                Span<double> frame = clip.Frame(f);
+                Assert.AreEqual(0, frame[yChannel], 1e-9, "the top joint starts unrotated");
+                frame[yChannel] = degrees;
+                if (!keepPath) continue;
+                Vec3 p = back.Rotate(new Vec3(frame[cx], frame[cy], frame[cz]));
+                frame[cx] = p.X; frame[cy] = p.Y; frame[cz] = p.Z;
+            }
+            return clip;
+        }
+    }
+}
