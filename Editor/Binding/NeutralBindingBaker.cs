@@ -62,9 +62,11 @@ namespace MotionStyle.Editor
             bool humanoid = ClipSampler.ResolveRig(clip, RigType.Auto) == RigType.Humanoid;
             double[] phase = null;
             FootContacts contacts = null;
-            if (humanoid) MeasureHumanoid(clip, sampleRate, notes, out phase, out contacts);
+            TravelDirection travel = TravelDirection.Forward;
+            if (humanoid) MeasureHumanoid(clip, sampleRate, notes, out phase, out contacts, out travel);
             else notes.Add("Generic clip: phase and contacts are measured from humanoid foot IK goals only; the player uses the sets' reference contacts, or assumes them from the gait phase.");
             binding.SetClipData(clip, sampleRate, phase, contacts);
+            binding.SetTravel(travel);
 
             binding.ClearAlignments();
             foreach (StyleFeatureSet set in toAlign)
@@ -197,10 +199,11 @@ namespace MotionStyle.Editor
         }
 
         // Phase from the goal heights, contacts from the goals in the clip's space (goals are stored relative to the body).
-        static void MeasureHumanoid(AnimationClip clip, double rate, List<string> notes, out double[] phase, out FootContacts contacts)
+        static void MeasureHumanoid(AnimationClip clip, double rate, List<string> notes, out double[] phase, out FootContacts contacts, out TravelDirection travel)
         {
             phase = null;
             contacts = null;
+            travel = TravelDirection.Forward;
             Dictionary<string, EditorCurveBinding> curves = AnimatorCurves(clip);
             double[] times = SamplingGrid.Times(clip.length, rate);
             Vec3[] left = Vector(clip, curves, LeftGoal, times), right = Vector(clip, curves, RightGoal, times);
@@ -218,12 +221,32 @@ namespace MotionStyle.Editor
 
             Vec3[] body = Vector(clip, curves, BodyPosition, times);
             Quat[] rotation = Rotation(clip, curves, BodyRotation, times);
-            Vec3 travel = body != null ? body[body.Length - 1] - body[0] : Vec3.Zero;
-            bool moves = body != null && clip.length > 0 && Math.Sqrt(travel.X * travel.X + travel.Z * travel.Z) / clip.length > InPlaceSpeed;
+            Vec3 net = body != null ? body[body.Length - 1] - body[0] : Vec3.Zero;
+            bool moves = body != null && clip.length > 0 && Math.Sqrt(net.X * net.X + net.Z * net.Z) / clip.length > InPlaceSpeed;
+            if (body != null && rotation != null) travel = Travel(body, rotation, clip.length, notes);
             if (!moves) notes.Add("The clip walks in place (no horizontal root motion): contacts are found by foot height alone.");
             contacts = GoalContacts.Detect(GoalContacts.ToWorld(left, body, rotation), GoalContacts.ToWorld(right, body, rotation), rate, null, moves);
             if (contacts.Left.ContactFrameCount == 0 || contacts.Right.ContactFrameCount == 0)
                 notes.Add("A foot is never planted by the thresholds: check the clip's foot IK goals.");
+        }
+
+        // The body's travel in its own heading frame (TravelDirections, the core's one classifier). Unity is left-handed:
+        // the humanoid body faces q(+Z) with its left at q(-X); body positions are in metres (human scale), the
+        // classifier's threshold in cm.
+        static TravelDirection Travel(Vec3[] body, Quat[] rotation, double seconds, List<string> notes)
+        {
+            var path = new Vec3[body.Length];
+            var facing = new Vec3[body.Length];
+            var left = new Vec3[body.Length];
+            for (int f = 0; f < body.Length; f++)
+            {
+                path[f] = body[f] * 100;
+                facing[f] = rotation[f].Rotate(Vec3.UnitZ);
+                left[f] = -rotation[f].Rotate(Vec3.UnitX);
+            }
+            TravelDirection d = TravelDirections.Classify(path, facing, left, seconds, out double angle, out _);
+            if (d != TravelDirection.Forward) notes.Add($"The clip travels {TravelDirections.Name(d)} ({angle:0} degrees from its facing).");
+            return d;
         }
 
         // The set's frame for each clip frame by CoTW, or null when the set plays by gait phase or cannot be aligned.

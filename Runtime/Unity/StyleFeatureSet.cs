@@ -67,6 +67,8 @@ namespace MotionStyle
         SerializedSkeleton m_Skeleton = new SerializedSkeleton();
         [SerializeField, Tooltip("Extraction settings and J(omega) curves.")]
         SerializedExtraction m_Extraction = new SerializedExtraction();
+        [SerializeField, Tooltip("Which way the stylistic clip travels relative to its facing: \"forward\" (or empty, assets made before the field), \"backward\", \"left\", \"right\", \"inPlace\".")]
+        string m_Travel = "";
 
         /// <summary>Asset layout version (see <see cref="CurrentVersion"/>).</summary>
         public int Version => m_Version;
@@ -125,6 +127,7 @@ namespace MotionStyle
             m_HasTemporalCycle = set.TemporalCycle.HasValue;
             m_TemporalCycle = set.TemporalCycle ?? 0;
             m_TemporalSource = set.TemporalSource ?? "length";
+            m_Travel = TravelDirections.Name(set.Travel);
             m_HasSpeedRatio = set.SpeedRatio.HasValue;
             m_SpeedRatio = set.SpeedRatio ?? 0;
             m_DofNames = new string[dofs];
@@ -166,6 +169,7 @@ namespace MotionStyle
                 TemporalLength = m_TemporalLength,
                 TemporalCycle = m_HasTemporalCycle ? m_TemporalCycle : (double?)null,
                 TemporalSource = m_TemporalSource,
+                Travel = TravelDirections.TryParse(m_Travel, out TravelDirection travel) ? travel : TravelDirection.Forward,
                 SpeedRatio = m_HasSpeedRatio ? m_SpeedRatio : (double?)null,
                 Dofs = dofFeatures,
                 Movement = FlatArrays.Unflatten(m_Movement, dofs == 0 ? 0 : m_Movement.Length / dofs, dofs),

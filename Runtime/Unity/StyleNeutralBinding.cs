@@ -34,6 +34,8 @@ namespace MotionStyle
         bool[] m_RightContact = Array.Empty<bool>();
         [SerializeField, Tooltip("Frame rate of the contact flags, Hz.")]
         double m_ContactFrameRate;
+        [SerializeField, Tooltip("Which way the clip travels relative to its facing (\"forward\", \"backward\", \"left\", \"right\", \"inPlace\"; empty: forward, bindings baked before the field).")]
+        string m_Travel = "";
         [SerializeField, Tooltip("CoTW alignments of non-cyclic SF sets to this clip.")]
         List<BakedAlignment> m_Alignments = new List<BakedAlignment>();
 
@@ -61,6 +63,10 @@ namespace MotionStyle
         public double SampleRate => m_SampleRate;
         /// <summary>Whether the gait phase was measured (the clip is a gait).</summary>
         public bool HasPhase => m_PhaseCycles.Length >= 2;
+        /// <summary>Which way the clip travels relative to its facing (what of each set transfers to it: <c>DirectionRule</c>).</summary>
+        public TravelDirection Travel => TravelDirections.TryParse(m_Travel, out TravelDirection d) ? d : TravelDirection.Forward;
+        /// <summary>Stores the clip's direction of travel (editor bake).</summary>
+        public void SetTravel(TravelDirection travel) => m_Travel = TravelDirections.Name(travel);
         /// <summary>Number of phase samples.</summary>
         public int PhaseSampleCount => m_PhaseCycles.Length;
         /// <summary>Whether foot contacts were measured.</summary>

@@ -356,6 +356,7 @@ namespace MotionStyle
             }
             if (baked.HasPhase) m_Binding.SetPhase(baked.GetPhaseCycles());
             if (baked.HasContacts) m_Binding.SetContacts(baked.GetContacts());
+            m_Binding.Travel = baked.Travel;
             for (int i = 0; i < baked.AlignmentCount; i++)
             {
                 StyleFeatureSet set = baked.GetAlignedSet(i);
@@ -390,6 +391,7 @@ namespace MotionStyle
                     : "StylePlayer: none of the sets' DOFs names a bone under this Animator (generic rigs bind 'bone.rx' names); is the avatar humanoid?", this);
             else if (m_Binder.UnboundDofs > 0)
                 Debug.LogWarning($"StylePlayer: {m_Binder.UnboundDofs} DOF(s) of the sets drive nothing on this rig and are ignored.", this);
+            foreach (string note in m_Binder.DirectionNotes) Debug.LogWarning($"StylePlayer: {note}.", this);
         }
 
         // Speed mismatch between root motion and legs is the commonest cause of foot sliding: warn once.

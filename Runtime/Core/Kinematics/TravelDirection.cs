@@ -56,22 +56,46 @@ namespace MotionStyle.Core.Kinematics
             if (root < 0 || clip.FrameCount < 2) return root < 0 ? TravelDirection.InPlace : TravelDirection.Forward;
 
             Vec3[] world = ForwardKinematics.WorldPositions(clip);
-            int joints = clip.Skeleton.JointCount;
-            double forward = 0, left = 0;
-            for (int f = 0; f + 1 < clip.FrameCount; f++)
+            int joints = clip.Skeleton.JointCount, n = clip.FrameCount;
+            var path = new Vec3[n];
+            var facing = new Vec3[n];
+            var left = new Vec3[n];
+            for (int f = 0; f < n; f++)
             {
-                // The heading at the middle of the step: the mean of both frames' hip axes.
-                Vec3 lateral = Hips(world, f * joints, legs) + Hips(world, (f + 1) * joints, legs);
-                double lx = lateral.X, lz = lateral.Z, norm = Math.Sqrt(lx * lx + lz * lz);
-                if (norm < 1e-9) continue;
-                lx /= norm; lz /= norm;
-                Vec3 step = world[(f + 1) * joints + root] - world[f * joints + root];
-                // forward = lateral x up = (-lz, 0, lx); left = lateral.
-                forward += -lz * step.X + lx * step.Z;
-                left += lx * step.X + lz * step.Z;
+                path[f] = world[f * joints + root];
+                Vec3 lateral = world[f * joints + legs.Left.Hip] - world[f * joints + legs.Right.Hip];
+                left[f] = new Vec3(lateral.X, 0, lateral.Z);
+                // Right-handed, Y up (the BVH frame): forward = left x up = (-z, 0, x).
+                facing[f] = new Vec3(-lateral.Z, 0, lateral.X);
             }
-            speedCmPerSecond = Math.Sqrt(forward * forward + left * left) / clip.DurationSeconds;
-            angleDegrees = Math.Atan2(left, forward) * 180 / Math.PI;
+            return Classify(path, facing, left, clip.DurationSeconds, out angleDegrees, out speedCmPerSecond);
+        }
+
+        /// <summary>
+        /// The direction of a path of <paramref name="path"/> positions (cm) over <paramref name="durationSeconds"/>, the
+        /// body facing <paramref name="facing"/> with its left towards <paramref name="left"/> at each sample (any length;
+        /// only their horizontal directions count). The caller gives both axes, so either handedness works: Unity's
+        /// humanoid body rotation q gives facing q(+Z) and left q(-X).
+        /// </summary>
+        /// <exception cref="ArgumentException">The arrays differ in length.</exception>
+        public static TravelDirection Classify(Vec3[] path, Vec3[] facing, Vec3[] left, double durationSeconds,
+            out double angleDegrees, out double speedCmPerSecond)
+        {
+            if (path == null) throw new ArgumentNullException(nameof(path));
+            if (facing == null) throw new ArgumentNullException(nameof(facing));
+            if (left == null) throw new ArgumentNullException(nameof(left));
+            if (facing.Length != path.Length || left.Length != path.Length)
+                throw new ArgumentException($"{path.Length} positions, {facing.Length} facings and {left.Length} left axes.", nameof(facing));
+            double along = 0, aside = 0;
+            for (int f = 0; f + 1 < path.Length; f++)
+            {
+                // Each step is read in the heading at its middle: the mean of both samples' axes.
+                Vec3 step = path[f + 1] - path[f];
+                along += Component(step, facing[f] + facing[f + 1]);
+                aside += Component(step, left[f] + left[f + 1]);
+            }
+            speedCmPerSecond = durationSeconds > 0 ? Math.Sqrt(along * along + aside * aside) / durationSeconds : 0;
+            angleDegrees = Math.Atan2(aside, along) * 180 / Math.PI;
             return FromAngle(angleDegrees, speedCmPerSecond);
         }
 
@@ -104,10 +128,11 @@ namespace MotionStyle.Core.Kinematics
             return false;
         }
 
-        static Vec3 Hips(Vec3[] world, int offset, LegRig legs)
+        // The horizontal component of step along axis's horizontal direction (0 for a vertical or zero axis).
+        static double Component(Vec3 step, Vec3 axis)
         {
-            Vec3 d = world[offset + legs.Left.Hip] - world[offset + legs.Right.Hip];
-            return new Vec3(d.X, 0, d.Z);
+            double norm = Math.Sqrt(axis.X * axis.X + axis.Z * axis.Z);
+            return norm < 1e-9 ? 0 : (step.X * axis.X + step.Z * axis.Z) / norm;
         }
     }
 }

@@ -25,6 +25,11 @@ namespace MotionStyle.Internal
 
         public double[] PhaseCycles => m_PhaseCycles.Length >= 2 ? m_PhaseCycles : null;
 
+        [SerializeField, Tooltip("Which way the neutral travels relative to its facing (forward when not baked).")]
+        TravelDirection m_Travel = TravelDirection.Forward;
+
+        public TravelDirection Travel { get => m_Travel; set => m_Travel = value; }
+
         public void SetPhase(double[] phaseCycles) => m_PhaseCycles = phaseCycles != null ? (double[])phaseCycles.Clone() : Array.Empty<double>();
 
         public void SetContacts(FootContacts contacts)
@@ -55,6 +60,7 @@ namespace MotionStyle.Internal
         {
             SetPhase(null);
             SetContacts(null);
+            m_Travel = TravelDirection.Forward;
             m_Alignments.Clear();
         }
     }

@@ -39,6 +39,8 @@ namespace MotionStyle.Internal
         public NativeArray<float> Weights => m_Weights;
         /// <summary>DOFs of the sets that drive nothing on this rig.</summary>
         public int UnboundDofs { get; private set; }
+        /// <summary>What the direction rule left out of the bound sets (<c>DirectionRule.Note</c>), one line each.</summary>
+        public string[] DirectionNotes { get; private set; } = Array.Empty<string>();
         /// <summary>Channels (DOFs driven) of the current binding.</summary>
         public int Channels => Job.Channels;
         /// <summary>Where the foot contacts came from, for the inspector and warnings.</summary>
@@ -80,6 +82,7 @@ namespace MotionStyle.Internal
             int channels = rig.Names.Length;
 
             var tables = new List<StyleTable>(sets.Count);
+            var notes = new List<string>();
             Cadence = new double[sets.Count];
             Speed = new double?[sets.Count];
             bool anyCyclic = false;
@@ -92,7 +95,10 @@ namespace MotionStyle.Internal
                 if (!humanoid && FrameMirror.IsBvhFrame(core)) core = FrameMirror.BvhToUnity(core);
                 var names = new string[core.DofCount];
                 for (int d = 0; d < names.Length; d++) names[d] = core.Dofs[d].Name;
-                tables.Add(StyleTable.Bake(core, DofNames.Map(names, rig.Names), channels, looped, binding.AlignmentOf(sets[i])));
+                // The one direction rule (DirectionRule, in the core): what of the set transfers to this neutral's direction.
+                tables.Add(StyleTable.Bake(core, DofNames.Map(names, rig.Names), channels, looped, binding.AlignmentOf(sets[i]), 1, binding.Travel));
+                string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Travel, binding.Travel) : null;
+                if (note != null && !notes.Contains(note)) notes.Add(note);
                 Cadence[i] = core.Temporal;
                 Speed[i] = core.SpeedRatio;
                 anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
@@ -103,6 +109,7 @@ namespace MotionStyle.Internal
                 }
             }
 
+            DirectionNotes = notes.ToArray();
             var slots = new StyleSlot[tables.Count];
             int total = 0;
             for (int i = 0; i < tables.Count; i++)
