@@ -26,7 +26,7 @@ namespace MotionStyle.Core.Playback
     /// Measured on the shared dataset-1 backward walks (7 styles x 2 forward source takes, the forward neutrals as the
     /// library, the backward neutral as the target, body-frame error against the real styled backward take): the full
     /// cycle form beat the unchanged neutral in 2 of 14 cases; the cycle read time-reversed in 5, shifted by half a cycle
-    /// in few, the cycle's posture without movement in 3, the phase mean at full weight in 9, at 40 % in 13. A forward
+    /// in 5, the cycle's posture without movement in 2, the phase mean at full weight in 9, at 40 % in 13. A forward
     /// walk's phase-locked swing (knee and hip curves, arm swing against the leading leg) is the wrong shape for a
     /// backward step whichever way it is keyed; its mean pose (lean, arm carriage, head) is what carries over, and at full
     /// weight it over-states the leg part that forward travel itself puts into it. Quarter turns keep the full form: the
@@ -36,7 +36,7 @@ namespace MotionStyle.Core.Playback
     {
         /// <summary>
         /// Weight of the posture-only offset, on top of the blend weight: the best of 0.3-0.7 on the measure above
-        /// (13 of 14 beat the neutral at 0.4, 12 at 0.3, 11 at 0.5, 10 at 0.6); tuned on that set, no held-out data.
+        /// (13 of 14 beat the neutral at 0.4, 12 at 0.3, 11 at 0.5 and 0.6, 9 at 0.7 and 1); tuned on that set, no held-out data.
         /// </summary>
         public const double PostureOnlyWeight = 0.4;
 

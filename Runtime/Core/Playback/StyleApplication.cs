@@ -22,6 +22,10 @@ namespace MotionStyle.Core.Playback
     /// explain) reads <see cref="StyleFrame.Seconds"/> and is added next to the offsets in <c>BoundStyle.Pose</c> and
     /// the job's blend; a direction-of-travel key belongs in <see cref="StyleFrame"/>, set by <see cref="Sample"/> from
     /// the clock, and selects which tables <see cref="StyleBlend"/> reads.</para>
+    /// <para>Direction of travel: what of a gait set plays on a target travelling another way than the set's source
+    /// (backward against forward: posture only) is <see cref="DirectionRule"/>'s, applied once when the tables are baked
+    /// (<see cref="StyleTable.FromCycle"/>); the gait phase itself needs no key, being defined by the feet (0 = left
+    /// mid-swing) whichever way the body travels.</para>
     /// </remarks>
     public sealed class StyleApplication
     {
