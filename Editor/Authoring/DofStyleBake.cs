@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using MotionStyle.Core.Alignment;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Translation;
@@ -21,6 +22,8 @@ namespace MotionStyle.Authoring
         public AlignmentMode Alignment { get; set; } = AlignmentMode.Auto;
         /// <summary>What sets a gait result's duration: the set's walking speed (speed ratio; the cadence when the set has none) or the cadence alone.</summary>
         public GaitDuration GaitDuration { get; set; } = GaitDuration.Speed;
+        /// <summary>Which way the target travels relative to its facing (what of the set transfers: <see cref="DirectionRule"/>).</summary>
+        public TravelDirection TargetTravel { get; set; } = TravelDirection.Forward;
 
         /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first absurd setting.</summary>
         public void Validate()
@@ -54,6 +57,8 @@ namespace MotionStyle.Authoring
         public string Alignment { get; }
         /// <summary>Target DOFs the set has no features for (carried over unchanged, retimed).</summary>
         public string[] UnstyledDofs { get; }
+        /// <summary>What the direction rule left out (<see cref="DirectionRule.Note"/>); empty when all of the set applied.</summary>
+        public string[] Warnings { get; internal set; } = Array.Empty<string>();
     }
 
     /// <summary>
@@ -77,7 +82,7 @@ namespace MotionStyle.Authoring
             options.Validate();
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (target == null) throw new ArgumentNullException(nameof(target));
-            BoundStyle style = BoundStyle.Bind(new[] { new WeightedFeatureSet(set, 1) }, target, targetPhase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale);
+            BoundStyle style = BoundStyle.Bind(new[] { new WeightedFeatureSet(set, 1) }, target, targetPhase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, options.TargetTravel);
             StyleApplication model = style.Model;
             double rate = style.Target.FrameRate;
             float intensity = (float)options.Weight;
@@ -100,7 +105,10 @@ namespace MotionStyle.Authoring
                 pathFrames[i] = frame.PathFrame;
             }
             var styled = new DofMatrix((string[])style.Target.Names.Clone(), (double[])style.Target.Weights.Clone(), rate, output);
-            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.CadenceScale, model.UsesPhase ? "phase" : "cotw", style.UnstyledDofs);
+            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.CadenceScale, model.UsesPhase ? "phase" : "cotw", style.UnstyledDofs)
+            {
+                Warnings = style.DirectionNotes,
+            };
         }
     }
 }

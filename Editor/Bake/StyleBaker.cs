@@ -66,7 +66,10 @@ namespace MotionStyle.Editor
                 foreach (var r in GenericDofEncoding.ReferencesOf(set.Skeleton)) references[r.Key] = r.Value;
                 sampled = new SampledClip(neutral, RigType.Generic, GenericDofEncoding.Encode(rotations, references, settings.Weights), null, rotations, notes);
             }
+            // Humanoid clips carry the body's path and rotation (RootT, RootQ): the one direction rule keys what transfers.
+            if (humanoid) options.TargetTravel = NeutralBindingBaker.MeasureTravel(neutral, rate, report.Notes);
             DofBakeResult baked = DofStyleBake.Apply(set, sampled.Dofs, sampled.Phase, options);
+            report.Notes.AddRange(baked.Warnings);
             report.Alignment = baked.Alignment;
             report.TimeScale = baked.TimeScale;
             if (baked.UnstyledDofs.Length > 0) report.Notes.Add($"{baked.UnstyledDofs.Length} DOF(s) of the neutral have no features in the set and play unstyled.");

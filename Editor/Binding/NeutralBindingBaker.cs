@@ -230,6 +230,20 @@ namespace MotionStyle.Editor
                 notes.Add("A foot is never planted by the thresholds: check the clip's foot IK goals.");
         }
 
+        /// <summary>
+        /// Which way a humanoid <paramref name="clip"/> travels relative to its facing, from its body position and
+        /// rotation curves sampled at <paramref name="rate"/>; forward when it has none. A direction other than forward is
+        /// said in <paramref name="notes"/>.
+        /// </summary>
+        internal static TravelDirection MeasureTravel(AnimationClip clip, double rate, List<string> notes)
+        {
+            Dictionary<string, EditorCurveBinding> curves = AnimatorCurves(clip);
+            double[] times = SamplingGrid.Times(clip.length, rate);
+            Vec3[] body = Vector(clip, curves, BodyPosition, times);
+            Quat[] rotation = Rotation(clip, curves, BodyRotation, times);
+            return body != null && rotation != null ? Travel(body, rotation, clip.length, notes) : TravelDirection.Forward;
+        }
+
         // The body's travel in its own heading frame (TravelDirections, the core's one classifier). Unity is left-handed:
         // the humanoid body faces q(+Z) with its left at q(-X); body positions are in metres (human scale), the
         // classifier's threshold in cm.

@@ -92,6 +92,16 @@ namespace MotionStyle.Tests
         }
 
         [Test]
+        public void TravelDirection_RoundTrips()
+        {
+            SecondaryFeatureSet original = FullSet();
+            original.Travel = TravelDirection.Backward;
+            m_Asset = StyleFeatureSet.Create(original);
+            Assert.AreEqual(TravelDirection.Backward, m_Asset.ToFeatureSet().Travel);
+            Assert.AreEqual(SfSetJson.Write(original), m_Asset.ToJson());
+        }
+
+        [Test]
         public void JsonToAssetToJson_IsExact()
         {
             string json = SfSetJson.Write(FullSet());

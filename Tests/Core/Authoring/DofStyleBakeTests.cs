@@ -67,6 +67,19 @@ namespace MotionStyle.Core.Tests.Authoring
             Assert.AreEqual(target.Signals[1][60], r.Output.Signals[1][90], 1e-6);
         }
 
+        // A backward target under a forward set: the same path and timing, only the posture at the direction rule's weight
+        // (a constant cycle posture is its own phase mean), and the result says so.
+        [Test]
+        public void BackwardTarget_GetsThePostureAtTheRulesWeight_AndAWarning()
+        {
+            DofMatrix target = Target(241);
+            DofBakeResult r = DofStyleBake.Apply(GaitSet(1.5, 0.4), target, Phase(241), new DofBakeOptions { TargetTravel = TravelDirection.Backward });
+            Assert.AreEqual(361, r.Output.FrameCount, "timing transfers");
+            Assert.AreEqual(target.Signals[0][60] + 0.4 * MotionStyle.Core.Playback.DirectionRule.PostureOnlyWeight, r.Output.Signals[0][90], 1e-6);
+            CollectionAssert.AreEqual(new[] { "target walks backward; style from a forward walk: posture only (40 %)" }, r.Warnings);
+            Assert.IsEmpty(DofStyleBake.Apply(GaitSet(1.5, 0.4), target, Phase(241)).Warnings, "forward on forward");
+        }
+
         [Test]
         public void CotwPath_AlignsToTheSetsNeutral_AndAddsPosture()
         {
