@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Authoring
 {
@@ -100,12 +101,18 @@ namespace MotionStyle.Authoring
                 Error($"Format version {set.Version} is newer than this package reads ({SecondaryFeatureSet.CurrentVersion}); update the package.");
             if (!(set.FrameRate > 0) || double.IsInfinity(set.FrameRate)) Error(string.Format(c, "Frame rate is {0}; it must be positive.", set.FrameRate));
             if (set.DofCount == 0) Error("The set has no DOFs.");
-            CheckRows(set.Movement, "Movement", set.FrameCount, set.DofCount, Error);
-            CheckRows(set.Posture, "Posture", set.FrameCount, set.DofCount, Error);
+            // A compact gait set holds no per-frame features or warp: its cycle form is what applies.
+            bool compact = SfSetWriteOptions.CycleFormCarries(set) && set.Movement.Length == 0;
+            if (compact) Info("Compact set: the cycle form only (no per-frame features, warp or neutral signals; re-extract with --keep-signals for them).");
+            else
+            {
+                CheckRows(set.Movement, "Movement", set.FrameCount, set.DofCount, Error);
+                CheckRows(set.Posture, "Posture", set.FrameCount, set.DofCount, Error);
+            }
             if (set.PostureAverage.Length != set.DofCount)
                 Error($"Average posture has {set.PostureAverage.Length} values for {set.DofCount} DOFs.");
             else CheckFinite(set.PostureAverage, "Average posture", Error);
-            if (set.WarpPath.Length != set.FrameCount)
+            if (set.WarpPath.Length != set.FrameCount && !(compact && set.WarpPath.Length == 0))
                 Error($"The warp path has {set.WarpPath.Length} entries for {set.FrameCount} frames.");
             if (!(set.Temporal > 0) || double.IsInfinity(set.Temporal))
                 Error(string.Format(c, "Temporal ratio is {0}; it must be positive.", set.Temporal));

@@ -94,8 +94,12 @@ namespace MotionStyle.Editor
         {
             m_CurvesDof = m_Dof;
             double dt = 1 / m_Set.FrameRate;
-            m_Posture = PreviewCurve.Uniform(CurvePreview.Column(m_Set.Posture, m_Dof), 0, dt);
-            m_Movement = PreviewCurve.Uniform(CurvePreview.Column(m_Set.Movement, m_Dof), 0, dt);
+            // A compact gait set holds only its cycle form: preview one cycle over phase 0..1 instead of the clip's frames.
+            bool cycleOnly = m_Set.Movement.Length == 0 && m_Set.Cycle != null && m_Set.Cycle.Samples > 0;
+            double[][] posture = cycleOnly ? m_Set.Cycle.Posture : m_Set.Posture, movement = cycleOnly ? m_Set.Cycle.Movement : m_Set.Movement;
+            if (cycleOnly) dt = 1.0 / m_Set.Cycle.Samples;
+            m_Posture = PreviewCurve.Uniform(CurvePreview.Column(posture, m_Dof), 0, dt);
+            m_Movement = PreviewCurve.Uniform(CurvePreview.Column(movement, m_Dof), 0, dt);
         }
 
         void Export()

@@ -233,8 +233,10 @@ namespace MotionStyle
                 if (!seen.Add(m_DofNames[d])) return $"DOF name '{m_DofNames[d]}' appears twice";
                 if (!(m_DofWeights[d] >= 0) || double.IsInfinity(m_DofWeights[d])) return $"DOF '{m_DofNames[d]}' has weight {m_DofWeights[d]}; weights are finite and 0 or more";
             }
-            if (m_Movement.Length != m_FrameCount * dofs) return $"movement holds {m_Movement.Length} values, {m_FrameCount} frames x {dofs} DOFs need {m_FrameCount * dofs}";
-            if (m_Posture.Length != m_FrameCount * dofs) return $"posture holds {m_Posture.Length} values, {m_FrameCount} frames x {dofs} DOFs need {m_FrameCount * dofs}";
+            // A compact gait set (from a version-2 file) holds no per-frame features: its cycle form is what plays.
+            bool compact = m_Cycle.Present && m_Movement.Length == 0 && m_Posture.Length == 0;
+            if (!compact && m_Movement.Length != m_FrameCount * dofs) return $"movement holds {m_Movement.Length} values, {m_FrameCount} frames x {dofs} DOFs need {m_FrameCount * dofs}";
+            if (!compact && m_Posture.Length != m_FrameCount * dofs) return $"posture holds {m_Posture.Length} values, {m_FrameCount} frames x {dofs} DOFs need {m_FrameCount * dofs}";
             if (m_PostureAverage.Length != dofs) return $"the posture average holds {m_PostureAverage.Length} values for {dofs} DOFs";
             if (m_FrameCount < 2 && !m_Cycle.Present) return $"the set has {m_FrameCount} frame(s) and no cycle form; nothing to play";
             int bad = AssetChecks.FirstNonFinite(m_Movement);

@@ -106,6 +106,8 @@ namespace MotionStyle.Core.Translation
             }
             else
             {
+                if (first.Movement.Length == 0 || first.NeutralSignals.Length < 2)
+                    throw new ArgumentException($"'{first.StyleClip}' is a compact gait set (cycle form only), which applies by gait phase: re-extract it with --keep-signals to apply it by CoTW.", nameof(alignment));
                 var signals = new double[]?[first.DofCount];
                 for (int d = 0; d < signals.Length; d++) signals[d] = channelOfDof[d] >= 0 ? t.Signals[channelOfDof[d]] : null;
                 double[] map = ClipAlignment.TargetFramesOfStyleFrames(first, signals);

@@ -34,11 +34,12 @@ public static class BatchRunner
 
     /// <summary>Runs the batch over <paramref name="items"/> (all clips, or one shard's); rows come back in the items' order.</summary>
     /// <remarks>Rows of neutrals or targets that cannot be read come first (none when <paramref name="strictInputs"/>:
-    /// then the first such clip throws).</remarks>
+    /// then the first such clip throws). Sets are written <paramref name="write"/> (default <see cref="SfSetWriteOptions.Compact"/>).</remarks>
     public static IReadOnlyList<BatchRow> Run(IReadOnlyList<BatchItem> items, IReadOnlyList<string> neutralFiles, IReadOnlyList<string> targetFiles,
         string outputFolder, ExtractionOptions options, int parallelism, Action<BatchRow>? progress = null, CancellationToken cancel = default,
-        bool strictInputs = false)
+        bool strictInputs = false, SfSetWriteOptions? write = null)
     {
+        write ??= SfSetWriteOptions.Compact;
         if (neutralFiles.Count == 0) throw new ArgumentException("The neutral library is empty.");
         Directory.CreateDirectory(outputFolder);
         DeleteStaleTemporaries(outputFolder, items.Select(item => item.File).ToList(), targetFiles);
@@ -52,7 +53,7 @@ public static class BatchRunner
         var rows = new ConcurrentDictionary<int, BatchRow>();
         Parallel.For(0, items.Count, new ParallelOptions { MaxDegreeOfParallelism = Math.Max(1, parallelism), CancellationToken = cancel }, i =>
         {
-            BatchRow row = RunOne(items[i].File, library, targets, outputFolder, options);
+            BatchRow row = RunOne(items[i].File, library, targets, outputFolder, options, write);
             rows[i] = row;
             progress?.Invoke(row);
         });
@@ -93,7 +94,7 @@ public static class BatchRunner
                 catch (IOException) { } // still open in another process: not stale, leave it
     }
 
-    static BatchRow RunOne(string file, NeutralLibrary library, List<MotionClip> targets, string outputFolder, ExtractionOptions options)
+    static BatchRow RunOne(string file, NeutralLibrary library, List<MotionClip> targets, string outputFolder, ExtractionOptions options, SfSetWriteOptions write)
     {
         var watch = Stopwatch.StartNew();
         string name = Path.GetFileNameWithoutExtension(file);
@@ -102,7 +103,7 @@ public static class BatchRunner
             MotionClip style = BvhReader.ReadFile(file);
             ExtractionResult result = FeatureExtractor.Extract(style, library, options);
             string setFile = name + SfSetJson.FileExtension;
-            SfSetJson.WriteFile(result.Set, Path.Combine(outputFolder, setFile));
+            SfSetJson.WriteFile(result.Set, Path.Combine(outputFolder, setFile), write);
             var applied = new List<(string, string, double?, double?)>();
             foreach (MotionClip target in targets)
             {

@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using MotionStyle.Cli.Batch;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
 using Spectre.Console;
 
 namespace MotionStyle.Cli.Commands;
@@ -32,7 +33,7 @@ public static class BatchCommand
             string[] targetFiles = r.GetValue(targets) is string t ? Clips(t).ToArray() : Array.Empty<string>();
             if (styleFiles.Length == 0) throw new ArgumentException($"No stylistic .bvh clips in {r.GetValue(styles)}.");
             (int k, int n)? part = r.GetValue(shard) is string text ? BatchPlan.ParseShard(text) : null;
-            return RunAndReport(styleFiles, neutralFiles, targetFiles, r.GetValue(output)!, shared.Build(r), Math.Clamp(r.GetValue(jobs), 1, 64), part);
+            return RunAndReport(styleFiles, neutralFiles, targetFiles, r.GetValue(output)!, shared.Build(r), Math.Clamp(r.GetValue(jobs), 1, 64), part, shared.WriteOptions(r));
         }));
         return command;
     }
@@ -42,7 +43,7 @@ public static class BatchCommand
     /// timings.json (a shard: its shard-K-of-N.json), prints the table; exit 1 if any clip failed.
     /// </summary>
     public static int RunAndReport(string[] styleFiles, string[] neutralFiles, string[] targetFiles, string output, ExtractionOptions options, int jobs,
-        (int Shard, int Shards)? shard = null)
+        (int Shard, int Shards)? shard = null, SfSetWriteOptions? write = null)
     {
         IReadOnlyList<BatchItem> all = BatchPlan.Order(styleFiles);
         IReadOnlyList<BatchItem> items = shard is (int k, int n) ? BatchPlan.Shard(all, k, n) : all;
@@ -51,12 +52,12 @@ public static class BatchCommand
         var watch = System.Diagnostics.Stopwatch.StartNew();
         bool strict = shard != null; // a shard fails fast on an unreadable neutral or target (see BatchRunner.Run)
         if (Console.IsErrorRedirected)
-            rows = BatchRunner.Run(items, neutralFiles, targetFiles, output, options, jobs, row => Console.Error.WriteLine($"  {row.Style}: {(row.Error == null ? "ok" : "FAILED")} ({row.Milliseconds:F0} ms)"), default, strict);
+            rows = BatchRunner.Run(items, neutralFiles, targetFiles, output, options, jobs, row => Console.Error.WriteLine($"  {row.Style}: {(row.Error == null ? "ok" : "FAILED")} ({row.Milliseconds:F0} ms)"), default, strict, write);
         else
             console.Progress().AutoClear(true).Start(ctx =>
             {
                 ProgressTask task = ctx.AddTask($"extracting {items.Count} clips", maxValue: Math.Max(1, items.Count));
-                rows = BatchRunner.Run(items, neutralFiles, targetFiles, output, options, jobs, _ => task.Increment(1), default, strict);
+                rows = BatchRunner.Run(items, neutralFiles, targetFiles, output, options, jobs, _ => task.Increment(1), default, strict, write);
             });
         string markdown;
         if (shard is (int sk, int sn))

@@ -32,8 +32,12 @@ public static class ExtractCommand
         public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => "screened" };
         public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => "cycle" };
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
+        public Option<bool> KeepSignals { get; } = new("--keep-signals") { Description = "Also write the per-frame movement, posture, warp path, neutral signals and J(omega) curves of gait sets (figures, research, apply --alignment cotw); by default a gait set holds its cycle form only." };
 
-        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Weights };
+        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Weights, KeepSignals };
+
+        /// <summary>How the sets are written: compact (float32 matrices, no per-frame data a cycle form carries) unless --keep-signals.</summary>
+        public SfSetWriteOptions WriteOptions(ParseResult r) => new() { KeepSignals = r.GetValue(KeepSignals), SinglePrecision = true };
 
         public ExtractionOptions Build(ParseResult r)
         {
@@ -100,7 +104,7 @@ public static class ExtractCommand
             MotionClip s = BvhReader.ReadFile(r.GetValue(style)!);
             var ns = r.GetValue(neutral)!.Select(BvhReader.ReadFile).ToList();
             ExtractionResult result = FeatureExtractor.Extract(s, ns, shared.Build(r));
-            SfSetJson.WriteFile(result.Set, r.GetValue(output)!);
+            SfSetJson.WriteFile(result.Set, r.GetValue(output)!, shared.WriteOptions(r));
             Console.WriteLine(r.GetValue(json) ? Summary(result).ToJsonString(new JsonSerializerOptions { WriteIndented = true }) : Text(result, r.GetValue(output)!));
             return 0;
         }));

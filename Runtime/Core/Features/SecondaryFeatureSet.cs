@@ -15,8 +15,8 @@ namespace MotionStyle.Core.Features
     {
         /// <summary>The file format's identifier.</summary>
         public const string FormatName = "motionstyle.sfset";
-        /// <summary>The format version this code writes.</summary>
-        public const int CurrentVersion = 1;
+        /// <summary>The newest format version this code reads and writes (2: per-frame data optional where the cycle form carries it).</summary>
+        public const int CurrentVersion = 2;
 
         /// <summary>Format version the set was read from (or <see cref="CurrentVersion"/>).</summary>
         public int Version { get; set; } = CurrentVersion;
@@ -39,7 +39,7 @@ namespace MotionStyle.Core.Features
         public double? SpeedRatio { get; set; }
         /// <summary>The DOFs, in signal order.</summary>
         public DofFeature[] Dofs { get; set; } = Array.Empty<DofFeature>();
-        /// <summary>Movement feature (Eq. 10), frame-major.</summary>
+        /// <summary>Movement feature (Eq. 10), frame-major; empty in a compact gait set (<see cref="Serialization.SfSetWriteOptions.CycleFormCarries"/>), like <see cref="Posture"/>, <see cref="WarpPath"/> and <see cref="NeutralSignals"/>.</summary>
         public double[][] Movement { get; set; } = Array.Empty<double[]>();
         /// <summary>Smoothed posture feature (Eq. 13), frame-major.</summary>
         public double[][] Posture { get; set; } = Array.Empty<double[]>();

@@ -81,7 +81,15 @@ namespace MotionStyle.Core.Serialization
         }
 
         /// <summary>An array of numbers. Throws <see cref="ArgumentException"/> if any is NaN or infinite.</summary>
-        public static JsonValue Array(IReadOnlyList<double> numbers)
+        public static JsonValue Array(IReadOnlyList<double> numbers) => Numbers(numbers, false);
+
+        /// <summary>
+        /// An array of numbers that <see cref="JsonWriter"/> writes at float32 precision (the shortest text that reads back
+        /// to the same <c>float</c>): for data the player bakes to floats anyway, at half the characters of doubles.
+        /// </summary>
+        public static JsonValue SingleArray(IReadOnlyList<double> numbers) => Numbers(numbers, true);
+
+        static JsonValue Numbers(IReadOnlyList<double> numbers, bool single)
         {
             if (numbers == null) throw new ArgumentNullException(nameof(numbers));
             var values = new double[numbers.Count];
@@ -92,7 +100,7 @@ namespace MotionStyle.Core.Serialization
                     throw new ArgumentException($"numbers[{i}] is {v.ToString(CultureInfo.InvariantCulture)}: JSON has no NaN or Infinity.", nameof(numbers));
                 values[i] = v;
             }
-            return new JsonValue(JsonKind.Array, 0, new NumberArray(values, null));
+            return new JsonValue(JsonKind.Array, 0, new NumberArray(values, null) { Single = single });
         }
 
         /// <summary>A new, empty array; fill it with <see cref="Add(JsonValue)"/>.</summary>
@@ -161,12 +169,15 @@ namespace MotionStyle.Core.Serialization
         public JsonValue Set(string key, double[] values) => Set(key, Array(values));
 
         /// <summary>Sets a member to an array of rows, each an array of numbers (the inverse of <see cref="AsDoubleMatrix"/>).</summary>
-        public JsonValue Set(string key, double[][] rows)
+        public JsonValue Set(string key, double[][] rows) => Set(key, rows, false);
+
+        /// <summary>Sets a member to an array of rows of numbers, written at float32 precision when <paramref name="single"/> (see <see cref="SingleArray"/>).</summary>
+        public JsonValue Set(string key, double[][] rows, bool single)
         {
             if (rows == null) throw new ArgumentNullException(nameof(rows));
             var matrix = NewArray();
             for (int r = 0; r < rows.Length; r++)
-                matrix.Add(Array(rows[r] ?? throw new ArgumentException($"rows[{r}] is null.", nameof(rows))));
+                matrix.Add(Numbers(rows[r] ?? throw new ArgumentException($"rows[{r}] is null.", nameof(rows)), single));
             return Set(key, matrix);
         }
 
@@ -380,6 +391,7 @@ namespace MotionStyle.Core.Serialization
         {
             public readonly double[] Values;
             public readonly int[]? Positions; // line, column of item i at [2i], [2i + 1]
+            public bool Single;               // written at float32 precision
 
             public NumberArray(double[] values, int[]? positions)
             {

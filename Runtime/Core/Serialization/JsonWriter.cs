@@ -43,7 +43,7 @@ namespace MotionStyle.Core.Serialization
                 case JsonKind.Number: AppendNumber(sb, value.RawNumber); return;
                 case JsonKind.String: AppendString(sb, (string)value.RawPayload!); return;
                 case JsonKind.Array:
-                    if (value.RawPayload is JsonValue.NumberArray packed) WriteNumbers(sb, packed.Values, indented);
+                    if (value.RawPayload is JsonValue.NumberArray packed) WriteNumbers(sb, packed.Values, indented, packed.Single);
                     else WriteArray(sb, (List<JsonValue>)value.RawPayload!, indented, depth + 1);
                     return;
                 default: WriteObject(sb, ((JsonValue.Members)value.RawPayload!).List, indented, depth + 1); return;
@@ -80,13 +80,14 @@ namespace MotionStyle.Core.Serialization
             sb.Append(']');
         }
 
-        static void WriteNumbers(StringBuilder sb, double[] values, bool indented)
+        static void WriteNumbers(StringBuilder sb, double[] values, bool indented, bool single)
         {
             sb.Append('[');
             for (int i = 0; i < values.Length; i++)
             {
                 if (i > 0) sb.Append(indented ? ", " : ",");
-                AppendNumber(sb, values[i]);
+                if (single) AppendSingle(sb, values[i]);
+                else AppendNumber(sb, values[i]);
             }
             sb.Append(']');
         }
@@ -150,6 +151,25 @@ namespace MotionStyle.Core.Serialization
                 || (!RoundTripIsExact && double.Parse(buffer.Slice(0, length), NumberStyles.Float, CultureInfo.InvariantCulture) != d))
             {
                 sb.Append(d.ToString("G17", CultureInfo.InvariantCulture));
+                return;
+            }
+            sb.Append(buffer.Slice(0, length));
+        }
+
+        /// <summary>
+        /// Appends the shortest text that parses back to the float nearest <paramref name="d"/> ("R" of <c>(float)d</c> where
+        /// that is exact, else "G9", which always round-trips a float). A double beyond float range is written as a double.
+        /// Read back as a double, the text casts to the same float: the precision the player's float tables carry.
+        /// </summary>
+        internal static void AppendSingle(StringBuilder sb, double d)
+        {
+            float f = (float)d;
+            if (float.IsInfinity(f)) { AppendNumber(sb, d); return; }
+            if (f == 0) { sb.Append('0'); return; }
+            Span<char> buffer = stackalloc char[32];
+            if (!f.TryFormat(buffer, out int length, RoundTripIsExact ? "R" : "G9", CultureInfo.InvariantCulture))
+            {
+                sb.Append(f.ToString("G9", CultureInfo.InvariantCulture));
                 return;
             }
             sb.Append(buffer.Slice(0, length));

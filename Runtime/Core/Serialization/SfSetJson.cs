@@ -7,9 +7,11 @@ using MotionStyle.Core.Features;
 namespace MotionStyle.Core.Serialization
 {
     /// <summary>
-    /// The <c>.sfset.json</c> file: a versioned JSON form of <see cref="SecondaryFeatureSet"/> that round-trips exactly
-    /// (doubles written shortest-round-trip). Unknown fields are ignored, so newer files still read; a newer major
-    /// version than this code knows is refused with a clear message.
+    /// The <c>.sfset.json</c> file: a versioned JSON form of <see cref="SecondaryFeatureSet"/>. Written <see cref="SfSetWriteOptions.Full"/>
+    /// it round-trips exactly (doubles written shortest-round-trip); <see cref="SfSetWriteOptions.Compact"/> leaves out the
+    /// per-frame data a gait set's cycle form carries and writes matrices at float32 precision. Unknown fields are ignored,
+    /// so newer files still read; a newer version than this code knows is refused with a clear message. A file is written
+    /// with the oldest version that reads it: 1 when it holds the per-frame features, 2 (compact gait set) when not.
     /// </summary>
     public static class SfSetJson
     {
@@ -17,13 +19,22 @@ namespace MotionStyle.Core.Serialization
         /// last extension before 6000.3). Files named ".sfset.json" by earlier versions read the same.</summary>
         public const string FileExtension = ".sfset";
 
-        /// <summary>The JSON text of <paramref name="set"/> (indented; numeric rows on one line each).</summary>
-        public static string Write(SecondaryFeatureSet set)
+        /// <summary>The JSON text of every field <paramref name="set"/> holds, at double precision (indented; numeric rows on one line each).</summary>
+        public static string Write(SecondaryFeatureSet set) => Write(set, SfSetWriteOptions.Full);
+
+        /// <summary>The JSON text of <paramref name="set"/> as <paramref name="options"/> say (see <see cref="SfSetWriteOptions"/>).</summary>
+        public static string Write(SecondaryFeatureSet set, SfSetWriteOptions options)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
+            if (options == null) throw new ArgumentNullException(nameof(options));
+            bool single = options.SinglePrecision;
+            // Per-frame data is written unless the cycle form carries what application reads (and the set holds it at all).
+            bool carried = SfSetWriteOptions.CycleFormCarries(set);
+            bool PerFrame(Array values) => !carried || (options.KeepSignals && values.Length > 0);
+            bool v1Readable = PerFrame(set.Movement) && PerFrame(set.Posture) && PerFrame(set.WarpPath);
             JsonValue o = JsonValue.NewObject();
             o.Set("format", SecondaryFeatureSet.FormatName);
-            o.Set("version", SecondaryFeatureSet.CurrentVersion);
+            o.Set("version", v1Readable ? 1 : SecondaryFeatureSet.CurrentVersion);
             o.Set("fps", set.FrameRate);
             o.Set("frames", set.FrameCount);
             o.Set("temporal", set.Temporal);
@@ -35,17 +46,17 @@ namespace MotionStyle.Core.Serialization
             foreach (DofFeature d in set.Dofs)
                 dofs.Add(JsonValue.NewObject().Set("name", d.Name).Set("weight", d.Weight).Set("omega", d.Omega));
             o.Set("dofs", dofs);
-            o.Set("movement", set.Movement);
-            o.Set("posture", set.Posture);
+            if (PerFrame(set.Movement)) o.Set("movement", set.Movement, single);
+            if (PerFrame(set.Posture)) o.Set("posture", set.Posture, single);
             o.Set("postureAverage", set.PostureAverage);
             o.Set("neutral", set.Neutral);
             JsonValue similarity = JsonValue.NewArray();
             foreach (NeutralScore s in set.Similarity)
                 similarity.Add(JsonValue.NewObject().Set("neutral", s.Neutral).Set("score", s.Score));
             o.Set("similarity", similarity);
-            o.Set("warpPath", set.WarpPath);
+            if (PerFrame(set.WarpPath)) o.Set("warpPath", single ? JsonValue.SingleArray(set.WarpPath) : JsonValue.Array(set.WarpPath));
             o.Set("neutralFrames", set.NeutralFrameCount);
-            o.Set("neutralSignals", set.NeutralSignals);
+            if (PerFrame(set.NeutralSignals)) o.Set("neutralSignals", set.NeutralSignals, single);
             o.Set("styleClip", set.StyleClip);
             o.Set("neutralClips", Strings(set.NeutralClips));
             o.Set("skeleton", WriteSkeleton(set.Skeleton));
@@ -55,10 +66,11 @@ namespace MotionStyle.Core.Serialization
                     .Set("stylePeriodSeconds", set.Cycle.StylePeriodSeconds)
                     .Set("neutralPeriodSeconds", set.Cycle.NeutralPeriodSeconds)
                     .Set("cycles", set.Cycle.Cycles)
-                    .Set("movement", set.Cycle.Movement)
-                    .Set("posture", set.Cycle.Posture));
-            if (set.Omega != null)
-                o.Set("omegaCurves", JsonValue.NewObject().Set("omegaHz", set.Omega.OmegaHz).Set("j", set.Omega.J).Set("jSeq", set.Omega.JSeq));
+                    .Set("movement", set.Cycle.Movement, single)
+                    .Set("posture", set.Cycle.Posture, single));
+            // J(omega) is for figures only; gait sets keep it with the other research data.
+            if (set.Omega != null && (!carried || options.KeepSignals))
+                o.Set("omegaCurves", JsonValue.NewObject().Set("omegaHz", set.Omega.OmegaHz).Set("j", set.Omega.J, single).Set("jSeq", set.Omega.JSeq));
             ExtractionSettings st = set.Settings;
             o.Set("settings", JsonValue.NewObject()
                 .Set("omegaMode", st.OmegaMode).Set("cueFit", st.CueFit)
@@ -86,8 +98,9 @@ namespace MotionStyle.Core.Serialization
                 Temporal = o.Get("temporal").AsDouble(),
                 TemporalLength = Optional(o, "temporalLength")?.AsDouble() ?? o.Get("temporal").AsDouble(),
                 TemporalSource = Optional(o, "temporalSource")?.AsString() ?? "length",
-                Movement = o.Get("movement").AsDoubleMatrix(),
-                Posture = o.Get("posture").AsDoubleMatrix(),
+                // Version 2 (compact gait sets): absent when the cycle form carries them; SfSetValidation refuses a set that needs them.
+                Movement = Optional(o, "movement")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
+                Posture = Optional(o, "posture")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
                 PostureAverage = o.Get("postureAverage").AsDoubleArray(),
                 Neutral = o.Get("neutral").AsString(),
                 WarpPath = Optional(o, "warpPath")?.AsDoubleArray() ?? Array.Empty<double>(),
@@ -140,8 +153,11 @@ namespace MotionStyle.Core.Serialization
         public static SecondaryFeatureSet ReadFile(string path) =>
             System.IO.Directory.Exists(path) ? throw new JsonException(path, 0, 0, null, "is a folder, not an SF set file") : Read(System.IO.File.ReadAllText(path), path);
 
-        /// <summary>Writes an SF set file atomically.</summary>
+        /// <summary>Writes an SF set file atomically, every field at double precision.</summary>
         public static void WriteFile(SecondaryFeatureSet set, string path) => AtomicFile.WriteAllText(path, Write(set));
+
+        /// <summary>Writes an SF set file atomically as <paramref name="options"/> say.</summary>
+        public static void WriteFile(SecondaryFeatureSet set, string path, SfSetWriteOptions options) => AtomicFile.WriteAllText(path, Write(set, options));
 
         static JsonValue WriteSkeleton(SkeletonDescription s)
         {

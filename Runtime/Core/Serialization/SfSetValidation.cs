@@ -98,8 +98,10 @@ namespace MotionStyle.Core.Serialization
                 if (s.TemporalCycle.HasValue) Range(s.TemporalCycle.Value, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "temporalCycle");
                 if (s.SpeedRatio.HasValue) Range(s.SpeedRatio.Value, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "speedRatio");
                 CheckDofs();
-                Matrix(s.Movement, s.FrameCount, true, "movement");
-                Matrix(s.Posture, s.FrameCount, true, "posture");
+                // A compact gait set (format version 2) leaves the per-frame features out: its cycle form is what applies.
+                bool compact = SfSetWriteOptions.CycleFormCarries(s);
+                if (!(compact && s.Movement?.Length == 0)) Matrix(s.Movement!, s.FrameCount, true, "movement");
+                if (!(compact && s.Posture?.Length == 0)) Matrix(s.Posture!, s.FrameCount, true, "posture");
                 Row(s.PostureAverage, "postureAverage");
                 for (int i = 0; i < s.Similarity.Length; i++)
                     Range(s.Similarity[i].Score, -1 - Epsilon, 1 + Epsilon, "", "similarity", i, "score");
@@ -141,8 +143,9 @@ namespace MotionStyle.Core.Serialization
                 bool warpUsed = s.Cycle == null || s.Settings.Alignment == "cotw";
                 if (s.Cycle == null && s.NeutralSignals.Length < 2)
                     throw Fail("a set without a cycle form needs the neutral's signals (at least 2 frames) to be applied", "neutralSignals");
-                // Every set carries its warp: `apply --alignment cotw` uses it even on a gait set.
+                // Every full set carries its warp (`apply --alignment cotw` uses it even on a gait set); a compact gait set none.
                 double[] warp = s.WarpPath;
+                if (warp.Length == 0 && SfSetWriteOptions.CycleFormCarries(s)) return;
                 if (warp.Length != s.FrameCount)
                     throw Fail($"expected {s.FrameCount} entries (one per frame), found {warp.Length}", "warpPath");
                 double last = Math.Max(0, s.NeutralFrameCount - 1);

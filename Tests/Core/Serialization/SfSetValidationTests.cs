@@ -18,8 +18,20 @@ namespace MotionStyle.Core.Tests.Serialization
     {
         static string? _sample;
 
-        /// <summary>A shipped gait set (phase-aligned, with cycle form, neutral signals and warp).</summary>
-        static string SampleText => _sample ??= File.ReadAllText(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset"));
+        /// <summary>
+        /// A full-size gait set (phase-aligned, with cycle form, per-frame features, neutral signals and warp): the
+        /// feminine sample as shipped before sets were written compact (format version 1), kept gzipped.
+        /// </summary>
+        static string SampleText => _sample ??= FullV1SampleText();
+
+        /// <summary>The text of Tests/Core/Serialization/Data/walk_feminine_v1.sfset.json.gz.</summary>
+        public static string FullV1SampleText()
+        {
+            string path = Path.Combine(TestData.PackageRoot, "Tests", "Core", "Serialization", "Data", "walk_feminine_v1.sfset.json.gz");
+            using var gz = new System.IO.Compression.GZipStream(File.OpenRead(path), System.IO.Compression.CompressionMode.Decompress);
+            using var reader = new StreamReader(gz, Encoding.UTF8);
+            return reader.ReadToEnd();
+        }
 
         static SecondaryFeatureSet Sample() => SfSetJson.Read(SampleText, "sample.sfset.json");
 
@@ -48,7 +60,12 @@ namespace MotionStyle.Core.Tests.Serialization
             yield return C("DofOmegaAboveFps", "$.dofs[2].omega", s => s.Dofs[2].Omega = 1e9);
             yield return C("RotationModeContradictsDofs", "$.dofs[0].name", s => s.Skeleton.RotationMode = RotationMode.Euler);
             yield return C("WarpFarBeforeTheNeutral", "$.warpPath[10]", s => s.WarpPath[10] = -1e6);
-            yield return C("WarpMissing", "$.warpPath", s => s.WarpPath = Array.Empty<double>());
+            // An empty warp is the compact form of a phase-aligned set; one of the wrong length is not.
+            yield return C("WarpTooShort", "$.warpPath", s => s.WarpPath = new double[5]);
+            yield return C("WarpMissingOnCotwSet", "$.warpPath", s => { s.Settings.Alignment = "cotw"; s.WarpPath = Array.Empty<double>(); });
+            yield return C("MovementMissingOnCotwSet", "$.movement", s => { s.Settings.Alignment = "cotw"; s.Movement = Array.Empty<double[]>(); });
+            yield return C("PostureMissingWithoutCycle", "$.posture", s => { s.Cycle = null; s.Posture = Array.Empty<double[]>(); });
+            yield return C("MovementPartlyThere", "$.movement", s => s.Movement = new[] { s.Movement[0] });
             yield return C("WarpBackwardsOnCotwSet", "$.warpPath[8]", s => s.Settings.Alignment = "cotw");
             yield return C("CyclePeriodZero", "$.cycle.stylePeriodSeconds", s => s.Cycle!.StylePeriodSeconds = 0);
             yield return C("CycleMovementHuge", "$.cycle.movement[3][1]", s => s.Cycle!.Movement[3][1] = 1e200);
@@ -107,6 +124,29 @@ namespace MotionStyle.Core.Tests.Serialization
             edit(set);
             var e = Assert.Throws<JsonException>(() => SfSetValidation.Check(set, "Assets/Moods/Sad.asset"))!;
             Assert.AreEqual(path, e.JsonPath, e.Message);
+        }
+
+        [Test]
+        public void CompactGaitSet_WithoutPerFrameData_LoadsAsVersion2()
+        {
+            SecondaryFeatureSet full = Sample();
+            Assert.AreEqual(1, full.Version, "the fixture is a version-1 file");
+            string text = SfSetJson.Write(full, SfSetWriteOptions.Compact);
+            StringAssert.Contains("\"version\": 2,", text);
+            foreach (string key in new[] { "\"movement\"", "\"posture\"", "\"warpPath\"", "\"neutralSignals\"", "\"omegaCurves\"" })
+                Assert.AreEqual(-1, text.IndexOf("\n  " + key, StringComparison.Ordinal), key + " is left out at the top level");
+            SecondaryFeatureSet back = SfSetJson.Read(text, "compact.sfset");
+            Assert.AreEqual(2, back.Version);
+            Assert.AreEqual(0, back.Movement.Length + back.Posture.Length + back.WarpPath.Length + back.NeutralSignals.Length);
+            Assert.IsNull(back.Omega);
+            Assert.AreEqual(full.FrameCount, back.FrameCount);
+            Assert.AreEqual(full.Temporal, back.Temporal, 0.0, "scalars keep double precision");
+            Assert.AreEqual(full.SpeedRatio!.Value, back.SpeedRatio!.Value, 0.0);
+            // Float32 matrices: each value within half a float spacing (2^-24 relative) of the double.
+            Assert.AreEqual((float)full.Cycle!.Posture[3][2], (float)back.Cycle!.Posture[3][2], 0f);
+            Assert.AreEqual(full.Cycle.Movement[17][5], back.Cycle.Movement[17][5], Math.Abs(full.Cycle.Movement[17][5]) * 6e-8);
+            Assert.AreEqual(text, SfSetJson.Write(back, SfSetWriteOptions.Compact), "compact text is stable: write(read(x)) == x");
+            Assert.AreEqual(text, SfSetJson.Write(back), "and a full write of a compact set writes the same fields and digits");
         }
 
         [Test]

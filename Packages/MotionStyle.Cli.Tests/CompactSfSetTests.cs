@@ -1,0 +1,190 @@
+using System;
+using System.Collections;
+using System.IO;
+using System.IO.Compression;
+using System.Linq;
+using System.Reflection;
+using System.Text;
+using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
+using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Translation;
+using NUnit.Framework;
+
+namespace MotionStyle.Cli.Tests;
+
+/// <summary>
+/// Compact SF sets (issue 14): a gait set written without the per-frame data its cycle form carries, matrices at float32
+/// precision, is at most 400 KB for a 13.8 s, 64-DOF walk, applies as the full set does, and old full-size files load.
+/// </summary>
+public class CompactSfSetTests
+{
+    /// <summary>The issue's bound on a 13 s, 64-DOF walk's set, bytes (file and Unity asset alike).</summary>
+    const int MaxCompactBytes = 400 * 1024;
+
+    /// <summary>
+    /// Largest difference allowed between a translation by the compact set and by the full set, in the output's units
+    /// (degrees for rotation channels, cm for positions). The player bakes posture + movement into float32 tables, so a
+    /// compact set changes a table entry by at most about 1.5 float spacings of the sum (float32 rounding of posture and
+    /// movement separately, then of their sum); at the largest values a walk's channels reach (~100 cm or degrees) a float
+    /// spacing is 7.6e-6. Decoding and foot IK pass that on about one to one: measured 1e-5 on the shipped walks (BVH
+    /// text at 6 decimals), so 1e-4 leaves a decade of margin and still refuses any real change (a frame of motion moves
+    /// channels by 0.1 to several units).
+    /// </summary>
+    const double Tolerance = 1e-4;
+
+    string _dir = "";
+
+    [SetUp]
+    public void SetUp() => Directory.CreateDirectory(_dir = Path.Combine(Path.GetTempPath(), "ms-compact-" + Guid.NewGuid().ToString("N")));
+
+    [TearDown]
+    public void TearDown() { if (Directory.Exists(_dir)) Directory.Delete(_dir, true); }
+
+    static MotionClip Clip(string name) => BvhReader.ReadFile(Repo.SampleClip($"dataset-2_walk_{name}.bvh"));
+
+    static string ShippedSet(string style) => Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset");
+
+    /// <summary>The feminine sample as shipped before compaction: a format-version-1 file of the previous writer.</summary>
+    static string OldFullFileText()
+    {
+        string path = Path.Combine(Repo.Root, "Tests", "Core", "Serialization", "Data", "walk_feminine_v1.sfset.json.gz");
+        using var gz = new GZipStream(File.OpenRead(path), CompressionMode.Decompress);
+        using var reader = new StreamReader(gz, Encoding.UTF8);
+        return reader.ReadToEnd();
+    }
+
+    string[] ExtractArgs(string style, string output) => new[]
+    {
+        "extract", "--style", Repo.SampleClip($"dataset-2_walk_{style}_001.bvh"),
+        "--neutral", Repo.SampleClip("dataset-2_walk_normal_001.bvh"), "--neutral", Repo.SampleClip("dataset-2_walk_normal_002.bvh"), "-o", output,
+    };
+
+    [Test]
+    public void Extract_OfA13SecondWalk_IsUnder400KB_AndKeepSignalsWritesThePerFrameData()
+    {
+        string compact = Path.Combine(_dir, "elderly.sfset"), kept = Path.Combine(_dir, "elderly_kept.sfset");
+        var (code, _, stderr) = CliRunner.Run(ExtractArgs("elderly", compact));
+        Assert.AreEqual(0, code, stderr);
+        (code, _, stderr) = CliRunner.Run(ExtractArgs("elderly", kept).Append("--keep-signals").ToArray());
+        Assert.AreEqual(0, code, stderr);
+        long compactBytes = new FileInfo(compact).Length, keptBytes = new FileInfo(kept).Length;
+        TestContext.WriteLine($"13.8 s elderly walk, 64 DOFs: compact {compactBytes / 1024.0:F0} KB, --keep-signals {keptBytes / 1024.0:F0} KB");
+
+        SecondaryFeatureSet small = SfSetJson.ReadFile(compact);
+        Assert.AreEqual(64, small.DofCount);
+        Assert.Greater(small.FrameCount / small.FrameRate, 13.0, "a walk of more than 13 s");
+        Assert.LessOrEqual(compactBytes, MaxCompactBytes);
+        Assert.AreEqual(2, small.Version);
+        Assert.IsNotNull(small.Cycle);
+        Assert.AreEqual(0, small.Movement.Length + small.Posture.Length + small.WarpPath.Length + small.NeutralSignals.Length);
+
+        SecondaryFeatureSet full = SfSetJson.ReadFile(kept);
+        Assert.AreEqual(1, full.Version, "with the per-frame data, version-1 readers read it");
+        Assert.AreEqual(full.FrameCount, full.Movement.Length);
+        Assert.AreEqual(full.FrameCount, full.Posture.Length);
+        Assert.AreEqual(full.FrameCount, full.WarpPath.Length);
+        Assert.AreEqual(full.NeutralFrameCount, full.NeutralSignals.Length);
+        Assert.IsNotNull(full.Omega);
+        Assert.Greater(keptBytes, 4 * compactBytes);
+    }
+
+    [Test]
+    public void OldFullSizeFile_StillLoads_AndItsAssetAndCompactFormKeepEveryValueApplicationReads()
+    {
+        string text = OldFullFileText();
+        SecondaryFeatureSet old = SfSetJson.Read(text, "walk_feminine_v1.sfset.json");
+        Assert.AreEqual(1, old.Version);
+        Assert.AreEqual(old.FrameCount, old.Movement.Length);
+        Assert.AreEqual(old.FrameCount, old.WarpPath.Length);
+        Assert.Greater(old.NeutralSignals.Length, 1);
+        Assert.AreEqual(text, SfSetJson.Write(old), "a full write reproduces the old file byte for byte");
+        var asset = Asset(old);
+        Assert.IsTrue(asset.IsValid(out string message), message);
+
+        SecondaryFeatureSet compact = SfSetJson.Read(SfSetJson.Write(old, SfSetWriteOptions.Compact), "compact.sfset");
+        Assert.AreEqual(old.Temporal, compact.Temporal, 0.0);
+        Assert.AreEqual(old.SpeedRatio!.Value, compact.SpeedRatio!.Value, 0.0);
+        for (int k = 0; k < old.Cycle!.Samples; k++)
+            for (int d = 0; d < old.DofCount; d++)
+                Assert.AreEqual((float)old.Cycle.Movement[k][d], (float)compact.Cycle!.Movement[k][d], 0f, "the float the player's table holds");
+    }
+
+    [TestCase(false, TestName = "CompactSet_AppliesAsTheFullSet_Offline")]
+    [TestCase(true, TestName = "CompactSet_AppliesAsTheFullSet_Runtime")]
+    public void CompactSet_AppliesAsTheFullSet(bool runtime)
+    {
+        // The old shipped file (full, 17 digits) against the shipped sample re-extracted compact with the same options.
+        SecondaryFeatureSet full = SfSetJson.Read(OldFullFileText(), "walk_feminine_v1.sfset.json");
+        SecondaryFeatureSet compact = SfSetJson.ReadFile(ShippedSet("feminine"));
+        Assert.AreEqual(0, compact.Movement.Length, "the shipped sample is compact");
+        foreach (string target in new[] { "normal_003", "normal_001" })
+        {
+            MotionClip clip = Clip(target);
+            TranslationResult a = runtime ? StyleTranslator.ApplyRuntime(new[] { new WeightedFeatureSet(full, 1) }, clip, null, 30, 0.3, 7) : StyleTranslator.Apply(full, clip);
+            TranslationResult b = runtime ? StyleTranslator.ApplyRuntime(new[] { new WeightedFeatureSet(compact, 1) }, clip, null, 30, 0.3, 7) : StyleTranslator.Apply(compact, clip);
+            Assert.AreEqual(a.Clip.FrameCount, b.Clip.FrameCount, "same timing: the scalars keep double precision");
+            double worst = 0;
+            for (int f = 0; f < a.Clip.FrameCount; f++)
+                for (int c = 0; c < a.Clip.ChannelCount; c++) worst = Math.Max(worst, Math.Abs(a.Clip[f, c] - b.Clip[f, c]));
+            TestContext.WriteLine($"feminine on {target} ({(runtime ? "runtime, 30 fps, jitter 0.3" : "offline")}): max abs channel difference {worst:E2}");
+            Assert.LessOrEqual(worst, Tolerance);
+        }
+    }
+
+    [Test]
+    public void CompactGaitSet_AskedForCotw_SaysHowToGetTheSignals()
+    {
+        SecondaryFeatureSet compact = SfSetJson.ReadFile(ShippedSet("elderly"));
+        var e = Assert.Throws<ArgumentException>(() => StyleTranslator.Apply(compact, Clip("normal_003"), new TranslationOptions { Alignment = AlignmentMode.Cotw }))!;
+        StringAssert.Contains("--keep-signals", e.Message);
+    }
+
+    [Test]
+    public void UnityAsset_OfTheCompactSet_IsUnder400KB()
+    {
+        // Without an Editor the asset's serialised size is estimated from its serialised fields (Unity's binary form:
+        // 8 bytes a double, 4 an int, array lengths and string bytes); the asset stores the set's arrays as double[].
+        long compact = SerializedBytes(Asset(SfSetJson.ReadFile(ShippedSet("elderly"))));
+        long full = SerializedBytes(Asset(SfSetJson.Read(OldFullFileText(), "walk_feminine_v1.sfset.json")));
+        TestContext.WriteLine($"StyleFeatureSet, estimated binary size: compact elderly {compact / 1024.0:F0} KB, full-size feminine {full / 1024.0:F0} KB");
+        Assert.LessOrEqual(compact, MaxCompactBytes);
+        Assert.Greater(full, 4 * compact, "the full-size asset holds the per-frame arrays");
+    }
+
+    // The compile-only Unity stand-in has no CreateInstance; the asset's conversion is plain C# (as in StyleFeatureSetRoundTripTests).
+    static StyleFeatureSet Asset(SecondaryFeatureSet set)
+    {
+        var asset = new StyleFeatureSet();
+        asset.CopyFrom(set);
+        return asset;
+    }
+
+    /// <summary>Bytes of the [SerializeField] fields of <paramref name="o"/>, recursively, as Unity's binary serialisation stores them.</summary>
+    static long SerializedBytes(object o)
+    {
+        long bytes = 0;
+        for (Type? t = o.GetType(); t != null && t != typeof(object); t = t.BaseType)
+            foreach (FieldInfo f in t.GetFields(BindingFlags.Instance | BindingFlags.NonPublic | BindingFlags.Public | BindingFlags.DeclaredOnly))
+            {
+                if (f.GetCustomAttribute<UnityEngine.SerializeField>() == null && !f.IsPublic) continue;
+                bytes += ValueBytes(f.GetValue(o));
+            }
+        return bytes;
+    }
+
+    static long ValueBytes(object? v) => v switch
+    {
+        null => 4,
+        double => 8,
+        int or float or bool => 4,
+        string s => 4 + Align4(Encoding.UTF8.GetByteCount(s)),
+        double[] a => 4 + 8L * a.Length,
+        int[] a => 4 + 4L * a.Length,
+        bool[] a => 4 + Align4(a.Length),
+        IEnumerable e => 4 + e.Cast<object?>().Sum(ValueBytes),
+        _ => SerializedBytes(v),
+    };
+
+    static long Align4(long n) => (n + 3) / 4 * 4;
+}

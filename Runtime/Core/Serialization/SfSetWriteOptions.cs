@@ -1,0 +1,48 @@
+#nullable enable
+using System;
+using MotionStyle.Core.Features;
+
+namespace MotionStyle.Core.Serialization
+{
+    /// <summary>
+    /// How <see cref="SfSetJson"/> writes a set. <see cref="Compact"/> (what extraction writes) keeps everything
+    /// application reads and leaves out the per-frame data a gait set's cycle form already carries; <see cref="Full"/>
+    /// writes every field the set holds at double precision (the asset's round trip, research).
+    /// </summary>
+    /// <remarks>
+    /// Only the fields named here are ever left out: any other field of the set (one added later) is written as it is.
+    /// </remarks>
+    public sealed class SfSetWriteOptions
+    {
+        /// <summary>
+        /// Write the per-frame movement, posture, warp path, neutral signals and J(omega) curves even when a cycle form
+        /// carries what application reads (figures, research, <c>apply --alignment cotw</c> on a gait set).
+        /// </summary>
+        public bool KeepSignals { get; set; }
+
+        /// <summary>
+        /// Write feature and signal matrices (movement, posture, cycle form, neutral signals, warp path, J(omega)) at float32
+        /// precision: the player bakes them to floats, so nothing it reads changes. Scalars, DOF omegas and weights and
+        /// the skeleton keep double precision (they drive timing and decoding, and are few).
+        /// </summary>
+        public bool SinglePrecision { get; set; }
+
+        /// <summary>What extraction writes: no redundant per-frame data, float32 matrices.</summary>
+        public static SfSetWriteOptions Compact => new SfSetWriteOptions { KeepSignals = false, SinglePrecision = true };
+
+        /// <summary>Every field the set holds, every number at double precision (<see cref="SfSetJson.Write(SecondaryFeatureSet)"/>).</summary>
+        public static SfSetWriteOptions Full => new SfSetWriteOptions { KeepSignals = true, SinglePrecision = false };
+
+        /// <summary>
+        /// True when application reads <paramref name="set"/>'s cycle form, not its per-frame features: a cycle form
+        /// and alignment "phase" (the gait path of <c>StyleTable.Bake</c> and <c>BoundStyle</c>). Then per-frame
+        /// movement, posture, warp path and neutral signals may be absent.
+        /// </summary>
+        public static bool CycleFormCarries(SecondaryFeatureSet set)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            // Null-safe: validation asks before it has checked the cycle form of a set built in code.
+            return set.Cycle?.Movement != null && set.Cycle.Movement.Length > 0 && !string.Equals(set.Settings?.Alignment, "cotw", StringComparison.Ordinal);
+        }
+    }
+}
