@@ -2,6 +2,7 @@ using System;
 using System.IO;
 using MotionStyle.Authoring;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
 using UnityEditor;
 using UnityEngine;
 using Object = UnityEngine.Object;
@@ -38,12 +39,17 @@ namespace MotionStyle.Editor
         /// updated in place (its GUID, and every reference to it, survive); otherwise a new asset is created. With
         /// <paramref name="registerUndo"/> a change to an existing asset can be undone. A new asset is created through the
         /// AssetDatabase alone (undone by deleting it): <c>Undo.RegisterCreatedObjectUndo</c> is for scene objects, and
-        /// undoing it destroys the object while its .asset file stays on disk.
+        /// undoing it destroys the object while its .asset file stays on disk. The asset holds what the CLI's compact
+        /// <c>.sfset</c> holds (a gait set's cycle form without per-frame data, float32 matrices: ~70 KB instead of ~1.2 MB
+        /// for a 13.8 s walk) unless <paramref name="keepSignals"/>.
         /// </summary>
         /// <exception cref="ArgumentException">The set's arrays are ragged, or another kind of asset is at the path.</exception>
-        public static StyleFeatureSet Write(SecondaryFeatureSet set, string assetPath, bool registerUndo)
+        public static StyleFeatureSet Write(SecondaryFeatureSet set, string assetPath, bool registerUndo, bool keepSignals = false)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
+            // Through the compact file's text: the asset is then exactly what importing that file gives, fields added to the
+            // format later included.
+            if (!keepSignals) set = SfSetJson.Read(SfSetJson.Write(set, SfSetWriteOptions.Compact), assetPath);
             Object existing = AssetDatabase.LoadMainAssetAtPath(assetPath);
             if (existing is StyleFeatureSet asset)
             {

@@ -133,6 +133,34 @@ public class CompactSfSetTests
     }
 
     [Test]
+    public void CompactCotwSet_KeepsItsPerFrameData_AndAppliesAsTheFullSet()
+    {
+        // A set extracted for CoTW alignment (as every non-gait set is) keeps movement, posture, warp and neutral signals,
+        // at float32 precision: the target's CoTW alignment to the stored neutral must not move.
+        MotionClip[] neutrals = { Clip("normal_001"), Clip("normal_002") };
+        SecondaryFeatureSet extracted = FeatureExtractor.Extract(Clip("elderly_001"), neutrals, new ExtractionOptions { Alignment = AlignmentMode.Cotw }).Set;
+        SecondaryFeatureSet full = SfSetJson.Read(SfSetJson.Write(extracted), "full.sfset");
+        string text = SfSetJson.Write(extracted, SfSetWriteOptions.Compact);
+        SecondaryFeatureSet compact = SfSetJson.Read(text, "compact.sfset");
+        Assert.AreEqual(1, compact.Version);
+        Assert.AreEqual(compact.FrameCount, compact.Movement.Length);
+        Assert.AreEqual(compact.FrameCount, compact.WarpPath.Length);
+        Assert.AreEqual(compact.NeutralFrameCount, compact.NeutralSignals.Length);
+        Assert.IsNotNull(compact.Omega, "J(omega) stays with sets that keep their per-frame data");
+        TestContext.WriteLine($"CoTW set of the elderly walk: full {SfSetJson.Write(full).Length / 1024.0:F0} KB, compact {text.Length / 1024.0:F0} KB");
+        var options = new TranslationOptions { Alignment = AlignmentMode.Cotw };
+        MotionClip target = Clip("normal_003");
+        TranslationResult a = StyleTranslator.Apply(full, target, options), b = StyleTranslator.Apply(compact, target, options);
+        Assert.AreEqual("cotw", b.Alignment);
+        Assert.AreEqual(a.Clip.FrameCount, b.Clip.FrameCount);
+        double worst = 0;
+        for (int f = 0; f < a.Clip.FrameCount; f++)
+            for (int c = 0; c < a.Clip.ChannelCount; c++) worst = Math.Max(worst, Math.Abs(a.Clip[f, c] - b.Clip[f, c]));
+        TestContext.WriteLine($"elderly (CoTW) on normal_003: max abs channel difference {worst:E2}");
+        Assert.LessOrEqual(worst, Tolerance);
+    }
+
+    [Test]
     public void CompactGaitSet_AskedForCotw_SaysHowToGetTheSignals()
     {
         SecondaryFeatureSet compact = SfSetJson.ReadFile(ShippedSet("elderly"));
@@ -145,9 +173,10 @@ public class CompactSfSetTests
     {
         // Without an Editor the asset's serialised size is estimated from its serialised fields (Unity's binary form:
         // 8 bytes a double, 4 an int, array lengths and string bytes); the asset stores the set's arrays as double[].
+        SecondaryFeatureSet extracted = FeatureExtractor.Extract(Clip("elderly_001"), new[] { Clip("normal_001"), Clip("normal_002") }).Set;
         long compact = SerializedBytes(Asset(SfSetJson.ReadFile(ShippedSet("elderly"))));
-        long full = SerializedBytes(Asset(SfSetJson.Read(OldFullFileText(), "walk_feminine_v1.sfset.json")));
-        TestContext.WriteLine($"StyleFeatureSet, estimated binary size: compact elderly {compact / 1024.0:F0} KB, full-size feminine {full / 1024.0:F0} KB");
+        long full = SerializedBytes(Asset(extracted));
+        TestContext.WriteLine($"StyleFeatureSet of the 13.8 s elderly walk, estimated binary size: compact {compact / 1024.0:F0} KB, full {full / 1024.0:F0} KB");
         Assert.LessOrEqual(compact, MaxCompactBytes);
         Assert.Greater(full, 4 * compact, "the full-size asset holds the per-frame arrays");
     }

@@ -54,7 +54,7 @@ namespace MotionStyle.Core.Serialization
             foreach (NeutralScore s in set.Similarity)
                 similarity.Add(JsonValue.NewObject().Set("neutral", s.Neutral).Set("score", s.Score));
             o.Set("similarity", similarity);
-            if (PerFrame(set.WarpPath)) o.Set("warpPath", single ? JsonValue.SingleArray(set.WarpPath) : JsonValue.Array(set.WarpPath));
+            if (PerFrame(set.WarpPath)) o.Set("warpPath", set.WarpPath);
             o.Set("neutralFrames", set.NeutralFrameCount);
             if (PerFrame(set.NeutralSignals)) o.Set("neutralSignals", set.NeutralSignals, single);
             o.Set("styleClip", set.StyleClip);
