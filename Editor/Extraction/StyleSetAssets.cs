@@ -44,6 +44,7 @@ namespace MotionStyle.Editor
         /// for a 13.8 s walk) unless <paramref name="keepSignals"/>.
         /// </summary>
         /// <exception cref="ArgumentException">The set's arrays are ragged, or another kind of asset is at the path.</exception>
+        /// <exception cref="JsonException">A field is out of its physical range (<see cref="SfSetValidation"/>, as importing the file would say).</exception>
         public static StyleFeatureSet Write(SecondaryFeatureSet set, string assetPath, bool registerUndo, bool keepSignals = false)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));

@@ -52,6 +52,22 @@ namespace MotionStyle.Core.Tests.Serialization
             AssertBitwiseEqual(extremes, back.Get("extremes").AsDoubleArray());
         }
 
+        [Test]
+        public void SingleArrays_ReadBackToTheSameFloat_InAtMostNineDigits()
+        {
+            // What compact SF sets rely on: the text of a float32 array, read as doubles and cast, gives the floats the
+            // player's tables would have held from the original doubles.
+            var rng = new Random(20261217);
+            var values = new double[20_000];
+            for (int i = 0; i < values.Length; i++) values[i] = (rng.NextDouble() - 0.5) * Math.Pow(10, rng.Next(-6, 5));
+            string text = JsonWriter.Write(JsonValue.NewObject().Set("m", new[] { values }, true), false);
+            double[] back = Parse(text).Get("m").Items[0].AsDoubleArray();
+            for (int i = 0; i < values.Length; i++)
+                Assert.AreEqual((float)values[i], (float)back[i], 0f, $"value {i}: {values[i]:R} became {back[i]:R}");
+            Assert.AreEqual("[[0.1,-8.035378,0,100]]", JsonWriter.Write(JsonValue.NewObject().Set("m", new[] { new[] { 0.1, -8.035378924585022, 0, 100 } }, true), false).Substring(5).TrimEnd('}'));
+            Assert.Less(text.Length, values.Length * 14, "at most 9 significant digits a number (plus sign, point, exponent)");
+        }
+
         [TestCase(3.0, "3")]
         [TestCase(-12.0, "-12")]
         [TestCase(0.0, "0")]
