@@ -103,6 +103,18 @@ namespace MotionStyle.Core.Alignment
             return problem.Result(bestSeg.Reference, bestBoundaries!, bestLength, bestSlack);
         }
 
+        /// <summary>
+        /// Whether the fixed configuration <paramref name="fixedOptions"/> fits clips of <paramref name="referenceFrames"/>
+        /// and <paramref name="sampleFrames"/> frames (every segment at least slack + 4 frames), i.e. whether
+        /// <see cref="Align(double[][], double[][], double[], double, CotwOptions?)"/> accepts it rather than throwing.
+        /// </summary>
+        internal static bool IsFeasible(int referenceFrames, int sampleFrames, double frameRate, CotwOptions fixedOptions)
+        {
+            if (!fixedOptions.IsFixed) throw new ArgumentException("Only a fixed configuration has a feasibility to check.", nameof(fixedOptions));
+            int count = CotwSegmentation.CountFor(referenceFrames, fixedOptions.SegmentLengths(frameRate)[0]);
+            return new CotwSegmentation(referenceFrames, sampleFrames, count, fixedOptions.SlackMode).Allows(fixedOptions.Slacks(frameRate)[0]);
+        }
+
         static void Validate(double[][] reference, double[][] sample, double[] weights, double frameRate)
         {
             if (reference == null) throw new ArgumentNullException(nameof(reference));

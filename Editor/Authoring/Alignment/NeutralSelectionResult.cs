@@ -5,8 +5,9 @@ namespace MotionStyle.Core.Alignment
     /// <summary>Every candidate neutral's alignment onto the input and the best one.</summary>
     public sealed class NeutralSelectionResult
     {
-        internal NeutralSelectionResult(CotwResult[] alignments, int bestIndex)
+        internal NeutralSelectionResult(CotwResult[] alignments, int bestIndex, bool screened)
         {
+            Screened = screened;
             Alignments = alignments;
             BestIndex = bestIndex;
             var scores = new double[alignments.Length];
@@ -22,6 +23,12 @@ namespace MotionStyle.Core.Alignment
 
         /// <summary>Each neutral's CoTW alignment onto the input, in the order given.</summary>
         public IReadOnlyList<CotwResult> Alignments { get; }
+
+        /// <summary>
+        /// Whether candidates were screened with one fixed configuration (<see cref="NeutralSearch.Screened"/> where there
+        /// was a choice): then only the best one's alignment is its grid maximum.
+        /// </summary>
+        public bool Screened { get; }
 
         /// <summary>The best neutral's alignment (its <see cref="CotwResult.Warped"/> is N~).</summary>
         public CotwResult Best => Alignments[BestIndex];

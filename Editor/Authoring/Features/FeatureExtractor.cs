@@ -46,25 +46,18 @@ namespace MotionStyle.Core.Features
                 if (clip.DurationSeconds < 0.25)
                     throw new ArgumentException($"Clip '{clip.Name}' is {clip.FrameCount} frames ({clip.DurationSeconds:0.###} s): too short to analyse (at least 0.25 s).", nameof(neutrals));
             DofLayout layout = DofLayout.Create(all, options.RotationMode);
-            EncodedMotion styleEncoded = DofEncoder.Encode(style, layout, options.WeightOfJoint);
-            DofMatrix y = AtAnalysisRate(styleEncoded.Dofs, options);
-            GaitPhase? styleGait = GaitAnalysis.TryPhase(style);
-            var n = new DofMatrix[neutrals.Count];
-            var neutralPhases = new PhaseInfo?[neutrals.Count];
-            var durations = new double[neutrals.Count];
-            var speeds = new double[neutrals.Count];
-            for (int i = 0; i < n.Length; i++)
-            {
-                EncodedMotion encoded = DofEncoder.Encode(neutrals[i], layout, options.WeightOfJoint);
-                n[i] = AtAnalysisRate(encoded.Dofs, options);
-                GaitPhase? gait = library.Gait(i);
-                neutralPhases[i] = PhaseInfo.From(gait, neutrals[i].FrameRate, n[i]);
-                durations[i] = neutrals[i].DurationSeconds;
-                speeds[i] = WalkingSpeed.MeanCmPerSecond(encoded.Root, neutrals[i].FrameRate, gait?.PeriodSeconds ?? SpeedWindowSeconds);
-            }
-            double styleSpeed = WalkingSpeed.MeanCmPerSecond(styleEncoded.Root, style.FrameRate, styleGait?.PeriodSeconds ?? SpeedWindowSeconds);
-            return Run(y, n, options, style.Name, Names(neutrals), PhaseInfo.From(styleGait, style.FrameRate, y), neutralPhases,
-                style.DurationSeconds, durations, SkeletonDescriptions.Describe(layout), watch, styleSpeed, speeds);
+            var clips = new ExtractionClip[neutrals.Count];
+            for (int i = 0; i < clips.Length; i++) clips[i] = FromBvh(neutrals[i], library.Gait(i), layout, options);
+            return Run(FromBvh(style, GaitAnalysis.TryPhase(style), layout, options), clips, options, SkeletonDescriptions.Describe(layout), watch);
+        }
+
+        /// <summary>A BVH clip encoded by <paramref name="layout"/> at the analysis rate, its gait phase and walking speed.</summary>
+        static ExtractionClip FromBvh(MotionClip clip, GaitPhase? gait, DofLayout layout, ExtractionOptions options)
+        {
+            EncodedMotion encoded = DofEncoder.Encode(clip, layout, options.WeightOfJoint);
+            DofMatrix dofs = AtAnalysisRate(encoded.Dofs, options);
+            double speed = WalkingSpeed.MeanCmPerSecond(encoded.Root, clip.FrameRate, gait?.PeriodSeconds ?? SpeedWindowSeconds);
+            return new ExtractionClip(clip.Name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed);
         }
 
         /// <summary>
@@ -91,73 +84,53 @@ namespace MotionStyle.Core.Features
                 for (int k = 0; k < d.DofCount; k++)
                     if (d.Names[k] != style.Names[k]) throw new ArgumentException($"DOF {k} is '{d.Names[k]}' in a neutral and '{style.Names[k]}' in the style.", nameof(neutrals));
             }
-            foreach (DofMatrix d in Concat(style, neutrals))
+            var all = new List<DofMatrix>(neutrals.Count + 1) { style };
+            all.AddRange(neutrals);
+            foreach (DofMatrix d in all)
                 if (d.DurationSeconds < 0.25) throw new ArgumentException($"A clip lasts {d.DurationSeconds:0.###} s: too short to analyse (at least 0.25 s).", nameof(neutrals));
-            DofMatrix y = AtAnalysisRate(style, options);
-            var n = new DofMatrix[neutrals.Count];
-            var phases = new PhaseInfo?[neutrals.Count];
-            var durations = new double[neutrals.Count];
-            for (int i = 0; i < n.Length; i++)
-            {
-                n[i] = AtAnalysisRate(neutrals[i], options);
-                phases[i] = PhaseInfo.From(neutralPhases != null && i < neutralPhases.Count ? neutralPhases[i] : null, neutrals[i].FrameRate, n[i]);
-                durations[i] = neutrals[i].DurationSeconds;
-            }
-            var names = new string[neutralNames.Count];
-            for (int i = 0; i < names.Length; i++) names[i] = neutralNames[i];
-            double[]? speeds = null;
-            if (styleSpeedCmPerSecond.HasValue && neutralSpeedsCmPerSecond != null)
-            {
-                speeds = new double[neutralSpeedsCmPerSecond.Count];
-                for (int i = 0; i < speeds.Length; i++) speeds[i] = neutralSpeedsCmPerSecond[i];
-            }
-            return Run(y, n, options, styleName, names, PhaseInfo.From(stylePhase, style.FrameRate, y), phases, style.DurationSeconds, durations,
-                new SkeletonDescription(), watch, speeds != null ? styleSpeedCmPerSecond!.Value : 0, speeds);
+            // Speeds count only in pairs: without the neutrals' the style's says nothing.
+            bool speeds = styleSpeedCmPerSecond.HasValue && neutralSpeedsCmPerSecond != null;
+            var clips = new ExtractionClip[neutrals.Count];
+            for (int i = 0; i < clips.Length; i++)
+                clips[i] = FromMatrix(neutrals[i], neutralNames[i], neutralPhases != null && i < neutralPhases.Count ? neutralPhases[i] : null,
+                    speeds ? neutralSpeedsCmPerSecond![i] : (double?)null, options);
+            return Run(FromMatrix(style, styleName, stylePhase, speeds ? styleSpeedCmPerSecond : null, options), clips, options, new SkeletonDescription(), watch);
         }
 
-        static ExtractionResult Run(DofMatrix y, DofMatrix[] neutrals, ExtractionOptions options, string styleName, string[] neutralNames,
-            PhaseInfo? stylePhase, PhaseInfo?[] neutralPhases, double styleSeconds, double[] neutralSeconds, SkeletonDescription skeleton, Stopwatch watch,
-            double styleSpeed = 0, double[]? neutralSpeeds = null)
+        static ExtractionClip FromMatrix(DofMatrix clip, string name, GaitPhase? gait, double? speed, ExtractionOptions options)
         {
+            DofMatrix dofs = AtAnalysisRate(clip, options);
+            return new ExtractionClip(name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed);
+        }
+
+        static ExtractionResult Run(ExtractionClip styleClip, ExtractionClip[] neutralClips, ExtractionOptions options, SkeletonDescription skeleton, Stopwatch watch)
+        {
+            DofMatrix y = styleClip.Dofs;
             double weightSum = 0;
             foreach (double w in y.Weights) weightSum += w;
             if (weightSum <= 0)
-                throw new ArgumentException($"Clip '{styleName}' is constant: no DOF moves, so it has no style to extract.", nameof(y));
+                throw new ArgumentException($"Clip '{styleClip.Name}' is constant: no DOF moves, so it has no style to extract.", nameof(y));
             // Similarity and warping share one weight set (the paper sets them equal): the style's.
-            var n = new DofMatrix[neutrals.Length];
-            for (int i = 0; i < n.Length; i++) n[i] = new DofMatrix(neutrals[i].Names, y.Weights, neutrals[i].FrameRate, neutrals[i].Signals);
+            var candidates = new ExtractionClip[neutralClips.Length];
+            var n = new DofMatrix[candidates.Length];
+            for (int i = 0; i < n.Length; i++) { candidates[i] = neutralClips[i].WithWeights(y.Weights); n[i] = candidates[i].Dofs; }
 
             // Neutral selection by G after CoTW (Eqs. 2-3).
+            NeutralSelectionResult selection = NeutralSelection.Select(y, n, options.Cotw, options.NeutralSearch);
             var scores = new NeutralScore[n.Length];
-            bool searched = options.Cotw.SegmentLengthFrames == null || options.Cotw.SlackFrames == null;
-            bool screen = searched && options.NeutralSearch == NeutralSearch.Screened && n.Length > 1;
-            CotwOptions selection = screen ? ScreeningCotw(y.FrameRate, options.Cotw) : options.Cotw;
-            CotwResult? bestWarp = null;
-            int best = 0;
-            for (int i = 0; i < n.Length; i++)
-            {
-                CotwResult warp = AlignOrUniform(y, n[i], selection, options.Cotw);
-                scores[i] = new NeutralScore { Neutral = neutralNames[i], Score = warp.Score };
-                if (bestWarp == null || warp.Score > bestWarp.Score) { bestWarp = warp; best = i; }
-            }
-            if (screen)
-            {
-                // The winner's alignment is refined over the whole grid; its score can only rise.
-                CotwResult refined = Cotw.Align(y.Signals, n[best].Signals, y.Weights, y.FrameRate, options.Cotw);
-                if (refined.Score >= bestWarp!.Score) bestWarp = refined;
-                scores[best].Score = bestWarp.Score;
-            }
-            DofMatrix neutral = n[best];
-            PhaseInfo? neutralPhase = neutralPhases[best];
+            for (int i = 0; i < n.Length; i++) scores[i] = new NeutralScore { Neutral = candidates[i].Name, Score = selection.Scores[i] };
+            CotwResult bestWarp = selection.Best;
+            ExtractionClip chosen = candidates[selection.BestIndex];
+            DofMatrix neutral = chosen.Dofs;
+            ClipPhase? stylePhase = styleClip.Phase, neutralPhase = chosen.Phase;
 
             // Temporal: Eq. 14 in seconds, and the ratio of gait-cycle periods.
-            double temporalLength = styleSeconds / neutralSeconds[best];
-            double? temporalCycle = stylePhase != null && neutralPhase != null ? stylePhase.PeriodSeconds / neutralPhase.PeriodSeconds : (double?)null;
-            bool useCycleRatio = options.Temporal == TemporalRatio.Cycle && temporalCycle.HasValue;
+            TemporalFeature temporal = TemporalFeature.Measure(options.Temporal, styleClip.DurationSeconds, chosen.DurationSeconds,
+                stylePhase?.PeriodSeconds, neutralPhase?.PeriodSeconds);
 
             bool usePhase = options.Alignment == AlignmentMode.Phase || (options.Alignment == AlignmentMode.Auto && stylePhase != null && neutralPhase != null);
             if (usePhase && (stylePhase == null || neutralPhase == null))
-                throw new ArgumentException($"Phase alignment needs gaits, but '{(stylePhase == null ? styleName : neutralNames[best])}' shows no alternating steps.", nameof(options));
+                throw new ArgumentException($"Phase alignment needs gaits, but '{(stylePhase == null ? styleClip.Name : chosen.Name)}' shows no alternating steps.", nameof(options));
 
             double[] warpPath;
             double[][] warped;
@@ -169,7 +142,7 @@ namespace MotionStyle.Core.Features
             }
             else
             {
-                warpPath = bestWarp!.SampleFrameOfReferenceFrame;
+                warpPath = bestWarp.SampleFrameOfReferenceFrame;
                 warped = bestWarp.Warped;
             }
 
@@ -183,8 +156,7 @@ namespace MotionStyle.Core.Features
             for (int d = 0; d < dofs; d++)
             {
                 double[] approx = omega.Approximation[d];
-                movement[d] = new double[m];
-                for (int f = 0; f < m; f++) movement[d][f] = y.Signals[d][f] - approx[f];
+                movement[d] = MovementFeature.Of(y.Signals[d], approx);
                 postureSegments[d] = PostureFeature.Segments(approx, warped[d], omega.CueFrames[d]);
                 posture[d] = SmoothingSpline.Smooth(postureSegments[d], options.PostureSmoothing);
                 postureAverage[d] = PostureFeature.Average(approx, warped[d]);
@@ -195,31 +167,31 @@ namespace MotionStyle.Core.Features
             {
                 FrameRate = y.FrameRate,
                 FrameCount = m,
-                TemporalLength = temporalLength,
-                TemporalCycle = temporalCycle,
-                Temporal = useCycleRatio ? temporalCycle!.Value : temporalLength,
-                TemporalSource = useCycleRatio ? "cycle" : "length",
-                SpeedRatio = neutralSpeeds != null && neutralSpeeds[best] > MinTravelCmPerSecond && styleSpeed > MinTravelCmPerSecond ? styleSpeed / neutralSpeeds[best] : (double?)null,
+                TemporalLength = temporal.LengthRatio,
+                TemporalCycle = temporal.CycleRatio,
+                Temporal = temporal.Value,
+                TemporalSource = temporal.UsesCycleRatio ? "cycle" : "length",
+                SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond),
                 Dofs = dofFeatures,
                 Movement = Transpose(movement),
                 Posture = Transpose(posture),
                 PostureAverage = postureAverage,
-                Neutral = neutralNames[best],
+                Neutral = chosen.Name,
                 Similarity = scores,
                 WarpPath = warpPath,
                 NeutralFrameCount = neutral.FrameCount,
                 NeutralSignals = Transpose(neutral.Signals),
-                StyleClip = styleName,
-                NeutralClips = neutralNames,
+                StyleClip = styleClip.Name,
+                NeutralClips = Names(candidates),
                 Skeleton = skeleton,
                 Omega = omega.Curves,
                 Settings = new ExtractionSettings
                 {
                     OmegaMode = options.OmegaMode == OmegaMode.PerDof ? "perDof" : "sequence",
                     CueFit = options.CueFit == CueFit.LeastSquares ? "leastSquares" : "interpolating",
-                    CotwSegmentFrames = bestWarp!.SegmentLengthFrames,
+                    CotwSegmentFrames = bestWarp.SegmentLengthFrames,
                     CotwSlackFrames = bestWarp.SlackFrames,
-                    NeutralSearch = screen ? "screened" : "exhaustive",
+                    NeutralSearch = selection.Screened ? "screened" : "exhaustive",
                     PostureSmoothing = options.PostureSmoothing,
                     Alignment = usePhase ? "phase" : "cotw",
                 },
@@ -239,42 +211,12 @@ namespace MotionStyle.Core.Features
 
         /// <summary>Averaging window for the walking speed of a take that is not a gait, seconds.</summary>
         const double SpeedWindowSeconds = 1.0;
-        /// <summary>Below this root speed (cm/s) a take counts as in place and gets no speed ratio.</summary>
-        const double MinTravelCmPerSecond = 5.0;
-
-        /// <summary>The fixed CoTW configuration neutral candidates are screened with: 20 frames at 30 Hz (0.67 s) and slack 3, scaled to the rate.</summary>
-        internal static CotwOptions ScreeningCotw(double frameRate, CotwOptions searched)
-        {
-            double scale = frameRate / 30.0;
-            return new CotwOptions
-            {
-                SegmentLengthFrames = Math.Max(8, (int)Math.Round(20 * scale)), SlackFrames = Math.Max(1, (int)Math.Round(3 * scale)),
-                SlackMode = searched.SlackMode, Kernel = searched.Kernel,
-            };
-        }
-
-        static CotwResult AlignOrUniform(DofMatrix y, DofMatrix neutral, CotwOptions options, CotwOptions fallback)
-        {
-            try { return Cotw.Align(y.Signals, neutral.Signals, y.Weights, y.FrameRate, options); }
-            catch (ArgumentException) when (!ReferenceEquals(options, fallback))
-            {
-                // The screening configuration does not fit a very short clip: search the grid instead.
-                return Cotw.Align(y.Signals, neutral.Signals, y.Weights, y.FrameRate, fallback);
-            }
-        }
-
         static DofMatrix AtAnalysisRate(DofMatrix dofs, ExtractionOptions options) =>
             Math.Abs(dofs.FrameRate - options.AnalysisFrameRate) < 1e-9 ? dofs : dofs.Resample(options.AnalysisFrameRate);
 
-        static IEnumerable<DofMatrix> Concat(DofMatrix first, IReadOnlyList<DofMatrix> rest)
+        static string[] Names(ExtractionClip[] clips)
         {
-            yield return first;
-            foreach (DofMatrix d in rest) yield return d;
-        }
-
-        static string[] Names(IReadOnlyList<MotionClip> clips)
-        {
-            var names = new string[clips.Count];
+            var names = new string[clips.Length];
             for (int i = 0; i < names.Length; i++) names[i] = clips[i].Name;
             return names;
         }
@@ -289,23 +231,6 @@ namespace MotionStyle.Core.Features
                 for (int i = 0; i < r; i++) t[j][i] = rows[i][j];
             }
             return t;
-        }
-
-        /// <summary>A gait phase sampled at the frames of the analysis-rate matrix.</summary>
-        sealed class PhaseInfo
-        {
-            PhaseInfo(double[] phase, double period, double cycles) { Phase = phase; PeriodSeconds = period; Cycles = cycles; }
-            public double[] Phase { get; }
-            public double PeriodSeconds { get; }
-            public double Cycles { get; }
-
-            public static PhaseInfo? From(GaitPhase? phase, double clipRate, DofMatrix atRate)
-            {
-                if (phase == null) return null;
-                var frames = new double[atRate.FrameCount];
-                for (int i = 0; i < frames.Length; i++) frames[i] = i * clipRate / atRate.FrameRate;
-                return new PhaseInfo(Resampling.AtFrames(phase.Phase, frames), phase.PeriodSeconds, phase.Cycles);
-            }
         }
     }
 }

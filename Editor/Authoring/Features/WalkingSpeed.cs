@@ -29,5 +29,16 @@ namespace MotionStyle.Core.Features
             }
             return length / ((n - 1) / frameRate);
         }
+
+        /// <summary>Below this root speed (cm/s) a take counts as in place and gets no speed ratio.</summary>
+        public const double MinTravelCmPerSecond = 5.0;
+
+        /// <summary>
+        /// The set's speed ratio, style speed over neutral speed (cm/s each); null where either was not measured or
+        /// either take stays in place (at most <see cref="MinTravelCmPerSecond"/>).
+        /// </summary>
+        public static double? Ratio(double? styleCmPerSecond, double? neutralCmPerSecond) =>
+            styleCmPerSecond is double style && neutralCmPerSecond is double neutral && neutral > MinTravelCmPerSecond && style > MinTravelCmPerSecond
+                ? style / neutral : (double?)null;
     }
 }

@@ -49,7 +49,7 @@ public static class ExtractCommand
                     SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack),
                     SlackMode = Parse(r.GetValue(SlackMode)!, "--cotw-slack-mode", ("boundary", CotwSlackMode.PerBoundary), ("cumulative", CotwSlackMode.Cumulative)),
                 },
-                NeutralSearch = Parse(r.GetValue(NeutralSearch)!, "--neutral-search", ("screened", Core.Features.NeutralSearch.Screened), ("exhaustive", Core.Features.NeutralSearch.Exhaustive)),
+                NeutralSearch = Parse(r.GetValue(NeutralSearch)!, "--neutral-search", ("screened", Core.Alignment.NeutralSearch.Screened), ("exhaustive", Core.Alignment.NeutralSearch.Exhaustive)),
                 Temporal = Parse(r.GetValue(Temporal)!, "--temporal", ("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length)),
             };
             if (r.GetValue(OmegaGrid) is string grid)
