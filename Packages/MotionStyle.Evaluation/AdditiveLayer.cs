@@ -3,6 +3,7 @@ using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Evaluation
 {
@@ -56,9 +57,9 @@ namespace MotionStyle.Evaluation
                     if (j == root)
                     {
                         // qt holds the target's swing; rebuild the world rotation with its own heading, then go back to local.
-                        Quat parent = ParentWorld(skeleton, frame, j);
+                        Quat parent = ForwardKinematics.ParentWorldRotation(skeleton, frame, j);
                         Quat world = parent * ForwardKinematics.LocalRotation(skeleton, frame, j);
-                        Quat twist = Twist(world);
+                        Quat twist = ForwardKinematics.HeadingTwist(world);
                         local = (parent.Conjugate() * twist * delta * qt[i * joints + j]).Normalized();
                     }
                     else local = (delta * qt[i * joints + j]).Normalized();
@@ -86,8 +87,8 @@ namespace MotionStyle.Evaluation
                     Quat local = ForwardKinematics.LocalRotation(s, frame, j);
                     if (j == root)
                     {
-                        Quat world = ParentWorld(s, frame, j) * local;
-                        local = Twist(world).Conjugate() * world;
+                        Quat world = ForwardKinematics.ParentWorldRotation(s, frame, j) * local;
+                        local = ForwardKinematics.HeadingTwist(world).Conjugate() * world;
                     }
                     q[f * joints + j] = local;
                 }
@@ -97,32 +98,14 @@ namespace MotionStyle.Evaluation
 
         static Quat Sample(Quat[] q, int frames, int joints, int joint, double u)
         {
-            double p = u * (frames - 1);
-            int k = Math.Min((int)p, frames - 2);
-            return Quat.Slerp(q[k * joints + joint], q[(k + 1) * joints + joint], p - k);
+            TableSampling.Locate(u, frames, false, out int k, out int next, out double t);
+            return Quat.Slerp(q[k * joints + joint], q[next * joints + joint], t);
         }
 
         static double SampleChannel(MotionClip clip, int channel, double u)
         {
-            double p = u * (clip.FrameCount - 1);
-            int k = Math.Min((int)p, clip.FrameCount - 2);
-            double t = p - k;
-            return clip[k, channel] + (clip[k + 1, channel] - clip[k, channel]) * t;
-        }
-
-        /// <summary>The twist of a world rotation about world Y (its heading).</summary>
-        static Quat Twist(Quat world)
-        {
-            double n = Math.Sqrt(world.W * world.W + world.Y * world.Y);
-            return n < 1e-9 ? Quat.Identity : new Quat(world.W / n, 0, world.Y / n, 0);
-        }
-
-        static Quat ParentWorld(Skeleton skeleton, ReadOnlySpan<double> frame, int joint)
-        {
-            Quat parent = Quat.Identity;
-            for (int p = skeleton.Joints[joint].Parent; p >= 0; p = skeleton.Joints[p].Parent)
-                parent = ForwardKinematics.LocalRotation(skeleton, frame, p) * parent;
-            return parent;
+            TableSampling.Locate(u, clip.FrameCount, false, out int k, out int next, out double t);
+            return clip[k, channel] + (clip[next, channel] - clip[k, channel]) * t;
         }
 
         static bool HasThreeAxes(Skeleton s, int joint)

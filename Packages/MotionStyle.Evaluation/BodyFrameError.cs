@@ -170,7 +170,7 @@ namespace MotionStyle.Evaluation
                     {
                         // Output frame f is at alignment-rate frame f * rate / outputRate; the path maps it to a real frame at that rate.
                         double at = Math.Min(f * rate / output.FrameRate, path.Length - 1);
-                        map[f] = Math.Min(Interpolate(path, at) * real.FrameRate / rate, mR - 1);
+                        map[f] = Math.Min(Core.Signal.LinearInterpolation.At(path, at) * real.FrameRate / rate, mR - 1);
                     }
                     return map;
             }
@@ -188,14 +188,6 @@ namespace MotionStyle.Evaluation
             var warped = new double[r.DofCount][];
             for (int d = 0; d < warped.Length; d++) warped[d] = Resampling.AtFrames(r.Signals[d], realFrames);
             return Core.Signal.Similarity.Weighted(o.Signals, warped, o.Weights);
-        }
-
-        static double Interpolate(double[] values, double at)
-        {
-            if (values.Length == 1 || at <= 0) return values[0];
-            if (at >= values.Length - 1) return values[values.Length - 1];
-            int k = (int)at;
-            return values[k] + (values[k + 1] - values[k]) * (at - k);
         }
     }
 }

@@ -1,5 +1,6 @@
 using System;
 using MathNet.Numerics.LinearAlgebra;
+using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Core.Features
 {
@@ -86,12 +87,7 @@ namespace MotionStyle.Core.Features
         /// </summary>
         public static double Sample(double[][] cycle, int dof, double phaseCycles)
         {
-            int samples = cycle.Length;
-            double x = (phaseCycles - Math.Floor(phaseCycles)) * samples;
-            int k = (int)x;
-            if (k >= samples) k = samples - 1;
-            double t = x - k;
-            int next = k + 1 == samples ? 0 : k + 1;
+            TableSampling.Locate(phaseCycles, cycle.Length, true, out int k, out int next, out double t);
             return cycle[k][dof] + (cycle[next][dof] - cycle[k][dof]) * t;
         }
     }

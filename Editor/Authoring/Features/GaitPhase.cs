@@ -42,7 +42,7 @@ namespace MotionStyle.Core.Features
             // Zero crossings come from a smoothed copy (mocap jitter would split a swing in two); the peaks themselves
             // from the raw signal, whose edge frames the smoothing would flatten (a 31-frame clip peaks 2 frames from its end).
             double[] raw = d;
-            d = Smooth(d, Math.Max(1, (int)Math.Round(0.05 * frameRate)));
+            d = MovingAverage.Truncated(d, Math.Max(1, (int)Math.Round(0.05 * frameRate)));
             double amplitude = 0;
             foreach (double v in raw) amplitude = Math.Max(amplitude, Math.Abs(v));
             if (amplitude < 1.0) return null; // feet never more than 1 cm apart in height: not walking
@@ -104,18 +104,6 @@ namespace MotionStyle.Core.Features
             var rightPeaks = new List<int>();
             foreach (var x in extrema) (x.left ? leftPeaks : rightPeaks).Add(x.frame);
             return new GaitPhase(phase, 2 * halfMean / frameRate, leftPeaks.ToArray(), rightPeaks.ToArray());
-        }
-
-        static double[] Smooth(double[] x, int radius)
-        {
-            var y = new double[x.Length];
-            for (int i = 0; i < x.Length; i++)
-            {
-                double sum = 0; int count = 0;
-                for (int k = Math.Max(0, i - radius); k <= Math.Min(x.Length - 1, i + radius); k++) { sum += x[k]; count++; }
-                y[i] = sum / count;
-            }
-            return y;
         }
 
         /// <summary>

@@ -1,5 +1,6 @@
 using System;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Core.Features
 {
@@ -17,16 +18,10 @@ namespace MotionStyle.Core.Features
             if (n < 2) return 0;
             int radius = Math.Max(0, (int)Math.Round(0.5 * windowSeconds * frameRate));
             radius = Math.Min(radius, (n - 1) / 2);
-            double length = 0, px = 0, pz = 0;
-            for (int i = 0; i < n; i++)
-            {
-                int lo = Math.Max(0, i - radius), hi = Math.Min(n - 1, i + radius);
-                double sx = 0, sz = 0;
-                for (int k = lo; k <= hi; k++) { sx += root.X[k]; sz += root.Z[k]; }
-                double x = sx / (hi - lo + 1), z = sz / (hi - lo + 1);
-                if (i > 0) length += Math.Sqrt((x - px) * (x - px) + (z - pz) * (z - pz));
-                px = x; pz = z;
-            }
+            double[] x = MovingAverage.Truncated(root.X, radius), z = MovingAverage.Truncated(root.Z, radius);
+            double length = 0;
+            for (int i = 1; i < n; i++)
+                length += Math.Sqrt((x[i] - x[i - 1]) * (x[i] - x[i - 1]) + (z[i] - z[i - 1]) * (z[i] - z[i - 1]));
             return length / ((n - 1) / frameRate);
         }
 

@@ -69,11 +69,7 @@ namespace MotionStyle.Core.Signal
             double den = n - 1;
             for (int i = 0; i < n - 1; i++)
             {
-                double p = i * (double)(m - 1) / den;
-                int k = (int)p;
-                if (k > m - 2) k = m - 2;
-                double f = p - k;
-                result[i] = signal[k] + f * (signal[k + 1] - signal[k]);
+                result[i] = LinearInterpolation.At(signal, i * (double)(m - 1) / den);
             }
             result[n - 1] = signal[m - 1];
         }

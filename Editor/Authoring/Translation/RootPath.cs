@@ -27,7 +27,7 @@ namespace MotionStyle.Core.Translation
             double[][] channels = { track.X, track.Z, track.HeadingDegrees };
             for (int c = 0; c < 3; c++)
             {
-                _smooth[c] = MovingAverage(channels[c], window);
+                _smooth[c] = MovingAverage.Shrinking(channels[c], window);
                 _rest[c] = new double[channels[c].Length];
                 for (int i = 0; i < _rest[c].Length; i++) _rest[c][i] = channels[c][i] - _smooth[c][i];
             }
@@ -59,21 +59,6 @@ namespace MotionStyle.Core.Translation
             double restA = LinearInterpolation.At(_rest[c], a);
             double restB = blendB > 0 ? LinearInterpolation.At(_rest[c], b) : restA;
             return LinearInterpolation.At(_smooth[c], pathFrame) + restA + blendB * (restB - restA);
-        }
-
-        /// <summary>Centred moving average over <paramref name="window"/> frames, the window shrinking symmetrically at the ends.</summary>
-        static double[] MovingAverage(double[] x, int window)
-        {
-            int n = x.Length, radius = window / 2;
-            var prefix = new double[n + 1];
-            for (int i = 0; i < n; i++) prefix[i + 1] = prefix[i] + x[i];
-            var y = new double[n];
-            for (int i = 0; i < n; i++)
-            {
-                int r = Math.Min(radius, Math.Min(i, n - 1 - i));
-                y[i] = (prefix[i + r + 1] - prefix[i - r]) / (2 * r + 1);
-            }
-            return y;
         }
     }
 }

@@ -54,19 +54,19 @@ public static class EvaluateCommand
                 MaxDegreeOfParallelism = r.GetValue(parallel),
                 TemporalSurvey = !r.GetValue(noTemporal),
             };
-            AlignmentMode mode = Choice(r.GetValue(alignment)!, "--alignment", ("auto", AlignmentMode.Auto), ("phase", AlignmentMode.Phase), ("cotw", AlignmentMode.Cotw));
+            AlignmentMode mode = OptionChoices.Parse(r.GetValue(alignment)!, "--alignment", OptionChoices.Alignment);
             options.Extraction.Alignment = mode;
             options.Translation.Alignment = mode;
-            options.Extraction.RotationMode = Choice(r.GetValue(dofMode)!, "--dof-mode", ("logmap", RotationMode.LogMap), ("euler", RotationMode.Euler));
-            options.Extraction.CueFit = Choice(r.GetValue(cueFit)!, "--cue-fit", ("leastsquares", CueFit.LeastSquares), ("interpolating", CueFit.Interpolating));
-            options.Translation.GaitDuration = Choice(r.GetValue(gaitDuration)!, "--gait-duration", ("speed", GaitDuration.Speed), ("cadence", GaitDuration.Cadence));
-            options.Extraction.Temporal = Choice(r.GetValue(temporal)!, "--temporal", ("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length));
+            options.Extraction.RotationMode = OptionChoices.Parse(r.GetValue(dofMode)!, "--dof-mode", OptionChoices.DofMode);
+            options.Extraction.CueFit = OptionChoices.Parse(r.GetValue(cueFit)!, "--cue-fit", OptionChoices.CueFit);
+            options.Translation.GaitDuration = OptionChoices.Parse(r.GetValue(gaitDuration)!, "--gait-duration", OptionChoices.GaitDuration);
+            options.Extraction.Temporal = OptionChoices.Parse(r.GetValue(temporal)!, "--temporal", OptionChoices.Temporal);
             if (r.GetValue(variant) is string named)
             {
                 foreach (Option single in new Option[] { alignment, dofMode, cueFit, gaitDuration, temporal })
                     if (r.GetResult(single) is { Implicit: false })
                         throw new ArgumentException($"--variant sets the whole method; drop {single.Name} or --variant.");
-                EvaluationVariants.Configure(options, Choice(named, "--variant",
+                EvaluationVariants.Configure(options, OptionChoices.Parse(named, "--variant",
                     ("default", EvaluationVariant.Default), ("cotw", EvaluationVariant.CotwAlignment), ("paper", EvaluationVariant.PaperLiteral)));
             }
             if (!r.GetValue(quiet))
@@ -77,12 +77,6 @@ public static class EvaluateCommand
             return Corpus(folder!, options, r.GetValue(json), r.GetValue(output), Console.Out, r.GetValue(quiet) ? null : Console.Error);
         }));
         return command;
-    }
-
-    static T Choice<T>(string value, string option, params (string name, T value)[] choices)
-    {
-        foreach (var c in choices) if (string.Equals(c.name, value, StringComparison.OrdinalIgnoreCase)) return c.value;
-        throw new ArgumentException($"{option} '{value}' is not one of: {string.Join(", ", choices.Select(c => c.name))}.");
     }
 
     /// <summary>Runs the corpus evaluation and prints it; returns the exit code.</summary>

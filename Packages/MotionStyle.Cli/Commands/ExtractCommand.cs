@@ -40,17 +40,17 @@ public static class ExtractCommand
             var o = new ExtractionOptions
             {
                 AnalysisFrameRate = r.GetValue(Fps),
-                RotationMode = Parse(r.GetValue(DofMode)!, "--dof-mode", ("logmap", RotationMode.LogMap), ("euler", RotationMode.Euler)),
-                OmegaMode = Parse(r.GetValue(OmegaMode)!, "--omega-mode", ("perdof", Core.Features.OmegaMode.PerDof), ("sequence", Core.Features.OmegaMode.Sequence)),
-                CueFit = Parse(r.GetValue(CueFit)!, "--cue-fit", ("leastsquares", Core.Signal.CueFit.LeastSquares), ("interpolating", Core.Signal.CueFit.Interpolating)),
-                Alignment = Parse(r.GetValue(Alignment)!, "--alignment", ("auto", AlignmentMode.Auto), ("phase", AlignmentMode.Phase), ("cotw", AlignmentMode.Cotw)),
+                RotationMode = OptionChoices.Parse(r.GetValue(DofMode)!, "--dof-mode", OptionChoices.DofMode),
+                OmegaMode = OptionChoices.Parse(r.GetValue(OmegaMode)!, "--omega-mode", OptionChoices.OmegaMode),
+                CueFit = OptionChoices.Parse(r.GetValue(CueFit)!, "--cue-fit", OptionChoices.CueFit),
+                Alignment = OptionChoices.Parse(r.GetValue(Alignment)!, "--alignment", OptionChoices.Alignment),
                 Cotw = new CotwOptions
                 {
                     SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack),
-                    SlackMode = Parse(r.GetValue(SlackMode)!, "--cotw-slack-mode", ("boundary", CotwSlackMode.PerBoundary), ("cumulative", CotwSlackMode.Cumulative)),
+                    SlackMode = OptionChoices.Parse(r.GetValue(SlackMode)!, "--cotw-slack-mode", OptionChoices.SlackMode),
                 },
-                NeutralSearch = Parse(r.GetValue(NeutralSearch)!, "--neutral-search", ("screened", Core.Alignment.NeutralSearch.Screened), ("exhaustive", Core.Alignment.NeutralSearch.Exhaustive)),
-                Temporal = Parse(r.GetValue(Temporal)!, "--temporal", ("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length)),
+                NeutralSearch = OptionChoices.Parse(r.GetValue(NeutralSearch)!, "--neutral-search", OptionChoices.NeutralSearch),
+                Temporal = OptionChoices.Parse(r.GetValue(Temporal)!, "--temporal", OptionChoices.Temporal),
             };
             if (r.GetValue(OmegaGrid) is string grid)
             {
@@ -76,12 +76,6 @@ public static class ExtractCommand
             }
             o.Validate();
             return o;
-        }
-
-        static T Parse<T>(string value, string option, params (string name, T value)[] choices)
-        {
-            foreach (var c in choices) if (string.Equals(c.name, value, StringComparison.OrdinalIgnoreCase)) return c.value;
-            throw new ArgumentException($"{option} '{value}' is not one of: {string.Join(", ", choices.Select(c => c.name))}.");
         }
     }
 

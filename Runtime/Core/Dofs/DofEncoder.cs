@@ -154,28 +154,18 @@ namespace MotionStyle.Core.Dofs
             Quat local = ForwardKinematics.LocalRotation(skeleton, frame, joint);
             headingDegrees = 0;
             if (joint != layout.MotionRoot) return local;
-            Quat parent = ParentWorldRotation(skeleton, frame, joint);
+            Quat parent = ForwardKinematics.ParentWorldRotation(skeleton, frame, joint);
             Quat world = parent * local;
-            Quat twist = new Quat(world.W, 0, world.Y, 0);
-            double norm = Math.Sqrt(twist.W * twist.W + twist.Y * twist.Y);
-            twist = norm < 1e-9 ? Quat.Identity : new Quat(twist.W / norm, 0, twist.Y / norm, 0);
+            Quat twist = ForwardKinematics.HeadingTwist(world);
             headingDegrees = 2 * Math.Atan2(twist.Y, twist.W) * RadToDeg;
             return parent.Conjugate() * twist.Conjugate() * world;
         }
 
         static Quat ApplyHeading(DofLayout layout, ReadOnlySpan<double> frame, int joint, Quat headingFreeLocal, double headingDegrees)
         {
-            Quat parent = ParentWorldRotation(layout.Skeleton, frame, joint);
+            Quat parent = ForwardKinematics.ParentWorldRotation(layout.Skeleton, frame, joint);
             Quat twist = Quat.FromAxisAngle(Vec3.Up, headingDegrees * DegToRad);
             return parent.Conjugate() * twist * parent * headingFreeLocal;
-        }
-
-        static Quat ParentWorldRotation(Skeleton skeleton, ReadOnlySpan<double> frame, int joint)
-        {
-            Quat parent = Quat.Identity;
-            for (int p = skeleton.Joints[joint].Parent; p >= 0; p = skeleton.Joints[p].Parent)
-                parent = ForwardKinematics.LocalRotation(skeleton, frame, p) * parent;
-            return parent;
         }
 
         static bool HasRotationVector(DofLayout layout, int joint)

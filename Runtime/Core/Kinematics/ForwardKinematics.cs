@@ -31,6 +31,28 @@ namespace MotionStyle.Core.Kinematics
             return q;
         }
 
+        /// <summary>
+        /// World rotation of the parent of joint <paramref name="joint"/>: its ancestors' local rotations composed from the
+        /// root down (identity for a root joint).
+        /// </summary>
+        public static Quat ParentWorldRotation(Skeleton skeleton, ReadOnlySpan<double> frame, int joint)
+        {
+            Quat parent = Quat.Identity;
+            for (int p = skeleton.Joints[joint].Parent; p >= 0; p = skeleton.Joints[p].Parent)
+                parent = LocalRotation(skeleton, frame, p) * parent;
+            return parent;
+        }
+
+        /// <summary>
+        /// The heading of a world rotation: its twist about world Y (the up axis), as a unit rotation; identity where the
+        /// rotation has no such part (it turns the up axis upside down).
+        /// </summary>
+        public static Quat HeadingTwist(Quat world)
+        {
+            double norm = Math.Sqrt(world.W * world.W + world.Y * world.Y);
+            return norm < 1e-9 ? Quat.Identity : new Quat(world.W / norm, 0, world.Y / norm, 0);
+        }
+
         /// <summary>Local translation of joint <paramref name="joint"/>: OFFSET, with position channels replacing components.</summary>
         public static Vec3 LocalTranslation(Skeleton skeleton, ReadOnlySpan<double> frame, int joint)
         {

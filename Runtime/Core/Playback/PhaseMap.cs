@@ -77,12 +77,8 @@ namespace MotionStyle.Core.Playback
             }
             else if (u < 0) u = 0;
             else if (u > 1) u = 1;
-            int last = _phase.Length - 1;
-            double x = u * last;
-            int k = (int)x;
-            if (k >= last) k = last - 1;
-            double t = x - k;
-            return plays * CyclesPerPlay + _phase[k] + (_phase[k + 1] - _phase[k]) * t;
+            TableSampling.Locate(u, _phase.Length, false, out int k, out int next, out double t);
+            return plays * CyclesPerPlay + _phase[k] + (_phase[next] - _phase[k]) * t;
         }
     }
 }

@@ -76,5 +76,27 @@ namespace MotionStyle.Core.Tests.Motion
             Assert.Greater(nearFloor, 0.9 * clip.FrameCount, "a walk always has a foot on the ground");
             Assert.That(hips, Is.InRange(80.0, 110.0), "hip height of an adult");
         }
+
+        [Test]
+        public void ParentWorldRotation_ComposesTheAncestors_IdentityForTheRoot()
+        {
+            MotionClip clip = BvhReader.Parse(TinyBvh.Text, "tiny.bvh");
+            // Frame 2: the root turns 90 degrees about Y (X to -Z); the child's own X 90 is not its parent's.
+            Quat parent = ForwardKinematics.ParentWorldRotation(clip.Skeleton, clip.Frame(2), 1);
+            AssertVec(new Vec3(0, 0, -1), parent.Rotate(new Vec3(1, 0, 0)));
+            AssertVec(new Vec3(0, 1, 0), parent.Rotate(new Vec3(0, 1, 0)));
+            Assert.AreEqual(Quat.Identity, ForwardKinematics.ParentWorldRotation(clip.Skeleton, clip.Frame(2), 0));
+        }
+
+        [Test]
+        public void HeadingTwist_IsTheTurnAboutUp()
+        {
+            Quat yaw = Quat.FromAxisAngle(Vec3.Up, 40 * Math.PI / 180);
+            Quat pitch = Quat.FromAxisAngle(new Vec3(1, 0, 0), 30 * Math.PI / 180);
+            Quat twist = ForwardKinematics.HeadingTwist(yaw * pitch);
+            Assert.AreEqual(0, Quat.AngleBetween(yaw, twist), Exact, "a pitch after a yaw leaves the heading the yaw");
+            Assert.AreEqual(0, Quat.AngleBetween(Quat.Identity, ForwardKinematics.HeadingTwist(pitch)), Exact, "no yaw, no heading");
+            Assert.AreEqual(Quat.Identity, ForwardKinematics.HeadingTwist(Quat.FromAxisAngle(new Vec3(1, 0, 0), Math.PI)), "upside down: no heading");
+        }
     }
 }
