@@ -25,10 +25,8 @@ namespace MotionStyle.Authoring
         /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first absurd setting.</summary>
         public void Validate()
         {
-            if (double.IsNaN(Weight) || Weight < 0 || Weight > 10)
-                throw new ArgumentOutOfRangeException(nameof(Weight), Weight, "The style weight must be in [0, 10].");
-            if (double.IsNaN(MovementScale) || MovementScale < 0 || MovementScale > 10)
-                throw new ArgumentOutOfRangeException(nameof(MovementScale), MovementScale, "The movement scale must be in [0, 10].");
+            TranslationOptions.CheckWeight(Weight);
+            TranslationOptions.CheckMovementScale(MovementScale);
         }
     }
 

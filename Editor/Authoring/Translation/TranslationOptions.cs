@@ -31,12 +31,24 @@ namespace MotionStyle.Core.Translation
         /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first absurd setting.</summary>
         public void Validate()
         {
-            if (double.IsNaN(Weight) || Weight < 0 || Weight > 10)
-                throw new ArgumentOutOfRangeException(nameof(Weight), Weight, "The style weight must be in [0, 10].");
+            CheckWeight(Weight);
             if (OutputFrameRate.HasValue && !(OutputFrameRate > 0 && OutputFrameRate <= 1000))
                 throw new ArgumentOutOfRangeException(nameof(OutputFrameRate), OutputFrameRate, "The output rate must be in (0, 1000] Hz.");
-            if (double.IsNaN(MovementScale) || MovementScale < 0 || MovementScale > 10)
-                throw new ArgumentOutOfRangeException(nameof(MovementScale), MovementScale, "The movement scale must be in [0, 10].");
+            CheckMovementScale(MovementScale);
+        }
+
+        /// <summary>The style weight's range, for every way of applying a set (here and the editor's bake).</summary>
+        internal static void CheckWeight(double weight)
+        {
+            if (double.IsNaN(weight) || weight < 0 || weight > 10)
+                throw new ArgumentOutOfRangeException(nameof(Weight), weight, "The style weight must be in [0, 10].");
+        }
+
+        /// <summary>The movement scale's range, for every way of applying a set.</summary>
+        internal static void CheckMovementScale(double movementScale)
+        {
+            if (double.IsNaN(movementScale) || movementScale < 0 || movementScale > 10)
+                throw new ArgumentOutOfRangeException(nameof(MovementScale), movementScale, "The movement scale must be in [0, 10].");
         }
     }
 }

@@ -53,7 +53,7 @@ namespace MotionStyle.Core.Kinematics
 
             // 2. Swing: rotate the whole chain about the root so the tip lies on the line to the target. The bent
             // chain's reach is the solved distance by construction, which saves normalising it.
-            Quat swing = FromToUnit(solved > 0 ? ac1 / solved : ac1.Normalized(), dir);
+            Quat swing = Quat.FromToUnit(solved > 0 ? ac1 / solved : ac1.Normalized(), dir);
 
             // 3. Twist about the root-target line so the knee points at the pole hint.
             Quat hipDelta = swing;
@@ -135,20 +135,6 @@ namespace MotionStyle.Core.Kinematics
             double halfSin = Math.Sqrt(Math.Max(0, 0.5 * (1 - cosPhi)));
             if (sinPhi < 0) halfSin = -halfSin;
             return new Quat(halfCos, n.X * halfSin, n.Y * halfSin, n.Z * halfSin);
-        }
-
-        // Shortest rotation between unit vectors; opposite vectors turn half a circle about a perpendicular.
-        static Quat FromToUnit(Vec3 from, Vec3 to)
-        {
-            double d = Vec3.Dot(from, to);
-            if (d < -1 + 1e-12)
-            {
-                Vec3 axis = Vec3.Cross(from, Vec3.UnitX);
-                if (axis.LengthSquared < 1e-12) axis = Vec3.Cross(from, Vec3.Up);
-                return Quat.FromAxisAngle(axis.Normalized(), Math.PI);
-            }
-            Vec3 c = Vec3.Cross(from, to);
-            return new Quat(1 + d, c.X, c.Y, c.Z).Normalized();
         }
 
         // Normalised lerp from the identity to q (taken in q's hemisphere), t in [0, 1].

@@ -111,17 +111,22 @@ namespace MotionStyle.Core.Mathematics
         public static double AngleBetween(Quat a, Quat b) => (a.Conjugate() * b).Log().Length;
 
         /// <summary>Shortest rotation taking direction <paramref name="from"/> to direction <paramref name="to"/>.</summary>
-        public static Quat FromTo(Vec3 from, Vec3 to)
+        public static Quat FromTo(Vec3 from, Vec3 to) => FromToUnit(from.Normalized(), to.Normalized());
+
+        /// <summary>
+        /// <see cref="FromTo"/> for unit vectors (not normalised again, for the IK's inner loop). Opposite directions turn
+        /// half a circle about an axis perpendicular to <paramref name="from"/>.
+        /// </summary>
+        internal static Quat FromToUnit(Vec3 from, Vec3 to)
         {
-            Vec3 f = from.Normalized(), t = to.Normalized();
-            double d = Vec3.Dot(f, t);
+            double d = Vec3.Dot(from, to);
             if (d < -1 + 1e-12)
             {
-                Vec3 axis = Vec3.Cross(Vec3.UnitX, f);
-                if (axis.LengthSquared < 1e-12) axis = Vec3.Cross(Vec3.Up, f);
+                Vec3 axis = Vec3.Cross(from, Vec3.UnitX);
+                if (axis.LengthSquared < 1e-12) axis = Vec3.Cross(from, Vec3.Up);
                 return FromAxisAngle(axis.Normalized(), Math.PI);
             }
-            Vec3 c = Vec3.Cross(f, t);
+            Vec3 c = Vec3.Cross(from, to);
             return new Quat(1 + d, c.X, c.Y, c.Z).Normalized();
         }
 
