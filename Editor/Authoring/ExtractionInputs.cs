@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring
@@ -19,18 +20,15 @@ namespace MotionStyle.Authoring
         /// <summary>Range below which a DOF counts as constant, in its units (degrees, muscle units or height units).</summary>
         public const double ConstantRange = 1e-6;
 
-        /// <summary>Shortest clip the extraction analyses, seconds (FeatureExtractor's limit).</summary>
-        public const double MinimumSeconds = 0.25;
+        /// <summary>Shortest clip the extraction analyses, seconds (<see cref="FeatureExtractor.MinimumSeconds"/>).</summary>
+        public const double MinimumSeconds = FeatureExtractor.MinimumSeconds;
 
         /// <summary>Throws, naming the clip, when <paramref name="clip"/> is too short to analyse.</summary>
-        /// <exception cref="ArgumentException">The clip lasts less than <see cref="MinimumSeconds"/>.</exception>
+        /// <exception cref="MotionDataException">The clip lasts less than <see cref="MinimumSeconds"/>.</exception>
         public static void CheckDuration(DofMatrix clip, string name)
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
-            if (clip.DurationSeconds < MinimumSeconds)
-                throw new ArgumentException(
-                    $"Clip '{name}' lasts {clip.DurationSeconds.ToString("0.###", System.Globalization.CultureInfo.InvariantCulture)} s ({clip.FrameCount} frames at {clip.FrameRate} Hz): too short to analyse (at least {MinimumSeconds} s).",
-                    nameof(clip));
+            FeatureExtractor.CheckDuration(name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
         }
 
         /// <summary>The stylistic clip, restricted to the common DOFs, with constant DOFs at weight 0.</summary>

@@ -64,12 +64,11 @@ namespace MotionStyle.Editor
                     {
                         var notes = new List<string>();
                         BoneRotationSet rotations = ClipSampler.SampleBoneRotations(clip, settings.AnalysisRateHz, settings.IncludeRootHeight, notes);
-                        if ((rotations.FrameCount - 1) / settings.AnalysisRateHz < ExtractionInputs.MinimumSeconds)
-                            throw new ArgumentException($"Clip '{clip.name}' lasts {clip.length:0.###} s: too short to analyse (at least {ExtractionInputs.MinimumSeconds} s).");
+                        Core.Features.FeatureExtractor.CheckDuration(clip.name, (rotations.FrameCount - 1) / settings.AnalysisRateHz, rotations.FrameCount, settings.AnalysisRateHz);
                         genericRotations.Add((clip, rotations, notes));
                     }
                 }
-                catch (ArgumentException e)
+                catch (Exception e) when (e is ArgumentException || e is Core.Features.MotionDataException)
                 {
                     errors?.Add($"Neutral '{clip.name}' left out: {e.Message}");
                 }

@@ -31,7 +31,7 @@ namespace MotionStyle.Editor
             {
                 SetStatus(Content.Cancelled, MessageType.Info);
             }
-            catch (Exception e) when (e is ArgumentException || e is InvalidOperationException || e is FormatException)
+            catch (Exception e) when (e is ArgumentException || e is MotionDataException || e is InvalidOperationException || e is FormatException)
             {
                 SetStatus(e.Message, MessageType.Error);
             }

@@ -18,7 +18,8 @@ namespace MotionStyle.Core.Features
     public static class FeatureExtractor
     {
         /// <summary>Extracts the SF set of <paramref name="style"/> against a library of <paramref name="neutrals"/> (BVH clips).</summary>
-        /// <exception cref="ArgumentException">No neutrals, mismatched skeletons, or a clip too short or constant (the message names it).</exception>
+        /// <exception cref="ArgumentException">No neutrals, or mismatched skeletons.</exception>
+        /// <exception cref="MotionDataException">A clip is too short, the style is constant, or phase alignment was asked of a clip that is not a gait (the message names the clip).</exception>
         public static ExtractionResult Extract(MotionClip style, IReadOnlyList<MotionClip> neutrals, ExtractionOptions? options = null)
         {
             options ??= new ExtractionOptions();
@@ -42,9 +43,7 @@ namespace MotionStyle.Core.Features
             var watch = Stopwatch.StartNew();
             var all = new List<MotionClip>(neutrals.Count + 1) { style };
             all.AddRange(neutrals);
-            foreach (MotionClip clip in all)
-                if (clip.DurationSeconds < 0.25)
-                    throw new ArgumentException($"Clip '{clip.Name}' is {clip.FrameCount} frames ({clip.DurationSeconds:0.###} s): too short to analyse (at least 0.25 s).", nameof(neutrals));
+            foreach (MotionClip clip in all) CheckDuration(clip.Name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
             DofLayout layout = DofLayout.Create(all, options.RotationMode);
             var clips = new ExtractionClip[neutrals.Count];
             for (int i = 0; i < clips.Length; i++) clips[i] = FromBvh(neutrals[i], library.Gait(i), layout, options);
@@ -84,10 +83,8 @@ namespace MotionStyle.Core.Features
                 for (int k = 0; k < d.DofCount; k++)
                     if (d.Names[k] != style.Names[k]) throw new ArgumentException($"DOF {k} is '{d.Names[k]}' in a neutral and '{style.Names[k]}' in the style.", nameof(neutrals));
             }
-            var all = new List<DofMatrix>(neutrals.Count + 1) { style };
-            all.AddRange(neutrals);
-            foreach (DofMatrix d in all)
-                if (d.DurationSeconds < 0.25) throw new ArgumentException($"A clip lasts {d.DurationSeconds:0.###} s: too short to analyse (at least 0.25 s).", nameof(neutrals));
+            CheckDuration(styleName, style.DurationSeconds, style.FrameCount, style.FrameRate);
+            for (int i = 0; i < neutrals.Count; i++) CheckDuration(neutralNames[i], neutrals[i].DurationSeconds, neutrals[i].FrameCount, neutrals[i].FrameRate);
             // Speeds count only in pairs: without the neutrals' the style's says nothing.
             bool speeds = styleSpeedCmPerSecond.HasValue && neutralSpeedsCmPerSecond != null;
             var clips = new ExtractionClip[neutrals.Count];
@@ -109,7 +106,7 @@ namespace MotionStyle.Core.Features
             double weightSum = 0;
             foreach (double w in y.Weights) weightSum += w;
             if (weightSum <= 0)
-                throw new ArgumentException($"Clip '{styleClip.Name}' is constant: no DOF moves, so it has no style to extract.", nameof(y));
+                throw new MotionDataException(styleClip.Name, "is constant: no DOF moves, so it has no style to extract.");
             // Similarity and warping share one weight set (the paper sets them equal): the style's.
             var candidates = new ExtractionClip[neutralClips.Length];
             var n = new DofMatrix[candidates.Length];
@@ -130,7 +127,8 @@ namespace MotionStyle.Core.Features
 
             bool usePhase = options.Alignment == AlignmentMode.Phase || (options.Alignment == AlignmentMode.Auto && stylePhase != null && neutralPhase != null);
             if (usePhase && (stylePhase == null || neutralPhase == null))
-                throw new ArgumentException($"Phase alignment needs gaits, but '{(stylePhase == null ? styleClip.Name : chosen.Name)}' shows no alternating steps.", nameof(options));
+                throw new MotionDataException(stylePhase == null ? styleClip.Name : chosen.Name,
+                    "shows no alternating steps: phase alignment (Alignment = Phase) needs gaits; Auto or CoTW aligns any action.");
 
             double[] warpPath;
             double[][] warped;
@@ -207,6 +205,18 @@ namespace MotionStyle.Core.Features
                 };
             watch.Stop();
             return new ExtractionResult(set, y, y.WithSignals(omega.Approximation), y.WithSignals(warped), postureSegments, watch.Elapsed.TotalMilliseconds, set.Settings.Alignment);
+        }
+
+        /// <summary>Shortest clip the extraction analyses, seconds.</summary>
+        public const double MinimumSeconds = 0.25;
+
+        /// <summary>Throws, naming the clip, when a clip of <paramref name="durationSeconds"/> is too short to analyse.</summary>
+        /// <exception cref="MotionDataException">The clip lasts less than <see cref="MinimumSeconds"/>.</exception>
+        public static void CheckDuration(string clip, double durationSeconds, int frames, double frameRate)
+        {
+            if (durationSeconds < MinimumSeconds)
+                throw new MotionDataException(clip, FormattableString.Invariant(
+                    $"lasts {durationSeconds:0.###} s ({frames} frames at {frameRate} Hz): too short to analyse (at least {MinimumSeconds} s)."));
         }
 
         /// <summary>Averaging window for the walking speed of a take that is not a gait, seconds.</summary>

@@ -41,10 +41,8 @@ namespace MotionStyle.Core.Features
         /// <summary>The gait phase, or null when legs cannot be found or the clip is not a gait.</summary>
         public static GaitPhase? TryPhase(MotionClip clip)
         {
-            LegRig legs;
-            try { legs = LegDetection.Detect(clip.Skeleton); }
-            catch (ArgumentException) { return null; }
-            return Phase(clip, legs);
+            LegRig? legs = LegDetection.TryDetect(clip.Skeleton);
+            return legs == null ? null : Phase(clip, legs);
         }
     }
 }

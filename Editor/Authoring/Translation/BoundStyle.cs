@@ -46,10 +46,10 @@ namespace MotionStyle.Core.Translation
         /// <param name="sets">The sets and their blend shares; several need cycle forms and the same DOFs.</param>
         /// <param name="target">The neutral's DOFs.</param>
         /// <param name="targetPhase">The target's gait phase per frame at its own rate, cycles; null when it is not a gait.</param>
-        /// <param name="alignment">Auto takes the gait path when every set has a cycle form (and was not extracted by CoTW) and the target's phase is known.</param>
+        /// <param name="alignment">Auto takes the gait path when every set has a cycle form (and was not extracted by CoTW) and the target's phase is known. Several sets blend only by phase: CoTW, or under Auto a set extracted by CoTW, is refused.</param>
         /// <param name="gaitDuration">Whether gaits cover ground at the sets' speed ratio or stretch with their cadence.</param>
         /// <param name="movementScale">Factor on the movement feature.</param>
-        /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, or a path whose data is missing.</exception>
+        /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, a path whose data is missing, or several sets with CoTW alignment (asked for, or the sets' own under Auto).</exception>
         public static BoundStyle Bind(IReadOnlyList<WeightedFeatureSet> sets, DofMatrix target, double[]? targetPhase,
             AlignmentMode alignment, GaitDuration gaitDuration, double movementScale)
         {
@@ -84,6 +84,13 @@ namespace MotionStyle.Core.Translation
                 || (alignment == AlignmentMode.Auto && allCyclic && targetPhase != null && first.Settings?.Alignment != "cotw");
             if (sets.Count > 1 && alignment == AlignmentMode.Cotw)
                 throw new ArgumentException("Several sets blend only on the gait path (by phase); CoTW alignment takes one set.", nameof(alignment));
+            if (sets.Count > 1 && alignment == AlignmentMode.Auto)
+                foreach (WeightedFeatureSet ws in sets)
+                    // Auto keeps a set's own CoTW choice for one set; blending cannot, and must say so rather than switch.
+                    if (ws.Set.Cycle != null && ws.Set.Cycle.Samples > 0 && ws.Set.Settings?.Alignment == "cotw")
+                        throw new ArgumentException(
+                            $"'{ws.Set.StyleClip}' was extracted with CoTW alignment, which applies one set at a time; several sets blend only by gait phase. " +
+                            "Apply it alone, or ask for phase alignment to blend its cycle form.", nameof(sets));
             if (usePhase && (!allCyclic || targetPhase == null))
                 throw new ArgumentException(!allCyclic ? "The SF set has no cycle form (its source was not a gait)." : "The target is not a gait (its phase is unknown): phase alignment is impossible.", nameof(alignment));
 

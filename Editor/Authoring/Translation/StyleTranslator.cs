@@ -35,7 +35,7 @@ namespace MotionStyle.Core.Translation
         /// summed by weight, cadence and walking speed combine geometrically (prod T_i^w_i, see <see cref="StyleTiming"/>).
         /// <see cref="TranslationOptions.Weight"/> scales the whole blend. Several sets need cycle forms (gaits) and the same DOFs.
         /// </summary>
-        /// <exception cref="ArgumentException">No sets, negative weights, sets with other DOFs, or several sets without cycle forms.</exception>
+        /// <exception cref="ArgumentException">No sets, negative weights, sets with other DOFs, several sets without cycle forms, or several sets with CoTW alignment (asked for, or under Auto a set extracted by CoTW: blends run by phase only, so ask for <see cref="AlignmentMode.Phase"/>).</exception>
         public static TranslationResult Apply(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options = null)
         {
             Prepared p = Prepare(sets, target, options);
@@ -89,7 +89,7 @@ namespace MotionStyle.Core.Translation
             double nominal = 1.0 / fps;
             var times = new List<double>();
             var ikWeights = new List<double>();
-            LegRig? legs = TryLegs(target!.Skeleton);
+            LegRig? legs = LegDetection.TryDetect(target!.Skeleton);
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
             StylePlayback.Step(model, fader, ref clock, 0, p.Options.Weight, buffer, out StyleRates rates, out StyleFrame frame);
@@ -203,7 +203,7 @@ namespace MotionStyle.Core.Translation
             if (Math.Abs(styled.FrameRate - outRate) > 1e-9) styled = ClipResampling.Resample(styled, outRate).WithName(target.Name + "_styled");
             FootContacts? contacts = null;
             SkateReport? before = null, after = null;
-            LegRig? legs = TryLegs(target.Skeleton);
+            LegRig? legs = LegDetection.TryDetect(target.Skeleton);
             double analysis = p.Style.Target.FrameRate;
             if (legs != null)
             {
@@ -239,12 +239,6 @@ namespace MotionStyle.Core.Translation
                 right[k] = source.Right.InContact[nearest];
             }
             return new FootContacts(new FootContactTrack(left), new FootContactTrack(right), outRate, source.AnkleFloorCm, source.ToeFloorCm);
-        }
-
-        static LegRig? TryLegs(Skeleton skeleton)
-        {
-            try { return LegDetection.Detect(skeleton); }
-            catch (LegJointNotFoundException) { return null; }
         }
     }
 }

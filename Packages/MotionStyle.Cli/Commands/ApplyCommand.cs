@@ -45,11 +45,7 @@ public static class ApplyCommand
                 Weight = r.GetValue(weight),
                 FootCorrection = !r.GetValue(noIk),
                 OutputFrameRate = r.GetValue(fps),
-                Alignment = r.GetValue(alignment)!.ToLowerInvariant() switch
-                {
-                    "auto" => AlignmentMode.Auto, "phase" => AlignmentMode.Phase, "cotw" => AlignmentMode.Cotw,
-                    var other => throw new ArgumentException($"--alignment '{other}' is not auto, phase or cotw."),
-                },
+                Alignment = OptionChoices.Parse(r.GetValue(alignment)!, "--alignment", OptionChoices.Alignment),
             };
             if (!r.GetValue(runtime) && r.GetValue(jitter) != 0) throw new ArgumentException("--dt-jitter needs --runtime.");
             TranslationResult result = CliErrors.Naming($"{string.Join(", ", r.GetValue(features)!)} on {r.GetValue(neutral)}", () => r.GetValue(runtime)

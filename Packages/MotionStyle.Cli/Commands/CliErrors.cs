@@ -1,5 +1,6 @@
 using System;
 using System.IO;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
 
@@ -48,7 +49,7 @@ public static class CliErrors
 
     /// <summary>Failures that come from the input rather than from a bug.</summary>
     public static bool IsExpected(Exception e) =>
-        e is MotionFormatException || e is FormatException || e is ArgumentException || e is IOException || e is UnauthorizedAccessException
+        e is MotionFormatException || e is MotionDataException || e is FormatException || e is ArgumentException || e is IOException || e is UnauthorizedAccessException
         || e is InvalidOperationException || e is CliInputException;
 }
 

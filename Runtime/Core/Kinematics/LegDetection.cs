@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Motion;
@@ -29,6 +30,17 @@ namespace MotionStyle.Core.Kinematics
         {
             if (skeleton == null) throw new ArgumentNullException(nameof(skeleton));
             return new LegRig(DetectLeg(skeleton, left: true), DetectLeg(skeleton, left: false));
+        }
+
+        /// <summary>
+        /// Both legs, as <see cref="Detect"/>, or null when a hip, knee or ankle cannot be found (a rig without legs, or
+        /// one whose names follow no convention <see cref="Detect"/> knows).
+        /// </summary>
+        /// <exception cref="ArgumentException">The joints found do not form hip - knee - ankle - toe chains.</exception>
+        public static LegRig? TryDetect(Skeleton skeleton)
+        {
+            try { return Detect(skeleton); }
+            catch (LegJointNotFoundException) { return null; }
         }
 
         static LegJoints DetectLeg(Skeleton skeleton, bool left)

@@ -56,8 +56,9 @@ namespace MotionStyle.Core.Tests.Authoring
         [Test]
         public void TooShortClip_IsNamed()
         {
-            var e = Assert.Throws<ArgumentException>(() => ExtractionInputs.CheckDuration(Matrix(new[] { "a" }, 7, 60, (d, f) => f), "Hop"));
+            var e = Assert.Throws<MotionDataException>(() => ExtractionInputs.CheckDuration(Matrix(new[] { "a" }, 7, 60, (d, f) => f), "Hop"));
             StringAssert.StartsWith("Clip 'Hop' lasts 0.1 s (7 frames at 60 Hz)", e!.Message);
+            Assert.AreEqual("Hop", e.Clip);
             Assert.DoesNotThrow(() => ExtractionInputs.CheckDuration(Matrix(new[] { "a" }, 16, 60, (d, f) => f), "Walk"));
         }
 

@@ -109,7 +109,8 @@ namespace MotionStyle.Core.Tests.Features
             var flat = new double[neutral.DofCount][];
             for (int d = 0; d < flat.Length; d++) flat[d] = new double[300];
             var style = new DofMatrix(neutral.Names, new double[neutral.DofCount], Rate, flat);
-            var e = Assert.Throws<ArgumentException>(() => FeatureExtractor.Extract(style, new[] { neutral }, null, "flat", new[] { "neutral" }))!;
+            var e = Assert.Throws<MotionDataException>(() => FeatureExtractor.Extract(style, new[] { neutral }, null, "flat", new[] { "neutral" }))!;
+            Assert.AreEqual("flat", e.Clip);
             StringAssert.Contains("constant", e.Message);
         }
 

@@ -111,5 +111,19 @@ namespace MotionStyle.Core.Tests.Translation
         }
 
         static double Share(FootContacts c) => 0.5 * (c.Left.ContactFrameCount + c.Right.ContactFrameCount) / c.FrameCount;
+
+        [Test]
+        public void BlendingASetExtractedByCotw_IsRefusedUnderAuto_AndBlendsByPhaseWhenAsked()
+        {
+            MotionClip target = Clip("normal_003");
+            SecondaryFeatureSet cotw = FeatureExtractor.Extract(Clip("active_001"), Neutrals.Value, new ExtractionOptions { Alignment = AlignmentMode.Cotw }).Set;
+            Assert.AreEqual("cotw", StyleTranslator.Apply(cotw, target).Alignment, "alone, Auto keeps the set's CoTW");
+            var blend = new[] { new WeightedFeatureSet(Elderly.Value, 0.5), new WeightedFeatureSet(cotw, 0.5) };
+            var e = Assert.Throws<ArgumentException>(() => StyleTranslator.Apply(blend, target))!;
+            StringAssert.Contains("'dataset-2_walk_active_001' was extracted with CoTW alignment", e.Message);
+            Assert.AreEqual("sets", e.ParamName);
+            Assert.Throws<ArgumentException>(() => StyleTranslator.Apply(blend, target, new TranslationOptions { Alignment = AlignmentMode.Cotw }));
+            Assert.AreEqual("phase", StyleTranslator.Apply(blend, target, new TranslationOptions { Alignment = AlignmentMode.Phase }).Alignment);
+        }
     }
 }
