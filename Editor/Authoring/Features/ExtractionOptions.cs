@@ -92,6 +92,23 @@ namespace MotionStyle.Core.Features
         public TemporalRatio Temporal { get; set; } = TemporalRatio.Cycle;
         /// <summary>Harmonics of the gait frequency kept in the cycle form.</summary>
         public int CycleHarmonics { get; set; } = CycleFolding.DefaultHarmonics;
+        /// <summary>
+        /// Gaits: whether the movement the cycle form does not explain is kept (<see cref="SecondaryFeatureSet.Residual"/>)
+        /// and played on the output's own time.
+        /// </summary>
+        public bool MovementResidual { get; set; } = true;
+        /// <summary>
+        /// The residual keeps only components above this multiple of the gait frequency (a zero-phase high-pass; 0 keeps
+        /// everything): below the fold's harmonics it is mostly step-to-step variation, out of step with another take.
+        /// </summary>
+        public double ResidualCutoffHarmonics { get; set; } = DefaultResidualCutoffHarmonics;
+        /// <summary>DOFs whose residual RMS is at or below this (DOF units: degrees, cm) are not kept.</summary>
+        public double ResidualThreshold { get; set; } = DefaultResidualThreshold;
+
+        /// <summary>Default of <see cref="ResidualCutoffHarmonics"/>: half a harmonic above the fold's six.</summary>
+        public const double DefaultResidualCutoffHarmonics = CycleFolding.DefaultHarmonics + 0.5;
+        /// <summary>Default of <see cref="ResidualThreshold"/>, DOF units.</summary>
+        public const double DefaultResidualThreshold = 0.1;
 
         /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first absurd setting.</summary>
         public void Validate()
@@ -106,6 +123,10 @@ namespace MotionStyle.Core.Features
                 throw new ArgumentOutOfRangeException(nameof(PostureSmoothing), PostureSmoothing, "r must be in [0, 1].");
             if (CycleHarmonics < 0 || CycleHarmonics > 32)
                 throw new ArgumentOutOfRangeException(nameof(CycleHarmonics), CycleHarmonics, "Harmonics must be 0..32.");
+            if (!(ResidualCutoffHarmonics >= 0 && ResidualCutoffHarmonics <= 100))
+                throw new ArgumentOutOfRangeException(nameof(ResidualCutoffHarmonics), ResidualCutoffHarmonics, "The residual cutoff must be 0..100 harmonics of the gait.");
+            if (!(ResidualThreshold >= 0 && ResidualThreshold <= 1000))
+                throw new ArgumentOutOfRangeException(nameof(ResidualThreshold), ResidualThreshold, "The residual threshold must be 0..1000 DOF units.");
         }
     }
 }

@@ -233,6 +233,9 @@ namespace MotionStyle.Core.Features
                     NeutralPeriodSeconds = neutralPhase?.PeriodSeconds ?? 0,
                     Cycles = stylePhase.Cycles,
                 };
+            if (set.Cycle != null && options.MovementResidual)
+                set.Residual = ResidualExtraction.Extract(movement, set.Cycle.Movement, stylePhase!.Phase, y.FrameRate,
+                    options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold);
             watch.Stop();
             return new ExtractionResult(set, y, y.WithSignals(omega.Approximation), y.WithSignals(warped), postureSegments, watch.Elapsed.TotalMilliseconds, set.Settings.Alignment);
         }

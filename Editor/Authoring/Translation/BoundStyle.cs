@@ -88,6 +88,9 @@ namespace MotionStyle.Core.Translation
                 throw new ArgumentException(!allCyclic ? "The SF set has no cycle form (its source was not a gait)." : "The target is not a gait (its phase is unknown): phase alignment is impossible.", nameof(alignment));
 
             var tables = new StyleTable[sets.Count];
+            // The movement the cycle form does not explain plays on the output's own time, on the gait path only: the
+            // timeline path's tables already hold the whole per-frame movement.
+            var residuals = new ResidualTable?[sets.Count];
             var shares = new float[sets.Count];
             StyleApplication model;
             if (usePhase)
@@ -100,6 +103,7 @@ namespace MotionStyle.Core.Translation
                     cadence[i] = s.Temporal;
                     speed[i] = gaitDuration == GaitDuration.Speed ? s.SpeedRatio : null;
                     tables[i] = StyleTable.FromPhaseMajor(s.Cycle!.Posture, s.Cycle.Movement, channelOfDof, t.DofCount, movementScale);
+                    residuals[i] = ResidualTable.Bake(s, channelOfDof, movementScale);
                     shares[i] = (float)sets[i].Weight;
                 }
                 model = StyleApplication.ForGait(cadence, speed, GaitLoop.Open(PhaseAtRate(targetPhase!, target.FrameRate, rate, t.FrameCount)), rate);
@@ -113,18 +117,18 @@ namespace MotionStyle.Core.Translation
                 tables[0] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, movementScale);
                 shares[0] = (float)sets[0].Weight;
             }
-            return new BoundStyle(model, new StyleMixer(tables), t, shares, unstyled.ToArray());
+            return new BoundStyle(model, new StyleMixer(tables, residuals), t, shares, unstyled.ToArray());
         }
 
         /// <summary>
         /// The styled DOFs at <paramref name="frame"/>: the target at the frame's pose frames (blended across a loop
-        /// seam) plus the sets' offsets at its phase or timeline position, each set weighted by
+        /// seam) plus the sets' offsets at its phase or timeline position and their movement residuals at its output time, each set weighted by
         /// <paramref name="weights"/> times <paramref name="intensity"/>. Writes <see cref="DofMatrix.DofCount"/> values of
         /// <see cref="Target"/> to <paramref name="output"/>.
         /// </summary>
         public void Pose(in StyleFrame frame, float[] weights, float intensity, double[] output)
         {
-            Mixer.Evaluate(frame.Pose.PhaseCycles, frame.Progress, weights, intensity, _offsets);
+            Mixer.Evaluate(frame.Pose.PhaseCycles, frame.Progress, frame.Seconds, weights, intensity, _offsets);
             PoseSample p = frame.Pose;
             for (int d = 0; d < _offsets.Length; d++)
             {

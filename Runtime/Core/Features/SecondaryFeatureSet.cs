@@ -63,6 +63,8 @@ namespace MotionStyle.Core.Features
         public SkeletonDescription Skeleton { get; set; } = new SkeletonDescription();
         /// <summary>Features folded onto gait phase, for cyclic actions; null otherwise.</summary>
         public CycleForm? Cycle { get; set; }
+        /// <summary>Movement the cycle form does not explain (gaits), played on the output's own time; null when none was kept.</summary>
+        public MovementResidual? Residual { get; set; }
         /// <summary>J(omega) curves: users want to see them.</summary>
         public OmegaCurves? Omega { get; set; }
         /// <summary>The settings that produced the set.</summary>

@@ -36,5 +36,50 @@ namespace MotionStyle.Core.Playback
                 TableSampling.Accumulate(slot, tables, channels, coordinate, w, output);
             }
         }
+
+        /// <summary>
+        /// <see cref="Mix{TSlots, TFloats}"/>, then each set's movement residual at output time <paramref name="seconds"/>
+        /// (<see cref="AddResidual"/>): the full per-frame offset every player writes. The residual slots are per set, in
+        /// the order of <paramref name="weights"/>.
+        /// </summary>
+        public static void Mix<TSlots, TResiduals, TFloats, TInts>(TSlots slots, TFloats tables, TFloats weights, int channels,
+            double phaseCycles, double clipTime, float intensity, TFloats output,
+            TResiduals residualSlots, TFloats residualValues, TInts residualChannels, double seconds)
+            where TSlots : struct, IBuffer<StyleSlot>
+            where TResiduals : struct, IBuffer<ResidualSlot>
+            where TFloats : struct, IBuffer<float>
+            where TInts : struct, IBuffer<int>
+        {
+            Mix(slots, tables, weights, channels, phaseCycles, clipTime, intensity, output);
+            AddResidual(residualSlots, residualValues, residualChannels, weights, seconds, intensity, output);
+        }
+
+        /// <summary>
+        /// Adds <c>intensity * weight_i * residual_i(seconds)</c> to the channels each set's residual drives: the table is
+        /// periodic in output time (tiled over a long output), read by linear interpolation. Slots without samples and
+        /// sets of weight times intensity exactly 0 add nothing. Allocation-free.
+        /// </summary>
+        public static void AddResidual<TResiduals, TFloats, TInts>(TResiduals slots, TFloats values, TInts channelOf, TFloats weights,
+            double seconds, float intensity, TFloats output)
+            where TResiduals : struct, IBuffer<ResidualSlot>
+            where TFloats : struct, IBuffer<float>
+            where TInts : struct, IBuffer<int>
+        {
+            int count = slots.Length < weights.Length ? slots.Length : weights.Length;
+            for (int i = 0; i < count; i++)
+            {
+                ResidualSlot slot = slots[i];
+                float w = weights[i] * intensity;
+                if (w == 0f || slot.Samples < 1 || !(slot.PeriodSeconds > 0)) continue;
+                TableSampling.Locate(seconds / slot.PeriodSeconds, slot.Samples, true, out int k0, out int k1, out double t);
+                int n = slot.ChannelCount, a = slot.Start + k0 * n, b = slot.Start + k1 * n;
+                float ft = (float)t;
+                for (int j = 0; j < n; j++)
+                {
+                    float x0 = values[a + j];
+                    output[channelOf[slot.ChannelStart + j]] += w * (x0 + (values[b + j] - x0) * ft);
+                }
+            }
+        }
     }
 }

@@ -57,6 +57,8 @@ namespace MotionStyle.Core.Serialization
                     .Set("cycles", set.Cycle.Cycles)
                     .Set("movement", set.Cycle.Movement)
                     .Set("posture", set.Cycle.Posture));
+            if (set.Residual != null)
+                o.Set("movementResidual", JsonValue.NewObject().Set("dofs", Ints(set.Residual.Dofs)).Set("values", set.Residual.Values));
             if (set.Omega != null)
                 o.Set("omegaCurves", JsonValue.NewObject().Set("omegaHz", set.Omega.OmegaHz).Set("j", set.Omega.J).Set("jSeq", set.Omega.JSeq));
             ExtractionSettings st = set.Settings;
@@ -119,6 +121,8 @@ namespace MotionStyle.Core.Serialization
                     Movement = c.Get("movement").AsDoubleMatrix(),
                     Posture = c.Get("posture").AsDoubleMatrix(),
                 };
+            if (Optional(o, "movementResidual") is JsonValue r && r.Kind == JsonKind.Object)
+                set.Residual = new MovementResidual { Dofs = IntArray(r.Get("dofs")), Values = r.Get("values").AsDoubleMatrix() };
             if (Optional(o, "omegaCurves") is JsonValue w && w.Kind == JsonKind.Object)
                 set.Omega = new OmegaCurves { OmegaHz = w.Get("omegaHz").AsDoubleArray(), J = w.Get("j").AsDoubleMatrix(), JSeq = w.Get("jSeq").AsDoubleArray() };
             if (Optional(o, "settings") is JsonValue st && st.Kind == JsonKind.Object)
@@ -193,6 +197,20 @@ namespace MotionStyle.Core.Serialization
             JsonValue a = JsonValue.NewArray();
             foreach (string v in values) a.Add(v);
             return a;
+        }
+
+        static JsonValue Ints(int[] values)
+        {
+            JsonValue a = JsonValue.NewArray();
+            foreach (int v in values) a.Add(v);
+            return a;
+        }
+
+        static int[] IntArray(JsonValue a)
+        {
+            var list = new List<int>();
+            foreach (JsonValue v in a.Items) list.Add(v.AsInt());
+            return list.ToArray();
         }
 
         static string[] StringArray(JsonValue? a)

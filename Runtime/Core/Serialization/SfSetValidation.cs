@@ -105,6 +105,7 @@ namespace MotionStyle.Core.Serialization
                     Range(s.Similarity[i].Score, -1 - Epsilon, 1 + Epsilon, "", "similarity", i, "score");
                 CheckNeutral();
                 if (s.Cycle != null) CheckCycle(s.Cycle);
+                if (s.Residual != null) CheckResidual(s.Residual);
                 CheckSkeleton();
                 CheckSettings();
                 if (s.Omega != null) CheckOmegaCurves(s.Omega);
@@ -164,6 +165,29 @@ namespace MotionStyle.Core.Serialization
                 Range(c.StylePeriodSeconds, MinPeriodSeconds, MaxPeriodSeconds, "s", "cycle", "stylePeriodSeconds");
                 Range(c.NeutralPeriodSeconds, MinPeriodSeconds, MaxPeriodSeconds, "s", "cycle", "neutralPeriodSeconds");
                 Range(c.Cycles, 0, BvhReader.MaxFrames, "", "cycle", "cycles");
+            }
+
+            // The residual plays only next to a cycle form (the gait path); its rows are the kept DOFs' values.
+            void CheckResidual(MovementResidual r)
+            {
+                if (r.Dofs == null || r.Values == null || Array.IndexOf(r.Values, null) >= 0) throw Fail("dofs and values are both needed", "movementResidual");
+                if (_set.Cycle == null) throw Fail("a movement residual needs a cycle form (it plays beside it)", "movementResidual");
+                for (int k = 0; k < r.Dofs.Length; k++)
+                    if (r.Dofs[k] < 0 || r.Dofs[k] >= _set.Dofs.Length || (k > 0 && r.Dofs[k] <= r.Dofs[k - 1]))
+                        throw Fail($"DOF index {r.Dofs[k]} must lie in 0..{_set.Dofs.Length - 1} and increase", "movementResidual", "dofs", k);
+                if (r.Values.Length < 2 || r.Values.Length > BvhReader.MaxFrames)
+                    throw Fail($"{r.Values.Length} frames; a residual needs 2..{BvhReader.MaxFrames}", "movementResidual", "values");
+                for (int f = 0; f < r.Values.Length; f++)
+                {
+                    if (r.Values[f].Length != r.Dofs.Length)
+                        throw Fail($"row {f} has {r.Values[f].Length} values, expected {r.Dofs.Length} (one per kept DOF)", "movementResidual", "values", f);
+                    for (int k = 0; k < r.Dofs.Length; k++)
+                    {
+                        double v = r.Values[f][k], bound = _dofBound[r.Dofs[k]];
+                        if (!(Math.Abs(v) <= bound))
+                            throw Fail($"{N(v)} for DOF '{ErrorText.Cut(_set.Dofs[r.Dofs[k]].Name)}' is outside -{N(bound)}..{N(bound)}", "movementResidual", "values", f, k);
+                    }
+                }
             }
 
             void CheckSkeleton()
