@@ -44,8 +44,9 @@ namespace MotionStyle.Evaluation.Tests
             });
         }
 
-        static SecondaryFeatureSet Extract(bool wiggle) =>
-            FeatureExtractor.Extract(Styled(wiggle), new[] { EvaluationTestClips.Normal1, EvaluationTestClips.Normal2 }).Set;
+        static SecondaryFeatureSet Extract(bool wiggle, bool residual = true) =>
+            FeatureExtractor.Extract(Styled(wiggle), new[] { EvaluationTestClips.Normal1, EvaluationTestClips.Normal2 },
+                new ExtractionOptions { MovementResidual = residual }).Set;
 
         static double[] ChannelTrack(MotionClip clip, int channel)
         {
@@ -98,6 +99,19 @@ namespace MotionStyle.Evaluation.Tests
             Assert.AreEqual(ShoulderDegrees, raised, PostureToleranceDegrees, "shoulder posture, degrees");
             Assert.AreEqual(Stretch, set.Temporal, TemporalTolerance * Stretch, "cycle ratio");
             Assert.AreEqual(Stretch, seconds / targetSeconds, TemporalTolerance * Stretch, "output duration over the target's");
+        }
+
+        // What the test above guards against: with the cycle form alone the wiggle is folded away (the issue measured 0.03 deg).
+        [Test]
+        public void WithoutTheResidual_TheWiggleIsFoldedAway()
+        {
+            var options = new TranslationOptions { FootCorrection = false };
+            SecondaryFeatureSet set = Extract(wiggle: true, residual: false);
+            Assert.IsNull(set.Residual);
+            double recovered = RecoveredAmplitude(StyleTranslator.Apply(set, Target.Value, options), StyleTranslator.Apply(Calm.Value, Target.Value, options));
+            TestContext.WriteLine($"cycle form alone: wiggle {recovered:F3} of {WiggleDegrees} deg");
+            // A tenth of the bar above: the fold keeps only what repeats every step.
+            Assert.Less(recovered, 0.1 * MinRecoveredShare * WiggleDegrees, "8 Hz wiggle amplitude without the residual, degrees");
         }
 
         [TestCase(60, 0.3)]

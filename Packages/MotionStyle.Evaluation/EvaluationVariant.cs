@@ -18,6 +18,8 @@ namespace MotionStyle.Evaluation
         /// Eq. 14 (take-length ratio) and uniform retiming of the target by it.
         /// </summary>
         PaperLiteral,
+        /// <summary>The defaults without the movement residual (the cycle form alone, as before issue 12): what the residual changes.</summary>
+        NoResidual,
     }
 
     /// <summary>Builds the evaluation settings of a <see cref="EvaluationVariant"/>.</summary>
@@ -44,6 +46,9 @@ namespace MotionStyle.Evaluation
                     e.CueFit = CueFit.Interpolating;
                     e.Temporal = TemporalRatio.Length;
                     t.GaitDuration = GaitDuration.Cadence; // uniform retiming by the set's Temporal, here Eq. 14
+                    break;
+                case EvaluationVariant.NoResidual:
+                    e.MovementResidual = false;
                     break;
                 default:
                     throw new ArgumentOutOfRangeException(nameof(variant), variant, "Unknown evaluation variant.");

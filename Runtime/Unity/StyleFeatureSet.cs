@@ -61,6 +61,8 @@ namespace MotionStyle
         double[] m_PostureAverage = Array.Empty<double>();
         [SerializeField, Tooltip("Features folded onto gait phase (cyclic actions).")]
         SerializedCycle m_Cycle = new SerializedCycle();
+        [SerializeField, Tooltip("Movement the cycle form does not explain (gaits), played on the output's own time.")]
+        SerializedResidual m_Residual = new SerializedResidual();
         [SerializeField, Tooltip("The reference neutral: score, warp, signals and foot contacts.")]
         SerializedNeutral m_Neutral = new SerializedNeutral();
         [SerializeField, Tooltip("The skeleton and DOF encoding the features belong to.")]
@@ -140,6 +142,7 @@ namespace MotionStyle
             m_Posture = FlatArrays.Flatten(set.Posture, dofs);
             m_PostureAverage = (double[])set.PostureAverage.Clone();
             m_Cycle.From(set.Cycle, dofs);
+            m_Residual.From(set.Residual);
             m_Neutral.From(set);
             m_Skeleton.From(set.Skeleton);
             m_Extraction.From(set);
@@ -172,6 +175,7 @@ namespace MotionStyle
                 Posture = FlatArrays.Unflatten(m_Posture, dofs == 0 ? 0 : m_Posture.Length / dofs, dofs),
                 PostureAverage = (double[])m_PostureAverage.Clone(),
                 Cycle = m_Cycle.ToCore(dofs),
+                Residual = m_Residual.ToCore(),
                 Skeleton = m_Skeleton.ToCore(),
             };
             m_Neutral.To(set);
@@ -241,7 +245,7 @@ namespace MotionStyle
             if (bad >= 0) return $"movement value at frame {bad / dofs}, DOF '{m_DofNames[bad % dofs]}' is not finite";
             bad = AssetChecks.FirstNonFinite(m_Posture);
             if (bad >= 0) return $"posture value at frame {bad / dofs}, DOF '{m_DofNames[bad % dofs]}' is not finite";
-            return m_Cycle.Check(dofs) ?? m_Neutral.Check(dofs, m_FrameCount) ?? m_Skeleton.Check() ?? m_Extraction.Check();
+            return m_Cycle.Check(dofs) ?? m_Residual.Check(dofs, m_Cycle.Present) ?? m_Neutral.Check(dofs, m_FrameCount) ?? m_Skeleton.Check() ?? m_Extraction.Check();
         }
 
         void OnEnable()

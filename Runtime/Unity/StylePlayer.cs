@@ -303,6 +303,7 @@ namespace MotionStyle
             StyleJob job = m_Binder.Job;
             job.Phase = frame.Pose.PhaseCycles;
             job.ClipTime = m_Model.TargetFrames > 1 ? frame.Pose.FrameA / (m_Model.TargetFrames - 1) : 0;
+            job.Seconds = frame.Seconds; // the movement residual's clock: the output's own time
             job.RootMotionScale = (float)m_Rates.RootMotionScale;
             job.Intensity = m_Intensity;
             // The IK corrects what the style changes: it fades in and out with the style's influence, so a weight

@@ -37,7 +37,7 @@ public static class EvaluateCommand
         var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastsquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastsquares" };
         var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => "speed" };
         var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => "cycle" };
-        var variant = new Option<string?>("--variant") { Description = "A README row's whole method: default, cotw (CoTW alignment) or paper (Euler DOFs, CoTW, interpolating cues, Eq. 14, uniform retiming). Not combinable with the single method options." };
+        var variant = new Option<string?>("--variant") { Description = "A README row's whole method: default, cotw (CoTW alignment), paper (Euler DOFs, CoTW, interpolating cues, Eq. 14, uniform retiming) or no-residual (the defaults without the movement residual). Not combinable with the single method options." };
         var command = new Command("evaluate", "Evaluate style translation on a corpus against real styled takes and two baselines, or measure a clip's foot skate.")
         {
             corpus, skate, json, styles, maxPairs, output, parallel, noTemporal, quiet, alignment, dofMode, cueFit, gaitDuration, temporal, variant,
@@ -67,7 +67,7 @@ public static class EvaluateCommand
                     if (r.GetResult(single) is { Implicit: false })
                         throw new ArgumentException($"--variant sets the whole method; drop {single.Name} or --variant.");
                 EvaluationVariants.Configure(options, Choice(named, "--variant",
-                    ("default", EvaluationVariant.Default), ("cotw", EvaluationVariant.CotwAlignment), ("paper", EvaluationVariant.PaperLiteral)));
+                    ("default", EvaluationVariant.Default), ("cotw", EvaluationVariant.CotwAlignment), ("paper", EvaluationVariant.PaperLiteral), ("no-residual", EvaluationVariant.NoResidual)));
             }
             if (!r.GetValue(quiet))
             {

@@ -48,7 +48,7 @@ namespace MotionStyle.Core.Playback
             }
         }
 
-        /// <summary>A mirrored deep copy of the parts a player uses (features, cycle form, neutral, references), marked unframed.</summary>
+        /// <summary>A mirrored deep copy of the parts a player uses (features, cycle form, movement residual, neutral, references), marked unframed.</summary>
         public static SecondaryFeatureSet BvhToUnity(SecondaryFeatureSet set)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
@@ -70,6 +70,13 @@ namespace MotionStyle.Core.Playback
                     Movement = Rows(set.Cycle.Movement, sign), Posture = Rows(set.Cycle.Posture, sign),
                     StylePeriodSeconds = set.Cycle.StylePeriodSeconds, NeutralPeriodSeconds = set.Cycle.NeutralPeriodSeconds, Cycles = set.Cycle.Cycles,
                 };
+            if (set.Residual != null)
+            {
+                // The residual's columns are the kept DOFs: each takes its own DOF's sign and unit.
+                var kept = new double[set.Residual.Dofs.Length];
+                for (int k = 0; k < kept.Length; k++) { int d = set.Residual.Dofs[k]; kept[k] = d >= 0 && d < sign.Length ? sign[d] : 1; }
+                copy.Residual = new MovementResidual { Dofs = (int[])set.Residual.Dofs.Clone(), Values = Rows(set.Residual.Values, kept) };
+            }
             SkeletonDescription s = set.Skeleton;
             var reference = new double[s.Reference.Length][];
             for (int j = 0; j < reference.Length; j++)

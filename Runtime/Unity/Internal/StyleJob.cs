@@ -21,6 +21,10 @@ namespace MotionStyle.Internal
         public NativeArray<float> Weights;
         public NativeArray<float> Offsets;
         public int Channels;
+        // Movement residuals (one slot per set, default when none), read at the output's own time.
+        public NativeArray<ResidualSlot> ResidualSlots;
+        public NativeArray<float> ResidualValues;
+        public NativeArray<int> ResidualChannels;
 
         // Humanoid: one muscle per channel.
         public bool Humanoid;
@@ -48,6 +52,7 @@ namespace MotionStyle.Internal
         public float RootMotionScale;
         public double Phase;
         public double ClipTime;
+        public double Seconds;
         public float Intensity;
         public float FootIkWeight;
 
@@ -67,7 +72,8 @@ namespace MotionStyle.Internal
         {
             if (Channels > 0)
                 StyleBlend.Mix(new NativeBuffer<StyleSlot>(Slots), new NativeBuffer<float>(Tables), new NativeBuffer<float>(Weights), Channels,
-                    Phase, ClipTime, Intensity, new NativeBuffer<float>(Offsets));
+                    Phase, ClipTime, Intensity, new NativeBuffer<float>(Offsets),
+                    new NativeBuffer<ResidualSlot>(ResidualSlots), new NativeBuffer<float>(ResidualValues), new NativeBuffer<int>(ResidualChannels), Seconds);
             if (Humanoid) ProcessHuman(stream);
             else ProcessGeneric(stream);
         }

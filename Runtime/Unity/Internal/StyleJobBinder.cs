@@ -19,6 +19,9 @@ namespace MotionStyle.Internal
         const double ContactBlendSeconds = 0.1; // as the offline correction's default blend
 
         NativeArray<StyleSlot> m_Slots;
+        NativeArray<ResidualSlot> m_ResidualSlots;
+        NativeArray<float> m_ResidualValues;
+        NativeArray<int> m_ResidualChannels;
         NativeArray<float> m_Tables, m_Weights, m_Offsets, m_Contacts;
         NativeArray<MuscleHandle> m_Muscles;
         NativeArray<TransformStreamHandle> m_Bones, m_Legs;
@@ -80,6 +83,7 @@ namespace MotionStyle.Internal
             int channels = rig.Names.Length;
 
             var tables = new List<StyleTable>(sets.Count);
+            var residuals = new List<ResidualTable>(sets.Count);
             Cadence = new double[sets.Count];
             Speed = new double?[sets.Count];
             bool anyCyclic = false;
@@ -92,7 +96,10 @@ namespace MotionStyle.Internal
                 if (!humanoid && FrameMirror.IsBvhFrame(core)) core = FrameMirror.BvhToUnity(core);
                 var names = new string[core.DofCount];
                 for (int d = 0; d < names.Length; d++) names[d] = core.Dofs[d].Name;
-                tables.Add(StyleTable.Bake(core, DofNames.Map(names, rig.Names), channels, looped, binding.AlignmentOf(sets[i])));
+                int[] channelOfDof = DofNames.Map(names, rig.Names);
+                tables.Add(StyleTable.Bake(core, channelOfDof, channels, looped, binding.AlignmentOf(sets[i])));
+                // The residual plays beside a cycle form only: a timeline table already holds the whole movement.
+                residuals.Add(tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Bake(core, channelOfDof) : null);
                 Cadence[i] = core.Temporal;
                 Speed[i] = core.SpeedRatio;
                 anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
@@ -103,20 +110,18 @@ namespace MotionStyle.Internal
                 }
             }
 
-            var slots = new StyleSlot[tables.Count];
-            int total = 0;
-            for (int i = 0; i < tables.Count; i++)
-            {
-                slots[i] = tables[i].SlotAt(total);
-                total += tables[i].Values.Length;
-            }
-            var flat = new float[total];
-            for (int i = 0; i < tables.Count; i++) Array.Copy(tables[i].Values, 0, flat, slots[i].Start, tables[i].Values.Length);
+            // Core's StyleMixer lays the tables and residuals out: the managed twin of these native arrays.
+            StyleMixer mixer = tables.Count > 0 ? new StyleMixer(tables, residuals) : null;
+            StyleSlot[] slots = mixer?.Slots ?? Array.Empty<StyleSlot>();
+            float[] flat = mixer?.Tables ?? Array.Empty<float>();
 
             // Every array exists (at least one element) even when unused: Unity refuses to run a job holding an
             // unconstructed container. Counts passed alongside say how much of each is real.
             m_Slots = Persistent(slots);
             m_Tables = Persistent(flat);
+            m_ResidualSlots = Persistent(mixer?.ResidualSlots ?? Array.Empty<ResidualSlot>());
+            m_ResidualValues = Persistent(mixer?.ResidualValues ?? Array.Empty<float>());
+            m_ResidualChannels = Persistent(mixer?.ResidualChannels ?? Array.Empty<int>());
             m_Weights = Persistent(new float[sets.Count]);
             m_Offsets = Persistent(new float[channels]);
             m_Muscles = Persistent(rig.Muscles);
@@ -137,6 +142,9 @@ namespace MotionStyle.Internal
                 Weights = m_Weights,
                 Offsets = m_Offsets,
                 Channels = channels,
+                ResidualSlots = m_ResidualSlots,
+                ResidualValues = m_ResidualValues,
+                ResidualChannels = m_ResidualChannels,
                 Humanoid = humanoid,
                 Muscles = m_Muscles,
                 Bones = m_Bones,
@@ -226,7 +234,8 @@ namespace MotionStyle.Internal
 
         void AttachBinding(StyleJob job)
         {
-            m_Slots = job.Slots; m_Tables = job.Tables; m_Weights = job.Weights; m_Offsets = job.Offsets; m_Contacts = job.Contacts;
+            m_Slots = job.Slots; m_Tables = job.Tables;
+            m_ResidualSlots = job.ResidualSlots; m_ResidualValues = job.ResidualValues; m_ResidualChannels = job.ResidualChannels; m_Weights = job.Weights; m_Offsets = job.Offsets; m_Contacts = job.Contacts;
             m_Muscles = job.Muscles; m_Bones = job.Bones; m_Legs = job.Legs; m_BoneChannels = job.BoneChannels; m_BoneReferences = job.BoneReferences;
             Job = job;
         }
@@ -234,6 +243,9 @@ namespace MotionStyle.Internal
         static void DisposeArraysOf(StyleJob job)
         {
             if (job.Slots.IsCreated) job.Slots.Dispose();
+            if (job.ResidualSlots.IsCreated) job.ResidualSlots.Dispose();
+            if (job.ResidualValues.IsCreated) job.ResidualValues.Dispose();
+            if (job.ResidualChannels.IsCreated) job.ResidualChannels.Dispose();
             if (job.Tables.IsCreated) job.Tables.Dispose();
             if (job.Weights.IsCreated) job.Weights.Dispose();
             if (job.Offsets.IsCreated) job.Offsets.Dispose();
@@ -248,6 +260,9 @@ namespace MotionStyle.Internal
         void DisposeBinding()
         {
             if (m_Slots.IsCreated) m_Slots.Dispose();
+            if (m_ResidualSlots.IsCreated) m_ResidualSlots.Dispose();
+            if (m_ResidualValues.IsCreated) m_ResidualValues.Dispose();
+            if (m_ResidualChannels.IsCreated) m_ResidualChannels.Dispose();
             if (m_Tables.IsCreated) m_Tables.Dispose();
             if (m_Weights.IsCreated) m_Weights.Dispose();
             if (m_Offsets.IsCreated) m_Offsets.Dispose();
