@@ -34,6 +34,7 @@ public class StyleFeatureSetRoundTripTests
         MotionClip[] neutrals = { BvhReader.ReadFile(Repo.SampleClip("dataset-2_walk_normal_001.bvh")) };
         SecondaryFeatureSet set = FeatureExtractor.Extract(style, neutrals).Set;
         Assert.IsNotNull(set.Cycle);
+        Assert.IsNotNull(set.Residual, "and movement beyond the cycle (issue 12): the asset must carry it too");
         AssertRoundTrip(set);
     }
 
