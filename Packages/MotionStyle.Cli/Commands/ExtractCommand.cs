@@ -31,9 +31,10 @@ public static class ExtractCommand
         public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => "boundary" };
         public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => "screened" };
         public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => "cycle" };
+        public Option<string> Residual { get; } = new("--residual") { Description = "Gaits: the movement the cycle form does not explain, played on the output's own time: highpass (only above the fold's harmonics, default), all, or off.", DefaultValueFactory = _ => "highpass" };
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
 
-        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Weights };
+        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Residual, Weights };
 
         public ExtractionOptions Build(ParseResult r)
         {
@@ -52,6 +53,11 @@ public static class ExtractCommand
                 NeutralSearch = Parse(r.GetValue(NeutralSearch)!, "--neutral-search", ("screened", Core.Features.NeutralSearch.Screened), ("exhaustive", Core.Features.NeutralSearch.Exhaustive)),
                 Temporal = Parse(r.GetValue(Temporal)!, "--temporal", ("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length)),
             };
+            switch (Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
+            {
+                case 1: o.ResidualCutoffHarmonics = 0; break;
+                case 2: o.MovementResidual = false; break;
+            }
             if (r.GetValue(OmegaGrid) is string grid)
             {
                 string[] p = grid.Split(':');
