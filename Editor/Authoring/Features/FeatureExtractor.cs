@@ -235,7 +235,7 @@ namespace MotionStyle.Core.Features
                 };
             if (set.Cycle != null && options.MovementResidual)
                 set.Residual = ResidualExtraction.Extract(movement, set.Cycle.Movement, stylePhase!.Phase, y.FrameRate,
-                    options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold);
+                    options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold, y.Names);
             watch.Stop();
             return new ExtractionResult(set, y, y.WithSignals(omega.Approximation), y.WithSignals(warped), postureSegments, watch.Elapsed.TotalMilliseconds, set.Settings.Alignment);
         }

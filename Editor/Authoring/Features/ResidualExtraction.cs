@@ -1,6 +1,8 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Core.Features
 {
@@ -8,6 +10,7 @@ namespace MotionStyle.Core.Features
     /// The movement the cycle form does not explain (<see cref="MovementResidual"/>): per frame, the movement (Eq. 10)
     /// minus the folded cycle movement at the frame's gait phase, optionally kept only above a multiple of the gait
     /// frequency, and only for DOFs whose residual RMS exceeds a threshold, rounded to <see cref="MovementResidual.Resolution"/>.
+    /// The legs, the pelvis and the root height are left to the cycle form (<see cref="PlaysOnOutputTime"/>).
     /// </summary>
     /// <remarks>
     /// Why a high-pass: below the fold's highest harmonic the residual is mostly cycle-to-cycle variation of the gait
@@ -28,8 +31,9 @@ namespace MotionStyle.Core.Features
         /// <param name="frameRate">Analysis rate, Hz.</param>
         /// <param name="cutoffHz">Components below this frequency are left out (zero-phase high-pass); 0 keeps everything.</param>
         /// <param name="thresholdRms">DOFs whose residual RMS is at or below this (DOF units) are not kept.</param>
+        /// <param name="dofNames">The DOFs' names, to leave out those that must stay in step with the feet (null keeps all).</param>
         public static MovementResidual? Extract(double[][] movement, double[][] cycleMovement, double[] phaseCycles, double frameRate,
-            double cutoffHz, double thresholdRms)
+            double cutoffHz, double thresholdRms, IReadOnlyList<string>? dofNames = null)
         {
             if (movement == null) throw new ArgumentNullException(nameof(movement));
             if (cycleMovement == null) throw new ArgumentNullException(nameof(cycleMovement));
@@ -44,6 +48,7 @@ namespace MotionStyle.Core.Features
             for (int d = 0; d < movement.Length; d++)
             {
                 if (movement[d].Length != frames) throw new ArgumentException($"Movement of DOF {d} has {movement[d].Length} frames, the phase {frames}.", nameof(movement));
+                if (dofNames != null && d < dofNames.Count && !PlaysOnOutputTime(dofNames[d])) continue;
                 for (int f = 0; f < frames; f++) residual[f] = movement[d][f] - CycleFolding.Sample(cycleMovement, d, phaseCycles[f]);
                 double[] kept = cutoffHz > 0 ? HighPass(residual, cutoffHz, frameRate) : (double[])residual.Clone();
                 double sum = 0;
@@ -61,6 +66,30 @@ namespace MotionStyle.Core.Features
                 for (int k = 0; k < dofs.Count; k++) values[f][k] = columns[k][f];
             }
             return new MovementResidual { Dofs = dofs.ToArray(), Values = values };
+        }
+
+        /// <summary>
+        /// False for what carries the feet: the legs (hip joint to toes), the pelvis and the root height. Their motion must
+        /// stay in step with the target's foot contacts, which a term on the output's own clock is not. Measured with them
+        /// kept: on the shipped elderly walk the legs held 16 of the 18 DOFs the residual kept (heel-strike and toe-off
+        /// transients, not style) and the corrected stance toe slid 1.38 cm/s against real mocap's 1.2; over the
+        /// dataset-2 corpus the pelvis alone raised the uncorrected foot skate from 0.87 to 0.96 cm/frame.
+        /// </summary>
+        public static bool PlaysOnOutputTime(string dofName)
+        {
+            if (dofName == null) throw new ArgumentNullException(nameof(dofName));
+            BodyPart part = BodyParts.OfHumanoidMuscle(dofName);
+            if (part == BodyPart.Other)
+            {
+                int dot = dofName.LastIndexOf('.');
+                if (dot > 0 && dofName.Substring(dot + 1) == "height") return false;
+                string bone = dot > 0 ? dofName.Substring(0, dot) : dofName;
+                string leaf = DofNames.LeafName(bone).ToLowerInvariant();
+                // The pelvis is classed with the torso for weights, but the legs hang from it.
+                if (leaf.EndsWith("hips", StringComparison.Ordinal) || leaf.EndsWith("pelvis", StringComparison.Ordinal)) return false;
+                part = BodyParts.OfBone(bone);
+            }
+            return part != BodyPart.Root && part != BodyPart.UpperLeg && part != BodyPart.LowerLeg && part != BodyPart.Foot && part != BodyPart.Toes;
         }
 
         /// <summary><paramref name="x"/> minus its zero-phase low-pass at <paramref name="cutoffHz"/>.</summary>

@@ -87,7 +87,9 @@ namespace MotionStyle.Core.Tests.Translation
             TranslationResult single = StyleTranslator.Apply(Elderly.Value, target, noIk);
             TranslationResult halves = StyleTranslator.Apply(new[] { new WeightedFeatureSet(Elderly.Value, 0.5), new WeightedFeatureSet(Elderly.Value, 0.5) }, target, noIk);
             Assert.AreEqual(single.Clip.FrameCount, halves.Clip.FrameCount);
-            for (int i = 0; i < single.Clip.Values.Length; i++) Assert.AreEqual(single.Clip.Values[i], halves.Clip.Values[i], 1e-9);
+            // Float tables: the movement residual is added after the phase offsets, so two halves round once more than the
+            // whole (float epsilon 6e-8 of channels up to ~100 degrees).
+            for (int i = 0; i < single.Clip.Values.Length; i++) Assert.AreEqual(single.Clip.Values[i], halves.Clip.Values[i], 1e-5);
 
             TranslationResult mix = StyleTranslator.Apply(new[] { new WeightedFeatureSet(Elderly.Value, 0.5), new WeightedFeatureSet(active, 0.5) }, target, noIk);
             double expected = Math.Sqrt(Elderly.Value.Temporal * active.Temporal);
