@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using MotionStyle.Core.Features;
 using NUnit.Framework;
