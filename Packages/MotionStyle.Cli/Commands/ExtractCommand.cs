@@ -31,10 +31,11 @@ public static class ExtractCommand
         public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => "boundary" };
         public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => "screened" };
         public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => "cycle" };
+        public Option<string> Residual { get; } = new("--residual") { Description = "Gaits: the movement the cycle form does not explain, played on the output's own time: highpass (only above the fold's harmonics, default), all, or off.", DefaultValueFactory = _ => "highpass" };
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
         public Option<bool> KeepSignals { get; } = new("--keep-signals") { Description = "Also write the per-frame movement, posture, warp path, neutral signals and J(omega) curves of gait sets (figures, research, apply --alignment cotw); by default a gait set holds its cycle form only." };
 
-        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Weights, KeepSignals };
+        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Residual, Weights, KeepSignals };
 
         /// <summary>How the sets are written: compact (float32 matrices, no per-frame data a cycle form carries) unless --keep-signals.</summary>
         public SfSetWriteOptions WriteOptions(ParseResult r) => new() { KeepSignals = r.GetValue(KeepSignals), SinglePrecision = true };
@@ -56,6 +57,11 @@ public static class ExtractCommand
                 NeutralSearch = OptionChoices.Parse(r.GetValue(NeutralSearch)!, "--neutral-search", OptionChoices.NeutralSearch),
                 Temporal = OptionChoices.Parse(r.GetValue(Temporal)!, "--temporal", OptionChoices.Temporal),
             };
+            switch (Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
+            {
+                case 1: o.ResidualCutoffHarmonics = 0; break;
+                case 2: o.MovementResidual = false; break;
+            }
             if (r.GetValue(OmegaGrid) is string grid)
             {
                 string[] p = grid.Split(':');
