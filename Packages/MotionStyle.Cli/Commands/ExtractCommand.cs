@@ -57,7 +57,7 @@ public static class ExtractCommand
                 NeutralSearch = OptionChoices.Parse(r.GetValue(NeutralSearch)!, "--neutral-search", OptionChoices.NeutralSearch),
                 Temporal = OptionChoices.Parse(r.GetValue(Temporal)!, "--temporal", OptionChoices.Temporal),
             };
-            switch (Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
+            switch (OptionChoices.Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
             {
                 case 1: o.ResidualCutoffHarmonics = 0; break;
                 case 2: o.MovementResidual = false; break;

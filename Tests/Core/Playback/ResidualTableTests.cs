@@ -94,6 +94,18 @@ namespace MotionStyle.Core.Tests.Playback
         }
 
         [Test]
+        public void OppositeTravel_BakesNoResidual_AsTheDirectionRuleTransfersPostureOnly()
+        {
+            // A forward-walk style on a backward target: DirectionRule keeps only posture, so the movement residual (a
+            // movement feature) must not play either; a strafing target keeps the full transfer, residual included.
+            SecondaryFeatureSet set = Set();
+            Assert.AreEqual(MotionStyle.Core.Kinematics.TravelDirection.Forward, set.Travel);
+            Assert.IsNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Backward));
+            Assert.IsNotNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Left));
+            Assert.IsNotNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Forward));
+        }
+
+        [Test]
         public void DroppedDofs_AreNotBaked_AndASetWithoutAResidualBakesNothing()
         {
             SecondaryFeatureSet set = Set();

@@ -15,7 +15,9 @@ namespace MotionStyle.Core.Tests.Serialization
     public class MovementResidualJsonTests
     {
         static string? _sample;
-        static string SampleText => _sample ??= File.ReadAllText(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset"));
+        // The full-size (version 1) feminine sample: per-frame data and warp kept, so a case can drop the cycle form and
+        // still be a valid non-gait set; it predates the residual field.
+        static string SampleText => _sample ??= SfSetValidationTests.FullV1SampleText();
 
         /// <summary>The shipped gait set with a residual on DOFs 3 and 7: 0.25 sin over its frames, rounded as extraction rounds.</summary>
         static SecondaryFeatureSet WithResidual()
@@ -31,7 +33,7 @@ namespace MotionStyle.Core.Tests.Serialization
         [Test]
         public void FileWithoutTheField_Loads_WithNoResidual()
         {
-            StringAssert.DoesNotContain("movementResidual", SampleText, "the shipped sample predates the field");
+            StringAssert.DoesNotContain("movementResidual", SampleText, "the version-1 sample predates the field");
             Assert.IsNull(SfSetJson.Read(SampleText, "old.sfset").Residual);
         }
 
