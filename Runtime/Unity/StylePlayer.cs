@@ -23,7 +23,7 @@ namespace MotionStyle
     [AddComponentMenu("Motion Style/Style Player")]
     [DisallowMultipleComponent]
     [RequireComponent(typeof(Animator))]
-    public sealed class StylePlayer : MonoBehaviour
+    public sealed partial class StylePlayer : MonoBehaviour
     {
         /// <summary>Largest <see cref="Intensity"/>.</summary>
         public const float MaxIntensity = 2f;
@@ -179,49 +179,6 @@ namespace MotionStyle
             int index = Add(set);
             m_Fader.SetTarget(index, Mathf.Clamp01(weight));
             m_Fader.Begin(fadeSeconds);
-        }
-
-        /// <summary>
-        /// Caches the neutral's gait phase, cycles, at evenly spaced normalised times k / (n - 1) (from
-        /// <c>GaitPhase</c> on the sampled clip, once, e.g. in the editor); null returns to the assumed phase
-        /// (<c>Cycles Per Play</c>).
-        /// </summary>
-        public void BindNeutralPhase(double[] phaseCycles)
-        {
-            if (phaseCycles != null) PhaseMap.FromSamples(phaseCycles, true); // throws on bad samples before storing them
-            m_Binding.SetPhase(phaseCycles);
-            Rebind();
-        }
-
-        /// <summary>Caches the neutral's measured foot contacts (per frame of the clip); null returns to the fallbacks.</summary>
-        public void BindNeutralContacts(FootContacts contacts)
-        {
-            m_Binding.SetContacts(contacts);
-            Rebind();
-        }
-
-        /// <summary>
-        /// Caches a non-cyclic <paramref name="set"/>'s alignment to the neutral clip: the set's (fractional) frame for
-        /// each frame of the clip at the set's analysis rate, as <c>ClipAlignment.StyleFramesOfClipFrames</c> computes
-        /// it by CoTW in the editor (the Neutral Binding bake does this; CoTW is extraction code and not in players).
-        /// </summary>
-        /// <exception cref="ArgumentException">The frames are empty or not finite.</exception>
-        public void BindAlignment(StyleFeatureSet set, double[] styleFrameOfClipFrame)
-        {
-            if (set == null) throw new ArgumentNullException(nameof(set));
-            if (styleFrameOfClipFrame == null || styleFrameOfClipFrame.Length == 0)
-                throw new ArgumentException("The alignment holds no frames.", nameof(styleFrameOfClipFrame));
-            foreach (double f in styleFrameOfClipFrame)
-                if (double.IsNaN(f) || double.IsInfinity(f)) throw new ArgumentException("The alignment holds a frame that is not finite.", nameof(styleFrameOfClipFrame));
-            m_Binding.SetAlignment(set, styleFrameOfClipFrame);
-            Rebind();
-        }
-
-        /// <summary>Forgets every cached binding (phase, contacts, alignments).</summary>
-        public void ClearBinding()
-        {
-            m_Binding.Clear();
-            Rebind();
         }
 
         /// <summary>Generic rigs: the joints of leg <paramref name="leg"/> (0 left, 1 right) for foot planting; toes may be null.</summary>

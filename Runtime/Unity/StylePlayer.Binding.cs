@@ -1,0 +1,61 @@
+using System;
+using System.Collections.Generic;
+using MotionStyle.Core.Features;
+using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Playback;
+using MotionStyle.Internal;
+using UnityEngine;
+using UnityEngine.Animations;
+using UnityEngine.Experimental.Animations;
+using UnityEngine.Playables;
+
+namespace MotionStyle
+{
+    // The neutral-clip binding API of StylePlayer: what a player build cannot measure itself (it cannot read a clip's
+    // curves), cached here from a baked StyleNeutralBinding or from code. The component itself is in StylePlayer.cs.
+    public sealed partial class StylePlayer
+    {
+        /// <summary>
+        /// Caches the neutral's gait phase, cycles, at evenly spaced normalised times k / (n - 1) (from
+        /// <c>GaitPhase</c> on the sampled clip, once, e.g. in the editor); null returns to the assumed phase
+        /// (<c>Cycles Per Play</c>).
+        /// </summary>
+        public void BindNeutralPhase(double[] phaseCycles)
+        {
+            if (phaseCycles != null) PhaseMap.FromSamples(phaseCycles, true); // throws on bad samples before storing them
+            m_Binding.SetPhase(phaseCycles);
+            Rebind();
+        }
+
+        /// <summary>Caches the neutral's measured foot contacts (per frame of the clip); null returns to the fallbacks.</summary>
+        public void BindNeutralContacts(FootContacts contacts)
+        {
+            m_Binding.SetContacts(contacts);
+            Rebind();
+        }
+
+        /// <summary>
+        /// Caches a non-cyclic <paramref name="set"/>'s alignment to the neutral clip: the set's (fractional) frame for
+        /// each frame of the clip at the set's analysis rate, as <c>ClipAlignment.StyleFramesOfClipFrames</c> computes
+        /// it by CoTW in the editor (the Neutral Binding bake does this; CoTW is extraction code and not in players).
+        /// </summary>
+        /// <exception cref="ArgumentException">The frames are empty or not finite.</exception>
+        public void BindAlignment(StyleFeatureSet set, double[] styleFrameOfClipFrame)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            if (styleFrameOfClipFrame == null || styleFrameOfClipFrame.Length == 0)
+                throw new ArgumentException("The alignment holds no frames.", nameof(styleFrameOfClipFrame));
+            foreach (double f in styleFrameOfClipFrame)
+                if (double.IsNaN(f) || double.IsInfinity(f)) throw new ArgumentException("The alignment holds a frame that is not finite.", nameof(styleFrameOfClipFrame));
+            m_Binding.SetAlignment(set, styleFrameOfClipFrame);
+            Rebind();
+        }
+
+        /// <summary>Forgets every cached binding (phase, contacts, alignments).</summary>
+        public void ClearBinding()
+        {
+            m_Binding.Clear();
+            Rebind();
+        }
+    }
+}
