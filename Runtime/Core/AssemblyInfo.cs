@@ -4,3 +4,5 @@ using System.Runtime.CompilerServices;
 // MotionStyle.Authoring (Editor-only) shares the contact detector's run helpers and the foot trajectories.
 [assembly: InternalsVisibleTo("MotionStyle.Authoring")]
 [assembly: InternalsVisibleTo("MotionStyle.Core.Tests")]
+// The .NET benchmarks drive the per-frame playback over managed buffers (ArrayBuffer), as the tests do.
+[assembly: InternalsVisibleTo("MotionStyle.Benchmarks")]

@@ -14,7 +14,7 @@ namespace MotionStyle.Core.Kinematics
     /// Bending about the current hinge (rather than placing the knee and aiming each bone) keeps a hinge joint's
     /// rotation a pure hinge, so a knee does not pick up sideways twist from the solve.
     /// </remarks>
-    public static class TwoBoneIk
+    internal static class TwoBoneIk
     {
         // Relative tolerance below which a direction is treated as undefined (a straight limb, a target on the root).
         const double Degenerate = 1e-9;

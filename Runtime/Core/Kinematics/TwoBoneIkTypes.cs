@@ -7,7 +7,7 @@ namespace MotionStyle.Core.Kinematics
     /// Plain fields so a Unity animation job can fill it without allocating; Unity's float3 and quaternion convert
     /// component by component (w, x, y, z) to <see cref="Vec3"/> and <see cref="Quat"/>.
     /// </summary>
-    public struct TwoBoneIkInput
+    internal struct TwoBoneIkInput
     {
         /// <summary>Root joint (hip) world position, cm.</summary>
         public Vec3 RootPosition;
@@ -37,7 +37,7 @@ namespace MotionStyle.Core.Kinematics
     }
 
     /// <summary>The solved chain: new world rotations of root and mid joints, and where the joints end up.</summary>
-    public struct TwoBoneIkResult
+    internal struct TwoBoneIkResult
     {
         /// <summary>New root joint (hip) world rotation.</summary>
         public Quat RootRotation;

@@ -18,7 +18,7 @@ namespace MotionStyle.Core.Motion
     }
 
     /// <summary>Helpers over <see cref="ChannelKind"/>.</summary>
-    public static class ChannelKinds
+    internal static class ChannelKinds
     {
         /// <summary>True for rotation channels.</summary>
         public static bool IsRotation(this ChannelKind kind) => kind >= ChannelKind.Xrotation;

@@ -12,7 +12,7 @@ namespace MotionStyle.Core.Playback
     /// overshoots its target or turns back, at the price of a velocity kink when a new target lies behind the
     /// current motion (a reversal has to reverse somewhere).
     /// </remarks>
-    public static class FadeCurve
+    internal static class FadeCurve
     {
         /// <summary>The start velocity (per second) actually used for a fade from <paramref name="start"/> to <paramref name="target"/> over <paramref name="durationSeconds"/>.</summary>
         public static double ClampStartVelocity(double start, double target, double startVelocity, double durationSeconds)

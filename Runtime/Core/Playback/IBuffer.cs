@@ -17,7 +17,7 @@ namespace MotionStyle.Core.Playback
 
     /// <summary>An <see cref="IBuffer{T}"/> over a managed array (the .NET side and tests).</summary>
     /// <typeparam name="T">Element type.</typeparam>
-    public readonly struct ArrayBuffer<T> : IBuffer<T> where T : struct
+    internal readonly struct ArrayBuffer<T> : IBuffer<T> where T : struct
     {
         readonly T[] _items;
 

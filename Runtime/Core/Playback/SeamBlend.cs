@@ -11,7 +11,7 @@ namespace MotionStyle.Core.Playback
     /// Features on a clip's own timeline (non-cyclic sets) end where they end: played on a looped neutral, the last
     /// frame's offset would snap to the first's. Cyclic sets do not need this (their cycle form is periodic).
     /// </remarks>
-    public static class SeamBlend
+    internal static class SeamBlend
     {
         /// <summary>Default seam window, as a fraction of the table's samples on each side of the seam.</summary>
         public const double DefaultWindowFraction = 0.1;
