@@ -17,7 +17,11 @@ namespace MotionStyle.Core.Translation
     {
         /// <summary>Style weight w of Eq. 1: 0 gives the neutral back, 1 the style as extracted, &gt; 1 exaggerates.</summary>
         public double Weight { get; set; } = 1;
-        /// <summary>How features map onto the target: Auto uses the phase path when the set was extracted by phase (has a cycle form) and the target is a gait.</summary>
+        /// <summary>
+        /// How features map onto the target: Auto uses the phase path when the set was extracted by phase (has a cycle form)
+        /// and the target is a gait. Several sets blend by phase only: CoTW, or under Auto a set extracted by CoTW, is
+        /// refused (ask for Phase to blend such a set's cycle form).
+        /// </summary>
         public AlignmentMode Alignment { get; set; } = AlignmentMode.Auto;
         /// <summary>What sets a gait result's duration (needs the set's speed ratio; falls back to cadence without one).</summary>
         public GaitDuration GaitDuration { get; set; } = GaitDuration.Speed;
