@@ -46,10 +46,10 @@ namespace MotionStyle.Core.Translation
         /// <param name="sets">The sets and their blend shares; several need cycle forms and the same DOFs.</param>
         /// <param name="target">The neutral's DOFs.</param>
         /// <param name="targetPhase">The target's gait phase per frame at its own rate, cycles; null when it is not a gait.</param>
-        /// <param name="alignment">Auto takes the gait path when every set has a cycle form (and was not extracted by CoTW) and the target's phase is known.</param>
+        /// <param name="alignment">Auto takes the gait path when every set has a cycle form (and was not extracted by CoTW) and the target's phase is known. Several sets blend only by phase: CoTW, or under Auto a set extracted by CoTW, is refused.</param>
         /// <param name="gaitDuration">Whether gaits cover ground at the sets' speed ratio or stretch with their cadence.</param>
         /// <param name="movementScale">Factor on the movement feature.</param>
-        /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, or a path whose data is missing.</exception>
+        /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, a path whose data is missing, or several sets with CoTW alignment (asked for, or the sets' own under Auto).</exception>
         public static BoundStyle Bind(IReadOnlyList<WeightedFeatureSet> sets, DofMatrix target, double[]? targetPhase,
             AlignmentMode alignment, GaitDuration gaitDuration, double movementScale)
         {
