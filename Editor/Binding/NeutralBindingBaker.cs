@@ -230,8 +230,7 @@ namespace MotionStyle.Editor
         static double[] Alignment(StyleFeatureSet set, AnimationClip clip, bool humanoid, List<string> notes)
         {
             SecondaryFeatureSet core = set.ToFeatureSet();
-            // As StyleTable.Bake decides: a cycle form plays by gait phase unless the set was extracted by CoTW.
-            if (core.Cycle != null && core.Cycle.Samples > 0 && !string.Equals(core.Settings?.Alignment, "cotw", StringComparison.Ordinal))
+            if (StyleTable.PlaysByPhase(core))
             {
                 notes.Add($"'{set.name}' is cyclic: it plays by gait phase and needs no alignment.");
                 return null;

@@ -81,13 +81,13 @@ namespace MotionStyle.Core.Translation
             bool allCyclic = true;
             foreach (WeightedFeatureSet ws in sets) allCyclic &= ws.Set.Cycle != null && ws.Set.Cycle.Samples > 0;
             bool usePhase = alignment == AlignmentMode.Phase || sets.Count > 1
-                || (alignment == AlignmentMode.Auto && allCyclic && targetPhase != null && first.Settings?.Alignment != "cotw");
+                || (alignment == AlignmentMode.Auto && allCyclic && targetPhase != null && StyleTable.PlaysByPhase(first));
             if (sets.Count > 1 && alignment == AlignmentMode.Cotw)
                 throw new ArgumentException("Several sets blend only on the gait path (by phase); CoTW alignment takes one set.", nameof(alignment));
             if (sets.Count > 1 && alignment == AlignmentMode.Auto)
                 foreach (WeightedFeatureSet ws in sets)
                     // Auto keeps a set's own CoTW choice for one set; blending cannot, and must say so rather than switch.
-                    if (ws.Set.Cycle != null && ws.Set.Cycle.Samples > 0 && ws.Set.Settings?.Alignment == "cotw")
+                    if (ws.Set.Cycle != null && ws.Set.Cycle.Samples > 0 && !StyleTable.PlaysByPhase(ws.Set))
                         throw new ArgumentException(
                             $"'{ws.Set.StyleClip}' was extracted with CoTW alignment, which applies one set at a time; several sets blend only by gait phase. " +
                             "Apply it alone, or ask for phase alignment to blend its cycle form.", nameof(sets));

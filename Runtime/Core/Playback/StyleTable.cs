@@ -53,7 +53,7 @@ namespace MotionStyle.Core.Playback
             double[]? styleFrameAtClipSample = null, double movementScale = 1)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
-            bool phase = set.Cycle != null && set.Cycle.Samples > 0 && !string.Equals(set.Settings?.Alignment, "cotw", StringComparison.Ordinal);
+            bool phase = PlaysByPhase(set);
             if (phase)
                 return FromPhaseMajor(set.Cycle!.Posture, set.Cycle.Movement, channelOfDof, channels, movementScale);
             return FromTimeline(set.Posture, set.Movement, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale);
@@ -116,6 +116,13 @@ namespace MotionStyle.Core.Playback
             float[] periodic = SeamBlend.MakePeriodic(values, samples, channels, window);
             return new StyleTable(periodic, samples - 1, channels, true, TableCoordinate.ClipTime);
         }
+
+        /// <summary>
+        /// Whether <paramref name="set"/> applies by gait phase: it has a cycle form and was not extracted by CoTW (a set
+        /// extracted by CoTW keeps that choice). The one rule for the player's table, the editor's binding and translation.
+        /// </summary>
+        public static bool PlaysByPhase(SecondaryFeatureSet set) =>
+            set.Cycle != null && set.Cycle.Samples > 0 && !string.Equals(set.Settings?.Alignment, "cotw", StringComparison.Ordinal);
 
         static int CheckShapes(double[][] posture, double[][] movement, int[] channelOfDof, int channels)
         {
