@@ -10,10 +10,11 @@ using MotionStyle.Core.Signal;
 namespace MotionStyle.Core.Features
 {
     /// <summary>
-    /// Etemad and Arya's extraction: choose the neutral by G after CoTW (Eq. 3), find omega (Eq. 9) by J or J_seq,
-    /// movement Y - Y_approx (Eq. 10), posture per segment (Eq. 12) smoothed (Eq. 13) and averaged (Eq. 11),
-    /// temporal ratio (Eq. 14, in seconds) and the cycle-based ratio (which one is the set's Temporal: <see cref="ExtractionOptions.Temporal"/>),
-    /// and for gaits the cycle form.
+    /// Etemad and Arya's extraction, step by step: choose the neutral by G after CoTW (Eq. 3, <see cref="NeutralSelection"/>),
+    /// find omega (Eq. 9) by J or J_seq (<see cref="OmegaSearch"/>), movement Y - Y_approx (Eq. 10, <see cref="MovementFeature"/>),
+    /// posture per segment (Eq. 12) smoothed (Eq. 13) and averaged (Eq. 11, <see cref="PostureFeature"/>), temporal ratio
+    /// (Eq. 14, in seconds) and the cycle-based ratio (<see cref="TemporalFeature"/>; which one is the set's Temporal:
+    /// <see cref="ExtractionOptions.Temporal"/>), and for gaits the cycle form (<see cref="CycleFolding"/>).
     /// </summary>
     public static class FeatureExtractor
     {
