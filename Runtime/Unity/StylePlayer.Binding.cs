@@ -1,13 +1,6 @@
 using System;
-using System.Collections.Generic;
-using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Playback;
-using MotionStyle.Internal;
-using UnityEngine;
-using UnityEngine.Animations;
-using UnityEngine.Experimental.Animations;
-using UnityEngine.Playables;
 
 namespace MotionStyle
 {

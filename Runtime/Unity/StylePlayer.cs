@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Playback;
 using MotionStyle.Internal;
