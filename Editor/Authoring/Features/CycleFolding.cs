@@ -29,24 +29,23 @@ namespace MotionStyle.Core.Features
             if (harmonics < 0 || harmonics > 32) throw new ArgumentOutOfRangeException(nameof(harmonics), harmonics, "Harmonics must be 0..32.");
             if (samples < 4 || samples > 4096) throw new ArgumentOutOfRangeException(nameof(samples), samples, "Samples must be 4..4096.");
             int n = phaseCycles.Length, columns = 2 * harmonics + 1, dofs = signals.Length;
-            // Normal equations accumulated by hand over all DOFs at once: X^T X is shared, X^T y is one column per DOF.
-            // (MathNet's matrix products per DOF cost about ten times more on a 64-DOF clip; the 13 x 13 solve stays MathNet's.)
-            var normal = Matrix<double>.Build.Dense(columns, columns);
-            var rhs = Matrix<double>.Build.Dense(columns, dofs);
+            // Normal equations accumulated by hand over all DOFs at once: X^T X is shared, X^T y is one column per DOF,
+            // in plain arrays (MathNet's indexers per frame and DOF cost more than the whole fit). The 13 x 13 Cholesky
+            // stays MathNet's, solved one DOF column at a time: its solve of all columns at once runs them on the thread
+            // pool, whose start-up costs a batch clip more than the solve itself (same arithmetic either way).
+            for (int d = 0; d < dofs; d++)
+                if (signals[d].Length != n) throw new ArgumentException($"Signal {d} has {signals[d].Length} frames, phase has {n}.", nameof(signals));
+            var bases = new double[n * columns];
             var basis = new double[columns];
+            var normal = new double[columns, columns];
             for (int i = 0; i < n; i++)
             {
                 FillBasis(phaseCycles[i], harmonics, basis);
+                Array.Copy(basis, 0, bases, i * columns, columns);
                 for (int a = 0; a < columns; a++)
                 {
                     double ba = basis[a];
                     for (int b = 0; b <= a; b++) normal[a, b] += ba * basis[b];
-                }
-                for (int d = 0; d < dofs; d++)
-                {
-                    if (signals[d].Length != n) throw new ArgumentException($"Signal {d} has {signals[d].Length} frames, phase has {n}.", nameof(signals));
-                    double y = signals[d][i];
-                    for (int a = 0; a < columns; a++) rhs[a, d] += basis[a] * y;
                 }
             }
             for (int a = 0; a < columns; a++)
@@ -54,7 +53,21 @@ namespace MotionStyle.Core.Features
                 normal[a, a] += Ridge * n;
                 for (int b = 0; b < a; b++) normal[b, a] = normal[a, b];
             }
-            Matrix<double> coefficients = normal.Cholesky().Solve(rhs);
+            var cholesky = Matrix<double>.Build.DenseOfArray(normal).Cholesky();
+            var coefficients = new double[dofs][];
+            var rhs = new double[columns];
+            for (int d = 0; d < dofs; d++)
+            {
+                double[] y = signals[d];
+                Array.Clear(rhs, 0, columns);
+                for (int i = 0; i < n; i++)
+                {
+                    double yi = y[i];
+                    int o = i * columns;
+                    for (int a = 0; a < columns; a++) rhs[a] += bases[o + a] * yi;
+                }
+                coefficients[d] = cholesky.Solve(Vector<double>.Build.DenseOfArray(rhs)).AsArray() ?? throw new InvalidOperationException("MathNet returned a non-dense solution.");
+            }
             var result = new double[samples][];
             for (int k = 0; k < samples; k++)
             {
@@ -63,7 +76,8 @@ namespace MotionStyle.Core.Features
                 for (int d = 0; d < dofs; d++)
                 {
                     double v = 0;
-                    for (int a = 0; a < columns; a++) v += basis[a] * coefficients[a, d];
+                    double[] c = coefficients[d];
+                    for (int a = 0; a < columns; a++) v += basis[a] * c[a];
                     result[k][d] = v;
                 }
             }

@@ -5,9 +5,9 @@ namespace MotionStyle.Core.Features
     /// <summary>An SF set plus the intermediate signals users plot (paper Figs. 2-4).</summary>
     public sealed class ExtractionResult
     {
-        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, string alignment)
+        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, string alignment, ExtractionStages stages)
         {
-            Set = set; Style = style; Approximation = approx; WarpedNeutral = warpedNeutral; PostureSegments = postureSegments; ElapsedMs = elapsedMs; Alignment = alignment;
+            Set = set; Style = style; Approximation = approx; WarpedNeutral = warpedNeutral; PostureSegments = postureSegments; ElapsedMs = elapsedMs; Alignment = alignment; Stages = stages;
         }
 
         /// <summary>The features.</summary>
@@ -22,6 +22,8 @@ namespace MotionStyle.Core.Features
         public double[][] PostureSegments { get; }
         /// <summary>Wall time of the extraction, milliseconds.</summary>
         public double ElapsedMs { get; }
+        /// <summary>Milliseconds per stage of this extraction.</summary>
+        public ExtractionStages Stages { get; }
         /// <summary>"phase" or "cotw": how N~ was aligned.</summary>
         public string Alignment { get; }
     }

@@ -43,13 +43,17 @@ namespace MotionStyle.Core.Features
             if (library == null) throw new ArgumentNullException(nameof(library));
             IReadOnlyList<MotionClip> neutrals = library.Clips;
             var watch = Stopwatch.StartNew();
+            var stages = new ExtractionStages();
             var all = new List<MotionClip>(neutrals.Count + 1) { style };
             all.AddRange(neutrals);
             foreach (MotionClip clip in all) CheckDuration(clip.Name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
             DofLayout layout = DofLayout.Create(all, options.RotationMode);
+            stages.Mark("dof layout");
             var clips = new ExtractionClip[neutrals.Count];
             for (int i = 0; i < clips.Length; i++) clips[i] = FromBvh(neutrals[i], library.Gait(i), layout, options);
-            ExtractionResult result = Run(FromBvh(style, GaitAnalysis.TryPhase(style), layout, options), clips, options, SkeletonDescriptions.Describe(layout), watch);
+            ExtractionClip styleClip = FromBvh(style, GaitAnalysis.TryPhase(style), layout, options);
+            stages.Mark("encode");
+            ExtractionResult result = Run(styleClip, clips, options, SkeletonDescriptions.Describe(layout), watch, stages);
             // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
             result.Set.Travel = TravelDirections.Classify(style);
             return result;
@@ -82,6 +86,7 @@ namespace MotionStyle.Core.Features
             if (neutrals == null || neutrals.Count == 0) throw new ArgumentException("At least one neutral is needed.", nameof(neutrals));
             if (neutralNames == null || neutralNames.Count != neutrals.Count) throw new ArgumentException("One name per neutral is needed.", nameof(neutralNames));
             var watch = Stopwatch.StartNew();
+            var stages = new ExtractionStages();
             foreach (DofMatrix d in neutrals)
             {
                 if (d.DofCount != style.DofCount) throw new ArgumentException($"DOF counts differ ({d.DofCount} vs {style.DofCount}).", nameof(neutrals));
@@ -96,7 +101,9 @@ namespace MotionStyle.Core.Features
             for (int i = 0; i < clips.Length; i++)
                 clips[i] = FromMatrix(neutrals[i], neutralNames[i], neutralPhases != null && i < neutralPhases.Count ? neutralPhases[i] : null,
                     speeds ? neutralSpeedsCmPerSecond![i] : (double?)null, options);
-            return Run(FromMatrix(style, styleName, stylePhase, speeds ? styleSpeedCmPerSecond : null, options), clips, options, new SkeletonDescription(), watch);
+            ExtractionClip styleClip = FromMatrix(style, styleName, stylePhase, speeds ? styleSpeedCmPerSecond : null, options);
+            stages.Mark("encode");
+            return Run(styleClip, clips, options, new SkeletonDescription(), watch, stages);
         }
 
         static ExtractionClip FromMatrix(DofMatrix clip, string name, GaitPhase? gait, double? speed, ExtractionOptions options)
@@ -105,7 +112,7 @@ namespace MotionStyle.Core.Features
             return new ExtractionClip(name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed);
         }
 
-        static ExtractionResult Run(ExtractionClip styleClip, ExtractionClip[] neutralClips, ExtractionOptions options, SkeletonDescription skeleton, Stopwatch watch)
+        static ExtractionResult Run(ExtractionClip styleClip, ExtractionClip[] neutralClips, ExtractionOptions options, SkeletonDescription skeleton, Stopwatch watch, ExtractionStages stages)
         {
             DofMatrix y = styleClip.Dofs;
             double weightSum = 0;
@@ -119,6 +126,7 @@ namespace MotionStyle.Core.Features
 
             // Neutral selection by G after CoTW (Eqs. 2-3).
             NeutralSelectionResult selection = NeutralSelection.Select(y, n, options.Cotw, options.NeutralSearch);
+            stages.Mark("neutral selection");
             var scores = new NeutralScore[n.Length];
             for (int i = 0; i < n.Length; i++) scores[i] = new NeutralScore { Neutral = candidates[i].Name, Score = selection.Scores[i] };
             CotwResult bestWarp = selection.Best;
@@ -149,7 +157,9 @@ namespace MotionStyle.Core.Features
                 warped = bestWarp.Warped;
             }
 
+            stages.Mark("alignment");
             OmegaSearch.Result omega = OmegaSearch.Run(y, warped, options);
+            stages.Mark("omega search");
             int dofs = y.DofCount, m = y.FrameCount;
             var movement = new double[dofs][];
             var postureSegments = new double[dofs][];
@@ -166,6 +176,7 @@ namespace MotionStyle.Core.Features
                 dofFeatures[d] = new DofFeature { Name = y.Names[d], Weight = y.Weights[d], Omega = omega.OmegaHz[d] };
             }
 
+            stages.Mark("movement and posture");
             var set = new SecondaryFeatureSet
             {
                 FrameRate = y.FrameRate,
@@ -208,11 +219,13 @@ namespace MotionStyle.Core.Features
                     NeutralPeriodSeconds = neutralPhase?.PeriodSeconds ?? 0,
                     Cycles = stylePhase.Cycles,
                 };
+            stages.Mark("cycle form");
             if (set.Cycle != null && options.MovementResidual)
                 set.Residual = ResidualExtraction.Extract(movement, set.Cycle.Movement, stylePhase!.Phase, y.FrameRate,
                     options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold, y.Names);
+            stages.Mark("residual");
             watch.Stop();
-            return new ExtractionResult(set, y, y.WithSignals(omega.Approximation), y.WithSignals(warped), postureSegments, watch.Elapsed.TotalMilliseconds, set.Settings.Alignment);
+            return new ExtractionResult(set, y, y.WithSignals(omega.Approximation), y.WithSignals(warped), postureSegments, watch.Elapsed.TotalMilliseconds, set.Settings.Alignment, stages);
         }
 
         /// <summary>Shortest clip the extraction analyses, seconds.</summary>

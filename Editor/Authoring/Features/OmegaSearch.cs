@@ -1,5 +1,8 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
+using System.Numerics;
+using System.Runtime.InteropServices;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Signal;
 
@@ -57,17 +60,24 @@ namespace MotionStyle.Core.Features
             var fitters = new CueSplineFitter[g];
             double weightSum = 0;
             foreach (double w in style.Weights) weightSum += w;
+            // Where the runtime accelerates Vector<double> (.NET; not Unity's Mono), DOFs are fitted and correlated
+            // Vector<double>.Count at a time, the same bits per DOF: the fits' and correlations' dependency chains then
+            // overlap instead of running one after another (measured: the grid of a 13.8 s, 64-DOF walk 30 -> 9 ms).
+            DofLanes? lanes = Vector.IsHardwareAccelerated ? new DofLanes(style.Signals, warpedNeutral, m) : null;
             for (int k = 0; k < g; k++)
             {
                 fitters[k] = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
+                if (lanes != null && fitters[k].FitsLanes) lanes.Correlate(fitters[k], j, k);
+                else
+                    for (int d = 0; d < dofs; d++)
+                    {
+                        // Constant DOFs give J = 0 (Pearson's convention) at every omega; their movement is 0 whatever omega.
+                        fitters[k].Fit(style.Signals[d], buffer);
+                        j[d][k] = Correlation.Pearson(buffer, warpedNeutral[d]);
+                    }
                 double seq = 0;
                 for (int d = 0; d < dofs; d++)
-                {
-                    // Constant DOFs give J = 0 (Pearson's convention) at every omega; their movement is 0 whatever omega.
-                    fitters[k].Fit(style.Signals[d], buffer);
-                    j[d][k] = Correlation.Pearson(buffer, warpedNeutral[d]);
                     if (style.Weights[d] > 0) seq += style.Weights[d] * j[d][k];
-                }
                 jSeq[k] = weightSum > 0 ? seq / weightSum : 0;
             }
 
@@ -84,6 +94,55 @@ namespace MotionStyle.Core.Features
                 fitters[k].Fit(style.Signals[d], approx[d]);
             }
             return new Result(chosenOmega, cueFrames, approx, new OmegaCurves { OmegaHz = omegas.ToArray(), J = j, JSeq = jSeq });
+        }
+
+        /// <summary>The style's and the aligned neutral's DOFs in blocks of Vector&lt;double&gt;.Count, frame-major within a block.</summary>
+        sealed class DofLanes
+        {
+            readonly int _dofs, _frames, _width;
+            readonly double[][] _style, _neutral;
+            readonly Vector<double>[] _approx;
+            readonly double[] _r;
+
+            public DofLanes(double[][] style, double[][] neutral, int frames)
+            {
+                _dofs = style.Length;
+                _frames = frames;
+                _width = Vector<double>.Count;
+                int blocks = (_dofs + _width - 1) / _width;
+                _style = new double[blocks][];
+                _neutral = new double[blocks][];
+                for (int b = 0; b < blocks; b++)
+                {
+                    _style[b] = Interleave(style, b);
+                    _neutral[b] = Interleave(neutral, b);
+                }
+                _approx = new Vector<double>[frames];
+                _r = new double[_width];
+            }
+
+            // Lanes past the last DOF repeat it, so they hold ordinary numbers; their results are dropped.
+            double[] Interleave(double[][] signals, int block)
+            {
+                var data = new double[_frames * _width];
+                for (int l = 0; l < _width; l++)
+                {
+                    double[] signal = signals[Math.Min(block * _width + l, _dofs - 1)];
+                    for (int f = 0; f < _frames; f++) data[f * _width + l] = signal[f];
+                }
+                return data;
+            }
+
+            /// <summary>J of every DOF at grid point <paramref name="k"/> into <c>j[dof][k]</c>.</summary>
+            public void Correlate(CueSplineFitter fitter, double[][] j, int k)
+            {
+                for (int b = 0; b < _style.Length; b++)
+                {
+                    fitter.FitLanes(MemoryMarshal.Cast<double, Vector<double>>(_style[b]), _approx);
+                    Correlation.PearsonLanes(_approx, MemoryMarshal.Cast<double, Vector<double>>(_neutral[b]), _r);
+                    for (int l = 0; l < _width && b * _width + l < _dofs; l++) j[b * _width + l][k] = _r[l];
+                }
+            }
         }
 
         static int ArgMax(double[] values)

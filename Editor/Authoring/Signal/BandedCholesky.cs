@@ -1,4 +1,5 @@
 using System;
+using System.Numerics;
 
 namespace MotionStyle.Core.Signal
 {
@@ -52,6 +53,29 @@ namespace MotionStyle.Core.Signal
                 int kEnd = Math.Min(n - 1, i + p);
                 for (int k = i + 1; k <= kEnd; k++) sum -= band[k * w + (k - i)] * x[k];
                 x[i] = sum / band[i * w];
+            }
+        }
+
+        /// <summary>
+        /// <see cref="Solve"/> of <c>Vector&lt;double&gt;.Count</c> right-hand sides at once (lane l of every x[i] is one):
+        /// lane by lane the same operations in the same order, so the same bits. The solve is a chain of dependent
+        /// multiply-subtract-divide steps, so lanes run in the time of about one.
+        /// </summary>
+        public static void SolveLanes(ReadOnlySpan<double> band, int n, int p, Span<Vector<double>> x)
+        {
+            int w = p + 1;
+            for (int i = 0; i < n; i++)
+            {
+                Vector<double> sum = x[i];
+                for (int k = Math.Max(0, i - p); k < i; k++) sum -= new Vector<double>(band[i * w + (i - k)]) * x[k];
+                x[i] = sum / new Vector<double>(band[i * w]);
+            }
+            for (int i = n - 1; i >= 0; i--)
+            {
+                Vector<double> sum = x[i];
+                int kEnd = Math.Min(n - 1, i + p);
+                for (int k = i + 1; k <= kEnd; k++) sum -= new Vector<double>(band[k * w + (k - i)]) * x[k];
+                x[i] = sum / new Vector<double>(band[i * w]);
             }
         }
     }

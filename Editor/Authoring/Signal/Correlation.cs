@@ -1,4 +1,5 @@
 using System;
+using System.Numerics;
 
 namespace MotionStyle.Core.Signal
 {
@@ -31,6 +32,35 @@ namespace MotionStyle.Core.Signal
             if (sxx <= ConstantVariance * n || syy <= ConstantVariance * n) return 0;
             double r = sxy / Math.Sqrt(sxx * syy);
             return r > 1 ? 1 : r < -1 ? -1 : r;
+        }
+
+        /// <summary>
+        /// <see cref="Pearson"/> of <c>Vector&lt;double&gt;.Count</c> pairs at once (lane l of every element is pair l) into
+        /// <paramref name="r"/>: lane by lane the same operations in the same order, so the same bits.
+        /// </summary>
+        internal static void PearsonLanes(ReadOnlySpan<Vector<double>> x, ReadOnlySpan<Vector<double>> y, Span<double> r)
+        {
+            if (x.Length != y.Length)
+                throw new ArgumentException($"Signals must have the same length ({x.Length} vs {y.Length}).", nameof(y));
+            int n = x.Length, lanes = Vector<double>.Count;
+            if (n < 2) { r.Slice(0, lanes).Clear(); return; }
+            Vector<double> mx = Vector<double>.Zero, my = Vector<double>.Zero;
+            for (int i = 0; i < n; i++) { mx += x[i]; my += y[i]; }
+            var count = new Vector<double>(n);
+            mx /= count; my /= count;
+            Vector<double> sxy = Vector<double>.Zero, sxx = Vector<double>.Zero, syy = Vector<double>.Zero;
+            for (int i = 0; i < n; i++)
+            {
+                Vector<double> dx = x[i] - mx, dy = y[i] - my;
+                sxy += dx * dy; sxx += dx * dx; syy += dy * dy;
+            }
+            for (int l = 0; l < lanes; l++)
+            {
+                double xx = sxx[l], yy = syy[l];
+                if (xx <= ConstantVariance * n || yy <= ConstantVariance * n) { r[l] = 0; continue; }
+                double c = sxy[l] / Math.Sqrt(xx * yy);
+                r[l] = c > 1 ? 1 : c < -1 ? -1 : c;
+            }
         }
     }
 }

@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using System.Numerics;
 
 namespace MotionStyle.Core.Signal
 {
@@ -112,6 +113,21 @@ namespace MotionStyle.Core.Signal
                 return;
             }
             FitInterpolating(signal, approximation);
+        }
+
+        /// <summary>True when <see cref="FitLanes"/> serves these cues (least squares, 4 or more cues).</summary>
+        internal bool FitsLanes => _leastSquares != null && _leastSquares.FitsLanes;
+
+        /// <summary>
+        /// <see cref="Fit"/> of <c>Vector&lt;double&gt;.Count</c> signals at once (lane l of every element is signal l), with the
+        /// same bits per lane; only where <see cref="FitsLanes"/>.
+        /// </summary>
+        internal void FitLanes(ReadOnlySpan<Vector<double>> signals, Span<Vector<double>> approximations)
+        {
+            if (!FitsLanes) throw new InvalidOperationException("Lane fits need the least-squares fit and at least 4 cues.");
+            if (signals.Length != FrameCount || approximations.Length != FrameCount)
+                throw new ArgumentException($"Signals have {signals.Length} and results {approximations.Length} frames, fitter expects {FrameCount}.", nameof(signals));
+            _leastSquares!.FitLanes(signals, approximations);
         }
 
         void FitInterpolating(ReadOnlySpan<double> signal, Span<double> approx)

@@ -1,4 +1,6 @@
+#nullable enable
 using System;
+using System.Numerics;
 
 namespace MotionStyle.Core.Signal
 {
@@ -15,6 +17,7 @@ namespace MotionStyle.Core.Signal
         readonly double[] _values;  // per frame: _width basis values from _start on
         readonly double[] _band;    // Cholesky factor of the normal matrix
         readonly double[] _coef;    // scratch: right-hand side, then coefficients
+        Vector<double>[]? _laneCoef; // the same for FitLanes, made on first use
 
         public NaturalSplineLeastSquares(int frameCount, int[] knots)
         {
@@ -100,6 +103,49 @@ namespace MotionStyle.Core.Signal
                     for (int k = 0; k < _width; k++) sum += _values[o + k] * c[s + k];
                     approx[f] = sum;
                 }
+        }
+
+        /// <summary>True when <see cref="FitLanes"/> serves this spline (4 or more knots).</summary>
+        public bool FitsLanes => _width == 4;
+
+        /// <summary>
+        /// <see cref="Fit"/> of <c>Vector&lt;double&gt;.Count</c> signals at once, lane l of <c>y[f]</c> being signal l's frame f:
+        /// lane by lane the very operations of <see cref="Fit"/> in the same order (so the same bits), with the signals'
+        /// dependency chains (the band solve's, above all) overlapped instead of run one after another.
+        /// </summary>
+        public void FitLanes(ReadOnlySpan<Vector<double>> y, Span<Vector<double>> approx)
+        {
+            if (_width != 4) throw new InvalidOperationException("Lane fits need at least 4 knots.");
+            Span<Vector<double>> c = _laneCoef ??= new Vector<double>[_n];
+            c.Clear();
+            int m = y.Length, f = 0;
+            int[] start = _start;
+            double[] v = _values;
+            while (f < m)
+            {
+                int s = start[f];
+                Vector<double> a0 = Vector<double>.Zero, a1 = a0, a2 = a0, a3 = a0;
+                for (; f < m && start[f] == s; f++)
+                {
+                    Vector<double> yf = y[f];
+                    int o = 4 * f;
+                    a0 += new Vector<double>(v[o]) * yf; a1 += new Vector<double>(v[o + 1]) * yf;
+                    a2 += new Vector<double>(v[o + 2]) * yf; a3 += new Vector<double>(v[o + 3]) * yf;
+                }
+                c[s] += a0; c[s + 1] += a1; c[s + 2] += a2; c[s + 3] += a3;
+            }
+            BandedCholesky.SolveLanes(_band, _n, _p, c);
+            f = 0;
+            while (f < m)
+            {
+                int s = start[f];
+                Vector<double> c0 = c[s], c1 = c[s + 1], c2 = c[s + 2], c3 = c[s + 3];
+                for (; f < m && start[f] == s; f++)
+                {
+                    int o = 4 * f;
+                    approx[f] = new Vector<double>(v[o]) * c0 + new Vector<double>(v[o + 1]) * c1 + new Vector<double>(v[o + 2]) * c2 + new Vector<double>(v[o + 3]) * c3;
+                }
+            }
         }
 
         // Frames between two knots share their 4 basis functions: summing such a run in registers avoids a

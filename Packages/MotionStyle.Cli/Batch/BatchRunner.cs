@@ -18,7 +18,8 @@ namespace MotionStyle.Cli.Batch;
 /// summary of a batch does not depend on where it ran (shards on other machines merge to the same bytes).
 /// </summary>
 public sealed record BatchRow(string Style, string? Neutral, double? Score, double? Temporal, string? TemporalSource, double Milliseconds, string? Output, string? Error,
-    IReadOnlyList<(string Target, string Path, double? SkateBefore, double? SkateAfter)> Applied);
+    IReadOnlyList<(string Target, string Path, double? SkateBefore, double? SkateAfter)> Applied,
+    IReadOnlyList<KeyValuePair<string, double>>? Stages = null);
 
 /// <summary>
 /// Extracts every stylistic clip against a neutral library on all cores, writes one .sfset per clip and,
@@ -101,9 +102,15 @@ public static class BatchRunner
         try
         {
             MotionClip style = BvhReader.ReadFile(file);
+            double readMs = watch.Elapsed.TotalMilliseconds;
             ExtractionResult result = FeatureExtractor.Extract(style, library, options);
             string setFile = name + SfSetJson.FileExtension;
+            double beforeWrite = watch.Elapsed.TotalMilliseconds;
             SfSetJson.WriteFile(result.Set, Path.Combine(outputFolder, setFile), write);
+            var stages = new List<KeyValuePair<string, double>> { new("read bvh", readMs) };
+            stages.AddRange(result.Stages.Milliseconds);
+            stages.Add(new("write sfset", watch.Elapsed.TotalMilliseconds - beforeWrite));
+            double beforeApply = watch.Elapsed.TotalMilliseconds;
             var applied = new List<(string, string, double?, double?)>();
             foreach (MotionClip target in targets)
             {
@@ -112,8 +119,9 @@ public static class BatchRunner
                 BvhWriter.WriteFile(t.Clip, Path.Combine(outputFolder, outFile), 6);
                 applied.Add((target.Name, outFile, t.SkateBefore?.Overall.MeanSlideCmPerFrame, t.SkateAfter?.Overall.MeanSlideCmPerFrame));
             }
+            if (targets.Count > 0) stages.Add(new("apply to targets", watch.Elapsed.TotalMilliseconds - beforeApply));
             double score = result.Set.Similarity.First(s => s.Neutral == result.Set.Neutral).Score;
-            return new BatchRow(name, result.Set.Neutral, score, result.Set.Temporal, result.Set.TemporalSource, watch.Elapsed.TotalMilliseconds, setFile, null, applied);
+            return new BatchRow(name, result.Set.Neutral, score, result.Set.Temporal, result.Set.TemporalSource, watch.Elapsed.TotalMilliseconds, setFile, null, applied, stages);
         }
         // Out of memory on one clip (a limited container) fails that clip, not the batch: the others' results survive.
         catch (Exception e) when (Commands.CliErrors.IsExpected(e) || e is OutOfMemoryException)

@@ -10,7 +10,7 @@ namespace MotionStyle.Cli.Batch;
 
 /// <summary>
 /// The files a batch leaves beside its results: <c>summary.md</c> and <c>summary.json</c> (what was made, no times, so
-/// the same inputs give the same bytes however the batch was split), <c>timings.json</c> (milliseconds per clip), and
+/// the same inputs give the same bytes however the batch was split), <c>timings.json</c> (milliseconds per clip and per stage), and
 /// for one shard of a batch <c>shard-K-of-N.json</c> (its rows with their places in the whole batch) instead of the
 /// summaries, which <c>batch-merge</c> writes once every shard is done.
 /// </summary>
@@ -42,7 +42,12 @@ public static class BatchSummary
         AtomicFile.WriteAllText(Path.Combine(folder, "summary.md"), markdown);
         AtomicFile.WriteAllText(Path.Combine(folder, "summary.json"), JsonSerializer.Serialize(rows.Select(Dto).ToList(), Indented) + "\n");
         AtomicFile.WriteAllText(Path.Combine(folder, "timings.json"),
-            JsonSerializer.Serialize(rows.Select(r => new { style = r.Style, ms = Math.Round(r.Milliseconds, 1) }), Indented) + "\n");
+            JsonSerializer.Serialize(rows.Select(r => new
+            {
+                style = r.Style,
+                ms = Math.Round(r.Milliseconds, 1),
+                stages = r.Stages?.ToDictionary(s => s.Key, s => Math.Round(s.Value, 2)),
+            }), Indented) + "\n");
         return markdown;
     }
 
