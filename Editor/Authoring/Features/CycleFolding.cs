@@ -35,17 +35,22 @@ namespace MotionStyle.Core.Features
             // pool, whose start-up costs a batch clip more than the solve itself (same arithmetic either way).
             for (int d = 0; d < dofs; d++)
                 if (signals[d].Length != n) throw new ArgumentException($"Signal {d} has {signals[d].Length} frames, phase has {n}.", nameof(signals));
-            var bases = new double[n * columns];
             var basis = new double[columns];
             var normal = new double[columns, columns];
+            var rhs = new double[dofs * columns];
             for (int i = 0; i < n; i++)
             {
                 FillBasis(phaseCycles[i], harmonics, basis);
-                Array.Copy(basis, 0, bases, i * columns, columns);
                 for (int a = 0; a < columns; a++)
                 {
                     double ba = basis[a];
                     for (int b = 0; b <= a; b++) normal[a, b] += ba * basis[b];
+                }
+                for (int d = 0; d < dofs; d++)
+                {
+                    double y = signals[d][i];
+                    int o = d * columns;
+                    for (int a = 0; a < columns; a++) rhs[o + a] += basis[a] * y;
                 }
             }
             for (int a = 0; a < columns; a++)
@@ -55,18 +60,11 @@ namespace MotionStyle.Core.Features
             }
             var cholesky = Matrix<double>.Build.DenseOfArray(normal).Cholesky();
             var coefficients = new double[dofs][];
-            var rhs = new double[columns];
+            var column = new double[columns];
             for (int d = 0; d < dofs; d++)
             {
-                double[] y = signals[d];
-                Array.Clear(rhs, 0, columns);
-                for (int i = 0; i < n; i++)
-                {
-                    double yi = y[i];
-                    int o = i * columns;
-                    for (int a = 0; a < columns; a++) rhs[a] += bases[o + a] * yi;
-                }
-                coefficients[d] = cholesky.Solve(Vector<double>.Build.DenseOfArray(rhs)).AsArray() ?? throw new InvalidOperationException("MathNet returned a non-dense solution.");
+                Array.Copy(rhs, d * columns, column, 0, columns);
+                coefficients[d] = cholesky.Solve(Vector<double>.Build.DenseOfArray(column)).AsArray() ?? throw new InvalidOperationException("MathNet returned a non-dense solution.");
             }
             var result = new double[samples][];
             for (int k = 0; k < samples; k++)

@@ -56,6 +56,7 @@ namespace MotionStyle.Core.Features
             ExtractionResult result = Run(styleClip, clips, options, SkeletonDescriptions.Describe(layout), watch, stages);
             // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
             result.Set.Travel = TravelDirections.Classify(style);
+            result.Stages.Mark("travel direction");
             return result;
         }
 
