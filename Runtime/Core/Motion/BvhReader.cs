@@ -328,7 +328,12 @@ namespace MotionStyle.Core.Motion
                         int s = i;
                         while (i < line.Length && !char.IsWhiteSpace(line[i])) i++;
                         if (store && count < channels)
-                            values[offset + count] = ParseNumber(line.Slice(s, i - s), $"frame {frame}, channel {count}", Line);
+                        {
+                            ReadOnlySpan<char> token = line.Slice(s, i - s);
+                            // The message names the frame and channel; formatting it only for a bad value, not for each
+                            // one, halves the time a batch spends reading a clip.
+                            values[offset + count] = TryParsePlainDecimal(token, out double plain) ? plain : ParseNumber(token, $"frame {frame}, channel {count}", Line);
+                        }
                         count++;
                     }
                     if (count != channels || !store)
