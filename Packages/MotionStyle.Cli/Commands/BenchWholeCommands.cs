@@ -33,11 +33,35 @@ public static class BenchWholeCommands
             double b1 = Median(runs, () => Time("batch", "--styles", one, "--neutrals", neutrals, "-o", Path.Combine(work, "out1"), "-j", "1"));
             double b8 = Median(runs, () => Time("batch", "--styles", eight, "--neutrals", neutrals, "-o", Path.Combine(work, "out8"), "-j", "1"));
             o.WriteLine($"  'batch -j 1' per clip, steady state ((8 clips - 1 clip) / 7): {(b8 - b1) / 7 * 1000:F0} ms (1 clip {b1 * 1000:F0} ms, 8 clips {b8 * 1000:F0} ms)");
+            WriteStages(Path.Combine(work, "out8", "timings.json"), o);
         }
         finally
         {
             try { Directory.Delete(work, true); } catch (IOException) { } // a temp folder left behind is harmless
         }
+    }
+
+    /// <summary>
+    /// Where a steady-state clip's time goes: the median over clips 2 to 8 of the last 8-clip batch of each stage's
+    /// milliseconds (its timings.json), so a user sees which stage to look at.
+    /// </summary>
+    static void WriteStages(string timings, TextWriter o)
+    {
+        using var json = System.Text.Json.JsonDocument.Parse(File.ReadAllText(timings));
+        var stages = new List<(string Name, List<double> Ms)>();
+        foreach (var row in json.RootElement.EnumerateArray().Skip(1))
+        {
+            if (!row.TryGetProperty("stages", out var s) || s.ValueKind != System.Text.Json.JsonValueKind.Object) continue;
+            foreach (var stage in s.EnumerateObject())
+            {
+                int i = stages.FindIndex(x => x.Name == stage.Name);
+                if (i < 0) { stages.Add((stage.Name, new List<double>())); i = stages.Count - 1; }
+                stages[i].Ms.Add(stage.Value.GetDouble());
+            }
+        }
+        if (stages.Count == 0) return;
+        double Mid(List<double> v) { v.Sort(); return v[v.Count / 2]; }
+        o.WriteLine("    per stage (median of clips 2-8, ms): " + string.Join(", ", stages.Select(x => FormattableString.Invariant($"{x.Name} {Mid(x.Ms):F1}"))));
     }
 
     /// <summary>Wall seconds of one child process of this tool; a failing child is an error (a benchmark of a failure means nothing).</summary>
