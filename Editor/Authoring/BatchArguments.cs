@@ -50,10 +50,10 @@ namespace MotionStyle.Authoring
             new Option("-recursive", Arity.Flag, "also take clips from subfolders"),
             new Option("-overwrite", Arity.Flag, "replace assets of the same name instead of adding ' 1', ' 2' ..."),
             new Option("-summary", Arity.Value, "write the JSON summary to this file"),
-            new Option("-rig", Arity.Value, "auto | humanoid | generic (default auto)"),
+            new Option("-rig", Arity.Value, Words(OptionChoices.Words<RigType>()) + " (default auto)"),
             new Option("-weights", Arity.Value, "gait | uniform DOF weight preset (default gait)"),
-            new Option("-omegaMode", Arity.Value, "perDof | sequence (default perDof)"),
-            new Option("-alignment", Arity.Value, "auto | phase | cotw (default auto)"),
+            new Option("-omegaMode", Arity.Value, Words(OptionChoices.Words<OmegaMode>()) + " (default perDof)"),
+            new Option("-alignment", Arity.Value, Words(OptionChoices.Words<AlignmentMode>()) + " (default auto)"),
             new Option("-analysisRate", Arity.Value, "analysis rate in Hz, 10..1000 (default 60)"),
             new Option("-cotwSegment", Arity.Value, "CoTW segment length in frames (with -cotwSlack; default searched)"),
             new Option("-cotwSlack", Arity.Value, "CoTW slack in frames (with -cotwSegment; default searched)"),
@@ -169,13 +169,13 @@ namespace MotionStyle.Authoring
         {
             var s = new ExtractorSettings();
             if (values.TryGetValue("-rig", out string? rig))
-                s.Rig = Choice(rig!, "-rig", new[] { "auto", "humanoid", "generic" }) switch { 1 => RigType.Humanoid, 2 => RigType.Generic, _ => RigType.Auto };
+                s.Rig = Choice(() => OptionChoices.Parse<RigType>(rig, "-rig"), "-rig");
             if (values.TryGetValue("-weights", out string? weights))
-                s.Weights = Choice(weights!, "-weights", new[] { "gait", "uniform" }) == 0 ? BodyPartWeights.Gait() : BodyPartWeights.Uniform();
+                s.Weights = Choice(() => OptionChoices.Parse(weights, "-weights", ("gait", true), ("uniform", false)), "-weights") ? BodyPartWeights.Gait() : BodyPartWeights.Uniform();
             if (values.TryGetValue("-omegaMode", out string? omega))
-                s.OmegaMode = Choice(omega!, "-omegaMode", new[] { "perDof", "sequence" }) == 0 ? OmegaMode.PerDof : OmegaMode.Sequence;
+                s.OmegaMode = Choice(() => OptionChoices.Parse<OmegaMode>(omega, "-omegaMode"), "-omegaMode");
             if (values.TryGetValue("-alignment", out string? alignment))
-                s.Alignment = Choice(alignment!, "-alignment", new[] { "auto", "phase", "cotw" }) switch { 1 => AlignmentMode.Phase, 2 => AlignmentMode.Cotw, _ => AlignmentMode.Auto };
+                s.Alignment = Choice(() => OptionChoices.Parse<AlignmentMode>(alignment, "-alignment"), "-alignment");
             if (values.TryGetValue("-analysisRate", out string? rate))
                 s.AnalysisRateHz = Number(rate!, "-analysisRate", "a rate in Hz");
             bool hasSegment = values.TryGetValue("-cotwSegment", out string? segment);
@@ -210,11 +210,11 @@ namespace MotionStyle.Authoring
             catch (ArgumentException e) { throw new BatchArgumentException($"{name}: {FirstLine(e.Message)}", name); }
         }
 
-        static int Choice(string value, string name, string[] choices)
+        // The choice's word parsed by the one option parser (the CLI's too), its error carrying the argument.
+        static T Choice<T>(Func<T> parse, string name)
         {
-            for (int k = 0; k < choices.Length; k++)
-                if (string.Equals(value, choices[k], StringComparison.OrdinalIgnoreCase)) return k;
-            throw new BatchArgumentException($"{name} must be one of {string.Join(", ", choices)}; got '{value}'.", name);
+            try { return parse(); }
+            catch (ArgumentException e) { throw new BatchArgumentException(e.Message, name); }
         }
 
         static double Number(string value, string name, string what)
@@ -266,6 +266,8 @@ namespace MotionStyle.Authoring
             }
             return row[b.Length];
         }
+
+        static string Words(string[] words) => string.Join(" | ", words);
 
         static bool IsOption(string? s) => s != null && s.Length > 1 && s[0] == '-' && !char.IsDigit(s[1]) && s[1] != '.';
 

@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
 using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Authoring
 {
@@ -22,8 +23,8 @@ namespace MotionStyle.Authoring
         public double? Score { get; set; }
         /// <summary>The temporal ratio.</summary>
         public double? Temporal { get; set; }
-        /// <summary>"cycle" or "length": which ratio <see cref="Temporal"/> is.</summary>
-        public string? TemporalSource { get; set; }
+        /// <summary>Which ratio <see cref="Temporal"/> is.</summary>
+        public TemporalRatio? TemporalSource { get; set; }
         /// <summary>Wall time spent on the clip, milliseconds (sampling, extraction and writing).</summary>
         public double ElapsedMs { get; set; }
         /// <summary>Why the clip failed; null when it succeeded.</summary>
@@ -154,7 +155,7 @@ namespace MotionStyle.Authoring
                     .Set("neutral", StringOrNull(e.Neutral))
                     .Set("score", NumberOrNull(e.Score))
                     .Set("temporal", NumberOrNull(e.Temporal))
-                    .Set("temporalSource", StringOrNull(e.TemporalSource))
+                    .Set("temporalSource", e.TemporalSource.HasValue ? JsonValue.From(OptionChoices.Word(e.TemporalSource.Value)) : JsonValue.Null)
                     .Set("ms", Round(e.ElapsedMs))
                     .Set("error", StringOrNull(e.Error))
                     .Set("notes", notes));
@@ -171,7 +172,7 @@ namespace MotionStyle.Authoring
             e.Clip,
             e.Neutral ?? "-",
             e.Score.HasValue ? e.Score.Value.ToString("0.000", CultureInfo.InvariantCulture) : "-",
-            e.Temporal.HasValue ? e.Temporal.Value.ToString("0.000", CultureInfo.InvariantCulture) + (e.TemporalSource == "cycle" ? " (cycle)" : "") : "-",
+            e.Temporal.HasValue ? e.Temporal.Value.ToString("0.000", CultureInfo.InvariantCulture) + (e.TemporalSource == TemporalRatio.Cycle ? " (cycle)" : "") : "-",
             e.ElapsedMs.ToString("0", CultureInfo.InvariantCulture),
             e.Succeeded ? (e.Output != null ? "ok: " + e.Output : "ok") : "FAILED: " + OneLine(e.Error!),
         };

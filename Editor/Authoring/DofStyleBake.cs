@@ -36,7 +36,7 @@ namespace MotionStyle.Authoring
     /// <summary>A styled DOF matrix and the retiming that produced it.</summary>
     public sealed class DofBakeResult
     {
-        internal DofBakeResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double cadenceScale, string alignment, string[] unstyled)
+        internal DofBakeResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double cadenceScale, AlignmentMode alignment, string[] unstyled)
         {
             Output = output; TargetFrames = targetFrames; PathFrames = pathFrames; TimeScale = timeScale; CadenceScale = cadenceScale; Alignment = alignment; UnstyledDofs = unstyled;
         }
@@ -51,8 +51,8 @@ namespace MotionStyle.Authoring
         public double TimeScale { get; }
         /// <summary>Gait-cycle period of the output over the target's: temporal^w.</summary>
         public double CadenceScale { get; }
-        /// <summary>"phase" or "cotw".</summary>
-        public string Alignment { get; }
+        /// <summary>How the features were mapped: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
+        public AlignmentMode Alignment { get; }
         /// <summary>Target DOFs the set has no features for (carried over unchanged, retimed).</summary>
         public string[] UnstyledDofs { get; }
         /// <summary>What the direction rule left out (<see cref="DirectionRule.Note"/>); empty when all of the set applied.</summary>
@@ -103,7 +103,7 @@ namespace MotionStyle.Authoring
                 pathFrames[i] = frame.PathFrame;
             }
             var styled = new DofMatrix((string[])style.Target.Names.Clone(), (double[])style.Target.Weights.Clone(), rate, output);
-            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.CadenceScale, model.UsesPhase ? "phase" : "cotw", style.UnstyledDofs)
+            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.CadenceScale, model.UsesPhase ? AlignmentMode.Phase : AlignmentMode.Cotw, style.UnstyledDofs)
             {
                 Warnings = style.DirectionNotes,
             };

@@ -49,7 +49,7 @@ namespace MotionStyle.Authoring
             NeutralScore? chosen = ScoreOf(set, set.Neutral);
             lines.Add("Neutral: " + (set.Neutral.Length > 0 ? set.Neutral : "(none)")
                       + (chosen != null ? string.Format(c, " (G = {0:0.000}, best of {1})", chosen.Score, set.Similarity.Length) : ""));
-            lines.Add(string.Format(c, "Temporal: {0:0.000} ({1}; length ratio {2:0.000}{3})", set.Temporal, set.TemporalSource, set.TemporalLength,
+            lines.Add(string.Format(c, "Temporal: {0:0.000} ({1}; length ratio {2:0.000}{3})", set.Temporal, OptionChoices.Word(set.TemporalSource), set.TemporalLength,
                 set.TemporalCycle.HasValue ? string.Format(c, ", cycle ratio {0:0.000}", set.TemporalCycle.Value) : ""));
             double seconds = set.FrameRate > 0 && set.FrameCount > 1 ? (set.FrameCount - 1) / set.FrameRate : 0;
             lines.Add(string.Format(c, "{0} DOFs, {1} frames at {2:0.##} Hz ({3:0.00} s)", set.DofCount, set.FrameCount, set.FrameRate, seconds));
@@ -57,13 +57,13 @@ namespace MotionStyle.Authoring
             {
                 double min = double.MaxValue, max = double.MinValue;
                 foreach (DofFeature d in set.Dofs) { min = Math.Min(min, d.Omega); max = Math.Max(max, d.Omega); }
-                lines.Add(min == max ? string.Format(c, "Omega: {0:0.##} Hz ({1})", min, set.Settings.OmegaMode)
-                                     : string.Format(c, "Omega: {0:0.##} .. {1:0.##} Hz ({2})", min, max, set.Settings.OmegaMode));
+                lines.Add(min == max ? string.Format(c, "Omega: {0:0.##} Hz ({1})", min, OptionChoices.Word(set.Settings.OmegaMode))
+                                     : string.Format(c, "Omega: {0:0.##} .. {1:0.##} Hz ({2})", min, max, OptionChoices.Word(set.Settings.OmegaMode)));
             }
             lines.Add(set.Cycle != null
                 ? string.Format(c, "Cycle form: {0} phase samples over {1:0.#} cycles (style period {2:0.000} s)", set.Cycle.Samples, set.Cycle.Cycles, set.Cycle.StylePeriodSeconds)
                 : "No cycle form: applied by CoTW alignment to the set's neutral");
-            lines.Add("Alignment: " + set.Settings.Alignment);
+            lines.Add("Alignment: " + OptionChoices.Word(set.Settings.Alignment));
             return lines;
         }
 

@@ -24,8 +24,8 @@ namespace MotionStyle.Editor
     /// <summary>What a bake did.</summary>
     public sealed class BakeReport
     {
-        /// <summary>"phase" or "cotw".</summary>
-        public string Alignment { get; internal set; } = "";
+        /// <summary>How the features were mapped: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
+        public AlignmentMode Alignment { get; internal set; } = AlignmentMode.Phase;
         /// <summary>Output duration over the neutral's.</summary>
         public double TimeScale { get; internal set; } = 1;
         /// <summary>What was carried over unstyled, and how feet are handled.</summary>

@@ -100,7 +100,7 @@ namespace MotionStyle.Editor
             Progress("Baking " + m_BakeTarget.name, 0.5f);
             AnimationClip clip = StyleBaker.BakeToAsset(set, styleName, m_BakeTarget, settings, m_BakeFolder, report);
             EditorGUIUtility.PingObject(clip);
-            SetStatus($"Baked '{AssetDatabase.GetAssetPath(clip)}' ({report.Alignment}, x{report.TimeScale:0.00} duration). " + string.Join(" ", report.Notes), MessageType.Info);
+            SetStatus($"Baked '{AssetDatabase.GetAssetPath(clip)}' ({OptionChoices.Word(report.Alignment)}, x{report.TimeScale:0.00} duration). " + string.Join(" ", report.Notes), MessageType.Info);
         }
 
         // ------------------------------------------------------------------ helpers

@@ -228,8 +228,8 @@ namespace MotionStyle.Editor
             }
             SecondaryFeatureSet set = m_Analysis.Set;
             EditorGUILayout.LabelField(Content.ChosenNeutral, new GUIContent(set.Neutral));
-            EditorGUILayout.LabelField(Content.Temporal, new GUIContent(string.Format("{0:0.000} ({1})", set.Temporal, set.TemporalSource)));
-            EditorGUILayout.LabelField(Content.Elapsed, new GUIContent(string.Format("{0:0} ms ({1} alignment)", m_Analysis.ElapsedMs, set.Settings.Alignment)));
+            EditorGUILayout.LabelField(Content.Temporal, new GUIContent(string.Format("{0:0.000} ({1})", set.Temporal, OptionChoices.Word(set.TemporalSource))));
+            EditorGUILayout.LabelField(Content.Elapsed, new GUIContent(string.Format("{0:0} ms ({1} alignment)", m_Analysis.ElapsedMs, OptionChoices.Word(set.Settings.Alignment))));
             EditorGUILayout.LabelField(Content.Candidates, EditorStyles.miniLabel);
             EditorGUI.indentLevel++;
             foreach (NeutralScore s in SfSetReport.RankedCandidates(set))

@@ -151,7 +151,7 @@ public class CompactSfSetTests
         var options = new TranslationOptions { Alignment = AlignmentMode.Cotw };
         MotionClip target = Clip("normal_003");
         TranslationResult a = StyleTranslator.Apply(full, target, options), b = StyleTranslator.Apply(compact, target, options);
-        Assert.AreEqual("cotw", b.Alignment);
+        Assert.AreEqual(AlignmentMode.Cotw, b.Alignment);
         Assert.AreEqual(a.Clip.FrameCount, b.Clip.FrameCount);
         double worst = 0;
         for (int f = 0; f < a.Clip.FrameCount; f++)

@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
 using MotionStyle.Core.Serialization;
+using MotionStyle.Authoring;
 
 namespace MotionStyle.Evaluation
 {
@@ -53,7 +54,7 @@ namespace MotionStyle.Evaluation
                     .Set("style", p.Style).Set("content", p.Content)
                     .Set("source", p.Source).Set("target", p.Target).Set("targetNeutral", p.TargetNeutral)
                     .Set("library", JsonValue.Array(Strings(p.Library)))
-                    .Set("chosenNeutral", p.ChosenNeutral).Set("alignment", p.Alignment)
+                    .Set("chosenNeutral", p.ChosenNeutral).Set("alignment", OptionChoices.Word(p.Alignment))
                     .Set("realDurationS", Num(p.RealDurationSeconds)).Set("timeScale", Num(p.TimeScale))
                     .Set("temporalLength", Num(p.TemporalLength)).Set("temporalCycle", p.TemporalCycle.HasValue ? Num(p.TemporalCycle.Value) : JsonValue.Null)
                     .Set("method", Score(p.Method)).Set("neutral", Score(p.Neutral)).Set("additive", Score(p.Additive))

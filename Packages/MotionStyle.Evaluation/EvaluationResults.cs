@@ -45,8 +45,8 @@ namespace MotionStyle.Evaluation
         public string[] Library { get; set; } = Array.Empty<string>();
         /// <summary>The neutral the extraction chose by G (also the additive layer's neutral).</summary>
         public string ChosenNeutral { get; set; } = "";
-        /// <summary>"phase" or "cotw": how the translation mapped the features.</summary>
-        public string Alignment { get; set; } = "";
+        /// <summary>How the translation mapped the features: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
+        public AlignmentMode Alignment { get; set; } = AlignmentMode.Phase;
         /// <summary>The real take's duration, s.</summary>
         public double RealDurationSeconds { get; set; }
         /// <summary>The temporal ratio the translation applied.</summary>

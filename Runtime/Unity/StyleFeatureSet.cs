@@ -128,7 +128,7 @@ namespace MotionStyle
             m_TemporalLength = set.TemporalLength;
             m_HasTemporalCycle = set.TemporalCycle.HasValue;
             m_TemporalCycle = set.TemporalCycle ?? 0;
-            m_TemporalSource = set.TemporalSource ?? "length";
+            m_TemporalSource = SetModeWords.Temporal.Word(set.TemporalSource);
             m_Travel = TravelDirections.Name(set.Travel);
             m_HasSpeedRatio = set.SpeedRatio.HasValue;
             m_SpeedRatio = set.SpeedRatio ?? 0;
@@ -171,7 +171,7 @@ namespace MotionStyle
                 Temporal = m_Temporal,
                 TemporalLength = m_TemporalLength,
                 TemporalCycle = m_HasTemporalCycle ? m_TemporalCycle : (double?)null,
-                TemporalSource = m_TemporalSource,
+                TemporalSource = SetModeWords.Temporal.ParseOr(m_TemporalSource, TemporalRatio.Length),
                 Travel = TravelDirections.TryParse(m_Travel, out TravelDirection travel) ? travel : TravelDirection.Forward,
                 SpeedRatio = m_HasSpeedRatio ? m_SpeedRatio : (double?)null,
                 Dofs = dofFeatures,

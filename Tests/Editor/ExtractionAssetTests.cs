@@ -4,6 +4,7 @@ using MotionStyle.Editor;
 using NUnit.Framework;
 using UnityEditor;
 using UnityEngine;
+using AlignmentMode = MotionStyle.Core.Features.AlignmentMode;
 
 namespace MotionStyle.Tests
 {
@@ -55,7 +56,7 @@ namespace MotionStyle.Tests
             try
             {
                 Assert.AreEqual(2 * 1.5, baked.length, 0.05, "2 s neutral times temporal 1.5");
-                Assert.AreEqual("cotw", report.Alignment);
+                Assert.AreEqual(AlignmentMode.Cotw, report.Alignment);
             }
             finally
             {

@@ -41,7 +41,7 @@ namespace MotionStyle.Tests
                 Temporal = 1.0 / 3.0,
                 TemporalLength = 1.2345678901234567,
                 TemporalCycle = 0.987654321,
-                TemporalSource = "cycle",
+                TemporalSource = TemporalRatio.Cycle,
                 SpeedRatio = 0.6623668374120777,
                 Dofs = new[]
                 {
@@ -78,7 +78,7 @@ namespace MotionStyle.Tests
                     Cycles = 3.5,
                 },
                 Omega = new OmegaCurves { OmegaHz = new[] { 0.5, 0.75 }, J = Matrix(dofs, 2, 0.3), JSeq = new[] { 0.4, 0.6 } },
-                Settings = new ExtractionSettings { OmegaMode = "sequence", CueFit = "interpolating", CotwSegmentFrames = 30, CotwSlackFrames = 3, PostureSmoothing = 0.02, Alignment = "phase" },
+                Settings = new ExtractionSettings { OmegaMode = OmegaMode.Sequence, CueFit = CueFit.Interpolating, CotwSegmentFrames = 30, CotwSlackFrames = 3, PostureSmoothing = 0.02, Alignment = AlignmentMode.Phase },
             };
         }
 

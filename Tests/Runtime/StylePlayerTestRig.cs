@@ -98,7 +98,7 @@ namespace MotionStyle.Tests
                 FrameRate = FrameRate,
                 FrameCount = frames,
                 Temporal = temporal,
-                TemporalSource = "cycle",
+                TemporalSource = TemporalRatio.Cycle,
                 Dofs = new[] { new DofFeature { Name = dof, Weight = 1, Omega = 4 } },
                 Movement = flat,
                 Posture = (double[][])flat.Clone(),

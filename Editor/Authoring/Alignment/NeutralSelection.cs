@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Alignment
 {

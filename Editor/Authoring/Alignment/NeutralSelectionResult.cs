@@ -1,3 +1,4 @@
+using MotionStyle.Core.Features;
 using System.Collections.Generic;
 
 namespace MotionStyle.Core.Alignment

@@ -6,39 +6,6 @@ using MotionStyle.Core.Alignment;
 
 namespace MotionStyle.Core.Features
 {
-    /// <summary>How omega is chosen: per DOF (argmax J) or one for the sequence (argmax J_seq).</summary>
-    public enum OmegaMode
-    {
-        /// <summary>argmax_omega J = rho(Y_approx, N~) for each DOF (the paper's choice for translation).</summary>
-        PerDof,
-        /// <summary>argmax_omega J_seq = sum u_i rho_i / sum u_i, one omega for every DOF.</summary>
-        Sequence,
-    }
-
-    /// <summary>How the neutral is aligned to the style for feature extraction and translation.</summary>
-    public enum AlignmentMode
-    {
-        /// <summary>Gait phase when both clips are gaits, CoTW otherwise.</summary>
-        Auto,
-        /// <summary>By gait phase from the feet's swing peaks (cyclic actions).</summary>
-        Phase,
-        /// <summary>By correlation optimised warping (the paper; any action).</summary>
-        Cotw,
-    }
-
-    /// <summary>Which ratio becomes the set's temporal feature <see cref="SecondaryFeatureSet.Temporal"/>.</summary>
-    public enum TemporalRatio
-    {
-        /// <summary>
-        /// Default. The ratio of mean gait-cycle periods where both clips are gaits, else Eq. 14. The whole-take ratio says
-        /// little about cadence when the takes hold different numbers of cycles (dataset 1's neutrals hold one, its styled
-        /// takes 4-7).
-        /// </summary>
-        Cycle,
-        /// <summary>The paper's Eq. 14, m_Y / m_N (take durations in seconds), for every action.</summary>
-        Length,
-    }
-
     /// <summary>Settings of an extraction. Defaults follow the architecture's conventions.</summary>
     public sealed class ExtractionOptions
     {

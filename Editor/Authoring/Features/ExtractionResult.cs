@@ -5,7 +5,7 @@ namespace MotionStyle.Core.Features
     /// <summary>An SF set plus the intermediate signals users plot (paper Figs. 2-4).</summary>
     public sealed class ExtractionResult
     {
-        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, string alignment)
+        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, AlignmentMode alignment)
         {
             Set = set; Style = style; Approximation = approx; WarpedNeutral = warpedNeutral; PostureSegments = postureSegments; ElapsedMs = elapsedMs; Alignment = alignment;
         }
@@ -22,7 +22,7 @@ namespace MotionStyle.Core.Features
         public double[][] PostureSegments { get; }
         /// <summary>Wall time of the extraction, milliseconds.</summary>
         public double ElapsedMs { get; }
-        /// <summary>"phase" or "cotw": how N~ was aligned.</summary>
-        public string Alignment { get; }
+        /// <summary>How N~ was aligned: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
+        public AlignmentMode Alignment { get; }
     }
 }

@@ -173,7 +173,7 @@ namespace MotionStyle.Core.Features
                 TemporalLength = temporal.LengthRatio,
                 TemporalCycle = temporal.CycleRatio,
                 Temporal = temporal.Value,
-                TemporalSource = temporal.UsesCycleRatio ? "cycle" : "length",
+                TemporalSource = temporal.UsesCycleRatio ? TemporalRatio.Cycle : TemporalRatio.Length,
                 SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond),
                 Dofs = dofFeatures,
                 Movement = Transpose(movement),
@@ -190,13 +190,13 @@ namespace MotionStyle.Core.Features
                 Omega = omega.Curves,
                 Settings = new ExtractionSettings
                 {
-                    OmegaMode = options.OmegaMode == OmegaMode.PerDof ? "perDof" : "sequence",
-                    CueFit = options.CueFit == CueFit.LeastSquares ? "leastSquares" : "interpolating",
+                    OmegaMode = options.OmegaMode,
+                    CueFit = options.CueFit,
                     CotwSegmentFrames = bestWarp.SegmentLengthFrames,
                     CotwSlackFrames = bestWarp.SlackFrames,
-                    NeutralSearch = selection.Screened ? "screened" : "exhaustive",
+                    NeutralSearch = selection.Screened ? NeutralSearch.Screened : NeutralSearch.Exhaustive,
                     PostureSmoothing = options.PostureSmoothing,
-                    Alignment = usePhase ? "phase" : "cotw",
+                    Alignment = usePhase ? AlignmentMode.Phase : AlignmentMode.Cotw,
                 },
             };
             if (stylePhase != null)

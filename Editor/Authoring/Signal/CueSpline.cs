@@ -1,4 +1,5 @@
 using System;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Signal
 {

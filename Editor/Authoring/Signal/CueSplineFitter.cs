@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Signal
 {

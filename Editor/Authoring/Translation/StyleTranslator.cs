@@ -225,7 +225,7 @@ namespace MotionStyle.Core.Translation
                 }
             }
             bool phase = p.Style.Model.UsesPhase;
-            return new TranslationResult(styled, phase ? "phase" : "cotw", 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
+            return new TranslationResult(styled, phase ? AlignmentMode.Phase : AlignmentMode.Cotw, 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
             {
                 Travel = p.Travel,
                 Warnings = p.Style.DirectionNotes,

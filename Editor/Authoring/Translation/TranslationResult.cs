@@ -1,4 +1,5 @@
 #nullable enable
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 
@@ -7,15 +8,15 @@ namespace MotionStyle.Core.Translation
     /// <summary>A translated clip and what happened on the way.</summary>
     public sealed class TranslationResult
     {
-        internal TranslationResult(MotionClip clip, string alignment, double timeScale, double cadenceScale, FootContacts? contacts, SkateReport? before, SkateReport? after)
+        internal TranslationResult(MotionClip clip, AlignmentMode alignment, double timeScale, double cadenceScale, FootContacts? contacts, SkateReport? before, SkateReport? after)
         {
             Clip = clip; Alignment = alignment; TimeScale = timeScale; CadenceScale = cadenceScale; Contacts = contacts; SkateBefore = before; SkateAfter = after;
         }
 
         /// <summary>The styled clip.</summary>
         public MotionClip Clip { get; }
-        /// <summary>"phase" or "cotw".</summary>
-        public string Alignment { get; }
+        /// <summary>How the features were mapped: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
+        public AlignmentMode Alignment { get; }
         /// <summary>Duration of the result over the target's: for gaits (1 / speed ratio)^w, otherwise temporal^w.</summary>
         public double TimeScale { get; }
         /// <summary>Gait-cycle period of the result over the target's: temporal^w.</summary>

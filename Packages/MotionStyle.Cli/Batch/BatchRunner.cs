@@ -17,7 +17,7 @@ namespace MotionStyle.Cli.Batch;
 /// One row of a batch summary. <see cref="Output"/> and the applied paths are file names in the output folder, so the
 /// summary of a batch does not depend on where it ran (shards on other machines merge to the same bytes).
 /// </summary>
-public sealed record BatchRow(string Style, string? Neutral, double? Score, double? Temporal, string? TemporalSource, double Milliseconds, string? Output, string? Error,
+public sealed record BatchRow(string Style, string? Neutral, double? Score, double? Temporal, TemporalRatio? TemporalSource, double Milliseconds, string? Output, string? Error,
     IReadOnlyList<(string Target, string Path, double? SkateBefore, double? SkateAfter)> Applied);
 
 /// <summary>

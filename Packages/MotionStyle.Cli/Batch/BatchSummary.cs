@@ -5,6 +5,8 @@ using System.IO;
 using System.Linq;
 using System.Text.Json;
 using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Features;
+using MotionStyle.Authoring;
 
 namespace MotionStyle.Cli.Batch;
 
@@ -30,7 +32,7 @@ public static class BatchSummary
         {
             string result = r.Error != null ? "FAILED: " + r.Error.Replace("|", "\\|")
                 : string.Join("; ", new[] { r.Output! }.Concat(r.Applied.Select(a => $"{a.Path} (skate {F(a.SkateBefore)} -> {F(a.SkateAfter)} cm/frame)")));
-            lines.Add($"| {r.Style} | {r.Neutral ?? "-"} | {F(r.Score)} | {(r.Temporal.HasValue ? $"{r.Temporal.Value.ToString("F3", CultureInfo.InvariantCulture)} ({r.TemporalSource})" : "-")} | {result} |");
+            lines.Add($"| {r.Style} | {r.Neutral ?? "-"} | {F(r.Score)} | {(r.Temporal.HasValue ? $"{r.Temporal.Value.ToString("F3", CultureInfo.InvariantCulture)} ({OptionChoices.Word(r.TemporalSource!.Value)})" : "-")} | {result} |");
         }
         return string.Join("\n", lines) + "\n";
     }
@@ -77,13 +79,13 @@ public static class BatchSummary
     /// <summary>A row as summary.json holds it.</summary>
     public static RowDto Dto(BatchRow r) => new()
     {
-        Style = r.Style, Neutral = r.Neutral, Score = r.Score, Temporal = r.Temporal, TemporalSource = r.TemporalSource, Output = r.Output, Error = r.Error,
+        Style = r.Style, Neutral = r.Neutral, Score = r.Score, Temporal = r.Temporal, TemporalSource = r.TemporalSource.HasValue ? OptionChoices.Word(r.TemporalSource.Value) : null, Output = r.Output, Error = r.Error,
         Applied = r.Applied.Select(a => new AppliedDto { Target = a.Target, Path = a.Path, SkateBefore = a.SkateBefore, SkateAfter = a.SkateAfter }).ToList(),
     };
 
     /// <summary>A row back from its JSON form (for merging shards).</summary>
     public static BatchRow FromDto(RowDto d, double ms) =>
-        new(d.Style, d.Neutral, d.Score, d.Temporal, d.TemporalSource, ms, d.Output, d.Error, d.Applied.Select(a => (a.Target, a.Path, a.SkateBefore, a.SkateAfter)).ToList());
+        new(d.Style, d.Neutral, d.Score, d.Temporal, d.TemporalSource != null ? OptionChoices.Parse<TemporalRatio>(d.TemporalSource, "temporalSource") : null, ms, d.Output, d.Error, d.Applied.Select(a => (a.Target, a.Path, a.SkateBefore, a.SkateAfter)).ToList());
 
     static string F(double? v) => v.HasValue ? v.Value.ToString("F3", CultureInfo.InvariantCulture) : "-";
 

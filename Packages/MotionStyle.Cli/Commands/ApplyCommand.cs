@@ -3,6 +3,7 @@ using System;
 using System.CommandLine;
 using System.Text.Json;
 using System.Text.Json.Nodes;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
@@ -45,7 +46,7 @@ public static class ApplyCommand
                 Weight = r.GetValue(weight),
                 FootCorrection = !r.GetValue(noIk),
                 OutputFrameRate = r.GetValue(fps),
-                Alignment = OptionChoices.Parse(r.GetValue(alignment)!, "--alignment", OptionChoices.Alignment),
+                Alignment = OptionChoices.Parse<AlignmentMode>(r.GetValue(alignment), "--alignment"),
             };
             if (!r.GetValue(runtime) && r.GetValue(jitter) != 0) throw new ArgumentException("--dt-jitter needs --runtime.");
             TranslationResult result = CliErrors.Naming($"{string.Join(", ", r.GetValue(features)!)} on {r.GetValue(neutral)}", () => r.GetValue(runtime)
@@ -56,7 +57,7 @@ public static class ApplyCommand
             // Said on stderr too, so a plain run does not pass over what was left out.
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
             Console.WriteLine(r.GetValue(json) ? summary.ToJsonString(new JsonSerializerOptions { WriteIndented = true })
-                : $"{set.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {result.Alignment}); skate {Skate(result.SkateBefore)} -> {Skate(result.SkateAfter ?? result.SkateBefore)} -> {r.GetValue(output)}");
+                : $"{set.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {OptionChoices.Word(result.Alignment)}); skate {Skate(result.SkateBefore)} -> {Skate(result.SkateAfter ?? result.SkateBefore)} -> {r.GetValue(output)}");
             return 0;
         }));
         return command;
@@ -70,7 +71,7 @@ public static class ApplyCommand
         ["fps"] = result.Clip.FrameRate,
         ["timeScale"] = result.TimeScale,
         ["cadenceScale"] = result.CadenceScale,
-        ["alignment"] = result.Alignment,
+        ["alignment"] = OptionChoices.Word(result.Alignment),
         ["skateBeforeCmPerFrame"] = result.SkateBefore?.Overall.MeanSlideCmPerFrame,
         ["skateAfterCmPerFrame"] = result.SkateAfter?.Overall.MeanSlideCmPerFrame,
         ["contactShare"] = result.SkateBefore?.Overall.ContactShare,

@@ -1,3 +1,4 @@
+using MotionStyle.Authoring;
 using MotionStyle.Core.Signal;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Translation;
@@ -54,13 +55,13 @@ public static class EvaluateCommand
                 MaxDegreeOfParallelism = r.GetValue(parallel),
                 TemporalSurvey = !r.GetValue(noTemporal),
             };
-            AlignmentMode mode = OptionChoices.Parse(r.GetValue(alignment)!, "--alignment", OptionChoices.Alignment);
+            AlignmentMode mode = OptionChoices.Parse<AlignmentMode>(r.GetValue(alignment), "--alignment");
             options.Extraction.Alignment = mode;
             options.Translation.Alignment = mode;
-            options.Extraction.RotationMode = OptionChoices.Parse(r.GetValue(dofMode)!, "--dof-mode", OptionChoices.DofMode);
-            options.Extraction.CueFit = OptionChoices.Parse(r.GetValue(cueFit)!, "--cue-fit", OptionChoices.CueFit);
-            options.Translation.GaitDuration = OptionChoices.Parse(r.GetValue(gaitDuration)!, "--gait-duration", OptionChoices.GaitDuration);
-            options.Extraction.Temporal = OptionChoices.Parse(r.GetValue(temporal)!, "--temporal", OptionChoices.Temporal);
+            options.Extraction.RotationMode = OptionChoices.Parse<RotationMode>(r.GetValue(dofMode), "--dof-mode");
+            options.Extraction.CueFit = OptionChoices.Parse<CueFit>(r.GetValue(cueFit), "--cue-fit");
+            options.Translation.GaitDuration = OptionChoices.Parse<GaitDuration>(r.GetValue(gaitDuration), "--gait-duration");
+            options.Extraction.Temporal = OptionChoices.Parse<TemporalRatio>(r.GetValue(temporal), "--temporal");
             if (r.GetValue(variant) is string named)
             {
                 foreach (Option single in new Option[] { alignment, dofMode, cueFit, gaitDuration, temporal })

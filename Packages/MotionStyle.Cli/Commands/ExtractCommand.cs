@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using System.Text.Json;
 using System.Text.Json.Nodes;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Alignment;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
@@ -45,17 +46,17 @@ public static class ExtractCommand
             var o = new ExtractionOptions
             {
                 AnalysisFrameRate = r.GetValue(Fps),
-                RotationMode = OptionChoices.Parse(r.GetValue(DofMode)!, "--dof-mode", OptionChoices.DofMode),
-                OmegaMode = OptionChoices.Parse(r.GetValue(OmegaMode)!, "--omega-mode", OptionChoices.OmegaMode),
-                CueFit = OptionChoices.Parse(r.GetValue(CueFit)!, "--cue-fit", OptionChoices.CueFit),
-                Alignment = OptionChoices.Parse(r.GetValue(Alignment)!, "--alignment", OptionChoices.Alignment),
+                RotationMode = OptionChoices.Parse<RotationMode>(r.GetValue(DofMode), "--dof-mode"),
+                OmegaMode = OptionChoices.Parse<OmegaMode>(r.GetValue(OmegaMode), "--omega-mode"),
+                CueFit = OptionChoices.Parse<CueFit>(r.GetValue(CueFit), "--cue-fit"),
+                Alignment = OptionChoices.Parse<AlignmentMode>(r.GetValue(Alignment), "--alignment"),
                 Cotw = new CotwOptions
                 {
                     SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack),
-                    SlackMode = OptionChoices.Parse(r.GetValue(SlackMode)!, "--cotw-slack-mode", OptionChoices.SlackMode),
+                    SlackMode = OptionChoices.Parse<CotwSlackMode>(r.GetValue(SlackMode), "--cotw-slack-mode"),
                 },
-                NeutralSearch = OptionChoices.Parse(r.GetValue(NeutralSearch)!, "--neutral-search", OptionChoices.NeutralSearch),
-                Temporal = OptionChoices.Parse(r.GetValue(Temporal)!, "--temporal", OptionChoices.Temporal),
+                NeutralSearch = OptionChoices.Parse<NeutralSearch>(r.GetValue(NeutralSearch), "--neutral-search"),
+                Temporal = OptionChoices.Parse<TemporalRatio>(r.GetValue(Temporal), "--temporal"),
             };
             switch (OptionChoices.Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
             {
@@ -123,8 +124,8 @@ public static class ExtractCommand
             ["temporal"] = set.Temporal,
             ["temporalLength"] = set.TemporalLength,
             ["temporalCycle"] = set.TemporalCycle,
-            ["temporalUsed"] = set.TemporalSource,
-            ["alignment"] = set.Settings.Alignment,
+            ["temporalUsed"] = OptionChoices.Word(set.TemporalSource),
+            ["alignment"] = OptionChoices.Word(set.Settings.Alignment),
             ["dofs"] = set.DofCount,
             ["omegas"] = new JsonObject(set.Dofs.Select(d => new KeyValuePair<string, JsonNode?>(d.Name, Math.Round(d.Omega, 4)))),
             ["cotw"] = new JsonObject { ["segmentFrames"] = set.Settings.CotwSegmentFrames, ["slackFrames"] = set.Settings.CotwSlackFrames },
@@ -137,7 +138,7 @@ public static class ExtractCommand
         SecondaryFeatureSet set = result.Set;
         string scores = string.Join(", ", set.Similarity.Select(x => $"{x.Neutral} {x.Score:F3}"));
         string cycle = set.TemporalCycle.HasValue ? $"{set.TemporalCycle:F3}" : "n/a";
-        return $"{set.StyleClip}: neutral {set.Neutral} (G: {scores}); temporal {set.Temporal:F3} ({set.TemporalSource}; length {set.TemporalLength:F3}, cycle {cycle}); " +
+        return $"{set.StyleClip}: neutral {set.Neutral} (G: {scores}); temporal {set.Temporal:F3} ({OptionChoices.Word(set.TemporalSource)}; length {set.TemporalLength:F3}, cycle {cycle}); " +
                $"{set.DofCount} DOFs, mean omega {set.Dofs.Average(d => d.Omega):F2} Hz; {result.ElapsedMs:F0} ms -> {path}";
     }
 }

@@ -11,6 +11,7 @@ using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
 using MotionStyle.Core.Translation;
+using MotionStyle.Authoring;
 
 namespace MotionStyle.Cli.Commands;
 
@@ -167,7 +168,7 @@ public static class ReportCommand
         foreach (NeutralScore s in extraction.Set.Similarity) md.Append(string.Format(ci, "| G after CoTW, {0} | {1:F3} |\n", s.Neutral, s.Score));
         md.Append(string.Format(ci, "| temporal ratio, length (Eq. 14) | {0:F3} |\n", extraction.Set.TemporalLength));
         md.Append(extraction.Set.TemporalCycle.HasValue ? string.Format(ci, "| temporal ratio, cycle | {0:F3} |\n", extraction.Set.TemporalCycle.Value) : "| temporal ratio, cycle | n/a |\n");
-        md.Append($"| alignment | {translation.Alignment} |\n");
+        md.Append($"| alignment | {OptionChoices.Word(translation.Alignment)} |\n");
         md.Append(string.Format(ci, "| target | {0} ({1:F2} s) |\n| translated | {2} frames ({3:F2} s, ×{4:F3}) |\n", target.Name, target.DurationSeconds, translation.Clip.FrameCount, translation.Clip.DurationSeconds, translation.TimeScale));
         if (translation.SkateBefore != null)
             md.Append(string.Format(ci, "| foot slide before correction | {0:F3} cm/frame |\n| foot slide after correction | {1:F3} cm/frame |\n",

@@ -6,6 +6,7 @@ using MotionStyle.Evaluation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using ScottPlot;
+using MotionStyle.Authoring;
 
 namespace MotionStyle.Cli.Report;
 
@@ -94,7 +95,7 @@ public static class Figures
         var plt = new Plot();
         Line(plt, t, y, "Y: style signal", Palette[0], 1.5f);
         Line(plt, t, approx, $"Y_approx: cue spline at ω = {omega:0.##} Hz", Palette[1], 2f);
-        Line(plt, t, neutral, $"Ñ: neutral {result.Set.Neutral} aligned ({result.Alignment})", Palette[2], 1.5f);
+        Line(plt, t, neutral, $"Ñ: neutral {result.Set.Neutral} aligned ({OptionChoices.Word(result.Alignment)})", Palette[2], 1.5f);
         Line(plt, t, movement, "movement feature Y − Y_approx", Palette[3], 1.5f);
         string unit = Unit(dof);
         plt.Title($"{dof} of {result.Set.StyleClip}{Shown(n, result.Style.FrameCount, rate)}");

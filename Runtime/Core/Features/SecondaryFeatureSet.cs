@@ -30,8 +30,8 @@ namespace MotionStyle.Core.Features
         public double TemporalLength { get; set; } = 1;
         /// <summary>Cycle-based ratio: mean gait-cycle period of the style over the neutral's; null when either is not cyclic.</summary>
         public double? TemporalCycle { get; set; }
-        /// <summary>Which ratio <see cref="Temporal"/> is: "cycle" or "length".</summary>
-        public string TemporalSource { get; set; } = "length";
+        /// <summary>Which ratio <see cref="Temporal"/> is: the cycle-period ratio or Eq. 14's length ratio.</summary>
+        public TemporalRatio TemporalSource { get; set; } = TemporalRatio.Length;
         /// <summary>
         /// Walking speed of the style over the neutral's (root path, sway removed); null when either stays in place or the
         /// source had no root track. Gait translation sets the result's duration by it and its cadence by <see cref="Temporal"/>.
@@ -168,19 +168,19 @@ namespace MotionStyle.Core.Features
     /// <summary>Settings of an extraction, recorded in the set so results can be reproduced.</summary>
     public sealed class ExtractionSettings
     {
-        /// <summary>"perDof" (J) or "sequence" (J_seq).</summary>
-        public string OmegaMode { get; set; } = "perDof";
-        /// <summary>"leastSquares" or "interpolating" (the paper).</summary>
-        public string CueFit { get; set; } = "leastSquares";
+        /// <summary>Per-DOF omega (J) or one for the sequence (J_seq).</summary>
+        public OmegaMode OmegaMode { get; set; } = OmegaMode.PerDof;
+        /// <summary>Least-squares or interpolating (the paper) cue splines.</summary>
+        public CueFit CueFit { get; set; } = CueFit.LeastSquares;
         /// <summary>Reference segment length CoTW used, frames at <see cref="SecondaryFeatureSet.FrameRate"/>.</summary>
         public int CotwSegmentFrames { get; set; }
         /// <summary>CoTW slack used, frames.</summary>
         public int CotwSlackFrames { get; set; }
-        /// <summary>"screened" or "exhaustive": how the neutral library was searched.</summary>
-        public string NeutralSearch { get; set; } = "screened";
+        /// <summary>How the neutral library was searched.</summary>
+        public NeutralSearch NeutralSearch { get; set; } = NeutralSearch.Screened;
         /// <summary>Posture smoothing parameter r of Eq. 13.</summary>
         public double PostureSmoothing { get; set; } = 0.01;
-        /// <summary>"phase" (cyclic default) or "cotw": how translation maps the features onto a target.</summary>
-        public string Alignment { get; set; } = "phase";
+        /// <summary><see cref="AlignmentMode.Phase"/> (cyclic default) or <see cref="AlignmentMode.Cotw"/>: how translation maps the features onto a target.</summary>
+        public AlignmentMode Alignment { get; set; } = AlignmentMode.Phase;
     }
 }

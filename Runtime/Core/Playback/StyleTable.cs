@@ -38,7 +38,7 @@ namespace MotionStyle.Core.Playback
 
         /// <summary>
         /// Bakes <paramref name="set"/>: its cycle form keyed by gait phase when it has one and its alignment is
-        /// "phase", otherwise its frame-major features on the neutral clip's normalised time.
+        /// phase, otherwise its frame-major features on the neutral clip's normalised time.
         /// </summary>
         /// <param name="set">The SF set.</param>
         /// <param name="channelOfDof">For each DOF of the set, the target channel it drives, or -1 to drop it.</param>
@@ -139,7 +139,7 @@ namespace MotionStyle.Core.Playback
         /// extracted by CoTW keeps that choice). The one rule for the player's table, the editor's binding and translation.
         /// </summary>
         public static bool PlaysByPhase(SecondaryFeatureSet set) =>
-            set.Cycle != null && set.Cycle.Samples > 0 && !string.Equals(set.Settings?.Alignment, "cotw", StringComparison.Ordinal);
+            set.Cycle != null && set.Cycle.Samples > 0 && set.Settings?.Alignment != AlignmentMode.Cotw;
 
         static int CheckShapes(double[][] posture, double[][] movement, int[] channelOfDof, int channels)
         {

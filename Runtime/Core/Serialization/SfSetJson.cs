@@ -40,7 +40,7 @@ namespace MotionStyle.Core.Serialization
             o.Set("temporal", set.Temporal);
             o.Set("temporalLength", set.TemporalLength);
             o.Set("temporalCycle", set.TemporalCycle.HasValue ? JsonValue.From(set.TemporalCycle.Value) : JsonValue.Null);
-            o.Set("temporalSource", set.TemporalSource);
+            o.Set("temporalSource", SetModeWords.Temporal.Word(set.TemporalSource));
             o.Set("speedRatio", set.SpeedRatio.HasValue ? JsonValue.From(set.SpeedRatio.Value) : JsonValue.Null);
             JsonValue dofs = JsonValue.NewArray();
             foreach (DofFeature d in set.Dofs)
@@ -77,9 +77,10 @@ namespace MotionStyle.Core.Serialization
             if (set.Travel != Kinematics.TravelDirection.Forward) o.Set("travel", Kinematics.TravelDirections.Name(set.Travel));
             ExtractionSettings st = set.Settings;
             o.Set("settings", JsonValue.NewObject()
-                .Set("omegaMode", st.OmegaMode).Set("cueFit", st.CueFit)
+                .Set("omegaMode", SetModeWords.Omega.Word(st.OmegaMode)).Set("cueFit", SetModeWords.CueFit.Word(st.CueFit))
                 .Set("cotwSegmentFrames", st.CotwSegmentFrames).Set("cotwSlackFrames", st.CotwSlackFrames)
-                .Set("postureSmoothing", st.PostureSmoothing).Set("alignment", st.Alignment).Set("neutralSearch", st.NeutralSearch));
+                .Set("postureSmoothing", st.PostureSmoothing).Set("alignment", SetModeWords.Alignment.Word(st.Alignment))
+                .Set("neutralSearch", SetModeWords.NeutralSearch.Word(st.NeutralSearch)));
             return JsonWriter.Write(o, true);
         }
 
@@ -101,7 +102,7 @@ namespace MotionStyle.Core.Serialization
                 FrameCount = o.Get("frames").AsInt(),
                 Temporal = o.Get("temporal").AsDouble(),
                 TemporalLength = Optional(o, "temporalLength")?.AsDouble() ?? o.Get("temporal").AsDouble(),
-                TemporalSource = Optional(o, "temporalSource")?.AsString() ?? "length",
+                TemporalSource = Mode(Optional(o, "temporalSource"), "temporalSource", SetModeWords.Temporal, TemporalRatio.Length),
                 // Version 2 (compact gait sets): absent when the cycle form carries them; SfSetValidation refuses a set that needs them.
                 Movement = Optional(o, "movement")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
                 Posture = Optional(o, "posture")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
@@ -143,13 +144,14 @@ namespace MotionStyle.Core.Serialization
             if (Optional(o, "settings") is JsonValue st && st.Kind == JsonKind.Object)
                 set.Settings = new ExtractionSettings
                 {
-                    OmegaMode = Optional(st, "omegaMode")?.AsString() ?? "perDof",
-                    CueFit = Optional(st, "cueFit")?.AsString() ?? "leastSquares",
+                    OmegaMode = Mode(Optional(st, "omegaMode"), "omegaMode", SetModeWords.Omega, OmegaMode.PerDof),
+                    CueFit = Mode(Optional(st, "cueFit"), "cueFit", SetModeWords.CueFit, CueFit.LeastSquares),
                     CotwSegmentFrames = Optional(st, "cotwSegmentFrames")?.AsInt() ?? 0,
                     CotwSlackFrames = Optional(st, "cotwSlackFrames")?.AsInt() ?? 0,
                     PostureSmoothing = Optional(st, "postureSmoothing")?.AsDouble() ?? 0.01,
-                    Alignment = Optional(st, "alignment")?.AsString() ?? "phase",
-                    NeutralSearch = Optional(st, "neutralSearch")?.AsString() ?? "exhaustive",
+                    Alignment = Mode(Optional(st, "alignment"), "alignment", SetModeWords.Alignment, AlignmentMode.Phase),
+                    // Sets written before the screened search existed searched exhaustively.
+                    NeutralSearch = Mode(Optional(st, "neutralSearch"), "neutralSearch", SetModeWords.NeutralSearch, NeutralSearch.Exhaustive),
                 };
             if (Optional(o, "travel") is JsonValue travel)
             {
@@ -182,10 +184,21 @@ namespace MotionStyle.Core.Serialization
                 .Set("parents", parents)
                 .Set("channels", channels)
                 .Set("offsets", s.Offsets)
-                .Set("rotationMode", s.RotationMode == RotationMode.LogMap ? "logMap" : "euler")
+                .Set("rotationMode", SetModeWords.Rotation.Word(s.RotationMode))
                 .Set("motionRoot", s.MotionRoot)
                 .Set("coordinateFrame", s.CoordinateFrame)
                 .Set("reference", s.Reference);
+        }
+
+        // A mode written as its word (ModeWords); absent: the value files written before the field existed mean.
+        static T Mode<T>(JsonValue? word, string field, ModeWords<T> words, T absent) where T : struct, Enum
+        {
+            if (word == null) return absent;
+            string text = word.AsString();
+            if (words.TryParse(text, StringComparison.Ordinal, out T value)) return value;
+            string[] all = Array.ConvertAll(words.Words, w => "'" + w + "'");
+            string choices = string.Join(", ", all, 0, all.Length - 1) + " or " + all[all.Length - 1];
+            throw word.CreateError($"{field} '{ErrorText.Cut(text)}' is not {choices}");
         }
 
         static SkeletonDescription ReadSkeleton(JsonValue s)
@@ -194,15 +207,13 @@ namespace MotionStyle.Core.Serialization
             foreach (JsonValue p in s.Get("parents").Items) parents.Add(p.AsInt());
             var channels = new List<string[]>();
             foreach (JsonValue c in s.Get("channels").Items) channels.Add(StringArray(c));
-            string mode = s.Get("rotationMode").AsString();
-            if (mode != "logMap" && mode != "euler") throw s.Get("rotationMode").CreateError($"rotationMode '{ErrorText.Cut(mode)}' is not 'logMap' or 'euler'");
             var d = new SkeletonDescription
             {
                 Joints = StringArray(s.Get("joints")),
                 Parents = parents.ToArray(),
                 Channels = channels.ToArray(),
                 Offsets = s.Get("offsets").AsDoubleMatrix(),
-                RotationMode = mode == "logMap" ? RotationMode.LogMap : RotationMode.Euler,
+                RotationMode = Mode(s.Get("rotationMode"), "rotationMode", SetModeWords.Rotation, RotationMode.LogMap),
                 MotionRoot = s.Get("motionRoot").AsString(),
                 Reference = s.Get("reference").AsDoubleMatrix(),
             };

@@ -126,7 +126,7 @@ namespace MotionStyle.Core.Serialization
                     if (name.Length == 0) throw Fail("a DOF needs a name", "dofs", d, "name");
                     if (!names.Add(name)) throw Fail($"DOF name '{ErrorText.Cut(name)}' appears twice", "dofs", d, "name");
                     if (logMap ? IsEulerName(name) : IsLogMapName(name))
-                        throw Fail($"DOF '{ErrorText.Cut(name)}' is {(logMap ? "an Euler channel" : "a log-map component")} but skeleton.rotationMode is '{(logMap ? "logMap" : "euler")}'", "dofs", d, "name");
+                        throw Fail($"DOF '{ErrorText.Cut(name)}' is {(logMap ? "an Euler channel" : "a log-map component")} but skeleton.rotationMode is '{SetModeWords.Rotation.Word(_set.Skeleton.RotationMode)}'", "dofs", d, "name");
                     _dofBound[d] = IsRotationDof(name) ? MaxRotationDegrees : MaxLinear;
                     Range(dofs[d].Weight, 0, MaxWeight, "", "dofs", d, "weight");
                     // Cues at omega Hz over the clip: more than one per frame is no longer a spline through cues.
@@ -141,7 +141,7 @@ namespace MotionStyle.Core.Serialization
                     throw Fail($"neutralFrames is {s.NeutralFrameCount}; it must be 0..{BvhReader.MaxFrames}", "neutralFrames");
                 if (s.NeutralSignals.Length > 0) Matrix(s.NeutralSignals, s.NeutralFrameCount, false, "neutralSignals");
                 // Without a cycle form, applying aligns a target to the stored neutral through the warp path: both must be there.
-                bool warpUsed = s.Cycle == null || s.Settings.Alignment == "cotw";
+                bool warpUsed = s.Cycle == null || s.Settings.Alignment == AlignmentMode.Cotw;
                 if (s.Cycle == null && s.NeutralSignals.Length < 2)
                     throw Fail("a set without a cycle form needs the neutral's signals (at least 2 frames) to be applied", "neutralSignals");
                 // Every full set carries its warp (`apply --alignment cotw` uses it even on a gait set); a compact gait set none.

@@ -36,14 +36,14 @@ namespace MotionStyle.Core.Serialization
 
         /// <summary>
         /// True when application reads <paramref name="set"/>'s cycle form, not its per-frame features: a cycle form
-        /// and alignment "phase" (the gait path of <c>StyleTable.Bake</c> and <c>BoundStyle</c>). Then per-frame
+        /// not extracted by CoTW (the gait path of <c>StyleTable.Bake</c> and <c>BoundStyle</c>). Then per-frame
         /// movement, posture, warp path and neutral signals may be absent.
         /// </summary>
         public static bool CycleFormCarries(SecondaryFeatureSet set)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             // Null-safe: validation asks before it has checked the cycle form of a set built in code.
-            return set.Cycle?.Movement != null && set.Cycle.Movement.Length > 0 && !string.Equals(set.Settings?.Alignment, "cotw", StringComparison.Ordinal);
+            return set.Cycle?.Movement != null && set.Cycle.Movement.Length > 0 && set.Settings?.Alignment != AlignmentMode.Cotw;
         }
     }
 }

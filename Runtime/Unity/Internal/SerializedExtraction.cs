@@ -5,7 +5,11 @@ using UnityEngine;
 
 namespace MotionStyle.Internal
 {
-    /// <summary>How a set was extracted (Core's <see cref="ExtractionSettings"/>) and its J(omega) curves.</summary>
+    /// <summary>
+    /// How a set was extracted (Core's <see cref="ExtractionSettings"/>) and its J(omega) curves. The modes are kept as
+    /// the words <c>.sfset</c> files use (<see cref="SetModeWords"/>), so assets saved before the settings were enums keep
+    /// their data; a word no mode has (an asset edited by hand) reads as the default.
+    /// </summary>
     [Serializable]
     sealed class SerializedExtraction
     {
@@ -34,18 +38,16 @@ namespace MotionStyle.Internal
         [SerializeField, Tooltip("J_seq per grid value.")]
         double[] m_JSeq = Array.Empty<double>();
 
-        public string Alignment => m_Alignment;
-
         public void From(SecondaryFeatureSet set)
         {
             ExtractionSettings s = set.Settings ?? new ExtractionSettings();
-            m_OmegaMode = s.OmegaMode;
-            m_CueFit = s.CueFit;
+            m_OmegaMode = SetModeWords.Omega.Word(s.OmegaMode);
+            m_CueFit = SetModeWords.CueFit.Word(s.CueFit);
             m_CotwSegmentFrames = s.CotwSegmentFrames;
             m_CotwSlackFrames = s.CotwSlackFrames;
             m_PostureSmoothing = s.PostureSmoothing;
-            m_NeutralSearch = s.NeutralSearch;
-            m_Alignment = s.Alignment;
+            m_NeutralSearch = SetModeWords.NeutralSearch.Word(s.NeutralSearch);
+            m_Alignment = SetModeWords.Alignment.Word(s.Alignment);
             m_HasOmegaCurves = set.Omega != null;
             m_OmegaHz = set.Omega != null ? (double[])set.Omega.OmegaHz.Clone() : Array.Empty<double>();
             m_J = set.Omega != null ? FlatArrays.Flatten(set.Omega.J, set.Omega.OmegaHz.Length) : Array.Empty<double>();
@@ -57,13 +59,13 @@ namespace MotionStyle.Internal
         {
             set.Settings = new ExtractionSettings
             {
-                OmegaMode = m_OmegaMode,
-                CueFit = m_CueFit,
+                OmegaMode = SetModeWords.Omega.ParseOr(m_OmegaMode, OmegaMode.PerDof),
+                CueFit = SetModeWords.CueFit.ParseOr(m_CueFit, CueFit.LeastSquares),
                 CotwSegmentFrames = m_CotwSegmentFrames,
                 CotwSlackFrames = m_CotwSlackFrames,
                 PostureSmoothing = m_PostureSmoothing,
-                NeutralSearch = m_NeutralSearch,
-                Alignment = m_Alignment,
+                NeutralSearch = SetModeWords.NeutralSearch.ParseOr(m_NeutralSearch, NeutralSearch.Screened),
+                Alignment = SetModeWords.Alignment.ParseOr(m_Alignment, AlignmentMode.Phase),
             };
             int grid = m_OmegaHz.Length;
             set.Omega = m_HasOmegaCurves
@@ -79,11 +81,17 @@ namespace MotionStyle.Internal
         /// <summary>Null when consistent, else what is wrong.</summary>
         public string Check()
         {
+            string unknown = Unknown(SetModeWords.Omega, m_OmegaMode, "omega mode") ?? Unknown(SetModeWords.CueFit, m_CueFit, "cue fit")
+                ?? Unknown(SetModeWords.NeutralSearch, m_NeutralSearch, "neutral search") ?? Unknown(SetModeWords.Alignment, m_Alignment, "alignment");
+            if (unknown != null) return unknown;
             if (!m_HasOmegaCurves) return null;
             int grid = m_OmegaHz.Length;
             if (m_J.Length != grid * m_JRows) return $"J holds {m_J.Length} values, {m_JRows} rows x {grid} omegas need {grid * m_JRows}";
             if (m_JSeq.Length != grid) return $"J_seq holds {m_JSeq.Length} values for {grid} omegas";
             return null;
         }
+
+        static string Unknown<T>(ModeWords<T> words, string word, string what) where T : struct, Enum =>
+            words.TryParse(word, StringComparison.Ordinal, out _) ? null : $"{what} '{word}' is not one of {string.Join(", ", words.Words)}";
     }
 }

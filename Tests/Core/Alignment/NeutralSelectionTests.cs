@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using MotionStyle.Core.Alignment;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Alignment
 {

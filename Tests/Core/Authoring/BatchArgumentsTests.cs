@@ -118,7 +118,7 @@ namespace MotionStyle.Core.Tests.Authoring
             Assert.AreEqual(30.0, options.AnalysisFrameRate, 0.0);
         }
 
-        [TestCase("-rig", "biped", "-rig must be one of auto, humanoid, generic")]
+        [TestCase("-rig", "biped", "-rig 'biped' is not one of: auto, humanoid, generic.")]
         [TestCase("-analysisRate", "fast", "-analysisRate needs a rate in Hz")]
         [TestCase("-analysisRate", "5000", "-analysisRate:")]
         [TestCase("-cotwSegment", "x", "Give -cotwSegment and -cotwSlack together")]

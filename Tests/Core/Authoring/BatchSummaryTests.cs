@@ -1,6 +1,7 @@
 using MotionStyle.Authoring;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Authoring
 {
@@ -12,7 +13,7 @@ namespace MotionStyle.Core.Tests.Authoring
             s.Add(new BatchEntry
             {
                 Clip = "Sad Walk", Source = "Assets/In/Sad Walk.anim", Output = "Assets/Out/Sad Walk.sfset.asset",
-                Neutral = "Walk 01", Score = 0.91234, Temporal = 1.25, TemporalSource = "cycle", ElapsedMs = 1234.56,
+                Neutral = "Walk 01", Score = 0.91234, Temporal = 1.25, TemporalSource = TemporalRatio.Cycle, ElapsedMs = 1234.56,
             });
             s.Add(new BatchEntry { Clip = "Broken", Source = "Assets/In/Broken.anim", ElapsedMs = 3, Error = "Clip lasts 0.1 s | too short\nsecond line" });
             return s;

@@ -49,7 +49,7 @@ namespace MotionStyle.Core.Tests.Authoring
         {
             DofMatrix target = Target(241);
             DofBakeResult r = DofStyleBake.Apply(GaitSet(1.3, 0.4), target, Phase(241), new DofBakeOptions { Weight = 0 });
-            Assert.AreEqual("phase", r.Alignment);
+            Assert.AreEqual(AlignmentMode.Phase, r.Alignment);
             Assert.AreEqual(241, r.Output.FrameCount);
             for (int f = 0; f < 241; f++) Assert.AreEqual(target.Signals[0][f], r.Output.Signals[0][f], 1e-9, $"frame {f}");
         }
@@ -92,7 +92,7 @@ namespace MotionStyle.Core.Tests.Authoring
                 set.Posture[f] = new[] { 0.0, 0.25 };
             }
             DofBakeResult r = DofStyleBake.Apply(set, target);
-            Assert.AreEqual("cotw", r.Alignment);
+            Assert.AreEqual(AlignmentMode.Cotw, r.Alignment);
             Assert.AreEqual(121, r.Output.FrameCount);
             for (int f = 0; f < 121; f += 10)
             {

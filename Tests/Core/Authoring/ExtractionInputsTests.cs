@@ -72,7 +72,7 @@ namespace MotionStyle.Core.Tests.Authoring
             ExtractionInputs inputs = ExtractionInputs.Prepare(style, new[] { neutral });
             ExtractionResult r = FeatureExtractor.Extract(inputs.Style, inputs.Neutrals, new ExtractionOptions(), "Styled", new[] { "Neutral" });
             Assert.AreEqual(1.5, r.Set.Temporal, 1e-9);
-            Assert.AreEqual("length", r.Set.TemporalSource);
+            Assert.AreEqual(TemporalRatio.Length, r.Set.TemporalSource);
             Assert.AreEqual("Neutral", r.Set.Neutral);
             Assert.AreEqual(names.Length, r.Set.DofCount);
         }

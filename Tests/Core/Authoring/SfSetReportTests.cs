@@ -25,7 +25,7 @@ namespace MotionStyle.Core.Tests.Authoring
             for (int d = 0; d < dofs; d++) features[d] = new DofFeature { Name = "dof" + d, Weight = 1, Omega = 2 + d };
             return new SecondaryFeatureSet
             {
-                FrameRate = 60, FrameCount = frames, Temporal = 1.2, TemporalLength = 1.2, TemporalSource = "length",
+                FrameRate = 60, FrameCount = frames, Temporal = 1.2, TemporalLength = 1.2, TemporalSource = TemporalRatio.Length,
                 Dofs = features, Movement = movement, Posture = posture, PostureAverage = new double[dofs],
                 Neutral = "N2", Similarity = new[] { new NeutralScore { Neutral = "N1", Score = 0.7 }, new NeutralScore { Neutral = "N2", Score = 0.9 } },
                 WarpPath = warp, NeutralFrameCount = frames, NeutralSignals = neutral, StyleClip = "Sad",

@@ -45,7 +45,7 @@ namespace MotionStyle.Core.Tests.Features
                 TestContext.WriteLine($"{Path.GetFileNameWithoutExtension(file)}: cycle {set.TemporalCycle:F3}, length {set.TemporalLength:F3}, neutral {set.Neutral}");
                 Assert.IsNotNull(set.TemporalCycle, file);
                 Assert.That(set.TemporalCycle!.Value, Is.InRange(0.5, 2.0), file);
-                Assert.AreEqual("cycle", set.TemporalSource);
+                Assert.AreEqual(TemporalRatio.Cycle, set.TemporalSource);
             }
         }
 

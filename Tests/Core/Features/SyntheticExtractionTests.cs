@@ -54,7 +54,7 @@ namespace MotionStyle.Core.Tests.Features
         {
             ExtractionResult r = Extract(CueFit.LeastSquares);
             Assert.AreEqual(Stretch, r.Set.Temporal, 0.01 * Stretch);
-            Assert.AreEqual("length", r.Set.TemporalSource, "no feet, no cycles: Eq. 14");
+            Assert.AreEqual(TemporalRatio.Length, r.Set.TemporalSource, "no feet, no cycles: Eq. 14");
         }
 
         [TestCase(CueFit.LeastSquares)]

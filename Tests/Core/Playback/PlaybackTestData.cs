@@ -31,7 +31,7 @@ namespace MotionStyle.Core.Tests.Playback
             {
                 FrameRate = 60,
                 Temporal = temporal,
-                TemporalSource = "cycle",
+                TemporalSource = TemporalRatio.Cycle,
                 Dofs = Dofs(dofs),
                 Cycle = new CycleForm { Posture = posture, Movement = movement, StylePeriodSeconds = 1.2, NeutralPeriodSeconds = 1.0, Cycles = 3 },
             };

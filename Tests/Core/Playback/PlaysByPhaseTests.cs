@@ -7,7 +7,7 @@ namespace MotionStyle.Core.Tests.Playback
     /// <summary>The one rule for whether a set applies by gait phase (player table, editor binding, translation).</summary>
     public class PlaysByPhaseTests
     {
-        static SecondaryFeatureSet Set(bool cycle, string alignment) => new SecondaryFeatureSet
+        static SecondaryFeatureSet Set(bool cycle, AlignmentMode alignment) => new SecondaryFeatureSet
         {
             Cycle = cycle ? new CycleForm { Movement = new[] { new[] { 0.0 } }, Posture = new[] { new[] { 0.0 } } } : null,
             Settings = new ExtractionSettings { Alignment = alignment },
@@ -16,10 +16,10 @@ namespace MotionStyle.Core.Tests.Playback
         [Test]
         public void ACycleFormPlaysByPhase_UnlessTheSetWasExtractedByCotw()
         {
-            Assert.IsTrue(StyleTable.PlaysByPhase(Set(true, "phase")));
-            Assert.IsFalse(StyleTable.PlaysByPhase(Set(true, "cotw")), "extracted by CoTW: it keeps its timeline");
-            Assert.IsFalse(StyleTable.PlaysByPhase(Set(false, "phase")), "no cycle form: nothing to play by phase");
-            var empty = Set(true, "phase");
+            Assert.IsTrue(StyleTable.PlaysByPhase(Set(true, AlignmentMode.Phase)));
+            Assert.IsFalse(StyleTable.PlaysByPhase(Set(true, AlignmentMode.Cotw)), "extracted by CoTW: it keeps its timeline");
+            Assert.IsFalse(StyleTable.PlaysByPhase(Set(false, AlignmentMode.Phase)), "no cycle form: nothing to play by phase");
+            var empty = Set(true, AlignmentMode.Phase);
             empty.Cycle!.Movement = new double[0][];
             Assert.IsFalse(StyleTable.PlaysByPhase(empty), "a cycle form of no samples");
         }

@@ -62,11 +62,11 @@ namespace MotionStyle.Core.Tests.Serialization
             yield return C("WarpFarBeforeTheNeutral", "$.warpPath[10]", s => s.WarpPath[10] = -1e6);
             // An empty warp is the compact form of a phase-aligned set; one of the wrong length is not.
             yield return C("WarpTooShort", "$.warpPath", s => s.WarpPath = new double[5]);
-            yield return C("WarpMissingOnCotwSet", "$.warpPath", s => { s.Settings.Alignment = "cotw"; s.WarpPath = Array.Empty<double>(); });
-            yield return C("MovementMissingOnCotwSet", "$.movement", s => { s.Settings.Alignment = "cotw"; s.Movement = Array.Empty<double[]>(); });
+            yield return C("WarpMissingOnCotwSet", "$.warpPath", s => { s.Settings.Alignment = AlignmentMode.Cotw; s.WarpPath = Array.Empty<double>(); });
+            yield return C("MovementMissingOnCotwSet", "$.movement", s => { s.Settings.Alignment = AlignmentMode.Cotw; s.Movement = Array.Empty<double[]>(); });
             yield return C("PostureMissingWithoutCycle", "$.posture", s => { s.Cycle = null; s.Posture = Array.Empty<double[]>(); });
             yield return C("MovementPartlyThere", "$.movement", s => s.Movement = new[] { s.Movement[0] });
-            yield return C("WarpBackwardsOnCotwSet", "$.warpPath[8]", s => s.Settings.Alignment = "cotw");
+            yield return C("WarpBackwardsOnCotwSet", "$.warpPath[8]", s => s.Settings.Alignment = AlignmentMode.Cotw);
             yield return C("CyclePeriodZero", "$.cycle.stylePeriodSeconds", s => s.Cycle!.StylePeriodSeconds = 0);
             yield return C("CycleMovementHuge", "$.cycle.movement[3][1]", s => s.Cycle!.Movement[3][1] = 1e200);
             yield return C("SimilarityOutsideG", "$.similarity[0].score", s => s.Similarity[0].Score = 1e10);

@@ -2,6 +2,7 @@ using System;
 using MathNet.Numerics.Interpolation;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Signal
 {

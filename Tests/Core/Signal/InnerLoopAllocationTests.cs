@@ -1,6 +1,7 @@
 using System;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Signal
 {

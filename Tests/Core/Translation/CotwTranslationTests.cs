@@ -39,7 +39,7 @@ namespace MotionStyle.Core.Tests.Translation
             TranslationResult r = StyleTranslator.Apply(set, neutral,
                 new TranslationOptions { Alignment = AlignmentMode.Cotw, FootCorrection = false });
 
-            Assert.AreEqual("cotw", r.Alignment);
+            Assert.AreEqual(AlignmentMode.Cotw, r.Alignment);
             Assert.AreEqual(neutral.FrameCount, r.Clip.FrameCount, "temporal ratio 1: the timeline keeps its length");
             double meanOffset = 0, worstOther = 0, sumOther = 0; int countOther = 0; string worstName = "";
             for (int f = 0; f < neutral.FrameCount; f++)

@@ -119,13 +119,13 @@ namespace MotionStyle.Core.Tests.Translation
         {
             MotionClip target = Clip("normal_003");
             SecondaryFeatureSet cotw = FeatureExtractor.Extract(Clip("active_001"), Neutrals.Value, new ExtractionOptions { Alignment = AlignmentMode.Cotw }).Set;
-            Assert.AreEqual("cotw", StyleTranslator.Apply(cotw, target).Alignment, "alone, Auto keeps the set's CoTW");
+            Assert.AreEqual(AlignmentMode.Cotw, StyleTranslator.Apply(cotw, target).Alignment, "alone, Auto keeps the set's CoTW");
             var blend = new[] { new WeightedFeatureSet(Elderly.Value, 0.5), new WeightedFeatureSet(cotw, 0.5) };
             var e = Assert.Throws<ArgumentException>(() => StyleTranslator.Apply(blend, target))!;
             StringAssert.Contains("'dataset-2_walk_active_001' was extracted with CoTW alignment", e.Message);
             Assert.AreEqual("sets", e.ParamName);
             Assert.Throws<ArgumentException>(() => StyleTranslator.Apply(blend, target, new TranslationOptions { Alignment = AlignmentMode.Cotw }));
-            Assert.AreEqual("phase", StyleTranslator.Apply(blend, target, new TranslationOptions { Alignment = AlignmentMode.Phase }).Alignment);
+            Assert.AreEqual(AlignmentMode.Phase, StyleTranslator.Apply(blend, target, new TranslationOptions { Alignment = AlignmentMode.Phase }).Alignment);
         }
     }
 }
