@@ -3,7 +3,8 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Authoring

@@ -1,13 +1,13 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Alignment;
-using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Playback;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Playback;
-using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Authoring
 {

@@ -1,6 +1,6 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring

@@ -1,6 +1,6 @@
 using System;
-using MotionStyle.Core.Alignment;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Authoring

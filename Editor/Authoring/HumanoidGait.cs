@@ -1,6 +1,6 @@
 #nullable enable
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 
 namespace MotionStyle.Authoring
 {

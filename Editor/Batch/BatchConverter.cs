@@ -115,7 +115,7 @@ namespace MotionStyle.Editor
                 StyleSetAssets.Write(r.Set, path, request.RegisterUndo);
                 entry.Output = path;
             }
-            catch (Exception e) when (e is ArgumentException || e is Core.Features.MotionDataException || e is InvalidOperationException || e is FormatException || e is ArithmeticException)
+            catch (Exception e) when (e is ArgumentException || e is Authoring.Features.MotionDataException || e is InvalidOperationException || e is FormatException || e is ArithmeticException)
             {
                 // A broken clip (no curves, too short, constant, another rig ...) is reported and skipped.
                 entry.Error = e.Message;

@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Diagnostics;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using UnityEngine;

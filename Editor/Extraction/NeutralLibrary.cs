@@ -64,11 +64,11 @@ namespace MotionStyle.Editor
                     {
                         var notes = new List<string>();
                         BoneRotationSet rotations = ClipSampler.SampleBoneRotations(clip, settings.AnalysisRateHz, settings.IncludeRootHeight, notes);
-                        Core.Features.FeatureExtractor.CheckDuration(clip.name, (rotations.FrameCount - 1) / settings.AnalysisRateHz, rotations.FrameCount, settings.AnalysisRateHz);
+                        Authoring.Features.FeatureExtractor.CheckDuration(clip.name, (rotations.FrameCount - 1) / settings.AnalysisRateHz, rotations.FrameCount, settings.AnalysisRateHz);
                         genericRotations.Add((clip, rotations, notes));
                     }
                 }
-                catch (Exception e) when (e is ArgumentException || e is Core.Features.MotionDataException)
+                catch (Exception e) when (e is ArgumentException || e is Authoring.Features.MotionDataException)
                 {
                     errors?.Add($"Neutral '{clip.name}' left out: {e.Message}");
                 }

@@ -1,7 +1,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using UnityEditor;

@@ -1,6 +1,6 @@
 using System.Collections.Generic;
 using MotionStyle.Authoring;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 using UnityEngine;
 

@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using UnityEditor;
 using UnityEngine;

@@ -5,10 +5,12 @@ using System.IO.Compression;
 using System.Linq;
 using System.Reflection;
 using System.Text;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Cli.Tests;

@@ -1,5 +1,6 @@
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;

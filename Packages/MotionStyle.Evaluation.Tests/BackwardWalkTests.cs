@@ -2,12 +2,13 @@
 using System;
 using System.IO;
 using System.Threading.Tasks;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Playback;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Playback;
 using MotionStyle.Core.Tests;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Evaluation.Tests

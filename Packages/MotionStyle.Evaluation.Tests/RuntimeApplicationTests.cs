@@ -2,12 +2,13 @@ using System;
 using System.IO;
 using MotionStyle.Evaluation;
 using MotionStyle.Core.Tests;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Evaluation.Tests

@@ -1,8 +1,10 @@
 #nullable enable
 using System;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Signal;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Features;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 
@@ -187,7 +189,7 @@ namespace MotionStyle.Evaluation
         {
             var warped = new double[r.DofCount][];
             for (int d = 0; d < warped.Length; d++) warped[d] = Resampling.AtFrames(r.Signals[d], realFrames);
-            return Core.Signal.Similarity.Weighted(o.Signals, warped, o.Weights);
+            return Authoring.Signal.Similarity.Weighted(o.Signals, warped, o.Weights);
         }
     }
 }

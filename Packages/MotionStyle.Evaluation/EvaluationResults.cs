@@ -1,7 +1,8 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 

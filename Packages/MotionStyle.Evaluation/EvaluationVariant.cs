@@ -1,8 +1,10 @@
 using System;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Signal;
-using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Evaluation
 {

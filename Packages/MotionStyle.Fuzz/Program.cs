@@ -5,10 +5,10 @@ using System.Globalization;
 using System.IO;
 using System.Linq;
 using System.Text;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Fuzz;
 

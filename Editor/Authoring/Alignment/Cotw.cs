@@ -1,8 +1,9 @@
 #nullable enable
 using System;
 using MotionStyle.Core.Motion;
+using MotionStyle.Authoring.Features;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// Correlation optimised warping (Nielsen, Carstensen and Smedsgaard 1998) of a multi-DOF sample onto a reference

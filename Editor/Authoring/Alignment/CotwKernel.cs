@@ -1,9 +1,9 @@
 using System;
 using System.Numerics;
 using System.Runtime.InteropServices;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// The inner loop of CoTW: the weighted sum of correlations between centred reference points and sample values

@@ -1,7 +1,7 @@
 using System;
 using System.Collections.Generic;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>How far CoTW's sample boundaries may move from their nominal positions.</summary>
     public enum CotwSlackMode

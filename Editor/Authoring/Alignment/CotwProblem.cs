@@ -1,7 +1,9 @@
 using System;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Signal;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// One reference / sample pair prepared for CoTW: the weighted DOFs, their normalised weights, and the sample in a

@@ -1,4 +1,4 @@
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>The outcome of aligning a sample (the neutral) onto a reference (the input) by CoTW.</summary>
     public sealed class CotwResult

@@ -1,7 +1,7 @@
 #nullable enable
 using System;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// The CoTW programme for one segmentation at a time and every slack of a search. The coarse table (boundaries at

@@ -1,8 +1,8 @@
 #nullable enable
 using System;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// Scores one sample segment against one reference segment: the weighted correlation (Eq. 3 form, normalised

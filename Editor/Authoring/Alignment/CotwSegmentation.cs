@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// One segment count laid over both clips: reference boundaries round(i (m_ref - 1) / N) and nominal sample

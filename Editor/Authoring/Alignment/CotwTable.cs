@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// Candidate sample positions for every segment boundary (K slots each; the end boundaries use slot 0 only) and the

@@ -1,4 +1,4 @@
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>How <see cref="NeutralSelection"/> spends the CoTW grid on a library of neutrals.</summary>
     public enum NeutralSearch

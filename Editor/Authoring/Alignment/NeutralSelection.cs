@@ -3,7 +3,7 @@ using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Motion;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// Eq. 3's correspondence step: picks the neutral that best corresponds to a stylistic input, by the score G of

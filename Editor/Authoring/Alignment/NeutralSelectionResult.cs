@@ -1,6 +1,6 @@
 using System.Collections.Generic;
 
-namespace MotionStyle.Core.Alignment
+namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>Every candidate neutral's alignment onto the input and the best one.</summary>
     public sealed class NeutralSelectionResult

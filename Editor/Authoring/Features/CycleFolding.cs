@@ -1,8 +1,9 @@
 using System;
 using MathNet.Numerics.LinearAlgebra;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Folds signals onto the gait phase: a periodic least-squares fit (a Fourier series of a few harmonics in phase)

@@ -2,7 +2,7 @@
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// One clip as the extraction analyses it (the style or a neutral): its DOFs at the analysis rate and what was

@@ -1,10 +1,11 @@
 #nullable enable
 using System;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Signal;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>How omega is chosen: per DOF (argmax J) or one for the sequence (argmax J_seq).</summary>
     public enum OmegaMode

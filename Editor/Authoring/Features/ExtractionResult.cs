@@ -1,6 +1,7 @@
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>An SF set plus the intermediate signals users plot (paper Figs. 2-4).</summary>
     public sealed class ExtractionResult

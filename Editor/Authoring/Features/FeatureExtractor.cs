@@ -2,13 +2,14 @@
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Etemad and Arya's extraction, step by step: choose the neutral by G after CoTW (Eq. 3, <see cref="NeutralSelection"/>),

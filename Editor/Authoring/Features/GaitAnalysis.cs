@@ -4,7 +4,7 @@ using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>Gait phase of a clip, from its feet through forward kinematics.</summary>
     public static class GaitAnalysis

@@ -1,9 +1,10 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Signal;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Gait phase of every frame of a cyclic action, from the feet's swing peaks: phase 0 at a left mid-swing

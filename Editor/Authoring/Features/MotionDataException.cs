@@ -1,12 +1,12 @@
 #nullable enable
 using System;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// A clip that was read correctly but cannot be used as asked: too short to analyse, constant, not a gait where a
     /// gait is needed. The message names the clip and what is wrong with it. Distinct from
-    /// <see cref="Motion.MotionFormatException"/> (a file that cannot be read) and from <see cref="ArgumentException"/>
+    /// <see cref="Core.Motion.MotionFormatException"/> (a file that cannot be read) and from <see cref="ArgumentException"/>
     /// (a caller's mistake: nulls, mismatched arrays, absurd settings), so a batch can report the clip and go on.
     /// </summary>
     public sealed class MotionDataException : Exception

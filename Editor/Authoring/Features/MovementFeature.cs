@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>The movement feature, Eq. 10: what the cue spline at omega leaves out of the style.</summary>
     public static class MovementFeature

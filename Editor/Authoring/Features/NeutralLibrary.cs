@@ -3,7 +3,7 @@ using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Motion;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// A neutral library prepared once for many extractions (a batch): the clips and what extraction needs of each that

@@ -1,9 +1,10 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Eq. 9's cue rate: for every omega of the grid, the cue spline Y_approx of each DOF and J = rho(Y_approx, N~);

@@ -1,7 +1,7 @@
 using MotionStyle.Core.Signal;
 using System;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>Aligns a neutral onto a style by gait phase rather than by warping whole clips.</summary>
     /// <remarks>CoTW with bounded slack cannot map 13 elderly cycles onto 8.5 neutral ones; phase can: each style frame

@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>The posture feature: Eqs. 11 and 12 (smoothing, Eq. 13, is <see cref="Signal.SmoothingSpline"/>).</summary>
     public static class PostureFeature

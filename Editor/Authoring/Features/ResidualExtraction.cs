@@ -2,9 +2,10 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// The movement the cycle form does not explain (<see cref="MovementResidual"/>): per frame, the movement (Eq. 10)

@@ -4,8 +4,9 @@ using System.Collections.Generic;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>Converts between a <see cref="DofLayout"/> and the <see cref="SkeletonDescription"/> stored in SF sets.</summary>
     public static class SkeletonDescriptions

@@ -1,5 +1,7 @@
 #nullable enable
-namespace MotionStyle.Core.Features
+using MotionStyle.Core.Features;
+
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// The temporal feature: the paper's Eq. 14 (take lengths) and, for gaits, the ratio of mean gait-cycle periods;

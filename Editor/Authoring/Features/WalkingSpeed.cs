@@ -1,8 +1,8 @@
 using System;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>How fast a take travels: the motion root's horizontal speed along its path, sway removed.</summary>
     public static class WalkingSpeed

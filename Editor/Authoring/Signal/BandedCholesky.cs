@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// In-place Cholesky factorisation and solve of a symmetric positive definite band matrix. Storage: row i's lower

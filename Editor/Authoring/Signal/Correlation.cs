@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>Pearson correlation (Eq. 2 of Etemad and Arya).</summary>
     public static class Correlation

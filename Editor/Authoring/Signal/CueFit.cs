@@ -1,4 +1,4 @@
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>How a cue spline gets its values at the cues.</summary>
     public enum CueFit

@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// Uniformly spaced temporal cues (Eq. 9) and the cubic spline through them that approximates the neutral component

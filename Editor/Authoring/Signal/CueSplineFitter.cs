@@ -1,8 +1,9 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Authoring.Features;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// A cue spline fitter for one frame count and one set of cue frames (one omega): everything that depends only on

@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// Centred moving averages of a uniformly sampled signal. The two differ only at the ends, where a full window does

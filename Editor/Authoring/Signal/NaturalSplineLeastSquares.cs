@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// Least-squares fit over every frame by a natural cubic spline with fixed knots. The spline space is spanned by

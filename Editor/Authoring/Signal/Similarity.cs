@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>The weighted similarity index G of Eq. 3 (Etemad and Arya), normalised by the weight sum.</summary>
     public static class Similarity

@@ -1,7 +1,8 @@
 using System;
 using System.Buffers;
+using MotionStyle.Authoring.Features;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// The cubic smoothing spline of Eq. 13 in discrete form over frame indices (beta = gamma = 1):

@@ -1,6 +1,7 @@
 using System;
+using MotionStyle.Core.Signal;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// Uniform time warping (UTW, Fu et al. 2008): a signal linearly stretched or compressed in time, first sample onto

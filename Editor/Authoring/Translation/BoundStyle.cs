@@ -1,12 +1,14 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Playback;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// SF sets bound to one target's DOFs, once: the application model (<see cref="StyleApplication"/>: timing,

@@ -1,11 +1,11 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Signal;
 
-namespace MotionStyle.Core.Playback
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// Binds a non-cyclic SF set to a neutral clip it was not extracted from, once, at bind time: the clip is

@@ -1,6 +1,6 @@
 using System;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// Signals sampled at any fractional frame, one instant at a time, through the natural cubic spline of each (the

@@ -3,7 +3,7 @@ using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// Records what a bound style shows frame by frame (styled DOFs, the same instant's neutral DOFs, the root, the pose

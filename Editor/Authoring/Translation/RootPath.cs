@@ -1,9 +1,10 @@
 using System;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Signal;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// A target's root track split once into its path and its per-step part, so a result whose pose and path play at

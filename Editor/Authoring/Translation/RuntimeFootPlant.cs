@@ -4,7 +4,7 @@ using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// The runtime's foot plant on BVH frames, frame by frame in play order, as the Unity style job does on a generic rig

@@ -1,14 +1,16 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Alignment;
-using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Playback;
+using MotionStyle.Core.Signal;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// Style translation on BVH clips: binds SF sets to a neutral of the same skeleton (<see cref="BoundStyle"/>,
@@ -240,7 +242,7 @@ namespace MotionStyle.Core.Translation
             for (int k = 0; k < frames; k++)
             {
                 double i = Math.Min(k * poseFramesRate / outRate, poseFrames.Length - 1);
-                double targetFrame = Signal.LinearInterpolation.At(poseFrames, i) * toTarget;
+                double targetFrame = Core.Signal.LinearInterpolation.At(poseFrames, i) * toTarget;
                 int nearest = Math.Max(0, Math.Min(source.FrameCount - 1, (int)Math.Round(targetFrame)));
                 left[k] = source.Left.InContact[nearest];
                 right[k] = source.Right.InContact[nearest];

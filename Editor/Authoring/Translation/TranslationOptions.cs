@@ -1,7 +1,7 @@
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>What sets the duration of a gait translation.</summary>
     public enum GaitDuration

@@ -2,7 +2,7 @@
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>A translated clip and what happened on the way.</summary>
     public sealed class TranslationResult

@@ -1,6 +1,6 @@
 using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>An SF set and its weight in a blend.</summary>
     public readonly struct WeightedFeatureSet

@@ -3,11 +3,11 @@ using System;
 using System.CommandLine;
 using System.Text.Json;
 using System.Text.Json.Nodes;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Cli.Commands;
 

@@ -4,7 +4,7 @@ using System.CommandLine;
 using System.IO;
 using System.Linq;
 using MotionStyle.Cli.Batch;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Serialization;
 using Spectre.Console;
 

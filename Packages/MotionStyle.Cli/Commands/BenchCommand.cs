@@ -4,9 +4,9 @@ using System.CommandLine;
 using System.Diagnostics;
 using System.IO;
 using System.Linq;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Cli.Commands;

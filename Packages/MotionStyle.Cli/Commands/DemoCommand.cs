@@ -1,7 +1,7 @@
 using System;
 using System.CommandLine;
 using System.IO;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 
 namespace MotionStyle.Cli.Commands;
 

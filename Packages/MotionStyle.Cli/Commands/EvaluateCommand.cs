@@ -1,7 +1,7 @@
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Translation;
-using MotionStyle.Core.Features;
 using System;
 using System.CommandLine;
 using System.Diagnostics;

@@ -5,12 +5,13 @@ using System.IO;
 using System.Linq;
 using System.Text.Json;
 using System.Text.Json.Nodes;
-using MotionStyle.Core.Alignment;
-using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Cli.Commands;
 

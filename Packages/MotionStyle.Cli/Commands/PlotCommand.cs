@@ -5,7 +5,7 @@ using System.IO;
 using System.Linq;
 using MotionStyle.Cli.Report;
 using MotionStyle.Evaluation;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
 

@@ -7,10 +7,12 @@ using System.Linq;
 using System.Text;
 using MotionStyle.Cli.Report;
 using MotionStyle.Evaluation;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 
 namespace MotionStyle.Cli.Commands;
 

@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Alignment

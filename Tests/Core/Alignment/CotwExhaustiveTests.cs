@@ -1,5 +1,6 @@
 using System;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
 

@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
 

@@ -1,7 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 

@@ -1,5 +1,6 @@
 using MotionStyle.Authoring;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using NUnit.Framework;
 using MotionStyle.Core.Dofs;
 

@@ -1,11 +1,13 @@
 using System;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Playback;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Authoring

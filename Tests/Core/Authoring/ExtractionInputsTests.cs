@@ -1,6 +1,6 @@
 using System;
 using MotionStyle.Authoring;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 

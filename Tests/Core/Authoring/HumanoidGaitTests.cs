@@ -1,7 +1,7 @@
 #nullable enable
 using System;
 using MotionStyle.Authoring;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Authoring

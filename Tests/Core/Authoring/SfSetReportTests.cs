@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Features;
 using NUnit.Framework;
 

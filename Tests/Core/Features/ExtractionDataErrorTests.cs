@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

@@ -1,7 +1,7 @@
 #nullable enable
 using System;
 using System.IO;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 

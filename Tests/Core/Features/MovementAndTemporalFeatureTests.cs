@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Features

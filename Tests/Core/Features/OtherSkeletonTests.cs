@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;

@@ -1,9 +1,10 @@
 using System;
 using System.Linq;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Features

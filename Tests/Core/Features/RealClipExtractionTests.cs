@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;

@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using NUnit.Framework;
 

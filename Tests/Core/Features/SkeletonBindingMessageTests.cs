@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.IO;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;

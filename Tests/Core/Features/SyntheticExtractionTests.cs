@@ -1,7 +1,7 @@
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Features

@@ -1,10 +1,11 @@
 using System;
 using System.Collections.Generic;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Kinematics

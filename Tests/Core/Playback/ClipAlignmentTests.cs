@@ -1,6 +1,6 @@
 using System;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Playback;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Playback

@@ -1,7 +1,7 @@
 #nullable enable
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Playback;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
 

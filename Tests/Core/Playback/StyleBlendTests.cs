@@ -1,4 +1,5 @@
 using System;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Playback;
 using NUnit.Framework;

@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.IO;
 using System.Text;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;

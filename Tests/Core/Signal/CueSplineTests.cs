@@ -1,6 +1,6 @@
 using System;
 using MathNet.Numerics.Interpolation;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Signal

@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Signal

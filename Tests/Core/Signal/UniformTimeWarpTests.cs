@@ -1,4 +1,5 @@
 using System;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
 
