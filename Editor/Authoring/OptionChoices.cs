@@ -1,10 +1,10 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Translation;
+using MotionStyle.Authoring.Translation;
 
 namespace MotionStyle.Authoring
 {

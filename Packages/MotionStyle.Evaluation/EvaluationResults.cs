@@ -1,9 +1,11 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Evaluation
 {

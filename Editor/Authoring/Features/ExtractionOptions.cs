@@ -1,10 +1,11 @@
 #nullable enable
 using System;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Signal;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>Settings of an extraction. Defaults follow the architecture's conventions.</summary>
     public sealed class ExtractionOptions

@@ -1,8 +1,9 @@
 using MotionStyle.Authoring;
 using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Translation;
-using MotionStyle.Core.Features;
 using System;
 using System.CommandLine;
 using System.Diagnostics;
@@ -12,6 +13,7 @@ using MotionStyle.Evaluation;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Cli.Commands;
 

@@ -1,7 +1,9 @@
 using MotionStyle.Authoring;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using NUnit.Framework;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Authoring
 {

@@ -1,8 +1,9 @@
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Features
 {
