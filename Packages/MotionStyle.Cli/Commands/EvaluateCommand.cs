@@ -36,8 +36,8 @@ public static class EvaluateCommand
         var noTemporal = new Option<bool>("--no-temporal") { Description = "Skip the per-style temporal ratio survey (Table 2)." };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress lines on stderr." };
         var alignment = new Option<string>("--alignment") { Description = "Method variant: auto (gait phase, default), phase or cotw.", DefaultValueFactory = _ => "auto" };
-        var dofMode = new Option<string>("--dof-mode") { Description = "Method variant: logmap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logmap" };
-        var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastsquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastsquares" };
+        var dofMode = new Option<string>("--dof-mode") { Description = "Method variant: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logMap" };
+        var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastSquares" };
         var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => "speed" };
         var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => "cycle" };
         var variant = new Option<string?>("--variant") { Description = "A README row's whole method: default, cotw (CoTW alignment), paper (Euler DOFs, CoTW, interpolating cues, Eq. 14, uniform retiming) or no-residual (the defaults without the movement residual). Not combinable with the single method options." };

@@ -22,9 +22,9 @@ public static class ExtractCommand
     /// <summary>Options shared by extract and batch.</summary>
     public sealed class Shared
     {
-        public Option<string> DofMode { get; } = new("--dof-mode") { Description = "Rotation DOFs: logmap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logmap" };
-        public Option<string> OmegaMode { get; } = new("--omega-mode") { Description = "perdof (argmax J per DOF, default) or sequence (argmax J_seq).", DefaultValueFactory = _ => "perdof" };
-        public Option<string> CueFit { get; } = new("--cue-fit") { Description = "leastsquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastsquares" };
+        public Option<string> DofMode { get; } = new("--dof-mode") { Description = "Rotation DOFs: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logMap" };
+        public Option<string> OmegaMode { get; } = new("--omega-mode") { Description = "perDof (argmax J per DOF, default) or sequence (argmax J_seq).", DefaultValueFactory = _ => "perDof" };
+        public Option<string> CueFit { get; } = new("--cue-fit") { Description = "leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastSquares" };
         public Option<string> Alignment { get; } = new("--alignment") { Description = "auto (phase for gaits, default), phase or cotw.", DefaultValueFactory = _ => "auto" };
         public Option<double> Fps { get; } = new("--fps") { Description = "Analysis rate, Hz.", DefaultValueFactory = _ => 60.0 };
         public Option<string?> OmegaGrid { get; } = new("--omega-grid") { Description = "min:step:max in Hz (default 0.5:0.25:15)." };

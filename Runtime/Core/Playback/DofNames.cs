@@ -10,7 +10,7 @@ namespace MotionStyle.Core.Playback
     /// three components of the joint's log-map rotation vector (degrees), the joint named by its bone name or its
     /// path below the animated root ("Hips/Spine").
     /// </summary>
-    public static class DofNames
+    internal static class DofNames
     {
         /// <summary>A humanoid set's root-height DOF: the body centre of mass height curve "RootT.y" (normalised humanoid
         /// units). Played as the body position's height at run time.</summary>

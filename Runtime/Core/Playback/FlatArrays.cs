@@ -6,7 +6,7 @@ namespace MotionStyle.Core.Playback
     /// Row-major flattening of jagged arrays, for storage that holds only flat arrays (Unity serialises no jagged
     /// arrays). Exact: values are copied, never converted.
     /// </summary>
-    public static class FlatArrays
+    internal static class FlatArrays
     {
         /// <summary>The rows one after another; every row must have <paramref name="columns"/> values.</summary>
         /// <exception cref="ArgumentException">A row is null or has another length (the message names it).</exception>

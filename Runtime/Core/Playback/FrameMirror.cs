@@ -9,7 +9,7 @@ namespace MotionStyle.Core.Playback
     /// vectors (x, y, z) become (x, -y, -z), Y and Z Euler angles and X translations change sign. The mirror respects
     /// composition, so a set converted once plays on the mirrored rig exactly as the original plays in BVH's frame.
     /// </summary>
-    public static class FrameMirror
+    internal static class FrameMirror
     {
         /// <summary>The <see cref="SkeletonDescription.CoordinateFrame"/> of sets extracted from BVH.</summary>
         public const string BvhFrame = "bvh";

@@ -8,7 +8,7 @@ namespace MotionStyle.Core.Playback
     /// "Left Index 1 Stretched" as <c>HumanTrait.MuscleName</c> and <c>MuscleHandle.name</c> give them and
     /// "LeftHand.Index.1 Stretched" as clip curve attributes.
     /// </summary>
-    public static class HumanoidMuscleNames
+    internal static class HumanoidMuscleNames
     {
         static readonly string[] Fingers = { "Thumb", "Index", "Middle", "Ring", "Little" };
 

@@ -7,7 +7,7 @@ namespace MotionStyle.Core.Playback
     /// over one play of the clip; a looped clip's phase is made to advance by a whole number of cycles per loop,
     /// so the gait (and the style keyed by it) runs on across the seam without a jump.
     /// </summary>
-    public sealed class PhaseMap
+    internal sealed class PhaseMap
     {
         readonly double[] _phase;
 

@@ -6,7 +6,7 @@ namespace MotionStyle.Core.Playback
     /// normalised time as its slot says. Weights are not normalised: 0 for every set is the neutral, one set at 1
     /// is that set as extracted, and two sets at 0.5 are their mean. Allocation-free.
     /// </summary>
-    public static class StyleBlend
+    internal static class StyleBlend
     {
         /// <summary>
         /// Writes the blended offsets of <paramref name="channels"/> DOFs to <paramref name="output"/>[0..channels).

@@ -26,7 +26,7 @@ namespace MotionStyle.Core.Playback
     }
 
     /// <summary>Combines the sets' ratios into <see cref="StyleRates"/> (see there). Allocation-free.</summary>
-    public static class StyleTiming
+    internal static class StyleTiming
     {
         /// <summary>Smallest and largest ratio honoured; values outside are clamped (a ratio of 0 would stop the clock).</summary>
         public const double MinRatio = 0.05, MaxRatio = 20;

@@ -9,7 +9,7 @@ namespace MotionStyle.Core.Signal
     /// <remarks>Hand-written because resampling every DOF of every clip to the analysis rate was a measured hot path:
     /// MathNet builds a general spline per signal (about 1 ms for a 64-DOF, 273-frame clip); on uniform knots one
     /// tridiagonal factorisation serves every signal of that length, and evaluation needs no search.</remarks>
-    public sealed class UniformCubicSpline
+    internal sealed class UniformCubicSpline
     {
         readonly int _n;
         readonly double[] _factor; // modified diagonal of the Thomas algorithm for M[i-1] + 4 M[i] + M[i+1] = rhs
