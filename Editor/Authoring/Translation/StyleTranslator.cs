@@ -111,7 +111,8 @@ namespace MotionStyle.Authoring.Translation
                 StylePlayback.Step(model, fader, ref clock, dt, p.Options.Weight, buffer, out rates, out frame);
             }
             int frames = Math.Max(2, (int)Math.Round(end * fps) + 1);
-            double[] poseFrames = Uniform(times, recorder.PoseFrames, fps, frames);
+            double[] captured = CapturePositions(times, fps, frames);
+            double[] poseFrames = Uniform(recorder.PoseFrames, captured);
             MotionClip played = recorder.Styled(fps);
             MotionClip? planted = null;
             if (plant)
@@ -119,9 +120,9 @@ namespace MotionStyle.Authoring.Translation
                 // The job's foot plant, frame by frame at the played (jittered) instants, then captured on the uniform grid.
                 MotionClip feet = played.WithName(played.Name);
                 RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
-                planted = ResampleByTime(p, feet, times, fps, frames);
+                planted = ResampleByTime(p, feet, captured, fps);
             }
-            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, rates, fps, planted);
+            return Finish(p, ResampleByTime(p, played, captured, fps), poseFrames, fps, rates, fps, planted);
         }
 
         // The neutral's contact weights (ContactTable, as the player binds them) at each played pose frame.
@@ -144,12 +145,12 @@ namespace MotionStyle.Authoring.Translation
         const double RuntimeContactBlendSeconds = 0.1;
 
         // A clip played at increasing (jittered) times, captured on frames k / fps: DOFs and root resampled linearly.
-        static MotionClip ResampleByTime(Prepared p, MotionClip played, List<double> times, double fps, int frames)
+        static MotionClip ResampleByTime(Prepared p, MotionClip played, double[] captured, double fps)
         {
             EncodedMotion e = DofEncoder.Encode(played, p.Layout);
             var signals = new double[e.Dofs.DofCount][];
-            for (int c = 0; c < signals.Length; c++) signals[c] = Uniform(times, e.Dofs.Signals[c], fps, frames);
-            var root = new RootTrack(Uniform(times, e.Root.X, fps, frames), Uniform(times, e.Root.Z, fps, frames), Uniform(times, e.Root.HeadingDegrees, fps, frames));
+            for (int c = 0; c < signals.Length; c++) signals[c] = Uniform(e.Dofs.Signals[c], captured);
+            var root = new RootTrack(Uniform(e.Root.X, captured), Uniform(e.Root.Z, captured), Uniform(e.Root.HeadingDegrees, captured));
             var dofs = new DofMatrix(e.Dofs.Names, e.Dofs.Weights, fps, signals);
             return DofEncoder.Decode(dofs, root, p.Layout, p.Target, p.Target.Name + "_styled");
         }
@@ -184,21 +185,21 @@ namespace MotionStyle.Authoring.Translation
             return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames), Travel = travel };
         }
 
-        // Linear resampling of values recorded at increasing times onto frames k / fps.
-        static double[] Uniform(List<double> times, double[] values, double fps, int frames)
+        // Where each output frame k / fps falls among the instants the player stepped to (increasing times): a fractional
+        // index into the recorded samples, held at the ends. Core's inverse interpolation, once for every signal.
+        static double[] CapturePositions(List<double> times, double fps, int frames)
         {
-            var result = new double[frames];
-            int j = 0;
-            for (int k = 0; k < frames; k++)
-            {
-                double t = k / fps;
-                while (j < times.Count - 2 && times[j + 1] < t) j++;
-                if (times.Count == 1 || t <= times[0]) { result[k] = values[0]; continue; }
-                double span = times[j + 1] - times[j];
-                double u = span > 0 ? (t - times[j]) / span : 0;
-                u = u < 0 ? 0 : u > 1 ? 1 : u;
-                result[k] = values[j] + u * (values[j + 1] - values[j]);
-            }
+            double[] stepped = times.ToArray();
+            var positions = new double[frames];
+            for (int k = 0; k < frames; k++) positions[k] = LinearInterpolation.FrameOf(stepped, k / fps);
+            return positions;
+        }
+
+        // Values recorded at the stepped instants, linearly interpolated at the captured positions.
+        static double[] Uniform(double[] values, double[] captured)
+        {
+            var result = new double[captured.Length];
+            LinearInterpolation.AtFrames(values, captured, result);
             return result;
         }
 

@@ -17,16 +17,5 @@ namespace MotionStyle.Core.Dofs
             new UniformCubicSpline(signal.Length).Evaluate(signal, frames, result);
             return result;
         }
-
-        /// <summary>Frames 0..count-1 of a uniform stretch of a <paramref name="sourceLength"/>-frame signal onto <paramref name="count"/> frames (ends to ends).</summary>
-        public static double[] UniformFrames(int sourceLength, int count)
-        {
-            var frames = new double[count];
-            if (count == 1) return frames;
-            double scale = (sourceLength - 1) / (double)(count - 1);
-            for (int i = 0; i < count; i++) frames[i] = i * scale;
-            return frames;
-        }
-
     }
 }

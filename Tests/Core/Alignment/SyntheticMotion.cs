@@ -40,6 +40,18 @@ namespace MotionStyle.Core.Tests.Alignment
             return ys[k] + (ys[k + 1] - ys[k]) * (x - xs[k]) / (xs[k + 1] - xs[k]);
         };
 
+        /// <summary>
+        /// <paramref name="signal"/> stretched uniformly in time by <paramref name="factor"/> (UTW, Fu et al. 2008): first
+        /// sample onto first, last onto last, round((m - 1) factor) + 1 frames, values by Core's linear interpolation.
+        /// </summary>
+        public static double[] Stretched(double[] signal, double factor)
+        {
+            int m = signal.Length, n = (int)Math.Round((m - 1) * factor, MidpointRounding.AwayFromZero) + 1;
+            var result = new double[n];
+            for (int k = 0; k < n; k++) result[k] = k == n - 1 ? signal[m - 1] : Core.Signal.LinearInterpolation.At(signal, k * (double)(m - 1) / (n - 1));
+            return result;
+        }
+
         public static double[] Ones(int n)
         {
             var w = new double[n];

@@ -4,6 +4,7 @@ using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Tests.Alignment;
 
 namespace MotionStyle.Core.Tests.Features
 {
@@ -30,7 +31,7 @@ namespace MotionStyle.Core.Tests.Features
             double[] wiggle = Array.Empty<double>();
             for (int d = 0; d < dofs; d++)
             {
-                y[d] = UniformTimeWarp.Stretch(n[d], Stretch);
+                y[d] = SyntheticMotion.Stretched(n[d], Stretch);
                 wiggle = new double[y[d].Length];
                 for (int f = 0; f < y[d].Length; f++)
                 {
