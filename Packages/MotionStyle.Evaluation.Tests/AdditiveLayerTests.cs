@@ -11,15 +11,6 @@ namespace MotionStyle.Evaluation.Tests
 {
     public class AdditiveLayerTests
     {
-        static double WorstDistance(MotionClip a, MotionClip b)
-        {
-            Vec3[] pa = ForwardKinematics.WorldPositions(a), pb = ForwardKinematics.WorldPositions(b);
-            Assert.AreEqual(pa.Length, pb.Length);
-            double worst = 0;
-            for (int i = 0; i < pa.Length; i++) worst = Math.Max(worst, Vec3.Distance(pa[i], pb[i]));
-            return worst;
-        }
-
         [Test]
         public void StyleEqualToItsNeutral_GivesTheTargetBack()
         {
@@ -27,7 +18,7 @@ namespace MotionStyle.Evaluation.Tests
             MotionClip r = AdditiveLayer.Apply(n.WithName("style"), n, target);
             Assert.AreEqual(target.FrameCount, r.FrameCount);
             Assert.AreEqual(target.FrameRate, r.FrameRate);
-            Assert.Less(WorstDistance(target, r), 1e-6, "cm");
+            Assert.Less(PoseDistance.Largest(target, r), 1e-6, "cm");
         }
 
         [Test]
@@ -36,7 +27,7 @@ namespace MotionStyle.Evaluation.Tests
             // The style is its neutral turned about the vertical and moved: the layer holds no delta.
             MotionClip n = EvaluationTestClips.Normal1, target = EvaluationTestClips.Normal2;
             MotionClip style = EvaluationTestClips.TurnedAndMoved(n, 120, new Vec3(300, 0, 40));
-            Assert.Less(WorstDistance(target, AdditiveLayer.Apply(style, n, target)), 1e-6, "cm");
+            Assert.Less(PoseDistance.Largest(target, AdditiveLayer.Apply(style, n, target)), 1e-6, "cm");
         }
 
         [Test]
@@ -89,7 +80,7 @@ namespace MotionStyle.Evaluation.Tests
             for (int f = 0; f < frames; f++) Array.Copy(n.Values, 2 * f * c, values, f * c, c);
             var half = new MotionClip("half", n.Skeleton, n.FrameRate, frames, values);
             var neutral = new MotionClip("every other", n.Skeleton, n.FrameRate, frames, (double[])values.Clone());
-            Assert.Less(WorstDistance(target, AdditiveLayer.Apply(half, neutral, target)), 1e-6);
+            Assert.Less(PoseDistance.Largest(target, AdditiveLayer.Apply(half, neutral, target)), 1e-6);
             MotionClip r = AdditiveLayer.Apply(half, n, target);
             Assert.AreEqual(target.FrameCount, r.FrameCount, "the target's length");
         }

@@ -30,9 +30,7 @@ namespace MotionStyle.Evaluation.Tests
             Vec3[] pa = frame.Positions(a), pb = frame.Positions(b);
             Vec3[] wa = ForwardKinematics.WorldPositions(a), wb = ForwardKinematics.WorldPositions(b);
             Assert.Greater(Vec3.Distance(wa[frame.Hips], wb[frame.Hips]), 100, "the world positions did change");
-            double worst = 0;
-            for (int i = 0; i < pa.Length; i++) worst = Math.Max(worst, Vec3.Distance(pa[i], pb[i]));
-            Assert.Less(worst, 1e-6, "cm");
+            Assert.Less(PoseDistance.Largest(pa, pb), 1e-6, "cm");
         }
 
         [TestCase(TimeAlignment.Cotw)]

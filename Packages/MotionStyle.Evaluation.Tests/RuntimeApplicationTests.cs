@@ -120,10 +120,7 @@ namespace MotionStyle.Evaluation.Tests
             MotionClip target = Target.Value;
             TranslationResult r = StyleTranslator.ApplyRuntime(Blend("mixed"), target, new TranslationOptions { Weight = 0 }, target.FrameRate);
             Assert.AreEqual(target.FrameCount, r.Clip.FrameCount);
-            Vec3[] a = ForwardKinematics.WorldPositions(target), b = ForwardKinematics.WorldPositions(r.Clip);
-            double worst = 0;
-            for (int i = 0; i < a.Length; i++) worst = Math.Max(worst, Vec3.Distance(a[i], b[i]));
-            Assert.Less(worst, 1e-6, "cm: intensity 0 plays the neutral's own frames");
+            Assert.Less(PoseDistance.Largest(target, r.Clip), 1e-6, "cm: intensity 0 plays the neutral's own frames");
         }
 
         [Test]

@@ -9,29 +9,19 @@ namespace MotionStyle.Tests
 {
     /// <summary>PlayMode tests of <see cref="StylePlayer"/> on a code-built generic biped (see <see cref="StylePlayerTestRig"/>).</summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
-    public class StylePlayerTests
+    public class StylePlayerTests : FixedFrameTimeFixture
     {
-        const float FrameSeconds = 1f / 60f;       // fixed frame time (Time.captureDeltaTime) makes fades frame-exact
         const float NeutralToleranceDegrees = 1e-3f; // weight 0 adds exactly nothing; this is float noise only
         const float StanceToleranceMetres = 0.005f;  // 5 mm: the IK lands within its 1 % soft zone of an 0.8 m leg
         const float SwayFootMotionMetres = 0.02f;    // without IK the 8 degree sway moves the ankle several cm
 
         StylePlayerTestRig m_Rig;
-        float m_SavedCaptureDeltaTime;
-
-        [SetUp]
-        public void SetUp()
-        {
-            m_SavedCaptureDeltaTime = Time.captureDeltaTime;
-            Time.captureDeltaTime = FrameSeconds;
-        }
 
         [TearDown]
         public void TearDown()
         {
             m_Rig?.Dispose();
             m_Rig = null;
-            Time.captureDeltaTime = m_SavedCaptureDeltaTime;
         }
 
         [UnityTest]

@@ -44,10 +44,7 @@ namespace MotionStyle.Core.Tests.Dofs
             DofLayout layout = DofLayout.Create(new[] { clip }, RotationMode.LogMap);
             EncodedMotion e = DofEncoder.Encode(clip, layout);
             MotionClip back = DofEncoder.Decode(e.Dofs, e.Root, layout, clip, "back");
-            Vec3[] a = ForwardKinematics.WorldPositions(clip), b = ForwardKinematics.WorldPositions(back);
-            double worst = 0;
-            for (int i = 0; i < a.Length; i++) worst = Math.Max(worst, Vec3.Distance(a[i], b[i]));
-            Assert.Less(worst, PositionTolerance);
+            Assert.Less(PoseDistance.Largest(clip, back), PositionTolerance);
             // and the Euler channels come back without new wrap jumps
             for (int c = 0; c < back.ChannelCount; c++)
                 for (int f = 1; f < back.FrameCount; f++)

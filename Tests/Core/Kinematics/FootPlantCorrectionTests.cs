@@ -208,9 +208,7 @@ namespace MotionStyle.Core.Tests.Kinematics
             var none = new FootContactTrack(new bool[neutral.FrameCount]);
             var contacts = new FootContacts(none, none, neutral.FrameRate, 0, 0);
             MotionClip corrected = FootPlantCorrection.Apply(neutral, legs, contacts);
-            Vec3[] before = ForwardKinematics.WorldPositions(neutral), after = ForwardKinematics.WorldPositions(corrected);
-            double worst = before.Zip(after, Vec3.Distance).Max();
-            Assert.That(worst, Is.LessThan(1e-9));
+            Assert.That(PoseDistance.Largest(neutral, corrected), Is.LessThan(1e-9));
         }
 
         [Test]

@@ -22,10 +22,7 @@ namespace MotionStyle.Core.Tests.Translation
             MotionClip target = Clip("normal_003");
             TranslationResult r = StyleTranslator.Apply(Elderly.Value, target, new TranslationOptions { Weight = 0 });
             Assert.AreEqual(target.FrameCount, r.Clip.FrameCount);
-            Vec3[] a = ForwardKinematics.WorldPositions(target), b = ForwardKinematics.WorldPositions(r.Clip);
-            double worst = 0;
-            for (int i = 0; i < a.Length; i++) worst = Math.Max(worst, Vec3.Distance(a[i], b[i]));
-            Assert.Less(worst, 1e-6, "cm");
+            Assert.Less(PoseDistance.Largest(target, r.Clip), 1e-6, "cm");
         }
 
         [Test]
