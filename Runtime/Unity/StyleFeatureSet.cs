@@ -46,7 +46,7 @@ namespace MotionStyle
         [SerializeField, Tooltip("Walking-speed ratio, style over neutral (gaits: the ground speed the player covers), above 0.")]
         double m_SpeedRatio;
         [SerializeField, Tooltip("Which ratio the temporal feature is: \"cycle\" or \"length\".")]
-        string m_TemporalSource = "length";
+        string m_TemporalSource = SetModeWords.Temporal.Word(TemporalRatio.Length);
         [SerializeField, Tooltip("DOF bindings: humanoid muscle names, or generic 'bone/path.rx|ry|rz' rotation-vector components in degrees.")]
         string[] m_DofNames = Array.Empty<string>();
         [SerializeField, Tooltip("Per-DOF weight u of the similarity (Eq. 3), 0 or more.")]

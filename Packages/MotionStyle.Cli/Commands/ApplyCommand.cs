@@ -24,7 +24,7 @@ public static class ApplyCommand
         var output = new Option<string>("--output", "-o") { Description = "The styled BVH file to write.", Required = true };
         var weight = new Option<double>("--weight", "-w") { Description = "Style weight: 0 neutral, 1 as extracted, >1 exaggerates.", DefaultValueFactory = _ => 1.0 };
         var noIk = new Option<bool>("--no-foot-ik") { Description = "Do not correct foot skate." };
-        var alignment = new Option<string>("--alignment") { Description = "auto, phase or cotw.", DefaultValueFactory = _ => "auto" };
+        var alignment = new Option<string>("--alignment") { Description = "auto, phase or cotw.", DefaultValueFactory = _ => OptionChoices.Word(AlignmentMode.Auto) };
         var fps = new Option<double?>("--fps") { Description = "Output frame rate, Hz (default: the neutral's); with --runtime, the rate the player is stepped at." };
         var runtime = new Option<bool>("--runtime") { Description = "Step the runtime player's per-frame code (as Unity plays it) instead of the offline loop." };
         var jitter = new Option<double>("--dt-jitter") { Description = "With --runtime: relative jitter of each time step, 0..0.9 (0.3: steps of 0.7..1.3 frames).", DefaultValueFactory = _ => 0.0 };

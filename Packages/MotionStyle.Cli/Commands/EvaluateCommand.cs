@@ -35,11 +35,11 @@ public static class EvaluateCommand
         var parallel = new Option<int>("--parallel") { Description = "Pairs evaluated at once.", DefaultValueFactory = _ => Math.Max(1, Environment.ProcessorCount) };
         var noTemporal = new Option<bool>("--no-temporal") { Description = "Skip the per-style temporal ratio survey (Table 2)." };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress lines on stderr." };
-        var alignment = new Option<string>("--alignment") { Description = "Method variant: auto (gait phase, default), phase or cotw.", DefaultValueFactory = _ => "auto" };
-        var dofMode = new Option<string>("--dof-mode") { Description = "Method variant: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logMap" };
-        var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastSquares" };
-        var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => "speed" };
-        var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => "cycle" };
+        var alignment = new Option<string>("--alignment") { Description = "Method variant: auto (gait phase, default), phase or cotw.", DefaultValueFactory = _ => OptionChoices.Word(AlignmentMode.Auto) };
+        var dofMode = new Option<string>("--dof-mode") { Description = "Method variant: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => OptionChoices.Word(RotationMode.LogMap) };
+        var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.CueFit.LeastSquares) };
+        var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => OptionChoices.Word(GaitDuration.Speed) };
+        var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => OptionChoices.Word(TemporalRatio.Cycle) };
         var variant = new Option<string?>("--variant") { Description = "A README row's whole method: default, cotw (CoTW alignment), paper (Euler DOFs, CoTW, interpolating cues, Eq. 14, uniform retiming) or no-residual (the defaults without the movement residual). Not combinable with the single method options." };
         var command = new Command("evaluate", "Evaluate style translation on a corpus against real styled takes and two baselines, or measure a clip's foot skate.")
         {

@@ -22,17 +22,17 @@ public static class ExtractCommand
     /// <summary>Options shared by extract and batch.</summary>
     public sealed class Shared
     {
-        public Option<string> DofMode { get; } = new("--dof-mode") { Description = "Rotation DOFs: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logMap" };
-        public Option<string> OmegaMode { get; } = new("--omega-mode") { Description = "perDof (argmax J per DOF, default) or sequence (argmax J_seq).", DefaultValueFactory = _ => "perDof" };
-        public Option<string> CueFit { get; } = new("--cue-fit") { Description = "leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastSquares" };
-        public Option<string> Alignment { get; } = new("--alignment") { Description = "auto (phase for gaits, default), phase or cotw.", DefaultValueFactory = _ => "auto" };
+        public Option<string> DofMode { get; } = new("--dof-mode") { Description = "Rotation DOFs: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => OptionChoices.Word(RotationMode.LogMap) };
+        public Option<string> OmegaMode { get; } = new("--omega-mode") { Description = "perDof (argmax J per DOF, default) or sequence (argmax J_seq).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.OmegaMode.PerDof) };
+        public Option<string> CueFit { get; } = new("--cue-fit") { Description = "leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.CueFit.LeastSquares) };
+        public Option<string> Alignment { get; } = new("--alignment") { Description = "auto (phase for gaits, default), phase or cotw.", DefaultValueFactory = _ => OptionChoices.Word(AlignmentMode.Auto) };
         public Option<double> Fps { get; } = new("--fps") { Description = "Analysis rate, Hz.", DefaultValueFactory = _ => 60.0 };
         public Option<string?> OmegaGrid { get; } = new("--omega-grid") { Description = "min:step:max in Hz (default 0.5:0.25:15)." };
         public Option<int?> Segment { get; } = new("--cotw-segment") { Description = "CoTW segment length, frames at the analysis rate (default: searched)." };
         public Option<int?> Slack { get; } = new("--cotw-slack") { Description = "CoTW slack, frames (default: searched)." };
-        public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => "boundary" };
-        public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => "screened" };
-        public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => "cycle" };
+        public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => OptionChoices.Word(CotwSlackMode.PerBoundary) };
+        public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.NeutralSearch.Screened) };
+        public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => OptionChoices.Word(TemporalRatio.Cycle) };
         public Option<string> Residual { get; } = new("--residual") { Description = "Gaits: the movement the cycle form does not explain, played on the output's own time: highpass (only above the fold's harmonics, default), all, or off.", DefaultValueFactory = _ => "highpass" };
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
         public Option<bool> KeepSignals { get; } = new("--keep-signals") { Description = "Also write the per-frame movement, posture, warp path, neutral signals and J(omega) curves of gait sets (figures, research, apply --alignment cotw); by default a gait set holds its cycle form only." };

@@ -14,19 +14,19 @@ namespace MotionStyle.Internal
     sealed class SerializedExtraction
     {
         [SerializeField, Tooltip("\"perDof\" (J) or \"sequence\" (J_seq).")]
-        string m_OmegaMode = "perDof";
+        string m_OmegaMode = SetModeWords.Omega.Word(OmegaMode.PerDof);
         [SerializeField, Tooltip("\"leastSquares\" or \"interpolating\" (the paper).")]
-        string m_CueFit = "leastSquares";
+        string m_CueFit = SetModeWords.CueFit.Word(CueFit.LeastSquares);
         [SerializeField, Tooltip("CoTW reference segment length, frames at the analysis rate.")]
         int m_CotwSegmentFrames;
         [SerializeField, Tooltip("CoTW slack, frames.")]
         int m_CotwSlackFrames;
         [SerializeField, Tooltip("\"screened\" or \"exhaustive\": how the neutral was searched.")]
-        string m_NeutralSearch = "screened";
+        string m_NeutralSearch = SetModeWords.NeutralSearch.Word(NeutralSearch.Screened);
         [SerializeField, Tooltip("Posture smoothing r of Eq. 13, 0..1.")]
         double m_PostureSmoothing = 0.01;
         [SerializeField, Tooltip("\"phase\" or \"cotw\": how the features map onto a target.")]
-        string m_Alignment = "phase";
+        string m_Alignment = SetModeWords.Alignment.Word(AlignmentMode.Phase);
         [SerializeField, Tooltip("Whether the J(omega) curves are stored.")]
         bool m_HasOmegaCurves;
         [SerializeField, Tooltip("The omega grid, Hz.")]
