@@ -133,8 +133,8 @@ namespace MotionStyle
         public int StyleCount => m_Sets.Count;
         /// <summary>DOFs of the sets that drive nothing on this rig (bound when the graph was built).</summary>
         public int UnboundDofCount => m_Binder?.UnboundDofs ?? 0;
-        /// <summary>Where the foot contacts come from: "bound neutral", "reference neutral", "assumed from gait phase" or "none".</summary>
-        public string ContactSource => m_Binder?.ContactSource ?? "none";
+        /// <summary>Where the foot contacts come from: the bound neutral, the set's reference neutral, the gait phase, or none.</summary>
+        public FootContactSource ContactSource => m_Binder?.ContactSource ?? FootContactSource.None;
 
         internal AnimationPlayableOutput Output { get; private set; } // the graph's output (tests check source and order)
         /// <summary>Set <paramref name="index"/> of the blend.</summary>

@@ -52,7 +52,7 @@ namespace MotionStyle.Tests
             m_Rig = UnboundRig();
             m_Rig.Enable();
             yield return null;
-            Assert.AreEqual("assumed from gait phase", m_Rig.Player.ContactSource);
+            Assert.AreEqual(FootContactSource.AssumedFromGaitPhase, m_Rig.Player.ContactSource);
         }
 
         [UnityTest]
@@ -63,10 +63,10 @@ namespace MotionStyle.Tests
             Assert.That(m_Binding.IsValid(out string message), Is.True, message);
             m_Rig.Player.NeutralBinding = m_Binding;
             m_Rig.Enable();
-            Assert.AreEqual("bound neutral", m_Rig.Player.ContactSource, "the baked contacts are applied in OnEnable");
+            Assert.AreEqual(FootContactSource.BoundNeutral, m_Rig.Player.ContactSource, "the baked contacts are applied in OnEnable");
             Assert.AreEqual(BakedPhaseAtStart, m_Rig.Player.Phase, 1e-6, "the baked phase, not the assumed one (Phase At Start 0)");
             yield return null;
-            Assert.AreEqual("bound neutral", m_Rig.Player.ContactSource);
+            Assert.AreEqual(FootContactSource.BoundNeutral, m_Rig.Player.ContactSource);
         }
 
         [UnityTest]
@@ -77,7 +77,7 @@ namespace MotionStyle.Tests
             yield return null;
             m_Binding = Baked(m_Rig.Clip);
             m_Rig.Player.NeutralBinding = m_Binding;
-            Assert.AreEqual("bound neutral", m_Rig.Player.ContactSource);
+            Assert.AreEqual(FootContactSource.BoundNeutral, m_Rig.Player.ContactSource);
         }
 
         [UnityTest]
@@ -89,7 +89,7 @@ namespace MotionStyle.Tests
             m_Rig.Player.NeutralBinding = m_Binding;
             m_Rig.Enable(); // warns once that the binding belongs to "Other"
             yield return null;
-            Assert.AreEqual("assumed from gait phase", m_Rig.Player.ContactSource);
+            Assert.AreEqual(FootContactSource.AssumedFromGaitPhase, m_Rig.Player.ContactSource);
         }
     }
 }

@@ -47,7 +47,7 @@ namespace MotionStyle.Internal
         /// <summary>Channels (DOFs driven) of the current binding.</summary>
         public int Channels => Job.Channels;
         /// <summary>Where the foot contacts came from, for the inspector and warnings.</summary>
-        public string ContactSource { get; private set; } = "none";
+        public FootContactSource ContactSource { get; private set; } = FootContactSource.None;
         /// <summary>Transforms bound to the Animator's stream since this binder was created (each once).</summary>
         public int StreamBindings => m_StreamHandles.Count;
 
@@ -60,7 +60,7 @@ namespace MotionStyle.Internal
             LegBones left, LegBones right, string clipName)
         {
             StyleJob previous = Job;
-            (double[] cadence, double?[] speed, int unbound, string source) kept = (Cadence, Speed, UnboundDofs, ContactSource);
+            (double[] cadence, double?[] speed, int unbound, FootContactSource source) kept = (Cadence, Speed, UnboundDofs, ContactSource);
             DetachBinding();
             try
             {
@@ -177,19 +177,19 @@ namespace MotionStyle.Internal
             if (bound != null)
             {
                 table = ContactTable.FromContacts(bound, ContactBlendSeconds, looped, out slot);
-                ContactSource = "bound neutral";
+                ContactSource = FootContactSource.BoundNeutral;
             }
             else if (reference != null && referenceRate > 0)
             {
                 table = ContactTable.FromContacts(reference, ContactBlendSeconds, looped, out slot);
-                ContactSource = "reference neutral";
+                ContactSource = FootContactSource.ReferenceNeutral;
             }
             else if (anyCyclic)
             {
                 table = ContactTable.FromGaitPhase(CycleForm.DefaultSamples, ContactTable.DefaultStanceFraction, ContactTable.DefaultBlendCycles, out slot);
-                ContactSource = "assumed from gait phase";
+                ContactSource = FootContactSource.AssumedFromGaitPhase;
             }
-            else ContactSource = "none";
+            else ContactSource = FootContactSource.None;
             hasContacts = table != null;
             m_Contacts = Persistent(table ?? new float[ContactTable.Channels]);
             return slot;
