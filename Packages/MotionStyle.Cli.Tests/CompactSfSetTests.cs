@@ -46,9 +46,17 @@ public class CompactSfSetTests
     static string ShippedSet(string style) => Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset");
 
     /// <summary>The feminine sample as shipped before compaction: a format-version-1 file of the previous writer.</summary>
-    static string OldFullFileText()
+    static string OldFullFileText() => GzipText("walk_feminine_v1.sfset.json.gz");
+
+    /// <summary>
+    /// The shipped feminine sample's extraction (the README's command, through <c>FeatureExtractor.Extract</c>) written
+    /// whole by <c>SfSetJson.Write</c> at 17 digits: the same set, residual included, before float32 compaction.
+    /// </summary>
+    static string FullFileText() => GzipText("walk_feminine_full.sfset.json.gz");
+
+    static string GzipText(string name)
     {
-        string path = Path.Combine(Repo.Root, "Tests", "Core", "Serialization", "Data", "walk_feminine_v1.sfset.json.gz");
+        string path = Path.Combine(Repo.Root, "Tests", "Core", "Serialization", "Data", name);
         using var gz = new GZipStream(File.OpenRead(path), CompressionMode.Decompress);
         using var reader = new StreamReader(gz, Encoding.UTF8);
         return reader.ReadToEnd();
@@ -89,6 +97,21 @@ public class CompactSfSetTests
         Assert.Greater(keptBytes, 4 * compactBytes);
     }
 
+    [TestCase("elderly")]
+    [TestCase("feminine")]
+    public void ShippedSampleSet_IsWhatExtractWritesToday(string style)
+    {
+        // The sample's README documents this command; a set shipped by an older extractor (before the movement residual,
+        // say) would play differently from what a user re-extracting gets.
+        string written = Path.Combine(_dir, style + ".sfset");
+        var (code, _, stderr) = CliRunner.Run(ExtractArgs(style, written));
+        Assert.AreEqual(0, code, stderr);
+        SecondaryFeatureSet today = SfSetJson.ReadFile(written), shipped = SfSetJson.ReadFile(ShippedSet(style));
+        Assert.IsNotNull(shipped.Residual, "the extractor keeps a movement residual for a walk");
+        Assert.AreEqual(File.ReadAllText(written), File.ReadAllText(ShippedSet(style)),
+            $"re-extract Samples~/NpcWalkStyling/Styles/walk_{style}.sfset with the README's command (residual {today.Residual != null})");
+    }
+
     [Test]
     public void OldFullSizeFile_StillLoads_AndItsAssetAndCompactFormKeepEveryValueApplicationReads()
     {
@@ -114,10 +137,13 @@ public class CompactSfSetTests
     [TestCase(true, TestName = "CompactSet_AppliesAsTheFullSet_Runtime")]
     public void CompactSet_AppliesAsTheFullSet(bool runtime)
     {
-        // The old shipped file (full, 17 digits) against the shipped sample re-extracted compact with the same options.
-        SecondaryFeatureSet full = SfSetJson.Read(OldFullFileText(), "walk_feminine_v1.sfset.json");
+        // The shipped sample's extraction written whole (17 digits) against the shipped compact file.
+        SecondaryFeatureSet full = SfSetJson.Read(FullFileText(), "walk_feminine_full.sfset.json");
         SecondaryFeatureSet compact = SfSetJson.ReadFile(ShippedSet("feminine"));
         Assert.AreEqual(0, compact.Movement.Length, "the shipped sample is compact");
+        Assert.AreEqual(full.FrameCount, full.Movement.Length, "the fixture holds the per-frame data");
+        Assert.IsNotNull(compact.Residual, "the shipped sample carries the movement residual the extractor writes today");
+        Assert.IsNotNull(full.Residual);
         foreach (string target in new[] { "normal_003", "normal_001" })
         {
             MotionClip clip = Clip(target);

@@ -24,6 +24,7 @@ public class StyleFeatureSetRoundTripTests
         SecondaryFeatureSet set = SfSetJson.ReadFile(SampleSet(style));
         Assert.IsNotNull(set.SpeedRatio, "the sample carries a speed ratio");
         Assert.IsNotEmpty(set.Skeleton.CoordinateFrame, "and a coordinate frame");
+        Assert.IsNotNull(set.Residual, "and the movement residual: the asset must carry it through");
         AssertRoundTrip(set);
     }
 
