@@ -88,9 +88,11 @@ namespace MotionStyle.Core.Kinematics
         /// <summary>
         /// Raises the foot out of the floor on frames outside the contacts too. A styled leg often reaches the floor a few
         /// frames before the neutral's contact starts (heel strike), and sank there by up to 1.7 cm (elderly on dataset-2
-        /// neutrals). A free frame gets weight 1 and a pure lift; a fading frame gets the lift added so that, scaled by
-        /// its weight, it still clears the floor. The lift is the penetration itself, so it is 0 where the foot crosses
-        /// the floor level and the correction starts and stops without a step.
+        /// neutrals). A free frame gets weight 1 and a pure lift. A fading frame is solved at full weight toward where
+        /// its fade was heading (its offset scaled by its weight) plus the lift: the IK blends rotations, not positions, so
+        /// at a low weight a lift divided by the weight (5-11 cm at weight 0.16) left the foot up to 0.8 cm in the floor.
+        /// The lift is the penetration itself, so it is 0 where the foot crosses the floor level and the correction starts
+        /// and stops without a step.
         /// </summary>
         static void LiftFreeFrames(FootTrajectories paths, FootContacts contacts, int leg, double[] weight, Vec3[] offset)
         {
@@ -100,8 +102,10 @@ namespace MotionStyle.Core.Kinematics
                 if (track.InContact[f]) continue; // lifted above
                 double lift = paths.Penetration(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
                 if (!(lift > 0)) continue;
-                if (weight[f] <= 0) { weight[f] = 1; offset[f] = new Vec3(0, lift, 0); }
-                else if (weight[f] * offset[f].Y < lift) offset[f] = new Vec3(offset[f].X, lift / weight[f], offset[f].Z);
+                Vec3 fading = offset[f] * weight[f];
+                if (fading.Y >= lift) continue;
+                weight[f] = 1;
+                offset[f] = new Vec3(fading.X, lift, fading.Z);
             }
         }
 
