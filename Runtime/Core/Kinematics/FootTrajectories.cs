@@ -81,9 +81,13 @@ namespace MotionStyle.Core.Kinematics
         /// Horizontal displacement (cm, Y zeroed) from <paramref name="frame"/> - 1 to <paramref name="frame"/> of the
         /// point in contact at <paramref name="frame"/>: the foot's slide, if the foot is planted.
         /// </summary>
-        public Vec3 SlideStep(int leg, int frame, double ankleFloorCm, double toeFloorCm)
+        public Vec3 SlideStep(int leg, int frame, double ankleFloorCm, double toeFloorCm) =>
+            SlideStep(leg, frame, ToeIsLower(leg, frame, ankleFloorCm, toeFloorCm));
+
+        /// <summary>Horizontal displacement (cm, Y zeroed) from <paramref name="frame"/> - 1 to <paramref name="frame"/> of the toe or the ankle.</summary>
+        public Vec3 SlideStep(int leg, int frame, bool toe)
         {
-            Vec3[] path = ToeIsLower(leg, frame, ankleFloorCm, toeFloorCm) ? Toe[leg] : Ankle[leg];
+            Vec3[] path = toe ? Toe[leg] : Ankle[leg];
             Vec3 d = path[frame] - path[frame - 1];
             return new Vec3(d.X, 0, d.Z);
         }

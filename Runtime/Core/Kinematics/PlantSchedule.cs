@@ -43,15 +43,18 @@ namespace MotionStyle.Core.Kinematics
             foreach (ContactInterval contact in contacts[leg].Intervals)
             {
                 Vec3 slid = Vec3.Zero, heelPin = Vec3.Zero;
-                bool heelPinned = false;
+                bool heelPinned = false, toeCarries = false;
                 for (int f = contact.StartFrame; f <= contact.EndFrame; f++)
                 {
-                    if (f > contact.StartFrame) slid += paths.SlideStep(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
+                    // Once the toe carries the foot it carries it to the contact's end: a styled ankle dipping back below
+                    // the toe's level (a shuffling foot rocks) handed the foot back to the heel for a frame or two, and the
+                    // foot's turn about the toe snapped back, swinging the heel at 25 cm/s (elderly on dataset-2 neutrals).
+                    toeCarries = toeCarries || paths.ToeIsLower(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
+                    if (f > contact.StartFrame) slid += paths.SlideStep(leg, f, toeCarries);
                     double lift = liftOutOfFloor ? paths.Penetration(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm) : 0;
                     weight[f] = 1;
                     offset[f] = new Vec3(-slid.X, lift, -slid.Z);
-                    double heelDown = paths.ToeIsLower(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm)
-                        ? HeelDownWeight(paths.Ankle[leg][f].Y - contacts.AnkleFloorCm, paths.ToeDownCm) : 0;
+                    double heelDown = toeCarries ? HeelDownWeight(paths.Ankle[leg][f].Y - contacts.AnkleFloorCm, paths.ToeDownCm) : 0;
                     if (heelDown <= 0) { heelPinned = false; continue; }
                     // Both points down, the toe carrying: turn the foot about the pinned toe so the heel keeps its place.
                     Vec3 ankle = paths.Ankle[leg][f], footVector = paths.Toe[leg][f] - ankle;
