@@ -1,9 +1,9 @@
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Kinematics

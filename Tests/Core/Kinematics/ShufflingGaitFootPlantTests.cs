@@ -1,7 +1,8 @@
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Kinematics
