@@ -43,15 +43,18 @@ namespace MotionStyle.Core.Kinematics
             foreach (ContactInterval contact in contacts[leg].Intervals)
             {
                 Vec3 slid = Vec3.Zero, heelPin = Vec3.Zero;
-                bool heelPinned = false;
+                bool heelPinned = false, toeCarries = false;
                 for (int f = contact.StartFrame; f <= contact.EndFrame; f++)
                 {
-                    if (f > contact.StartFrame) slid += paths.SlideStep(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
+                    // Once the toe carries the foot it carries it to the contact's end: a styled ankle dipping back below
+                    // the toe's level (a shuffling foot rocks) handed the foot back to the heel for a frame or two, and the
+                    // foot's turn about the toe snapped back, swinging the heel at 25 cm/s (elderly on dataset-2 neutrals).
+                    toeCarries = toeCarries || paths.ToeIsLower(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
+                    if (f > contact.StartFrame) slid += paths.SlideStep(leg, f, toeCarries);
                     double lift = liftOutOfFloor ? paths.Penetration(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm) : 0;
                     weight[f] = 1;
                     offset[f] = new Vec3(-slid.X, lift, -slid.Z);
-                    double heelDown = paths.ToeIsLower(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm)
-                        ? HeelDownWeight(paths.Ankle[leg][f].Y - contacts.AnkleFloorCm, paths.ToeDownCm) : 0;
+                    double heelDown = toeCarries ? HeelDownWeight(paths.Ankle[leg][f].Y - contacts.AnkleFloorCm, paths.ToeDownCm) : 0;
                     if (heelDown <= 0) { heelPinned = false; continue; }
                     // Both points down, the toe carrying: turn the foot about the pinned toe so the heel keeps its place.
                     Vec3 ankle = paths.Ankle[leg][f], footVector = paths.Toe[leg][f] - ankle;
@@ -88,9 +91,11 @@ namespace MotionStyle.Core.Kinematics
         /// <summary>
         /// Raises the foot out of the floor on frames outside the contacts too. A styled leg often reaches the floor a few
         /// frames before the neutral's contact starts (heel strike), and sank there by up to 1.7 cm (elderly on dataset-2
-        /// neutrals). A free frame gets weight 1 and a pure lift; a fading frame gets the lift added so that, scaled by
-        /// its weight, it still clears the floor. The lift is the penetration itself, so it is 0 where the foot crosses
-        /// the floor level and the correction starts and stops without a step.
+        /// neutrals). A free frame gets weight 1 and a pure lift. A fading frame is solved at full weight toward where
+        /// its fade was heading (its offset scaled by its weight) plus the lift: the IK blends rotations, not positions, so
+        /// at a low weight a lift divided by the weight (5-11 cm at weight 0.16) left the foot up to 0.8 cm in the floor.
+        /// The lift is the penetration itself, so it is 0 where the foot crosses the floor level and the correction starts
+        /// and stops without a step.
         /// </summary>
         static void LiftFreeFrames(FootTrajectories paths, FootContacts contacts, int leg, double[] weight, Vec3[] offset)
         {
@@ -100,8 +105,10 @@ namespace MotionStyle.Core.Kinematics
                 if (track.InContact[f]) continue; // lifted above
                 double lift = paths.Penetration(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
                 if (!(lift > 0)) continue;
-                if (weight[f] <= 0) { weight[f] = 1; offset[f] = new Vec3(0, lift, 0); }
-                else if (weight[f] * offset[f].Y < lift) offset[f] = new Vec3(offset[f].X, lift / weight[f], offset[f].Z);
+                Vec3 fading = offset[f] * weight[f];
+                if (fading.Y >= lift) continue;
+                weight[f] = 1;
+                offset[f] = new Vec3(fading.X, lift, fading.Z);
             }
         }
 
