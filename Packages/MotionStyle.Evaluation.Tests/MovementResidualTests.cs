@@ -6,6 +6,7 @@ using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Tests;
 using NUnit.Framework;
 
 namespace MotionStyle.Evaluation.Tests
@@ -142,11 +143,8 @@ namespace MotionStyle.Evaluation.Tests
                 var sets = new[] { new WeightedFeatureSet(Wiggly.Value, 1) };
                 TranslationResult r = runtime ? StyleTranslator.ApplyRuntime(sets, target, options) : StyleTranslator.Apply(sets, target, options);
                 Assert.AreEqual(target.FrameCount, r.Clip.FrameCount);
-                Vec3[] a = ForwardKinematics.WorldPositions(target), b = ForwardKinematics.WorldPositions(r.Clip);
-                double worst = 0;
-                for (int i = 0; i < a.Length; i++) worst = Math.Max(worst, Vec3.Distance(a[i], b[i]));
                 // Round-off of the DOF encoding and decoding only.
-                Assert.Less(worst, 1e-6, runtime ? "runtime, cm" : "offline, cm");
+                Assert.Less(PoseDistance.Largest(target, r.Clip), 1e-6, runtime ? "runtime, cm" : "offline, cm");
             }
         }
 
