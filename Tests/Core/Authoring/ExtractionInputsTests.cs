@@ -3,6 +3,7 @@ using MotionStyle.Authoring;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Authoring
 {
@@ -72,7 +73,7 @@ namespace MotionStyle.Core.Tests.Authoring
             ExtractionInputs inputs = ExtractionInputs.Prepare(style, new[] { neutral });
             ExtractionResult r = FeatureExtractor.Extract(inputs.Style, inputs.Neutrals, new ExtractionOptions(), "Styled", new[] { "Neutral" });
             Assert.AreEqual(1.5, r.Set.Temporal, 1e-9);
-            Assert.AreEqual("length", r.Set.TemporalSource);
+            Assert.AreEqual(TemporalRatio.Length, r.Set.TemporalSource);
             Assert.AreEqual("Neutral", r.Set.Neutral);
             Assert.AreEqual(names.Length, r.Set.DofCount);
         }

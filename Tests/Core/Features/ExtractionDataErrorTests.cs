@@ -3,6 +3,7 @@ using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Features
 {
