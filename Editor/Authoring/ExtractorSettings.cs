@@ -1,7 +1,8 @@
 using System;
-using MotionStyle.Core.Alignment;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Authoring
 {

@@ -2,12 +2,13 @@ using System;
 using System.IO;
 using MotionStyle.Evaluation;
 using MotionStyle.Core.Tests;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Evaluation.Tests
@@ -119,10 +120,7 @@ namespace MotionStyle.Evaluation.Tests
             MotionClip target = Target.Value;
             TranslationResult r = StyleTranslator.ApplyRuntime(Blend("mixed"), target, new TranslationOptions { Weight = 0 }, target.FrameRate);
             Assert.AreEqual(target.FrameCount, r.Clip.FrameCount);
-            Vec3[] a = ForwardKinematics.WorldPositions(target), b = ForwardKinematics.WorldPositions(r.Clip);
-            double worst = 0;
-            for (int i = 0; i < a.Length; i++) worst = Math.Max(worst, Vec3.Distance(a[i], b[i]));
-            Assert.Less(worst, 1e-6, "cm: intensity 0 plays the neutral's own frames");
+            Assert.Less(PoseDistance.Largest(target, r.Clip), 1e-6, "cm: intensity 0 plays the neutral's own frames");
         }
 
         [Test]

@@ -46,7 +46,7 @@ namespace MotionStyle
         [SerializeField, Tooltip("Walking-speed ratio, style over neutral (gaits: the ground speed the player covers), above 0.")]
         double m_SpeedRatio;
         [SerializeField, Tooltip("Which ratio the temporal feature is: \"cycle\" or \"length\".")]
-        string m_TemporalSource = "length";
+        string m_TemporalSource = SetModeWords.Temporal.Word(TemporalRatio.Length);
         [SerializeField, Tooltip("DOF bindings: humanoid muscle names, or generic 'bone/path.rx|ry|rz' rotation-vector components in degrees.")]
         string[] m_DofNames = Array.Empty<string>();
         [SerializeField, Tooltip("Per-DOF weight u of the similarity (Eq. 3), 0 or more.")]
@@ -128,7 +128,7 @@ namespace MotionStyle
             m_TemporalLength = set.TemporalLength;
             m_HasTemporalCycle = set.TemporalCycle.HasValue;
             m_TemporalCycle = set.TemporalCycle ?? 0;
-            m_TemporalSource = set.TemporalSource ?? "length";
+            m_TemporalSource = SetModeWords.Temporal.Word(set.TemporalSource);
             m_Travel = TravelDirections.Name(set.Travel);
             m_HasSpeedRatio = set.SpeedRatio.HasValue;
             m_SpeedRatio = set.SpeedRatio ?? 0;
@@ -171,7 +171,7 @@ namespace MotionStyle
                 Temporal = m_Temporal,
                 TemporalLength = m_TemporalLength,
                 TemporalCycle = m_HasTemporalCycle ? m_TemporalCycle : (double?)null,
-                TemporalSource = m_TemporalSource,
+                TemporalSource = SetModeWords.Temporal.ParseOr(m_TemporalSource, TemporalRatio.Length),
                 Travel = TravelDirections.TryParse(m_Travel, out TravelDirection travel) ? travel : TravelDirection.Forward,
                 SpeedRatio = m_HasSpeedRatio ? m_SpeedRatio : (double?)null,
                 Dofs = dofFeatures,

@@ -1,11 +1,12 @@
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>An SF set plus the intermediate signals users plot (paper Figs. 2-4).</summary>
     public sealed class ExtractionResult
     {
-        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, string alignment, ExtractionStages stages)
+        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, AlignmentMode alignment, ExtractionStages stages)
         {
             Set = set; Style = style; Approximation = approx; WarpedNeutral = warpedNeutral; PostureSegments = postureSegments; ElapsedMs = elapsedMs; Alignment = alignment; Stages = stages;
         }
@@ -24,7 +25,7 @@ namespace MotionStyle.Core.Features
         public double ElapsedMs { get; }
         /// <summary>Milliseconds per stage of this extraction.</summary>
         public ExtractionStages Stages { get; }
-        /// <summary>"phase" or "cotw": how N~ was aligned.</summary>
-        public string Alignment { get; }
+        /// <summary>How N~ was aligned: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
+        public AlignmentMode Alignment { get; }
     }
 }

@@ -2,13 +2,14 @@
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
 
-namespace MotionStyle.Core.Features
+namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Etemad and Arya's extraction, step by step: choose the neutral by G after CoTW (Eq. 3, <see cref="NeutralSelection"/>),
@@ -185,7 +186,7 @@ namespace MotionStyle.Core.Features
                 TemporalLength = temporal.LengthRatio,
                 TemporalCycle = temporal.CycleRatio,
                 Temporal = temporal.Value,
-                TemporalSource = temporal.UsesCycleRatio ? "cycle" : "length",
+                TemporalSource = temporal.UsesCycleRatio ? TemporalRatio.Cycle : TemporalRatio.Length,
                 SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond),
                 Dofs = dofFeatures,
                 Movement = Transpose(movement),
@@ -202,13 +203,13 @@ namespace MotionStyle.Core.Features
                 Omega = omega.Curves,
                 Settings = new ExtractionSettings
                 {
-                    OmegaMode = options.OmegaMode == OmegaMode.PerDof ? "perDof" : "sequence",
-                    CueFit = options.CueFit == CueFit.LeastSquares ? "leastSquares" : "interpolating",
+                    OmegaMode = options.OmegaMode,
+                    CueFit = options.CueFit,
                     CotwSegmentFrames = bestWarp.SegmentLengthFrames,
                     CotwSlackFrames = bestWarp.SlackFrames,
-                    NeutralSearch = selection.Screened ? "screened" : "exhaustive",
+                    NeutralSearch = selection.Screened ? NeutralSearch.Screened : NeutralSearch.Exhaustive,
                     PostureSmoothing = options.PostureSmoothing,
-                    Alignment = usePhase ? "phase" : "cotw",
+                    Alignment = usePhase ? AlignmentMode.Phase : AlignmentMode.Cotw,
                 },
             };
             if (stylePhase != null)

@@ -1,7 +1,7 @@
 using System;
 using System.Numerics;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// In-place Cholesky factorisation and solve of a symmetric positive definite band matrix. Storage: row i's lower

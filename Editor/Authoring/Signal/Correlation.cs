@@ -1,7 +1,7 @@
 using System;
 using System.Numerics;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>Pearson correlation (Eq. 2 of Etemad and Arya).</summary>
     public static class Correlation

@@ -1,6 +1,7 @@
 using System;
+using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// Uniformly spaced temporal cues (Eq. 9) and the cubic spline through them that approximates the neutral component

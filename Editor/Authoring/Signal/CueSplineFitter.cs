@@ -2,8 +2,10 @@
 using System;
 using System.Collections.Generic;
 using System.Numerics;
+using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// A cue spline fitter for one frame count and one set of cue frames (one omega): everything that depends only on

@@ -2,7 +2,7 @@
 using System;
 using System.Numerics;
 
-namespace MotionStyle.Core.Signal
+namespace MotionStyle.Authoring.Signal
 {
     /// <summary>
     /// Least-squares fit over every frame by a natural cubic spline with fixed knots. The spline space is spanned by

@@ -1,7 +1,8 @@
 using System;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Translation
+namespace MotionStyle.Authoring.Translation
 {
     /// <summary>What sets the duration of a gait translation.</summary>
     public enum GaitDuration

@@ -1,7 +1,9 @@
+using MotionStyle.Authoring;
 using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
-using MotionStyle.Core.Translation;
-using MotionStyle.Core.Features;
 using System;
 using System.CommandLine;
 using System.Diagnostics;
@@ -11,6 +13,7 @@ using MotionStyle.Evaluation;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Cli.Commands;
 
@@ -32,11 +35,11 @@ public static class EvaluateCommand
         var parallel = new Option<int>("--parallel") { Description = "Pairs evaluated at once.", DefaultValueFactory = _ => Math.Max(1, Environment.ProcessorCount) };
         var noTemporal = new Option<bool>("--no-temporal") { Description = "Skip the per-style temporal ratio survey (Table 2)." };
         var quiet = new Option<bool>("--quiet", "-q") { Description = "No progress lines on stderr." };
-        var alignment = new Option<string>("--alignment") { Description = "Method variant: auto (gait phase, default), phase or cotw.", DefaultValueFactory = _ => "auto" };
-        var dofMode = new Option<string>("--dof-mode") { Description = "Method variant: logmap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logmap" };
-        var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastsquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastsquares" };
-        var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => "speed" };
-        var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => "cycle" };
+        var alignment = new Option<string>("--alignment") { Description = "Method variant: auto (gait phase, default), phase or cotw.", DefaultValueFactory = _ => OptionChoices.Word(AlignmentMode.Auto) };
+        var dofMode = new Option<string>("--dof-mode") { Description = "Method variant: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => OptionChoices.Word(RotationMode.LogMap) };
+        var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.CueFit.LeastSquares) };
+        var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => OptionChoices.Word(GaitDuration.Speed) };
+        var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => OptionChoices.Word(TemporalRatio.Cycle) };
         var variant = new Option<string?>("--variant") { Description = "A README row's whole method: default, cotw (CoTW alignment), paper (Euler DOFs, CoTW, interpolating cues, Eq. 14, uniform retiming) or no-residual (the defaults without the movement residual). Not combinable with the single method options." };
         var command = new Command("evaluate", "Evaluate style translation on a corpus against real styled takes and two baselines, or measure a clip's foot skate.")
         {
@@ -54,13 +57,13 @@ public static class EvaluateCommand
                 MaxDegreeOfParallelism = r.GetValue(parallel),
                 TemporalSurvey = !r.GetValue(noTemporal),
             };
-            AlignmentMode mode = OptionChoices.Parse(r.GetValue(alignment)!, "--alignment", OptionChoices.Alignment);
+            AlignmentMode mode = OptionChoices.Parse<AlignmentMode>(r.GetValue(alignment), "--alignment");
             options.Extraction.Alignment = mode;
             options.Translation.Alignment = mode;
-            options.Extraction.RotationMode = OptionChoices.Parse(r.GetValue(dofMode)!, "--dof-mode", OptionChoices.DofMode);
-            options.Extraction.CueFit = OptionChoices.Parse(r.GetValue(cueFit)!, "--cue-fit", OptionChoices.CueFit);
-            options.Translation.GaitDuration = OptionChoices.Parse(r.GetValue(gaitDuration)!, "--gait-duration", OptionChoices.GaitDuration);
-            options.Extraction.Temporal = OptionChoices.Parse(r.GetValue(temporal)!, "--temporal", OptionChoices.Temporal);
+            options.Extraction.RotationMode = OptionChoices.Parse<RotationMode>(r.GetValue(dofMode), "--dof-mode");
+            options.Extraction.CueFit = OptionChoices.Parse<CueFit>(r.GetValue(cueFit), "--cue-fit");
+            options.Translation.GaitDuration = OptionChoices.Parse<GaitDuration>(r.GetValue(gaitDuration), "--gait-duration");
+            options.Extraction.Temporal = OptionChoices.Parse<TemporalRatio>(r.GetValue(temporal), "--temporal");
             if (r.GetValue(variant) is string named)
             {
                 foreach (Option single in new Option[] { alignment, dofMode, cueFit, gaitDuration, temporal })

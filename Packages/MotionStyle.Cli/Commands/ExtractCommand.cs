@@ -5,12 +5,14 @@ using System.IO;
 using System.Linq;
 using System.Text.Json;
 using System.Text.Json.Nodes;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Cli.Commands;
 
@@ -20,17 +22,17 @@ public static class ExtractCommand
     /// <summary>Options shared by extract and batch.</summary>
     public sealed class Shared
     {
-        public Option<string> DofMode { get; } = new("--dof-mode") { Description = "Rotation DOFs: logmap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => "logmap" };
-        public Option<string> OmegaMode { get; } = new("--omega-mode") { Description = "perdof (argmax J per DOF, default) or sequence (argmax J_seq).", DefaultValueFactory = _ => "perdof" };
-        public Option<string> CueFit { get; } = new("--cue-fit") { Description = "leastsquares (default) or interpolating (the paper).", DefaultValueFactory = _ => "leastsquares" };
-        public Option<string> Alignment { get; } = new("--alignment") { Description = "auto (phase for gaits, default), phase or cotw.", DefaultValueFactory = _ => "auto" };
+        public Option<string> DofMode { get; } = new("--dof-mode") { Description = "Rotation DOFs: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => OptionChoices.Word(RotationMode.LogMap) };
+        public Option<string> OmegaMode { get; } = new("--omega-mode") { Description = "perDof (argmax J per DOF, default) or sequence (argmax J_seq).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.OmegaMode.PerDof) };
+        public Option<string> CueFit { get; } = new("--cue-fit") { Description = "leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.CueFit.LeastSquares) };
+        public Option<string> Alignment { get; } = new("--alignment") { Description = "auto (phase for gaits, default), phase or cotw.", DefaultValueFactory = _ => OptionChoices.Word(AlignmentMode.Auto) };
         public Option<double> Fps { get; } = new("--fps") { Description = "Analysis rate, Hz.", DefaultValueFactory = _ => 60.0 };
         public Option<string?> OmegaGrid { get; } = new("--omega-grid") { Description = "min:step:max in Hz (default 0.5:0.25:15)." };
         public Option<int?> Segment { get; } = new("--cotw-segment") { Description = "CoTW segment length, frames at the analysis rate (default: searched)." };
         public Option<int?> Slack { get; } = new("--cotw-slack") { Description = "CoTW slack, frames (default: searched)." };
-        public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => "boundary" };
-        public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => "screened" };
-        public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => "cycle" };
+        public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => OptionChoices.Word(CotwSlackMode.PerBoundary) };
+        public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.NeutralSearch.Screened) };
+        public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => OptionChoices.Word(TemporalRatio.Cycle) };
         public Option<string> Residual { get; } = new("--residual") { Description = "Gaits: the movement the cycle form does not explain, played on the output's own time: highpass (only above the fold's harmonics, default), all, or off.", DefaultValueFactory = _ => "highpass" };
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
         public Option<bool> KeepSignals { get; } = new("--keep-signals") { Description = "Also write the per-frame movement, posture, warp path, neutral signals and J(omega) curves of gait sets (figures, research, apply --alignment cotw); by default a gait set holds its cycle form only." };
@@ -45,17 +47,17 @@ public static class ExtractCommand
             var o = new ExtractionOptions
             {
                 AnalysisFrameRate = r.GetValue(Fps),
-                RotationMode = OptionChoices.Parse(r.GetValue(DofMode)!, "--dof-mode", OptionChoices.DofMode),
-                OmegaMode = OptionChoices.Parse(r.GetValue(OmegaMode)!, "--omega-mode", OptionChoices.OmegaMode),
-                CueFit = OptionChoices.Parse(r.GetValue(CueFit)!, "--cue-fit", OptionChoices.CueFit),
-                Alignment = OptionChoices.Parse(r.GetValue(Alignment)!, "--alignment", OptionChoices.Alignment),
+                RotationMode = OptionChoices.Parse<RotationMode>(r.GetValue(DofMode), "--dof-mode"),
+                OmegaMode = OptionChoices.Parse<OmegaMode>(r.GetValue(OmegaMode), "--omega-mode"),
+                CueFit = OptionChoices.Parse<CueFit>(r.GetValue(CueFit), "--cue-fit"),
+                Alignment = OptionChoices.Parse<AlignmentMode>(r.GetValue(Alignment), "--alignment"),
                 Cotw = new CotwOptions
                 {
                     SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack),
-                    SlackMode = OptionChoices.Parse(r.GetValue(SlackMode)!, "--cotw-slack-mode", OptionChoices.SlackMode),
+                    SlackMode = OptionChoices.Parse<CotwSlackMode>(r.GetValue(SlackMode), "--cotw-slack-mode"),
                 },
-                NeutralSearch = OptionChoices.Parse(r.GetValue(NeutralSearch)!, "--neutral-search", OptionChoices.NeutralSearch),
-                Temporal = OptionChoices.Parse(r.GetValue(Temporal)!, "--temporal", OptionChoices.Temporal),
+                NeutralSearch = OptionChoices.Parse<NeutralSearch>(r.GetValue(NeutralSearch), "--neutral-search"),
+                Temporal = OptionChoices.Parse<TemporalRatio>(r.GetValue(Temporal), "--temporal"),
             };
             switch (OptionChoices.Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
             {
@@ -123,8 +125,8 @@ public static class ExtractCommand
             ["temporal"] = set.Temporal,
             ["temporalLength"] = set.TemporalLength,
             ["temporalCycle"] = set.TemporalCycle,
-            ["temporalUsed"] = set.TemporalSource,
-            ["alignment"] = set.Settings.Alignment,
+            ["temporalUsed"] = OptionChoices.Word(set.TemporalSource),
+            ["alignment"] = OptionChoices.Word(set.Settings.Alignment),
             ["dofs"] = set.DofCount,
             ["omegas"] = new JsonObject(set.Dofs.Select(d => new KeyValuePair<string, JsonNode?>(d.Name, Math.Round(d.Omega, 4)))),
             ["cotw"] = new JsonObject { ["segmentFrames"] = set.Settings.CotwSegmentFrames, ["slackFrames"] = set.Settings.CotwSlackFrames },
@@ -137,7 +139,7 @@ public static class ExtractCommand
         SecondaryFeatureSet set = result.Set;
         string scores = string.Join(", ", set.Similarity.Select(x => $"{x.Neutral} {x.Score:F3}"));
         string cycle = set.TemporalCycle.HasValue ? $"{set.TemporalCycle:F3}" : "n/a";
-        return $"{set.StyleClip}: neutral {set.Neutral} (G: {scores}); temporal {set.Temporal:F3} ({set.TemporalSource}; length {set.TemporalLength:F3}, cycle {cycle}); " +
+        return $"{set.StyleClip}: neutral {set.Neutral} (G: {scores}); temporal {set.Temporal:F3} ({OptionChoices.Word(set.TemporalSource)}; length {set.TemporalLength:F3}, cycle {cycle}); " +
                $"{set.DofCount} DOFs, mean omega {set.Dofs.Average(d => d.Omega):F2} Hz; {result.ElapsedMs:F0} ms -> {path}";
     }
 }

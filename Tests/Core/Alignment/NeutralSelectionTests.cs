@@ -1,9 +1,10 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Alignment;
+using MotionStyle.Authoring.Alignment;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Alignment
 {

@@ -1,11 +1,13 @@
 using System;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Playback;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Authoring
@@ -49,7 +51,7 @@ namespace MotionStyle.Core.Tests.Authoring
         {
             DofMatrix target = Target(241);
             DofBakeResult r = DofStyleBake.Apply(GaitSet(1.3, 0.4), target, Phase(241), new DofBakeOptions { Weight = 0 });
-            Assert.AreEqual("phase", r.Alignment);
+            Assert.AreEqual(AlignmentMode.Phase, r.Alignment);
             Assert.AreEqual(241, r.Output.FrameCount);
             for (int f = 0; f < 241; f++) Assert.AreEqual(target.Signals[0][f], r.Output.Signals[0][f], 1e-9, $"frame {f}");
         }
@@ -92,7 +94,7 @@ namespace MotionStyle.Core.Tests.Authoring
                 set.Posture[f] = new[] { 0.0, 0.25 };
             }
             DofBakeResult r = DofStyleBake.Apply(set, target);
-            Assert.AreEqual("cotw", r.Alignment);
+            Assert.AreEqual(AlignmentMode.Cotw, r.Alignment);
             Assert.AreEqual(121, r.Output.FrameCount);
             for (int f = 0; f < 121; f += 10)
             {

@@ -1,6 +1,7 @@
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Features
 {

@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
@@ -45,7 +46,7 @@ namespace MotionStyle.Core.Tests.Features
                 TestContext.WriteLine($"{Path.GetFileNameWithoutExtension(file)}: cycle {set.TemporalCycle:F3}, length {set.TemporalLength:F3}, neutral {set.Neutral}");
                 Assert.IsNotNull(set.TemporalCycle, file);
                 Assert.That(set.TemporalCycle!.Value, Is.InRange(0.5, 2.0), file);
-                Assert.AreEqual("cycle", set.TemporalSource);
+                Assert.AreEqual(TemporalRatio.Cycle, set.TemporalSource);
             }
         }
 

@@ -1,8 +1,10 @@
 using System;
-using MotionStyle.Core.Features;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
+using MotionStyle.Core.Tests.Alignment;
 
 namespace MotionStyle.Core.Tests.Features
 {
@@ -29,7 +31,7 @@ namespace MotionStyle.Core.Tests.Features
             double[] wiggle = Array.Empty<double>();
             for (int d = 0; d < dofs; d++)
             {
-                y[d] = UniformTimeWarp.Stretch(n[d], Stretch);
+                y[d] = SyntheticMotion.Stretched(n[d], Stretch);
                 wiggle = new double[y[d].Length];
                 for (int f = 0; f < y[d].Length; f++)
                 {
@@ -54,7 +56,7 @@ namespace MotionStyle.Core.Tests.Features
         {
             ExtractionResult r = Extract(CueFit.LeastSquares);
             Assert.AreEqual(Stretch, r.Set.Temporal, 0.01 * Stretch);
-            Assert.AreEqual("length", r.Set.TemporalSource, "no feet, no cycles: Eq. 14");
+            Assert.AreEqual(TemporalRatio.Length, r.Set.TemporalSource, "no feet, no cycles: Eq. 14");
         }
 
         [TestCase(CueFit.LeastSquares)]

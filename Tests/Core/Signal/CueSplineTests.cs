@@ -1,7 +1,8 @@
 using System;
 using MathNet.Numerics.Interpolation;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Signal
 {

@@ -1,9 +1,10 @@
 using System;
 using System.Numerics;
 using System.Runtime.InteropServices;
+using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Signal;
+using MotionStyle.Authoring.Signal;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Signal
