@@ -36,13 +36,14 @@ namespace MotionStyle.Authoring.Signal
 
         /// <summary>
         /// <see cref="Pearson"/> of <c>Vector&lt;double&gt;.Count</c> pairs at once (lane l of every element is pair l) into
-        /// <paramref name="r"/>: lane by lane the same operations in the same order, so the same bits.
+        /// <paramref name="r"/> (at least Vector&lt;double&gt;.Count long): lane by lane the same operations in the same order, so the same bits.
         /// </summary>
-        internal static void PearsonLanes(ReadOnlySpan<Vector<double>> x, ReadOnlySpan<Vector<double>> y, Span<double> r)
+        public static void PearsonLanes(ReadOnlySpan<Vector<double>> x, ReadOnlySpan<Vector<double>> y, Span<double> r)
         {
             if (x.Length != y.Length)
                 throw new ArgumentException($"Signals must have the same length ({x.Length} vs {y.Length}).", nameof(y));
             int n = x.Length, lanes = Vector<double>.Count;
+            if (r.Length < lanes) throw new ArgumentException($"Room for {lanes} correlations is needed, {r.Length} given.", nameof(r));
             if (n < 2) { r.Slice(0, lanes).Clear(); return; }
             Vector<double> mx = Vector<double>.Zero, my = Vector<double>.Zero;
             for (int i = 0; i < n; i++) { mx += x[i]; my += y[i]; }

@@ -118,13 +118,13 @@ namespace MotionStyle.Authoring.Signal
         }
 
         /// <summary>True when <see cref="FitLanes"/> serves these cues (least squares, 4 or more cues).</summary>
-        internal bool FitsLanes => _leastSquares != null && _leastSquares.FitsLanes;
+        public bool FitsLanes => _leastSquares != null && _leastSquares.FitsLanes;
 
         /// <summary>
         /// <see cref="Fit"/> of <c>Vector&lt;double&gt;.Count</c> signals at once (lane l of every element is signal l), with the
         /// same bits per lane; only where <see cref="FitsLanes"/>.
         /// </summary>
-        internal void FitLanes(ReadOnlySpan<Vector<double>> signals, Span<Vector<double>> approximations)
+        public void FitLanes(ReadOnlySpan<Vector<double>> signals, Span<Vector<double>> approximations)
         {
             if (!FitsLanes) throw new InvalidOperationException("Lane fits need the least-squares fit and at least 4 cues.");
             if (signals.Length != FrameCount || approximations.Length != FrameCount)
