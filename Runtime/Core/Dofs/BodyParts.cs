@@ -37,6 +37,25 @@ namespace MotionStyle.Core.Dofs
         }
 
         /// <summary>
+        /// Body part of an SF set's DOF, whatever rig it came from: a rotation or channel DOF ("UpperLeg_L.rx",
+        /// "Hips.Xposition") by its joint (<see cref="OfBone"/>), a humanoid muscle ("Left Upper Leg Front-Back", "RootT.y")
+        /// by <see cref="OfHumanoidMuscle"/>. Muscle names hold spaces, joint channels never do (BVH joint names cannot).
+        /// </summary>
+        /// <exception cref="ArgumentNullException"><paramref name="dof"/> is null.</exception>
+        public static BodyPart OfDof(string dof)
+        {
+            if (dof == null) throw new ArgumentNullException(nameof(dof));
+            if (dof == DofNames.HumanoidRootHeight || dof.IndexOf(' ') >= 0) return OfHumanoidMuscle(dof);
+            if (DofNames.TryParseRotation(dof, out string joint, out _)) return OfBone(joint);
+            int dot = dof.LastIndexOf('.');
+            return OfBone(dot > 0 ? dof.Substring(0, dot) : dof);
+        }
+
+        /// <summary>Whether <paramref name="part"/> is of the legs: upper leg, lower leg, foot or toes.</summary>
+        public static bool IsLeg(BodyPart part) =>
+            part == BodyPart.UpperLeg || part == BodyPart.LowerLeg || part == BodyPart.Foot || part == BodyPart.Toes;
+
+        /// <summary>
         /// Body part of a generic-rig bone from its name or transform path (the last path segment counts; a namespace
         /// prefix such as "mixamorig:" is ignored). Conventions of the common rigs: Mixamo ("LeftUpLeg", "LeftLeg",
         /// "LeftArm", "LeftForeArm"), Bandai/CMU ("LeftUpperLeg", "LeftLowerArm", "LHipJoint"), Biovision ("LeftHip", "LeftCollar"), Blender ("thigh.L", "shin.L").

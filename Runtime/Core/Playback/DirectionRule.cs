@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 
@@ -11,8 +12,9 @@ namespace MotionStyle.Core.Playback
         /// <summary>The whole cycle form, keyed to the target's gait phase (same direction, or a quarter turn).</summary>
         Full,
         /// <summary>
-        /// The posture only: the cycle form's mean over the phase, at <see cref="DirectionRule.PostureOnlyWeight"/>, with
-        /// no phase-locked movement (opposite directions: forward against backward, left against right).
+        /// The posture only: the cycle form's mean over the phase, weighted per body part by
+        /// <see cref="DirectionRule.PostureWeight"/>, with no phase-locked movement (opposite directions: forward against
+        /// backward, left against right).
         /// </summary>
         PostureOnly,
     }
@@ -23,26 +25,53 @@ namespace MotionStyle.Core.Playback
     /// about it. Every caller bakes cycle forms through <see cref="StyleTable.FromCycle"/>, which applies it.
     /// </summary>
     /// <remarks>
-    /// Measured on the shared dataset-1 backward walks (7 styles x 2 forward source takes, the forward neutrals as the
-    /// library, the backward neutral as the target, body-frame error against the real styled backward take): the full
-    /// cycle form beat the unchanged neutral in 2 of 14 cases; the cycle read time-reversed in 5, shifted by half a cycle
-    /// in 5, the cycle's posture without movement in 2, the phase mean at full weight in 9, at 40 % in 13. A forward
-    /// walk's phase-locked swing (knee and hip curves, arm swing against the leading leg) is the wrong shape for a
-    /// backward step whichever way it is keyed; its mean pose (lean, arm carriage, head) is what carries over, and at full
-    /// weight it over-states the leg part that forward travel itself puts into it. Quarter turns keep the full form: the
-    /// issue's measure on strafing walks had the full form beating the neutral in 86-93 % of styles.
+    /// Measured on the shared dataset-1 walks, body-frame error against the real styled take, each candidate a weight on
+    /// the cycle form's phase mean per body part (upper body, legs); held-out figures by leaving one of the seven styles out,
+    /// choosing the candidate on the other six (most cases beating the unchanged neutral, ties to the lower mean) and
+    /// scoring the seventh (<c>DirectionTransferStudyTests</c>).
+    /// <para>A forward style on a backward walk (7 styles x 2 forward source takes, the backward neutral as the target): the
+    /// full cycle form beat the unchanged neutral in 2 of 14 cases; read time-reversed 5, shifted by half a cycle 5; the
+    /// phase mean on every part at 40 %: 13 of 14 in-sample and 13 of 14 held out (12.28 cm against the neutral's 12.64;
+    /// every fold chose 40 %); on the upper body only 9 held out, on the legs only 8, per part 12. A forward walk's
+    /// phase-locked swing is the wrong shape for a backward step whichever way it is keyed; its mean pose is what carries
+    /// over, and at full weight it over-states the leg part that forward travel itself puts into it.</para>
+    /// <para>A backward style on a forward walk (7 styles from their backward takes, each on the two forward neutrals): the
+    /// full cycle form 0 of 14, every part at 40 % 5 (9.84 cm against 9.67), the best single weight (20 %) 9 held out
+    /// (9.51); the legs' mean alone at 60 %, nothing above the hips, 10 of 14 held out (9.34 cm; every fold chose 60 %):
+    /// a backward walk's torso and arms (leaning, looking back) do not carry forward, its leg carriage does.</para>
+    /// <para>Quarter turns keep the full form (the issue's measure on strafing walks had it beating the neutral in
+    /// 86-93 % of styles; the corpus has no strafing takes to re-measure it); left against right uses the forward
+    /// style's weights (not measured).</para>
     /// </remarks>
     public static class DirectionRule
     {
         /// <summary>
-        /// Weight of the posture-only offset, on top of the blend weight: the best of 0.3-0.7 on the measure above
-        /// (13 of 14 beat the neutral at 0.4, 12 at 0.3, 11 at 0.5 and 0.6, 9 at 0.7 and 1); tuned on that set, no held-out data.
+        /// Weight of the posture-only offset on every body part, on top of the blend weight, for a set from a forward
+        /// (or sideways) walk on a target travelling the opposite way: 13 of 14 beat the neutral at 0.4, held out as in
+        /// sample (12 at 0.3, 11 at 0.5 and 0.6, 9 at 0.7 and 1).
         /// </summary>
         public const double PostureOnlyWeight = 0.4;
+
+        /// <summary>
+        /// Weight of the posture-only offset on the legs for a set from a backward walk on a forward target; its upper
+        /// body gets none. 10 of 14 beat the neutral held out (9 at 0.4 and 0.8 in sample).
+        /// </summary>
+        public const double BackwardSourceLegWeight = 0.6;
 
         /// <summary>What transfers from a set extracted from a <paramref name="style"/> clip to a <paramref name="target"/> travelling as given.</summary>
         public static DirectionTransfer For(TravelDirection style, TravelDirection target) =>
             Opposite(style, target) ? DirectionTransfer.PostureOnly : DirectionTransfer.Full;
+
+        /// <summary>
+        /// The weight of the phase-mean offset of a DOF of <paramref name="part"/> under the posture-only transfer from a
+        /// <paramref name="style"/> set to a <paramref name="target"/> (1 under the full transfer).
+        /// </summary>
+        public static double PostureWeight(TravelDirection style, TravelDirection target, BodyPart part)
+        {
+            if (For(style, target) == DirectionTransfer.Full) return 1;
+            if (style == TravelDirection.Backward) return BodyParts.IsLeg(part) ? BackwardSourceLegWeight : 0;
+            return PostureOnlyWeight;
+        }
 
         /// <summary>
         /// The sentence a result carries about the direction (e.g. "target walks backward; style from a forward walk:
@@ -51,18 +80,38 @@ namespace MotionStyle.Core.Playback
         public static string? Note(TravelDirection style, TravelDirection target)
         {
             if (For(style, target) == DirectionTransfer.Full) return null;
-            return $"target walks {TravelDirections.Name(target)}; style from a {TravelDirections.Name(style)} walk: posture only ({PostureOnlyWeight * 100:0} %)";
+            string what = style == TravelDirection.Backward ? $"the legs' posture only ({BackwardSourceLegWeight * 100:0} %)" : $"posture only ({PostureOnlyWeight * 100:0} %)";
+            return $"target walks {TravelDirections.Name(target)}; style from a {TravelDirections.Name(style)} walk: {what}";
+        }
+
+        /// <summary>
+        /// <paramref name="set"/>'s cycle form as applied to a <paramref name="target"/> travelling as given, phase-major
+        /// <c>[sample][dof]</c> (see <see cref="Offsets(CycleForm, DirectionTransfer, double, double[])"/>), each DOF's
+        /// posture-only weight from its body part (<see cref="BodyParts.OfDof"/>).
+        /// </summary>
+        /// <exception cref="ArgumentException">The set has no cycle form.</exception>
+        public static double[][] Offsets(SecondaryFeatureSet set, TravelDirection target, double movementScale = 1)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            if (set.Cycle == null) throw new ArgumentException("The SF set has no cycle form.", nameof(set));
+            DirectionTransfer transfer = For(set.Travel, target);
+            var weights = new double[set.DofCount];
+            for (int d = 0; d < weights.Length; d++) weights[d] = PostureWeight(set.Travel, target, BodyParts.OfDof(set.Dofs[d].Name));
+            return Offsets(set.Cycle, transfer, movementScale, transfer == DirectionTransfer.PostureOnly ? weights : null);
         }
 
         /// <summary>
         /// The cycle form as applied under <paramref name="transfer"/>, phase-major <c>[sample][dof]</c>: posture plus
         /// <paramref name="movementScale"/> times movement (Full), or that sum's mean over the phase times
-        /// <see cref="PostureOnlyWeight"/> in every sample (PostureOnly).
+        /// <paramref name="postureWeights"/> (per DOF; null: <see cref="PostureOnlyWeight"/> on every DOF) in every sample (PostureOnly).
         /// </summary>
-        public static double[][] Offsets(CycleForm cycle, DirectionTransfer transfer, double movementScale = 1)
+        /// <exception cref="ArgumentException">The weights do not match the cycle's DOFs.</exception>
+        public static double[][] Offsets(CycleForm cycle, DirectionTransfer transfer, double movementScale = 1, double[]? postureWeights = null)
         {
             if (cycle == null) throw new ArgumentNullException(nameof(cycle));
             int n = cycle.Samples, dofs = n > 0 ? cycle.Posture[0].Length : 0;
+            if (postureWeights != null && n > 0 && postureWeights.Length != dofs)
+                throw new ArgumentException($"{postureWeights.Length} posture weights for {dofs} DOFs.", nameof(postureWeights));
             var result = new double[n][];
             for (int k = 0; k < n; k++)
             {
@@ -74,7 +123,7 @@ namespace MotionStyle.Core.Playback
             for (int k = 0; k < n; k++)
                 for (int d = 0; d < dofs; d++) mean[d] += result[k][d] / n;
             for (int k = 0; k < n; k++)
-                for (int d = 0; d < dofs; d++) result[k][d] = PostureOnlyWeight * mean[d];
+                for (int d = 0; d < dofs; d++) result[k][d] = (postureWeights?[d] ?? PostureOnlyWeight) * mean[d];
             return result;
         }
 

@@ -70,7 +70,7 @@ namespace MotionStyle.Core.Playback
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (set.Cycle == null || set.Cycle.Samples == 0) throw new ArgumentException("The SF set has no cycle form.", nameof(set));
-            double[][] offsets = DirectionRule.Offsets(set.Cycle, DirectionRule.For(set.Travel, targetTravel), movementScale);
+            double[][] offsets = DirectionRule.Offsets(set, targetTravel, movementScale);
             var zero = new double[offsets.Length][];
             for (int k = 0; k < zero.Length; k++) zero[k] = new double[channelOfDof.Length];
             return FromPhaseMajor(offsets, zero, channelOfDof, channels);

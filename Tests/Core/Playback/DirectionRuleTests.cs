@@ -1,4 +1,5 @@
 #nullable enable
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Playback;
@@ -65,6 +66,34 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.AreEqual(1.6f, backward.Values[6], 1e-6f);
             Assert.AreEqual(4f, backward.Values[7], 1e-6f);
         }
+
+        // A backward set on a forward target keeps only its legs' mean pose, at the leg weight (held out: 10 of 14 beat the
+        // neutral, against 5 with every part at 0.4): the thigh DOF gets 0.6 x its mean, the spine none.
+        [Test]
+        public void BackwardSource_OnAForwardTarget_KeepsTheLegsMeanOnly()
+        {
+            var set = new SecondaryFeatureSet
+            {
+                Cycle = Cycle(), Travel = TravelDirection.Backward,
+                Dofs = new[] { new DofFeature { Name = "UpperLeg_L.rx" }, new DofFeature { Name = "Spine.rx" } },
+            };
+            double[][] o = DirectionRule.Offsets(set, TravelDirection.Forward);
+            foreach (double[] row in o)
+            {
+                Assert.AreEqual(4 * DirectionRule.BackwardSourceLegWeight, row[0], 1e-12, "the thigh: its phase mean 4 at the leg weight");
+                Assert.AreEqual(0, row[1], 1e-12, "the spine: nothing");
+            }
+            Assert.AreEqual("target walks forward; style from a backward walk: the legs' posture only (60 %)", DirectionRule.Note(TravelDirection.Backward, TravelDirection.Forward));
+            Assert.AreEqual(new[] { 1.0, 10 }, DirectionRule.Offsets(set, TravelDirection.Backward)[0], "its own direction: the full form");
+        }
+
+        [TestCase("UpperLeg_L.rx", BodyPart.UpperLeg)]
+        [TestCase("Hips.Xposition", BodyPart.Torso)]
+        [TestCase("Toes_R.rz", BodyPart.Toes)]
+        [TestCase("Left Upper Leg Front-Back", BodyPart.UpperLeg)]
+        [TestCase("Left Arm Down-Up", BodyPart.UpperArm)]
+        [TestCase("RootT.y", BodyPart.Root)]
+        public void BodyPartOfDof_ReadsJointChannelsAndMuscles(string dof, BodyPart expected) => Assert.AreEqual(expected, BodyParts.OfDof(dof));
 
         [Test]
         public void SfSetJson_StoresTheDirection_OlderFilesReadForward()
