@@ -93,11 +93,14 @@ namespace MotionStyle.Authoring
             var poseFrames = new double[m];
             var pathFrames = new double[m];
             var clock = new StyleClock();
+            // A sampled clip's DOFs carry no root velocity: the direction stays the target's (the bake's one direction).
+            var slots = new float[DirectionFollower.SlotCount(style.Shares.Length)];
+            style.NewFollower().Split(new ArrayBuffer<float>(style.Shares), new ArrayBuffer<float>(slots));
             for (int i = 0; i < m; i++)
             {
                 if (i > 0) model.Advance(ref clock, 1.0 / rate, rates);
                 model.Sample(clock, rates, out StyleFrame frame);
-                style.Pose(frame, style.Shares, intensity, pose);
+                style.Pose(frame, slots, intensity, pose);
                 for (int d = 0; d < dofs; d++) output[d][i] = pose[d];
                 poseFrames[i] = frame.Pose.BlendB < 0.5 ? frame.Pose.FrameA : frame.Pose.FrameB;
                 pathFrames[i] = frame.PathFrame;

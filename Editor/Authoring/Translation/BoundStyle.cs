@@ -12,15 +12,25 @@ namespace MotionStyle.Core.Translation
     /// SF sets bound to one target's DOFs, once: the application model (<see cref="StyleApplication"/>: timing,
     /// looping, alignment), the sets' baked offset tables (<see cref="StyleTable"/>, the same tables the Unity job
     /// reads) and the target sampled per instant. <see cref="Pose"/> is the per-frame step every caller runs, offline at
-    /// the analysis rate or at run time at any frame rate; it allocates nothing.
+    /// the analysis rate or at run time at any frame rate; it allocates nothing. Each set has two tables, the full one and
+    /// the posture-only one (<see cref="StyleTable.BakeForDirections"/>), which a <see cref="DirectionFollower"/>
+    /// (<see cref="NewFollower"/>) cross-fades as the target's direction of travel changes frame by frame.
     /// </summary>
     public sealed class BoundStyle
     {
         readonly CubicFrames _target;
         readonly float[] _offsets;
+        readonly TravelDirection[] _setTravel;
+        readonly TravelDirection _targetTravel;
+        readonly double[]? _forward, _left;
 
-        BoundStyle(StyleApplication model, StyleMixer mixer, DofMatrix target, float[] shares, string[] unstyled)
+        BoundStyle(StyleApplication model, StyleMixer mixer, DofMatrix target, float[] shares, string[] unstyled,
+            TravelDirection[] setTravel, TravelDirection targetTravel, double[]? forward, double[]? left)
         {
+            _setTravel = setTravel;
+            _targetTravel = targetTravel;
+            _forward = forward;
+            _left = left;
             Model = model;
             Mixer = mixer;
             Target = target;
@@ -52,10 +62,13 @@ namespace MotionStyle.Core.Translation
         /// <param name="alignment">Auto takes the gait path when every set has a cycle form (and was not extracted by CoTW) and the target's phase is known. Several sets blend only by phase: CoTW, or under Auto a set extracted by CoTW, is refused.</param>
         /// <param name="gaitDuration">Whether gaits cover ground at the sets' speed ratio or stretch with their cadence.</param>
         /// <param name="movementScale">Factor on the movement feature.</param>
-        /// <param name="targetTravel">Which way the target travels relative to its facing (gait path: what of each set transfers, <see cref="DirectionRule"/>).</param>
+        /// <param name="targetTravel">Which way the target travels relative to its facing, as a whole (gait path: what of each set transfers at first, <see cref="DirectionRule"/>).</param>
+        /// <param name="targetForwardCmPerSecond">The target's root velocity towards its facing per frame of its own rate, cm/s (<see cref="TravelDirections.TryHeadingVelocities"/>); null: not known, the direction stays <paramref name="targetTravel"/>.</param>
+        /// <param name="targetLeftCmPerSecond">The same towards the body's left.</param>
         /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, a path whose data is missing, or several sets with CoTW alignment (asked for, or the sets' own under Auto).</exception>
         public static BoundStyle Bind(IReadOnlyList<WeightedFeatureSet> sets, DofMatrix target, double[]? targetPhase,
-            AlignmentMode alignment, GaitDuration gaitDuration, double movementScale, TravelDirection targetTravel = TravelDirection.Forward)
+            AlignmentMode alignment, GaitDuration gaitDuration, double movementScale, TravelDirection targetTravel = TravelDirection.Forward,
+            double[]? targetForwardCmPerSecond = null, double[]? targetLeftCmPerSecond = null)
         {
             if (sets == null || sets.Count == 0) throw new ArgumentException("At least one SF set is needed.", nameof(sets));
             if (target == null) throw new ArgumentNullException(nameof(target));
@@ -98,11 +111,14 @@ namespace MotionStyle.Core.Translation
             if (usePhase && (!allCyclic || targetPhase == null))
                 throw new ArgumentException(!allCyclic ? "The SF set has no cycle form (its source was not a gait)." : "The target is not a gait (its phase is unknown): phase alignment is impossible.", nameof(alignment));
 
-            var tables = new StyleTable[sets.Count];
+            // Slots [full_0 .. full_n-1, postureOnly_0 .. postureOnly_n-1] (DirectionFollower's layout).
+            int n = sets.Count;
+            var tables = new StyleTable[DirectionFollower.SlotCount(n)];
             var notes = new List<string>();
-            // The movement the cycle form does not explain plays on the output's own time, on the gait path only: the
-            // timeline path's tables already hold the whole per-frame movement.
-            var residuals = new ResidualTable?[sets.Count];
+            // The movement the cycle form does not explain plays on the output's own time, on the gait path only (the
+            // timeline path's tables already hold the whole per-frame movement), and with the full table only.
+            var residuals = new ResidualTable?[tables.Length];
+            var setTravel = new TravelDirection[n];
             var shares = new float[sets.Count];
             StyleApplication model;
             if (usePhase)
@@ -114,8 +130,9 @@ namespace MotionStyle.Core.Translation
                     SecondaryFeatureSet s = sets[i].Set;
                     cadence[i] = s.Temporal;
                     speed[i] = gaitDuration == GaitDuration.Speed ? s.SpeedRatio : null;
-                    tables[i] = StyleTable.FromCycle(s, targetTravel, channelOfDof, t.DofCount, movementScale);
-                    residuals[i] = ResidualTable.Bake(s, channelOfDof, movementScale, targetTravel);
+                    StyleTable.BakeForDirections(s, channelOfDof, t.DofCount, false, null, movementScale, out tables[i], out tables[n + i]);
+                    residuals[i] = ResidualTable.Bake(s, channelOfDof, movementScale, s.Travel);
+                    setTravel[i] = s.Travel;
                     string? note = DirectionRule.Note(s.Travel, targetTravel);
                     if (note != null && !notes.Contains(note)) notes.Add(note);
                     shares[i] = (float)sets[i].Weight;
@@ -130,17 +147,68 @@ namespace MotionStyle.Core.Translation
                 for (int d = 0; d < signals.Length; d++) signals[d] = channelOfDof[d] >= 0 ? t.Signals[channelOfDof[d]] : null;
                 double[] map = ClipAlignment.TargetFramesOfStyleFrames(first, signals);
                 model = StyleApplication.ForTimeline(first.Temporal, map, t.FrameCount, rate);
-                tables[0] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, movementScale);
+                // No direction rule off the gait path: both slots hold the one table, laid out once.
+                tables[0] = tables[1] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, movementScale);
                 shares[0] = (float)sets[0].Weight;
+                setTravel[0] = targetTravel;
             }
-            return new BoundStyle(model, new StyleMixer(tables, residuals), t, shares, unstyled.ToArray()) { DirectionNotes = notes.ToArray() };
+            double[]? forward = AtRate(targetForwardCmPerSecond, target.FrameRate, rate, t.FrameCount);
+            double[]? left = AtRate(targetLeftCmPerSecond, target.FrameRate, rate, t.FrameCount);
+            return new BoundStyle(model, new StyleMixer(tables, residuals), t, shares, unstyled.ToArray(), setTravel, targetTravel, forward, left)
+            {
+                DirectionNotes = notes.ToArray(),
+            };
+        }
+
+        /// <summary>A direction follower for these sets, starting at the target's whole-clip direction.</summary>
+        public DirectionFollower NewFollower() => new DirectionFollower(_setTravel, _targetTravel);
+
+        /// <summary>
+        /// The root's horizontal velocity in the body's heading frame at <paramref name="frame"/>, cm/s of output time: the
+        /// target's own at the pose shown, times the style's ground speed (what the Unity job reads from the stream's
+        /// root motion). Zero when the target's velocities were not given.
+        /// </summary>
+        public void TravelVelocity(in StyleFrame frame, in StyleRates rates, out double forwardCmPerSecond, out double leftCmPerSecond)
+        {
+            forwardCmPerSecond = leftCmPerSecond = 0;
+            if (_forward == null || _left == null) return;
+            PoseSample p = frame.Pose;
+            forwardCmPerSecond = rates.SpeedRatio * Blend(_forward, p);
+            leftCmPerSecond = rates.SpeedRatio * Blend(_left, p);
+        }
+
+        /// <summary>The notes (<see cref="DirectionRule.Note"/>) for a target travelling <paramref name="direction"/>, added to <paramref name="notes"/> once each.</summary>
+        public void AddDirectionNotes(TravelDirection direction, List<string> notes)
+        {
+            if (notes == null) throw new ArgumentNullException(nameof(notes));
+            if (!Model.UsesPhase) return;
+            foreach (TravelDirection s in _setTravel)
+            {
+                string? note = DirectionRule.Note(s, direction);
+                if (note != null && !notes.Contains(note)) notes.Add(note);
+            }
+        }
+
+        static double Blend(double[] values, PoseSample p)
+        {
+            double a = MotionStyle.Core.Signal.LinearInterpolation.At(values, p.FrameA);
+            return p.BlendB > 0 ? a + p.BlendB * (MotionStyle.Core.Signal.LinearInterpolation.At(values, p.FrameB) - a) : a;
+        }
+
+        static double[]? AtRate(double[]? values, double rate, double analysisRate, int frames)
+        {
+            if (values == null || values.Length == 0) return null;
+            var result = new double[frames];
+            for (int i = 0; i < frames; i++) result[i] = MotionStyle.Core.Signal.LinearInterpolation.At(values, i * rate / analysisRate);
+            return result;
         }
 
         /// <summary>
         /// The styled DOFs at <paramref name="frame"/>: the target at the frame's pose frames (blended across a loop
         /// seam) plus the sets' offsets at its phase or timeline position and their movement residuals at its output time, each set weighted by
         /// <paramref name="weights"/> times <paramref name="intensity"/>. Writes <see cref="DofMatrix.DofCount"/> values of
-        /// <see cref="Target"/> to <paramref name="output"/>.
+        /// <see cref="Target"/> to <paramref name="output"/>. The weights are per slot, <see cref="DirectionFollower.SlotCount"/>
+        /// of them (<see cref="DirectionFollower.Split{TSets, TSlots}"/>).
         /// </summary>
         public void Pose(in StyleFrame frame, float[] weights, float intensity, double[] output)
         {

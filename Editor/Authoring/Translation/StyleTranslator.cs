@@ -39,19 +39,40 @@ namespace MotionStyle.Core.Translation
         public static TranslationResult Apply(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options = null)
         {
             Prepared p = Prepare(sets, target, options);
-            var shares = new ArrayBuffer<float>(p.Style.Shares);
-            StyleRates rates = p.Style.Model.Rates(shares, p.Options.Weight);
+            StyleApplication model = p.Style.Model;
+            var fader = new WeightFader(model.SetCount);
+            for (int i = 0; i < model.SetCount; i++) fader.SetTarget(i, p.Style.Shares[i]);
+            fader.Begin(0);
+            var weights = new float[model.SetCount];
+            var slots = new float[DirectionFollower.SlotCount(model.SetCount)];
+            DirectionFollower direction = p.Style.NewFollower();
+            var notes = new List<string>(p.Style.DirectionNotes);
             double rate = p.Style.Target.FrameRate;
-            int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(rates) * rate) + 1);
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
             var clock = new StyleClock();
+            // The same per-frame step as the runtime (StylePlayback), at the analysis rate with even steps.
+            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, notes, out StyleRates rates, out StyleFrame frame);
+            int m = Math.Max(2, (int)Math.Round(model.DurationSeconds(rates) * rate) + 1);
             for (int i = 0; i < m; i++)
             {
-                if (i > 0) p.Style.Model.Advance(ref clock, 1.0 / rate, rates);
-                p.Style.Model.Sample(clock, rates, out StyleFrame frame);
-                recorder.Record(frame, p.Style.Shares, (float)p.Options.Weight);
+                if (i > 0)
+                {
+                    p.Style.TravelVelocity(frame, rates, out double forward, out double left);
+                    Step(p, model, fader, direction, forward, left, ref clock, 1.0 / rate, weights, slots, notes, out rates, out frame);
+                }
+                recorder.Record(frame, slots, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate, null);
+            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate, null, notes);
+        }
+
+        // StylePlayback's step with the direction followed from the frame just shown; a new direction's notes are kept.
+        static void Step(Prepared p, StyleApplication model, WeightFader fader, DirectionFollower direction, double forward, double left,
+            ref StyleClock clock, double dt, float[] weights, float[] slots, List<string> notes, out StyleRates rates, out StyleFrame frame)
+        {
+            TravelDirection before = direction.Direction;
+            StylePlayback.Step(model, fader, direction, forward, left, ref clock, dt, p.Options.Weight,
+                new ArrayBuffer<float>(weights), new ArrayBuffer<float>(slots), out rates, out frame);
+            if (direction.Direction != before) p.Style.AddDirectionNotes(direction.Direction, notes);
         }
 
         /// <summary>
@@ -83,7 +104,9 @@ namespace MotionStyle.Core.Translation
             for (int i = 0; i < model.SetCount; i++) fader.SetTarget(i, p.Style.Shares[i]);
             fader.Begin(0);
             var weights = new float[model.SetCount];
-            var buffer = new ArrayBuffer<float>(weights);
+            var slots = new float[DirectionFollower.SlotCount(model.SetCount)];
+            DirectionFollower direction = p.Style.NewFollower();
+            var notes = new List<string>(p.Style.DirectionNotes);
             var clock = new StyleClock();
             var random = new Random(seed);
             double nominal = 1.0 / fps;
@@ -92,11 +115,11 @@ namespace MotionStyle.Core.Translation
             LegRig? legs = LegDetection.TryDetect(target!.Skeleton);
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
-            StylePlayback.Step(model, fader, ref clock, 0, p.Options.Weight, buffer, out StyleRates rates, out StyleFrame frame);
+            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, notes, out StyleRates rates, out StyleFrame frame);
             double end = model.DurationSeconds(rates);
             for (int k = 0; ; k++)
             {
-                recorder.Record(frame, weights, (float)p.Options.Weight);
+                recorder.Record(frame, slots, (float)p.Options.Weight);
                 times.Add(clock.Seconds);
                 // The player's IK fades with the style's influence (StylePlayer.Step), so intensity 0 leaves the neutral alone.
                 double influence = 0;
@@ -106,7 +129,9 @@ namespace MotionStyle.Core.Translation
                 double dt = nominal * (1 + dtJitter * (2 * random.NextDouble() - 1));
                 if (clock.Seconds + dt > end) dt = end - clock.Seconds; // the last frame lands where the path ends
                 beforeStep?.Invoke(clock.Seconds, fader);
-                StylePlayback.Step(model, fader, ref clock, dt, p.Options.Weight, buffer, out rates, out frame);
+                // The velocity of the frame just played: the job measures the stream's root motion one frame behind.
+                p.Style.TravelVelocity(frame, rates, out double forward, out double left);
+                Step(p, model, fader, direction, forward, left, ref clock, dt, weights, slots, notes, out rates, out frame);
             }
             int frames = Math.Max(2, (int)Math.Round(end * fps) + 1);
             double[] poseFrames = Uniform(times, recorder.PoseFrames, fps, frames);
@@ -119,7 +144,7 @@ namespace MotionStyle.Core.Translation
                 RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
                 planted = ResampleByTime(p, feet, times, fps, frames);
             }
-            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, rates, fps, planted);
+            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, rates, fps, planted, notes);
         }
 
         // The neutral's contact weights (ContactTable, as the player binds them) at each played pose frame.
@@ -176,7 +201,10 @@ namespace MotionStyle.Core.Translation
             GaitPhase? phase = options.Alignment == AlignmentMode.Cotw ? null : GaitAnalysis.TryPhase(target);
             // Measured once per target: the application model keys what of each set transfers to it (DirectionRule).
             TravelDirection travel = TravelDirections.Classify(target);
-            BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel);
+            // And frame by frame: the direction the played frames travel, which the application follows (DirectionFollower).
+            TravelDirections.TryHeadingVelocities(target, out double[] forward, out double[] left);
+            BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel,
+                forward.Length > 0 ? forward : null, left.Length > 0 ? left : null);
             // The path is split over one gait cycle (gaits); other actions keep the track whole.
             double cycleFrames = style.Model.UsesPhase && phase != null ? phase.PeriodSeconds * target.FrameRate : 1;
             return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames), Travel = travel };
@@ -200,7 +228,8 @@ namespace MotionStyle.Core.Translation
             return result;
         }
 
-        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime)
+        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime,
+            List<string> directionNotes)
         {
             MotionClip target = p.Target;
             if (Math.Abs(styled.FrameRate - outRate) > 1e-9) styled = ClipResampling.Resample(styled, outRate).WithName(target.Name + "_styled");
@@ -228,7 +257,7 @@ namespace MotionStyle.Core.Translation
             return new TranslationResult(styled, phase ? "phase" : "cotw", 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
             {
                 Travel = p.Travel,
-                Warnings = p.Style.DirectionNotes,
+                Warnings = directionNotes.ToArray(),
             };
         }
 

@@ -22,7 +22,8 @@ namespace MotionStyle.Core.Kinematics
 
     /// <summary>
     /// Measures a clip's <see cref="TravelDirection"/> once: the motion root's horizontal displacement, frame to frame,
-    /// expressed in the body's heading frame and summed. The facing comes from the hips (forward = (left hip - right
+    /// expressed in the body's heading frame and summed (the per-frame form of the same steps, <see cref="TryHeadingVelocities"/>,
+    /// and the same sectors with hysteresis are what <see cref="TravelTracker"/> follows at run time). The facing comes from the hips (forward = (left hip - right
     /// hip) x up), not from the root's rest orientation, so it holds for any rig whose legs are found, whatever way
     /// its rest pose faces.
     /// </summary>
@@ -37,7 +38,7 @@ namespace MotionStyle.Core.Kinematics
         /// <summary>Half-width of the forward and backward sectors, degrees: the sectors split the circle into quarters.</summary>
         public const double SectorHalfWidthDegrees = 45;
 
-        /// <summary>The direction of <paramref name="clip"/>; <see cref="TravelDirection.Forward"/> when its legs or motion root cannot be found.</summary>
+        /// <summary>The direction of <paramref name="clip"/>; <see cref="TravelDirection.Forward"/> when its legs cannot be found, <see cref="TravelDirection.InPlace"/> without a motion root.</summary>
         public static TravelDirection Classify(MotionClip clip) => Classify(clip, out _, out _);
 
         /// <summary>
@@ -49,12 +50,43 @@ namespace MotionStyle.Core.Kinematics
             if (clip == null) throw new ArgumentNullException(nameof(clip));
             angleDegrees = 0;
             speedCmPerSecond = 0;
-            int root = MotionRoot.Find(clip);
-            LegRig legs;
-            try { legs = LegDetection.Detect(clip.Skeleton); }
-            catch (LegJointNotFoundException) { return TravelDirection.Forward; }
-            if (root < 0 || clip.FrameCount < 2) return root < 0 ? TravelDirection.InPlace : TravelDirection.Forward;
+            if (LegDetection.TryDetect(clip.Skeleton) == null) return TravelDirection.Forward;
+            if (MotionRoot.Find(clip) < 0) return TravelDirection.InPlace;
+            if (!TryHeadingSteps(clip, out double[] along, out double[] aside)) return TravelDirection.Forward;
+            return FromSteps(along, aside, clip.DurationSeconds, out angleDegrees, out speedCmPerSecond);
+        }
 
+        /// <summary>
+        /// The motion root's horizontal velocity at each frame of <paramref name="clip"/> in the body's heading frame, cm/s:
+        /// towards the facing (<paramref name="forwardCmPerSecond"/>) and towards the body's left
+        /// (<paramref name="leftCmPerSecond"/>), frame f holding the step from f to f + 1 (the last frame repeats the last
+        /// step). What the per-frame direction (<see cref="TravelTracker"/>) follows; the whole clip's direction is their
+        /// mean. False (and empty arrays) when the clip's legs or motion root cannot be found or it has under 2 frames.
+        /// </summary>
+        public static bool TryHeadingVelocities(MotionClip clip, out double[] forwardCmPerSecond, out double[] leftCmPerSecond)
+        {
+            if (clip == null) throw new ArgumentNullException(nameof(clip));
+            forwardCmPerSecond = leftCmPerSecond = Array.Empty<double>();
+            if (!TryHeadingSteps(clip, out double[] along, out double[] aside)) return false;
+            int n = clip.FrameCount;
+            forwardCmPerSecond = new double[n];
+            leftCmPerSecond = new double[n];
+            for (int f = 0; f < n; f++)
+            {
+                int step = f < along.Length ? f : along.Length - 1;
+                forwardCmPerSecond[f] = along[step] * clip.FrameRate;
+                leftCmPerSecond[f] = aside[step] * clip.FrameRate;
+            }
+            return true;
+        }
+
+        // The root's displacement of each step f -> f + 1 in the heading frame (cm), the facing from the hips.
+        static bool TryHeadingSteps(MotionClip clip, out double[] along, out double[] aside)
+        {
+            along = aside = Array.Empty<double>();
+            int root = MotionRoot.Find(clip);
+            LegRig? legs = LegDetection.TryDetect(clip.Skeleton);
+            if (root < 0 || legs == null || clip.FrameCount < 2) return false;
             Vec3[] world = ForwardKinematics.WorldPositions(clip);
             int joints = clip.Skeleton.JointCount, n = clip.FrameCount;
             var path = new Vec3[n];
@@ -68,7 +100,8 @@ namespace MotionStyle.Core.Kinematics
                 // Right-handed, Y up (the BVH frame): forward = left x up = (-z, 0, x).
                 facing[f] = new Vec3(-lateral.Z, 0, lateral.X);
             }
-            return Classify(path, facing, left, clip.DurationSeconds, out angleDegrees, out speedCmPerSecond);
+            HeadingSteps(path, facing, left, out along, out aside);
+            return true;
         }
 
         /// <summary>
@@ -86,16 +119,31 @@ namespace MotionStyle.Core.Kinematics
             if (left == null) throw new ArgumentNullException(nameof(left));
             if (facing.Length != path.Length || left.Length != path.Length)
                 throw new ArgumentException($"{path.Length} positions, {facing.Length} facings and {left.Length} left axes.", nameof(facing));
-            double along = 0, aside = 0;
-            for (int f = 0; f + 1 < path.Length; f++)
+            HeadingSteps(path, facing, left, out double[] along, out double[] aside);
+            return FromSteps(along, aside, durationSeconds, out angleDegrees, out speedCmPerSecond);
+        }
+
+        // Each step of the path in the heading at its middle (the mean of both samples' axes), cm.
+        static void HeadingSteps(Vec3[] path, Vec3[] facing, Vec3[] left, out double[] along, out double[] aside)
+        {
+            int steps = Math.Max(0, path.Length - 1);
+            along = new double[steps];
+            aside = new double[steps];
+            for (int f = 0; f < steps; f++)
             {
-                // Each step is read in the heading at its middle: the mean of both samples' axes.
                 Vec3 step = path[f + 1] - path[f];
-                along += Component(step, facing[f] + facing[f + 1]);
-                aside += Component(step, left[f] + left[f + 1]);
+                along[f] = Component(step, facing[f] + facing[f + 1]);
+                aside[f] = Component(step, left[f] + left[f + 1]);
             }
-            speedCmPerSecond = durationSeconds > 0 ? Math.Sqrt(along * along + aside * aside) / durationSeconds : 0;
-            angleDegrees = Math.Atan2(aside, along) * 180 / Math.PI;
+        }
+
+        // The whole path's direction: its net displacement in the heading frame over the duration.
+        static TravelDirection FromSteps(double[] along, double[] aside, double durationSeconds, out double angleDegrees, out double speedCmPerSecond)
+        {
+            double forward = 0, sideways = 0;
+            for (int f = 0; f < along.Length; f++) { forward += along[f]; sideways += aside[f]; }
+            speedCmPerSecond = durationSeconds > 0 ? Math.Sqrt(forward * forward + sideways * sideways) / durationSeconds : 0;
+            angleDegrees = Math.Atan2(sideways, forward) * 180 / Math.PI;
             return FromAngle(angleDegrees, speedCmPerSecond);
         }
 
@@ -107,6 +155,28 @@ namespace MotionStyle.Core.Kinematics
             if (a <= SectorHalfWidthDegrees) return TravelDirection.Forward;
             if (a >= 180 - SectorHalfWidthDegrees) return TravelDirection.Backward;
             return angleDegrees > 0 ? TravelDirection.Left : TravelDirection.Right;
+        }
+
+        /// <summary>
+        /// The direction of travel at <paramref name="angleDegrees"/> and <paramref name="speedCmPerSecond"/> for a body that was
+        /// travelling <paramref name="previous"/>: it changes only when the angle lies inside another sector by
+        /// <paramref name="hysteresisDegrees"/> (so an angle wavering on a sector's edge does not flip it), and below
+        /// <paramref name="minimumCmPerSecond"/> (standing, turning on the spot) it stays. <see cref="TravelDirection.InPlace"/>
+        /// as <paramref name="previous"/> takes any sector at once.
+        /// </summary>
+        public static TravelDirection FromAngle(double angleDegrees, double speedCmPerSecond, TravelDirection previous, double hysteresisDegrees, double minimumCmPerSecond)
+        {
+            if (!(speedCmPerSecond >= Math.Max(minimumCmPerSecond, InPlaceCmPerSecond))) return previous;
+            TravelDirection candidate = FromAngle(angleDegrees, speedCmPerSecond);
+            if (previous == TravelDirection.InPlace || candidate == previous) return candidate;
+            double a = Math.Abs(angleDegrees), h = hysteresisDegrees > 0 ? hysteresisDegrees : 0;
+            bool inside = candidate switch
+            {
+                TravelDirection.Forward => a <= SectorHalfWidthDegrees - h,
+                TravelDirection.Backward => a >= 180 - SectorHalfWidthDegrees + h,
+                _ => a >= SectorHalfWidthDegrees + h && a <= 180 - SectorHalfWidthDegrees - h,
+            };
+            return inside ? candidate : previous;
         }
 
         /// <summary>The name used in <c>.sfset</c> files and summaries ("forward", "backward", "left", "right", "inPlace").</summary>

@@ -127,6 +127,16 @@ namespace MotionStyle.Core.Playback
             return result;
         }
 
+        /// <summary>The direction opposite to <paramref name="direction"/> (<see cref="TravelDirection.InPlace"/> is its own).</summary>
+        public static TravelDirection OppositeOf(TravelDirection direction) => direction switch
+        {
+            TravelDirection.Forward => TravelDirection.Backward,
+            TravelDirection.Backward => TravelDirection.Forward,
+            TravelDirection.Left => TravelDirection.Right,
+            TravelDirection.Right => TravelDirection.Left,
+            _ => direction,
+        };
+
         static bool Opposite(TravelDirection a, TravelDirection b) =>
             (a == TravelDirection.Forward && b == TravelDirection.Backward) || (a == TravelDirection.Backward && b == TravelDirection.Forward)
             || (a == TravelDirection.Left && b == TravelDirection.Right) || (a == TravelDirection.Right && b == TravelDirection.Left);

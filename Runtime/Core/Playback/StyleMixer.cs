@@ -35,14 +35,18 @@ namespace MotionStyle.Core.Playback
             int total = 0;
             for (int i = 0; i < tables.Count; i++)
             {
+                if (tables[i] == null) throw new ArgumentNullException(nameof(tables));
                 if (tables[i].Channels != Channels)
                     throw new ArgumentException($"Table {i} has {tables[i].Channels} channels, table 0 has {Channels}.", nameof(tables));
+                // The same table object twice (a set's full and posture-only tables when it has no direction rule) is stored once.
+                int same = FirstIndexOf(tables, i);
+                if (same < i) { _slots[i] = _slots[same]; continue; }
                 _slots[i] = tables[i].SlotAt(total);
                 total += tables[i].Values.Length;
             }
             _tables = new float[total];
             for (int i = 0; i < tables.Count; i++)
-                Array.Copy(tables[i].Values, 0, _tables, _slots[i].Start, tables[i].Values.Length);
+                if (FirstIndexOf(tables, i) == i) Array.Copy(tables[i].Values, 0, _tables, _slots[i].Start, tables[i].Values.Length);
             if (residuals != null && residuals.Count != tables.Count)
                 throw new ArgumentException($"{residuals.Count} residuals for {tables.Count} tables.", nameof(residuals));
             _residualSlots = new ResidualSlot[tables.Count];
@@ -66,6 +70,13 @@ namespace MotionStyle.Core.Playback
                 Array.Copy(r.Values, 0, _residualValues, _residualSlots[i].Start, r.Values.Length);
                 Array.Copy(r.Channels, 0, _residualChannels, _residualSlots[i].ChannelStart, r.Channels.Length);
             }
+        }
+
+        static int FirstIndexOf(IReadOnlyList<StyleTable> tables, int i)
+        {
+            for (int j = 0; j < i; j++)
+                if (ReferenceEquals(tables[j], tables[i])) return j;
+            return i;
         }
 
         /// <summary>Channels (target DOFs) per sample.</summary>

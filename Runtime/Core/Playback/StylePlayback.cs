@@ -26,5 +26,23 @@ namespace MotionStyle.Core.Playback
             model.Advance(ref clock, deltaSeconds, rates);
             model.Sample(clock, rates, out frame);
         }
+
+        /// <summary>
+        /// <see cref="Step{TFloats}"/>, then the direction of travel: <paramref name="direction"/> follows the root's
+        /// velocity of the frame just shown (cm/s in the body's heading frame; the job measures it, one frame behind, as
+        /// the CLI's runtime path does) and splits the set weights over each set's full and posture-only tables into
+        /// <paramref name="slotWeights"/>, which the job's blend reads. The rates use the set weights: the timing transfers
+        /// whichever way the body travels.
+        /// </summary>
+        public static void Step<TSets, TSlots>(StyleApplication model, WeightFader fader, DirectionFollower direction,
+            double forwardCmPerSecond, double leftCmPerSecond, ref StyleClock clock, double deltaSeconds, double intensity,
+            TSets weights, TSlots slotWeights, out StyleRates rates, out StyleFrame frame)
+            where TSets : struct, IBuffer<float>
+            where TSlots : struct, IBuffer<float>
+        {
+            Step(model, fader, ref clock, deltaSeconds, intensity, weights, out rates, out frame);
+            direction.Step(deltaSeconds, forwardCmPerSecond, leftCmPerSecond);
+            direction.Split(weights, slotWeights);
+        }
     }
 }

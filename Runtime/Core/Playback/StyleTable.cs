@@ -77,6 +77,25 @@ namespace MotionStyle.Core.Playback
         }
 
         /// <summary>
+        /// The two tables a playback that follows the direction of travel (<see cref="DirectionFollower"/>) cross-fades
+        /// between for <paramref name="set"/>: <paramref name="full"/>, as <see cref="Bake"/> makes it for a target
+        /// travelling the set's own way, and <paramref name="postureOnly"/>, for one travelling the opposite way
+        /// (<see cref="DirectionRule"/>). A set that does not play by phase (timeline sets) has no direction rule: both are
+        /// the same table object, which <see cref="StyleMixer"/> lays out once.
+        /// </summary>
+        /// <exception cref="ArgumentException">As <see cref="Bake"/>.</exception>
+        public static void BakeForDirections(SecondaryFeatureSet set, int[] channelOfDof, int channels, bool looped,
+            double[]? styleFrameAtClipSample, double movementScale, out StyleTable full, out StyleTable postureOnly)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            full = Bake(set, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale, set.Travel);
+            TravelDirection opposite = DirectionRule.OppositeOf(set.Travel);
+            postureOnly = PlaysByPhase(set) && DirectionRule.For(set.Travel, opposite) == DirectionTransfer.PostureOnly
+                ? FromCycle(set, opposite, channelOfDof, channels, movementScale)
+                : full;
+        }
+
+        /// <summary>
         /// A periodic gait-phase table from a cycle form (phase-major <c>[sample][dof]</c>, sample k at phase k / samples).
         /// </summary>
         /// <exception cref="ArgumentException">Shapes differ or the mapping does not match.</exception>
