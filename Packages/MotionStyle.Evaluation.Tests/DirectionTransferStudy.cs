@@ -102,9 +102,7 @@ namespace MotionStyle.Evaluation.Tests
         /// </summary>
         public static SecondaryFeatureSet MeanPoseSet(SecondaryFeatureSet set, Candidate candidate, TravelDirection travel)
         {
-            var copy = new SecondaryFeatureSet();
-            foreach (PropertyInfo p in typeof(SecondaryFeatureSet).GetProperties())
-                if (p.CanWrite) p.SetValue(copy, p.GetValue(set));
+            SecondaryFeatureSet copy = Copy(set, travel);
             CycleForm cycle = set.Cycle!;
             double[][] full = DirectionRule.Offsets(cycle, DirectionTransfer.Full);
             int n = full.Length, dofs = set.DofCount;
@@ -121,6 +119,16 @@ namespace MotionStyle.Evaluation.Tests
                 StylePeriodSeconds = cycle.StylePeriodSeconds, NeutralPeriodSeconds = cycle.NeutralPeriodSeconds,
             };
             copy.Residual = null;
+            copy.Travel = travel;
+            return copy;
+        }
+
+        /// <summary>A shallow copy of <paramref name="set"/> recorded as travelling <paramref name="travel"/>.</summary>
+        public static SecondaryFeatureSet Copy(SecondaryFeatureSet set, TravelDirection travel)
+        {
+            var copy = new SecondaryFeatureSet();
+            foreach (PropertyInfo p in typeof(SecondaryFeatureSet).GetProperties())
+                if (p.CanWrite) p.SetValue(copy, p.GetValue(set));
             copy.Travel = travel;
             return copy;
         }

@@ -46,33 +46,45 @@ namespace MotionStyle.Core.Translation
             var weights = new float[model.SetCount];
             var slots = new float[DirectionFollower.SlotCount(model.SetCount)];
             DirectionFollower direction = p.Style.NewFollower();
-            var notes = new List<string>(p.Style.DirectionNotes);
+            var log = new DirectionLog(p.Style.DirectionNotes);
             double rate = p.Style.Target.FrameRate;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
             var clock = new StyleClock();
             // The same per-frame step as the runtime (StylePlayback), at the analysis rate with even steps.
-            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, notes, out StyleRates rates, out StyleFrame frame);
+            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, log, out StyleRates rates, out StyleFrame frame);
             int m = Math.Max(2, (int)Math.Round(model.DurationSeconds(rates) * rate) + 1);
             for (int i = 0; i < m; i++)
             {
                 if (i > 0)
                 {
                     p.Style.TravelVelocity(frame, rates, out double forward, out double left);
-                    Step(p, model, fader, direction, forward, left, ref clock, 1.0 / rate, weights, slots, notes, out rates, out frame);
+                    Step(p, model, fader, direction, forward, left, ref clock, 1.0 / rate, weights, slots, log, out rates, out frame);
                 }
                 recorder.Record(frame, slots, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate, null, notes);
+            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate, null, log);
         }
 
-        // StylePlayback's step with the direction followed from the frame just shown; a new direction's notes are kept.
+        // StylePlayback's step with the direction followed from the frame just shown; a change is logged with its notes.
         static void Step(Prepared p, StyleApplication model, WeightFader fader, DirectionFollower direction, double forward, double left,
-            ref StyleClock clock, double dt, float[] weights, float[] slots, List<string> notes, out StyleRates rates, out StyleFrame frame)
+            ref StyleClock clock, double dt, float[] weights, float[] slots, DirectionLog log, out StyleRates rates, out StyleFrame frame)
         {
             TravelDirection before = direction.Direction;
             StylePlayback.Step(model, fader, direction, forward, left, ref clock, dt, p.Options.Weight,
                 new ArrayBuffer<float>(weights), new ArrayBuffer<float>(slots), out rates, out frame);
-            if (direction.Direction != before) p.Style.AddDirectionNotes(direction.Direction, notes);
+            if (direction.Direction == before) return;
+            p.Style.AddDirectionNotes(direction.Direction, log.Notes);
+            log.Seconds.Add(clock.Seconds);
+            log.Directions.Add(direction.Direction);
+        }
+
+        // What the direction did during a play: the notes of every direction met, and when it changed.
+        sealed class DirectionLog
+        {
+            public DirectionLog(string[] notes) { Notes = new List<string>(notes); }
+            public readonly List<string> Notes;
+            public readonly List<double> Seconds = new List<double>();
+            public readonly List<TravelDirection> Directions = new List<TravelDirection>();
         }
 
         /// <summary>
@@ -106,7 +118,7 @@ namespace MotionStyle.Core.Translation
             var weights = new float[model.SetCount];
             var slots = new float[DirectionFollower.SlotCount(model.SetCount)];
             DirectionFollower direction = p.Style.NewFollower();
-            var notes = new List<string>(p.Style.DirectionNotes);
+            var log = new DirectionLog(p.Style.DirectionNotes);
             var clock = new StyleClock();
             var random = new Random(seed);
             double nominal = 1.0 / fps;
@@ -115,7 +127,7 @@ namespace MotionStyle.Core.Translation
             LegRig? legs = LegDetection.TryDetect(target!.Skeleton);
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
-            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, notes, out StyleRates rates, out StyleFrame frame);
+            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, log, out StyleRates rates, out StyleFrame frame);
             double end = model.DurationSeconds(rates);
             for (int k = 0; ; k++)
             {
@@ -131,7 +143,7 @@ namespace MotionStyle.Core.Translation
                 beforeStep?.Invoke(clock.Seconds, fader);
                 // The velocity of the frame just played: the job measures the stream's root motion one frame behind.
                 p.Style.TravelVelocity(frame, rates, out double forward, out double left);
-                Step(p, model, fader, direction, forward, left, ref clock, dt, weights, slots, notes, out rates, out frame);
+                Step(p, model, fader, direction, forward, left, ref clock, dt, weights, slots, log, out rates, out frame);
             }
             int frames = Math.Max(2, (int)Math.Round(end * fps) + 1);
             double[] poseFrames = Uniform(times, recorder.PoseFrames, fps, frames);
@@ -144,7 +156,7 @@ namespace MotionStyle.Core.Translation
                 RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
                 planted = ResampleByTime(p, feet, times, fps, frames);
             }
-            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, rates, fps, planted, notes);
+            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, rates, fps, planted, log);
         }
 
         // The neutral's contact weights (ContactTable, as the player binds them) at each played pose frame.
@@ -229,7 +241,7 @@ namespace MotionStyle.Core.Translation
         }
 
         static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime,
-            List<string> directionNotes)
+            DirectionLog log)
         {
             MotionClip target = p.Target;
             if (Math.Abs(styled.FrameRate - outRate) > 1e-9) styled = ClipResampling.Resample(styled, outRate).WithName(target.Name + "_styled");
@@ -257,7 +269,9 @@ namespace MotionStyle.Core.Translation
             return new TranslationResult(styled, phase ? "phase" : "cotw", 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
             {
                 Travel = p.Travel,
-                Warnings = directionNotes.ToArray(),
+                Warnings = log.Notes.ToArray(),
+                DirectionChangeSeconds = log.Seconds.ToArray(),
+                DirectionChanges = log.Directions.ToArray(),
             };
         }
 

@@ -30,5 +30,12 @@ namespace MotionStyle.Core.Translation
         public TravelDirection Travel { get; internal set; }
         /// <summary>What of the style was left out and why (e.g. "target walks backward; style from a forward walk: posture only (40 %)"); empty when all of it applied.</summary>
         public string[] Warnings { get; internal set; } = System.Array.Empty<string>();
+        /// <summary>
+        /// Output times, seconds, at which the direction the played frames travel changed (the application followed it:
+        /// <c>DirectionFollower</c>), each with the new direction in <see cref="DirectionChanges"/>; empty when it never changed.
+        /// </summary>
+        public double[] DirectionChangeSeconds { get; internal set; } = System.Array.Empty<double>();
+        /// <summary>The direction taken at each of <see cref="DirectionChangeSeconds"/>.</summary>
+        public TravelDirection[] DirectionChanges { get; internal set; } = System.Array.Empty<TravelDirection>();
     }
 }
