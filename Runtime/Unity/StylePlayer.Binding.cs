@@ -1,11 +1,13 @@
 using System;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Playback;
+using UnityEngine;
 
 namespace MotionStyle
 {
     // The neutral-clip binding API of StylePlayer: what a player build cannot measure itself (it cannot read a clip's
-    // curves), cached here from a baked StyleNeutralBinding or from code. The component itself is in StylePlayer.cs.
+    // curves), cached here from a baked StyleNeutralBinding or from code, and what the direction of travel leaves out. The
+    // component itself is in StylePlayer.cs.
     public sealed partial class StylePlayer
     {
         /// <summary>
@@ -49,6 +51,19 @@ namespace MotionStyle
         {
             m_Binding.Clear();
             Rebind();
+        }
+
+        // The note of a direction the character turned to, once per direction: what of the sets it leaves out.
+        void WarnAboutDirection(TravelDirection direction)
+        {
+            int bit = 1 << (int)direction;
+            if ((m_WarnedDirections & bit) != 0) return;
+            m_WarnedDirections |= bit;
+            foreach (TravelDirection set in m_Binder.SetTravel)
+            {
+                string note = DirectionRule.Note(set, direction);
+                if (note != null) { Debug.LogWarning($"StylePlayer: {note}.", this); return; }
+            }
         }
     }
 }

@@ -59,6 +59,8 @@ namespace MotionStyle
         AnimationScriptPlayable m_ScriptPlayable;
         Animator m_Animator;
         StyleApplication m_Model;
+        DirectionFollower m_Direction;
+        int m_WarnedDirections; // one bit per TravelDirection whose note was logged
         StyleClock m_Clock;
         StyleRates m_Rates = StyleRates.Neutral;
         Vector3 m_LastPosition;
@@ -127,6 +129,12 @@ namespace MotionStyle
         /// this, or its feet slide.
         /// </summary>
         public float SpeedFactor => (float)m_Rates.SpeedRatio;
+        /// <summary>
+        /// The direction the character travels now, followed frame by frame from the root motion (forward, backward,
+        /// left, right; standing keeps the last): a set from a forward walk plays whole while it walks forward and only
+        /// its posture while it walks backward (DirectionRule), cross-faded in the job without a rebind.
+        /// </summary>
+        public TravelDirection Travel => m_Direction?.Direction ?? m_Binding.Travel;
         /// <summary>The neutral's current gait phase, cycles (0 = left mid-swing).</summary>
         public double Phase => m_Binder != null ? m_Binder.Job.Phase : 0;
         /// <summary>Number of sets in the blend.</summary>
@@ -214,6 +222,7 @@ namespace MotionStyle
             ApplyNeutralBinding();
             m_Binder = new StyleJobBinder();
             m_Clock = default; // a new graph starts the clip at 0
+            m_Direction = null; // and the direction at the binding's
             Bind();
             m_Graph = PlayableGraph.Create(name + ".StylePlayer");
             m_Graph.SetTimeUpdateMode(DirectorUpdateMode.GameTime);
@@ -251,8 +260,14 @@ namespace MotionStyle
             if (!m_Graph.IsValid() || m_Binder == null) return;
             bool wasFading = m_Fader.IsFading;
             // The one application model (Core): fade, rates, clock and phase, exactly as `motionstyle apply --runtime` steps it.
-            var weights = new NativeBuffer<float>(m_Binder.Weights);
-            StylePlayback.Step(m_Model, m_Fader, ref m_Clock, deltaSeconds, m_ApplyTemporal ? m_Intensity : 0f, weights, out m_Rates, out StyleFrame frame);
+            // The direction follows the root velocity the job read last evaluation: metres per second in the avatar's frame
+            // (+Z facing, +X right), in centimetres per second towards the facing and the left for Core.
+            Vector3 velocity = m_Binder.TravelVelocity[0];
+            TravelDirection before = m_Direction.Direction;
+            StylePlayback.Step(m_Model, m_Fader, m_Direction, 100.0 * velocity.z, -100.0 * velocity.x, ref m_Clock, deltaSeconds,
+                m_ApplyTemporal ? m_Intensity : 0f, new NativeBuffer<float>(m_Binder.SetWeights), new NativeBuffer<float>(m_Binder.Weights),
+                out m_Rates, out StyleFrame frame);
+            if (m_Direction.Direction != before) WarnAboutDirection(m_Direction.Direction);
             // The clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
             m_ClipPlayable.SetSpeed(1 / m_Rates.CadenceScale);
 
@@ -348,6 +363,8 @@ namespace MotionStyle
                     : "StylePlayer: none of the sets' DOFs names a bone under this Animator (generic rigs bind 'bone.rx' names); is the avatar humanoid?", this);
             else if (m_Binder.UnboundDofs > 0)
                 Debug.LogWarning($"StylePlayer: {m_Binder.UnboundDofs} DOF(s) of the sets drive nothing on this rig and are ignored.", this);
+            // The direction carries over a rebind (the character keeps walking the way it was); a new graph starts at the binding's.
+            m_Direction = new DirectionFollower(m_Binder.SetTravel, m_Direction?.Direction ?? m_Binding.Travel);
             foreach (string note in m_Binder.DirectionNotes) Debug.LogWarning($"StylePlayer: {note}.", this);
         }
 

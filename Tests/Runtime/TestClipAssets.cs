@@ -25,6 +25,8 @@ namespace MotionStyle.Tests
         /// <summary>Walks forward: Hips at 0.9 m height moving along +z at <see cref="WalkMetresPerSecond"/> for
         /// <see cref="WalkSeconds"/> (root motion with a generic avatar rooted at "Hips").</summary>
         public const string WalkForward = "WalkForward";
+        /// <summary>Walks backward: as <see cref="WalkForward"/> with the hips moving along -z.</summary>
+        public const string WalkBackward = "WalkBackward";
         /// <summary>Length of <see cref="WalkForward"/>, seconds.</summary>
         public const float WalkSeconds = 10f;
         /// <summary>Ground speed of <see cref="WalkForward"/>, metres per second.</summary>
@@ -53,7 +55,8 @@ namespace MotionStyle.Tests
             string folder = RootFolder + "/Resources/" + ResourcesPath;
             Save(HipsClip(Standing, StylePlayerTestRig.ClipSeconds, true), folder);
             Save(HipsClip(Other, 3f, false), folder);
-            Save(WalkClip(), folder);
+            Save(WalkClip(WalkForward, 1f), folder);
+            Save(WalkClip(WalkBackward, -1f), folder);
             AssetDatabase.SaveAssets();
 #endif
         }
@@ -69,12 +72,12 @@ namespace MotionStyle.Tests
 #if UNITY_EDITOR
         static void Save(AnimationClip clip, string folder) => AssetDatabase.CreateAsset(clip, folder + "/" + clip.name + ".anim");
 
-        static AnimationClip WalkClip()
+        static AnimationClip WalkClip(string name, float sign)
         {
-            var clip = new AnimationClip { name = WalkForward };
+            var clip = new AnimationClip { name = name };
             clip.SetCurve("Hips", typeof(Transform), "localPosition.x", AnimationCurve.Constant(0f, WalkSeconds, 0f));
             clip.SetCurve("Hips", typeof(Transform), "localPosition.y", AnimationCurve.Constant(0f, WalkSeconds, 0.9f));
-            clip.SetCurve("Hips", typeof(Transform), "localPosition.z", AnimationCurve.Linear(0f, 0f, WalkSeconds, WalkMetresPerSecond * WalkSeconds));
+            clip.SetCurve("Hips", typeof(Transform), "localPosition.z", AnimationCurve.Linear(0f, 0f, WalkSeconds, sign * WalkMetresPerSecond * WalkSeconds));
             return clip;
         }
 

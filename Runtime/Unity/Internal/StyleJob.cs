@@ -18,8 +18,11 @@ namespace MotionStyle.Internal
         // Style tables (see StyleBlend).
         public NativeArray<StyleSlot> Slots;
         public NativeArray<float> Tables;
-        public NativeArray<float> Weights;
+        public NativeArray<float> Weights;     // per table slot: the sets' full tables, then their posture-only ones
+        public NativeArray<float> SetWeights;  // per set (the main thread's timing; the job does not read it)
         public NativeArray<float> Offsets;
+        // Written by the job: the root velocity of the evaluated frame, which the main thread follows the direction of travel by.
+        public NativeArray<Vector3> TravelVelocity;
         public int Channels;
         // Movement residuals (one slot per set, default when none), read at the output's own time.
         public NativeArray<ResidualSlot> ResidualSlots;
@@ -66,6 +69,11 @@ namespace MotionStyle.Internal
             // settable (https://docs.unity3d.com/ScriptReference/Animations.AnimationStream-velocity.html); the feet stay
             // planted because the IK pins them to the neutral's contacts.
             if (RootMotionScale != 1f && RootMotionScale > 0f) stream.velocity = stream.velocity * RootMotionScale;
+            // The same velocity is the direction the body travels (DirectionFollower, stepped by the player next frame).
+            // The reference does not name its space; it is read as the avatar's own frame (+Z its facing, +X its right),
+            // the frame a clip's root motion is authored in, and a PlayMode test (StylePlayerDirectionTests) turns the
+            // character to check it.
+            if (TravelVelocity.IsCreated) TravelVelocity[0] = stream.velocity;
         }
 
         public void ProcessAnimation(AnimationStream stream)

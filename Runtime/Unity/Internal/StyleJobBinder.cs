@@ -22,7 +22,8 @@ namespace MotionStyle.Internal
         NativeArray<ResidualSlot> m_ResidualSlots;
         NativeArray<float> m_ResidualValues;
         NativeArray<int> m_ResidualChannels;
-        NativeArray<float> m_Tables, m_Weights, m_Offsets, m_Contacts;
+        NativeArray<float> m_Tables, m_Weights, m_SetWeights, m_Offsets, m_Contacts;
+        NativeArray<Vector3> m_TravelVelocity;
         NativeArray<MuscleHandle> m_Muscles;
         NativeArray<TransformStreamHandle> m_Bones, m_Legs;
         NativeArray<int> m_BoneChannels;
@@ -38,8 +39,17 @@ namespace MotionStyle.Internal
         public double[] Cadence = Array.Empty<double>();
         /// <summary>Walking-speed ratio per set (null: not measured, the ground speed follows the cadence).</summary>
         public double?[] Speed = Array.Empty<double?>();
-        /// <summary>The current blend weight per set, shared with the job.</summary>
+        /// <summary>
+        /// The weight per table slot, shared with the job: each set's full table, then each set's posture-only table
+        /// (<see cref="DirectionFollower"/>'s layout, <see cref="DirectionFollower.SlotCount"/> slots).
+        /// </summary>
         public NativeArray<float> Weights => m_Weights;
+        /// <summary>The current blend weight per set (what the timing reads; split into <see cref="Weights"/>).</summary>
+        public NativeArray<float> SetWeights => m_SetWeights;
+        /// <summary>The direction each set was extracted travelling, in list order.</summary>
+        public TravelDirection[] SetTravel { get; private set; } = Array.Empty<TravelDirection>();
+        /// <summary>The root's velocity the job read from the stream last evaluation (element 0), m/s in the avatar's frame.</summary>
+        public NativeArray<Vector3> TravelVelocity => m_TravelVelocity;
         /// <summary>DOFs of the sets that drive nothing on this rig.</summary>
         public int UnboundDofs { get; private set; }
         /// <summary>What the direction rule left out of the bound sets (<c>DirectionRule.Note</c>), one line each.</summary>
@@ -61,6 +71,7 @@ namespace MotionStyle.Internal
         {
             StyleJob previous = Job;
             (double[] cadence, double?[] speed, int unbound, string source) kept = (Cadence, Speed, UnboundDofs, ContactSource);
+            TravelDirection[] keptTravel = SetTravel;
             DetachBinding();
             try
             {
@@ -71,6 +82,7 @@ namespace MotionStyle.Internal
                 DisposeBinding();
                 AttachBinding(previous);
                 (Cadence, Speed, UnboundDofs, ContactSource) = kept;
+                SetTravel = keptTravel;
                 throw;
             }
             DisposeArraysOf(previous);
@@ -84,11 +96,14 @@ namespace MotionStyle.Internal
             UnboundDofs = rig.UnboundDofs;
             int channels = rig.Names.Length;
 
-            var tables = new List<StyleTable>(sets.Count);
+            // Slots [full_0 .. full_n-1, postureOnly_0 .. postureOnly_n-1]: the job cross-fades them as the body's direction changes.
+            int n = sets.Count;
+            var tables = new StyleTable[DirectionFollower.SlotCount(n)];
             var notes = new List<string>();
-            var residuals = new List<ResidualTable>(sets.Count);
-            Cadence = new double[sets.Count];
-            Speed = new double?[sets.Count];
+            var residuals = new ResidualTable[tables.Length];
+            Cadence = new double[n];
+            Speed = new double?[n];
+            var setTravel = new TravelDirection[n];
             bool anyCyclic = false;
             FootContacts referenceContacts = null;
             double referenceRate = 0;
@@ -101,11 +116,12 @@ namespace MotionStyle.Internal
                 for (int d = 0; d < names.Length; d++) names[d] = core.Dofs[d].Name;
                 // The one direction rule (DirectionRule, in the core): what of the set transfers to this neutral's direction.
                 int[] channelOfDof = DofNames.Map(names, rig.Names);
-                tables.Add(StyleTable.Bake(core, channelOfDof, channels, looped, binding.AlignmentOf(sets[i]), 1, binding.Travel));
+                StyleTable.BakeForDirections(core, channelOfDof, channels, looped, binding.AlignmentOf(sets[i]), 1, out tables[i], out tables[n + i]);
+                setTravel[i] = core.Travel;
                 string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Travel, binding.Travel) : null;
                 if (note != null && !notes.Contains(note)) notes.Add(note);
-                // The residual plays beside a cycle form only: a timeline table already holds the whole movement.
-                residuals.Add(tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Bake(core, channelOfDof, 1, binding.Travel) : null);
+                // The residual plays beside a cycle form only (a timeline table already holds the whole movement), with the full table.
+                residuals[i] = tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Bake(core, channelOfDof, 1, core.Travel) : null;
                 Cadence[i] = core.Temporal;
                 Speed[i] = core.SpeedRatio;
                 anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
@@ -117,8 +133,9 @@ namespace MotionStyle.Internal
             }
 
             DirectionNotes = notes.ToArray();
+            SetTravel = setTravel;
             // Core's StyleMixer lays the tables and residuals out: the managed twin of these native arrays.
-            StyleMixer mixer = tables.Count > 0 ? new StyleMixer(tables, residuals) : null;
+            StyleMixer mixer = n > 0 ? new StyleMixer(tables, residuals) : null;
             StyleSlot[] slots = mixer?.Slots ?? Array.Empty<StyleSlot>();
             float[] flat = mixer?.Tables ?? Array.Empty<float>();
 
@@ -129,7 +146,9 @@ namespace MotionStyle.Internal
             m_ResidualSlots = Persistent(mixer?.ResidualSlots ?? Array.Empty<ResidualSlot>());
             m_ResidualValues = Persistent(mixer?.ResidualValues ?? Array.Empty<float>());
             m_ResidualChannels = Persistent(mixer?.ResidualChannels ?? Array.Empty<int>());
-            m_Weights = Persistent(new float[sets.Count]);
+            m_Weights = Persistent(new float[tables.Length]);
+            m_SetWeights = Persistent(new float[n]);
+            m_TravelVelocity = Persistent(new Vector3[1]);
             m_Offsets = Persistent(new float[channels]);
             m_Muscles = Persistent(rig.Muscles);
             var boneHandles = new TransformStreamHandle[rig.Bones.Length];
@@ -147,6 +166,8 @@ namespace MotionStyle.Internal
                 Slots = m_Slots,
                 Tables = m_Tables,
                 Weights = m_Weights,
+                SetWeights = m_SetWeights,
+                TravelVelocity = m_TravelVelocity,
                 Offsets = m_Offsets,
                 Channels = channels,
                 ResidualSlots = m_ResidualSlots,
@@ -242,7 +263,7 @@ namespace MotionStyle.Internal
         void AttachBinding(StyleJob job)
         {
             m_Slots = job.Slots; m_Tables = job.Tables;
-            m_ResidualSlots = job.ResidualSlots; m_ResidualValues = job.ResidualValues; m_ResidualChannels = job.ResidualChannels; m_Weights = job.Weights; m_Offsets = job.Offsets; m_Contacts = job.Contacts;
+            m_ResidualSlots = job.ResidualSlots; m_ResidualValues = job.ResidualValues; m_ResidualChannels = job.ResidualChannels; m_Weights = job.Weights; m_SetWeights = job.SetWeights; m_TravelVelocity = job.TravelVelocity; m_Offsets = job.Offsets; m_Contacts = job.Contacts;
             m_Muscles = job.Muscles; m_Bones = job.Bones; m_Legs = job.Legs; m_BoneChannels = job.BoneChannels; m_BoneReferences = job.BoneReferences;
             Job = job;
         }
@@ -255,6 +276,8 @@ namespace MotionStyle.Internal
             if (job.ResidualChannels.IsCreated) job.ResidualChannels.Dispose();
             if (job.Tables.IsCreated) job.Tables.Dispose();
             if (job.Weights.IsCreated) job.Weights.Dispose();
+            if (job.SetWeights.IsCreated) job.SetWeights.Dispose();
+            if (job.TravelVelocity.IsCreated) job.TravelVelocity.Dispose();
             if (job.Offsets.IsCreated) job.Offsets.Dispose();
             if (job.Contacts.IsCreated) job.Contacts.Dispose();
             if (job.Muscles.IsCreated) job.Muscles.Dispose();
@@ -272,6 +295,8 @@ namespace MotionStyle.Internal
             if (m_ResidualChannels.IsCreated) m_ResidualChannels.Dispose();
             if (m_Tables.IsCreated) m_Tables.Dispose();
             if (m_Weights.IsCreated) m_Weights.Dispose();
+            if (m_SetWeights.IsCreated) m_SetWeights.Dispose();
+            if (m_TravelVelocity.IsCreated) m_TravelVelocity.Dispose();
             if (m_Offsets.IsCreated) m_Offsets.Dispose();
             if (m_Contacts.IsCreated) m_Contacts.Dispose();
             if (m_Muscles.IsCreated) m_Muscles.Dispose();
