@@ -3,6 +3,7 @@ using System;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Kinematics
@@ -56,6 +57,50 @@ namespace MotionStyle.Core.Tests.Kinematics
             Assert.AreEqual(expected, d);
             Assert.AreEqual(expectedAngle, angle, AngleToleranceDegrees);
         }
+
+        // Frame by frame on the same constructed strafe: the tracker, started forward (a blend tree coming out of a forward
+        // walk), turns to the sideways direction within a second and holds it for the rest of the take; and a forward set
+        // keeps its full transfer there (DirectionRule: quarter turns transfer whole).
+        [TestCase(90, TravelDirection.Right)]
+        [TestCase(-90, TravelDirection.Left)]
+        public void FacingTurnedAQuarter_FollowedPerFrame_IsSideways_AndGetsTheFullTransfer(double degrees, TravelDirection expected)
+        {
+            MotionClip turned = Turn(Walk, degrees, keepPath: true);
+            Assert.IsTrue(TravelDirections.TryHeadingVelocities(turned, out double[] forward, out double[] left));
+            var tracker = new TravelTracker(TravelDirection.Forward);
+            int settled = (int)Math.Ceiling(turned.FrameRate); // a second
+            for (int f = 0; f < turned.FrameCount; f++)
+            {
+                tracker.Step(1 / turned.FrameRate, forward[f], left[f]);
+                if (f >= settled) Assert.AreEqual(expected, tracker.Direction, $"frame {f}");
+            }
+            Assert.AreEqual(DirectionTransfer.Full, DirectionRule.For(TravelDirection.Forward, tracker.Direction));
+        }
+
+        // The whole clip's measure is the mean of the per-frame velocities: the same steps.
+        [Test]
+        public void PerFrameVelocities_AverageToTheWholeClipsSpeed()
+        {
+            TravelDirections.Classify(Walk, out double angle, out double speed);
+            Assert.IsTrue(TravelDirections.TryHeadingVelocities(Walk, out double[] forward, out double[] left));
+            double f = 0, l = 0;
+            for (int k = 0; k + 1 < forward.Length; k++) { f += forward[k]; l += left[k]; } // the last frame repeats the last step
+            f /= forward.Length - 1;
+            l /= forward.Length - 1;
+            Assert.AreEqual(speed, Math.Sqrt(f * f + l * l), 1e-9 * speed, "cm/s");
+            Assert.AreEqual(angle, Math.Atan2(l, f) * 180 / Math.PI, 1e-9);
+        }
+
+        // Hysteresis: 50 degrees is past the 45-degree edge but not by the 10-degree margin, so a forward body stays
+        // forward; 56 degrees turns it left; under 25 cm/s nothing changes; from in place any sector is taken at once.
+        [TestCase(50, 100, TravelDirection.Forward, TravelDirection.Forward)]
+        [TestCase(56, 100, TravelDirection.Forward, TravelDirection.Left)]
+        [TestCase(-130, 100, TravelDirection.Right, TravelDirection.Right)]
+        [TestCase(-146, 100, TravelDirection.Right, TravelDirection.Backward)]
+        [TestCase(180, 20, TravelDirection.Forward, TravelDirection.Forward)]
+        [TestCase(50, 100, TravelDirection.InPlace, TravelDirection.Left)]
+        public void Hysteresis_AndMinimumSpeed(double angle, double speed, TravelDirection previous, TravelDirection expected) =>
+            Assert.AreEqual(expected, TravelDirections.FromAngle(angle, speed, previous, TravelTracker.HysteresisDegrees, TravelTracker.MinimumCmPerSecond));
 
         [Test]
         public void WholeTakeTurned_StaysForward()
