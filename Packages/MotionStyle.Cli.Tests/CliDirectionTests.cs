@@ -56,6 +56,39 @@ public class CliDirectionTests
         StringAssert.Contains("warning: target walks backward", r.stderr);
     }
 
+    // A neutral that walks forward, then back the way it came (normal_003, then its frames reversed: the pose and the
+    // position continue, the velocity turns round at the join). The runtime path follows the direction of the pose shown
+    // (as Unity's root motion does): the first change is to backward, after the pose reaches the join (target time T
+    // shown at output time T x the cycle ratio, 0.95 for elderly) and within the smoothed velocity's 1.5 s to turn round.
+    // (Later the elderly walk's shorter strides loop the target's cycles, forward ones included: more changes follow.)
+    [Test]
+    public void ForwardThenBackward_Runtime_FollowsTheTurn()
+    {
+        MotionClip clip = BvhReader.ReadFile(Repo.SampleClip("dataset-2_walk_normal_003.bvh"));
+        int n = clip.FrameCount, c = clip.ChannelCount;
+        var values = new double[2 * clip.Values.Length];
+        Array.Copy(clip.Values, values, clip.Values.Length);
+        for (int f = 0; f < n; f++) Array.Copy(clip.Values, (n - 1 - f) * c, values, (n + f) * c, c);
+        string target = Path.Combine(_dir, "normal_003_there_and_back.bvh");
+        BvhWriter.WriteFile(new MotionClip("normal_003_there_and_back", clip.Skeleton, clip.FrameRate, 2 * n, values), target, 6);
+        double cycleRatio = MotionStyle.Core.Serialization.SfSetJson.ReadFile(ElderlySet()).Temporal;
+
+        var r = CliRunner.Run("apply", "-f", ElderlySet(), "--neutral", target, "-o", Path.Combine(_dir, "out.bvh"), "--json", "--runtime", "--fps", "30", "--no-foot-ik");
+        Assert.AreEqual(0, r.code, r.stderr);
+        JsonElement o = JsonDocument.Parse(r.stdout).RootElement;
+        // As a whole the clip goes nowhere: it binds in place and takes forward at the first frame.
+        Assert.AreEqual("inPlace", o.GetProperty("travel").GetString());
+        JsonElement changes = o.GetProperty("directionChanges");
+        TestContext.WriteLine(changes.ToString());
+        Assert.AreEqual("forward", changes[0].GetProperty("travel").GetString());
+        Assert.Less(changes[0].GetProperty("seconds").GetDouble(), 0.1, "at the first frames, s");
+        JsonElement first = changes[1];
+        Assert.AreEqual("backward", first.GetProperty("travel").GetString());
+        double join = clip.DurationSeconds * cycleRatio;
+        Assert.That(first.GetProperty("seconds").GetDouble(), Is.InRange(join, join + 1.5), "after the pose reaches the join, s");
+        StringAssert.Contains("target walks backward; style from a forward walk: posture only (40 %)", o.GetProperty("warnings").ToString());
+    }
+
     [Test]
     public void ForwardTarget_HasNoWarning()
     {

@@ -62,8 +62,20 @@ public static class ApplyCommand
         return command;
     }
 
-    /// <summary>The JSON summary of a translation.</summary>
-    public static JsonObject Summary(TranslationResult result, SecondaryFeatureSet set) => new()
+    /// <summary>The JSON summary of a translation; where the played frames changed direction, when and to what ("directionChanges").</summary>
+    public static JsonObject Summary(TranslationResult result, SecondaryFeatureSet set)
+    {
+        JsonObject summary = Fields(result, set);
+        if (result.DirectionChanges.Length > 0)
+            summary["directionChanges"] = new JsonArray(result.DirectionChanges.Select((d, i) => (JsonNode?)new JsonObject
+            {
+                ["seconds"] = result.DirectionChangeSeconds[i],
+                ["travel"] = TravelDirections.Name(d),
+            }).ToArray());
+        return summary;
+    }
+
+    static JsonObject Fields(TranslationResult result, SecondaryFeatureSet set) => new()
     {
         ["style"] = set.StyleClip,
         ["frames"] = result.Clip.FrameCount,
