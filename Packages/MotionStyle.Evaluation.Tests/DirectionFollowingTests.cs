@@ -8,7 +8,8 @@ using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Tests;
-using MotionStyle.Core.Translation;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 using NUnit.Framework;
 
 namespace MotionStyle.Evaluation.Tests

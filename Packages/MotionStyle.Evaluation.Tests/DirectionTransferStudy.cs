@@ -11,7 +11,8 @@ using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Tests;
-using MotionStyle.Core.Translation;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Translation;
 
 namespace MotionStyle.Evaluation.Tests
 {
