@@ -41,52 +41,63 @@ namespace MotionStyle.Authoring.Translation
         public static TranslationResult Apply(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options = null)
         {
             Prepared p = Prepare(sets, target, options);
-            StyleApplication model = p.Style.Model;
-            var fader = new WeightFader(model.SetCount);
-            for (int i = 0; i < model.SetCount; i++) fader.SetTarget(i, p.Style.Shares[i]);
-            fader.Begin(0);
-            var weights = new float[model.SetCount];
-            var slots = new float[DirectionFollower.SlotCount(model.SetCount)];
-            DirectionFollower direction = p.Style.NewFollower();
-            var log = new DirectionLog(p.Style.DirectionNotes);
             double rate = p.Style.Target.FrameRate;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
-            var clock = new StyleClock();
             // The same per-frame step as the runtime (StylePlayback), at the analysis rate with even steps.
-            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, log, out StyleRates rates, out StyleFrame frame);
-            int m = Math.Max(2, (int)Math.Round(model.DurationSeconds(rates) * rate) + 1);
+            var play = new Playback(p);
+            int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(play.Rates) * rate) + 1);
             for (int i = 0; i < m; i++)
             {
-                if (i > 0)
-                {
-                    p.Style.TravelVelocity(frame, rates, out double forward, out double left);
-                    Step(p, model, fader, direction, forward, left, ref clock, 1.0 / rate, weights, slots, log, out rates, out frame);
-                }
-                recorder.Record(frame, slots, (float)p.Options.Weight);
+                if (i > 0) play.Step(1.0 / rate);
+                recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate, null, log);
+            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, play.Rates, p.Options.OutputFrameRate ?? target.FrameRate, null, play);
         }
 
-        // StylePlayback's step with the direction followed from the frame just shown; a change is logged with its notes.
-        static void Step(Prepared p, StyleApplication model, WeightFader fader, DirectionFollower direction, double forward, double left,
-            ref StyleClock clock, double dt, float[] weights, float[] slots, DirectionLog log, out StyleRates rates, out StyleFrame frame)
+        // The playback's state, stepped as the player steps it (StylePlayback): the sets' weights held at their shares,
+        // the direction followed from the velocity of the frame just shown, and what the direction did (the notes of
+        // every direction met, and when it changed).
+        sealed class Playback
         {
-            TravelDirection before = direction.Direction;
-            StylePlayback.Step(model, fader, direction, forward, left, ref clock, dt, p.Options.Weight,
-                new ArrayBuffer<float>(weights), new ArrayBuffer<float>(slots), out rates, out frame);
-            if (direction.Direction == before) return;
-            p.Style.AddDirectionNotes(direction.Direction, log.Notes);
-            log.Seconds.Add(clock.Seconds);
-            log.Directions.Add(direction.Direction);
-        }
-
-        // What the direction did during a play: the notes of every direction met, and when it changed.
-        sealed class DirectionLog
-        {
-            public DirectionLog(string[] notes) { Notes = new List<string>(notes); }
+            readonly Prepared _p;
+            readonly DirectionFollower _direction;
+            StyleClock _clock;
+            public readonly WeightFader Fader;
+            public readonly float[] Weights, Slots;
             public readonly List<string> Notes;
-            public readonly List<double> Seconds = new List<double>();
-            public readonly List<TravelDirection> Directions = new List<TravelDirection>();
+            public readonly List<double> ChangeSeconds = new List<double>();
+            public readonly List<TravelDirection> Changes = new List<TravelDirection>();
+            public StyleRates Rates;
+            public StyleFrame Frame;
+
+            public Playback(Prepared p)
+            {
+                _p = p;
+                int n = p.Style.Model.SetCount;
+                Fader = new WeightFader(n);
+                for (int i = 0; i < n; i++) Fader.SetTarget(i, p.Style.Shares[i]);
+                Fader.Begin(0);
+                Weights = new float[n];
+                Slots = new float[DirectionFollower.SlotCount(n)];
+                _direction = p.Style.NewFollower();
+                Notes = new List<string>(p.Style.DirectionNotes);
+                Step(0);
+            }
+
+            public double Seconds => _clock.Seconds;
+
+            public void Step(double dt)
+            {
+                double forward = 0, left = 0;
+                if (dt > 0) _p.Style.TravelVelocity(Frame, Rates, out forward, out left);
+                TravelDirection before = _direction.Direction;
+                StylePlayback.Step(_p.Style.Model, Fader, _direction, forward, left, ref _clock, dt, _p.Options.Weight,
+                    new ArrayBuffer<float>(Weights), new ArrayBuffer<float>(Slots), out Rates, out Frame);
+                if (_direction.Direction == before) return;
+                _p.Style.AddDirectionNotes(_direction.Direction, Notes);
+                ChangeSeconds.Add(_clock.Seconds);
+                Changes.Add(_direction.Direction);
+            }
         }
 
         /// <summary>
@@ -113,15 +124,6 @@ namespace MotionStyle.Authoring.Translation
             if (!(fps > 0 && fps <= 1000)) throw new ArgumentOutOfRangeException(nameof(frameRate), fps, "The frame rate must be in (0, 1000] Hz.");
             if (!(dtJitter >= 0 && dtJitter <= 0.9)) throw new ArgumentOutOfRangeException(nameof(dtJitter), dtJitter, "The time-step jitter must be in [0, 0.9].");
             Prepared p = Prepare(sets, target!, options);
-            StyleApplication model = p.Style.Model;
-            var fader = new WeightFader(model.SetCount);
-            for (int i = 0; i < model.SetCount; i++) fader.SetTarget(i, p.Style.Shares[i]);
-            fader.Begin(0);
-            var weights = new float[model.SetCount];
-            var slots = new float[DirectionFollower.SlotCount(model.SetCount)];
-            DirectionFollower direction = p.Style.NewFollower();
-            var log = new DirectionLog(p.Style.DirectionNotes);
-            var clock = new StyleClock();
             var random = new Random(seed);
             double nominal = 1.0 / fps;
             var times = new List<double>();
@@ -129,23 +131,23 @@ namespace MotionStyle.Authoring.Translation
             LegRig? legs = LegDetection.TryDetect(target!.Skeleton);
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
-            Step(p, model, fader, direction, 0, 0, ref clock, 0, weights, slots, log, out StyleRates rates, out StyleFrame frame);
-            double end = model.DurationSeconds(rates);
+            var play = new Playback(p);
+            float[] weights = play.Weights;
+            double end = p.Style.Model.DurationSeconds(play.Rates);
             for (int k = 0; ; k++)
             {
-                recorder.Record(frame, slots, (float)p.Options.Weight);
-                times.Add(clock.Seconds);
+                recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
+                times.Add(play.Seconds);
                 // The player's IK fades with the style's influence (StylePlayer.Step), so intensity 0 leaves the neutral alone.
                 double influence = 0;
                 for (int i = 0; i < weights.Length; i++) influence += Math.Abs(weights[i]);
                 ikWeights.Add(Math.Min(1.0, influence * p.Options.Weight));
-                if (clock.Seconds >= end - 1e-9) break;
+                if (play.Seconds >= end - 1e-9) break;
                 double dt = nominal * (1 + dtJitter * (2 * random.NextDouble() - 1));
-                if (clock.Seconds + dt > end) dt = end - clock.Seconds; // the last frame lands where the path ends
-                beforeStep?.Invoke(clock.Seconds, fader);
-                // The velocity of the frame just played: the job measures the stream's root motion one frame behind.
-                p.Style.TravelVelocity(frame, rates, out double forward, out double left);
-                Step(p, model, fader, direction, forward, left, ref clock, dt, weights, slots, log, out rates, out frame);
+                if (play.Seconds + dt > end) dt = end - play.Seconds; // the last frame lands where the path ends
+                beforeStep?.Invoke(play.Seconds, play.Fader);
+                // The direction follows the velocity of the frame just played: the job reads the stream's root motion one frame behind.
+                play.Step(dt);
             }
             int frames = Math.Max(2, (int)Math.Round(end * fps) + 1);
             double[] poseFrames = Uniform(times, recorder.PoseFrames, fps, frames);
@@ -158,7 +160,7 @@ namespace MotionStyle.Authoring.Translation
                 RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
                 planted = ResampleByTime(p, feet, times, fps, frames);
             }
-            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, rates, fps, planted, log);
+            return Finish(p, ResampleByTime(p, played, times, fps, frames), poseFrames, fps, play.Rates, fps, planted, play);
         }
 
         // The neutral's contact weights (ContactTable, as the player binds them) at each played pose frame.
@@ -243,7 +245,7 @@ namespace MotionStyle.Authoring.Translation
         }
 
         static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime,
-            DirectionLog log)
+            Playback play)
         {
             MotionClip target = p.Target;
             if (Math.Abs(styled.FrameRate - outRate) > 1e-9) styled = ClipResampling.Resample(styled, outRate).WithName(target.Name + "_styled");
@@ -271,9 +273,9 @@ namespace MotionStyle.Authoring.Translation
             return new TranslationResult(styled, phase ? "phase" : "cotw", 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
             {
                 Travel = p.Travel,
-                Warnings = log.Notes.ToArray(),
-                DirectionChangeSeconds = log.Seconds.ToArray(),
-                DirectionChanges = log.Directions.ToArray(),
+                Warnings = play.Notes.ToArray(),
+                DirectionChangeSeconds = play.ChangeSeconds.ToArray(),
+                DirectionChanges = play.Changes.ToArray(),
             };
         }
 
