@@ -10,7 +10,8 @@ namespace MotionStyle.Benchmarks
     /// The per-frame work of one styled character, as the Unity style job and StylePlayer do it: advance a cross-fade
     /// between two SF sets, blend their cadence and speed, advance the application model's clock and sample its phase, sample and blend the two sets'
     /// baked cycle forms (60 DOFs, 64 phase samples each), add the offsets to a 60-DOF pose, and plant both feet
-    /// (contact weight lookup, foot lock, analytic two-bone IK). Target: under 1 microsecond, no allocation.
+    /// (contact weight lookup, foot lock, analytic two-bone IK), following the direction of travel (each set also has its
+    /// posture-only table, weight 0 while the body walks forward). Target: under 1 microsecond, no allocation.
     /// </summary>
     [MemoryDiagnoser]
     public class PlaybackFrameBenchmarks
@@ -20,9 +21,10 @@ namespace MotionStyle.Benchmarks
 
         StyleMixer _mixer = null!;
         WeightFader _fader = null!;
+        DirectionFollower _direction = null!;
         StyleApplication _model = null!;
         StyleClock _clock;
-        float[] _weights = null!, _offsets = null!, _contacts = null!;
+        float[] _weights = null!, _slots = null!, _blendWeights = null!, _offsets = null!, _contacts = null!;
         double[] _pose = null!, _styled = null!;
         Quat[] _reference = null!, _local = null!, _styledLocal = null!;
         StyleSlot _contactSlot;
@@ -36,7 +38,10 @@ namespace MotionStyle.Benchmarks
         public void Setup()
         {
             var random = new Random(20240605);
-            _mixer = new StyleMixer(new[] { RandomTable(random), RandomTable(random) });
+            // Slots as the player lays them out: both sets' full tables, then their posture-only ones.
+            _mixer = new StyleMixer(new[] { RandomTable(random), RandomTable(random), RandomTable(random), RandomTable(random) });
+            _direction = new DirectionFollower(new[] { TravelDirection.Forward, TravelDirection.Forward }, TravelDirection.Forward);
+            _slots = new float[DirectionFollower.SlotCount(2)];
             _fader = new WeightFader(2);
             _fader.SetTarget(0, 1);
             _fader.Begin(0);
@@ -47,6 +52,7 @@ namespace MotionStyle.Benchmarks
             _model = StyleApplication.ForGait(new[] { 1.2, 0.85 }, new double?[] { 0.7, 1.1 },
                 GaitLoop.Loop(new[] { 0.0, 0.48, 1.02, 1.5, 1.97 }), frameRate: 4 / 2.0);
             _weights = new[] { 0.6f, 0.4f }; // both sets live: a weight of 0 would skip its table
+            _blendWeights = new[] { 0.6f, 0.4f, 0f, 0f };
             _offsets = new float[Dofs];
             _pose = new double[Dofs];
             _styled = new double[Dofs];
@@ -102,7 +108,7 @@ namespace MotionStyle.Benchmarks
         public double CharacterFrame()
         {
             double phase = MainThread(out double clipTime);
-            _mixer.Evaluate(phase, clipTime, _weights, 1f, _offsets);
+            _mixer.Evaluate(phase, clipTime, _slots, 1f, _offsets);
             for (int d = 0; d < Dofs; d++) _styled[d] = _pose[d] + _offsets[d];
             return _styled[7] + PlantFeet(phase);
         }
@@ -112,7 +118,7 @@ namespace MotionStyle.Benchmarks
         public double CharacterFrameGenericRig()
         {
             double phase = MainThread(out double clipTime);
-            _mixer.Evaluate(phase, clipTime, _weights, 1f, _offsets);
+            _mixer.Evaluate(phase, clipTime, _slots, 1f, _offsets);
             for (int b = 0; b < Bones; b++)
                 _styledLocal[b] = RotationOffset.Apply(_reference[b], _local[b], new Vec3(_offsets[3 * b], _offsets[3 * b + 1], _offsets[3 * b + 2]));
             return _styledLocal[3].W + PlantFeet(phase);
@@ -123,7 +129,7 @@ namespace MotionStyle.Benchmarks
         public float BlendTwoSets()
         {
             _playTime += Dt;
-            _mixer.Evaluate(_playTime * 0.93, 0, _weights, 1f, _offsets);
+            _mixer.Evaluate(_playTime * 0.93, 0, _blendWeights, 1f, _offsets);
             return _offsets[11];
         }
 
@@ -135,10 +141,12 @@ namespace MotionStyle.Benchmarks
             return PlantFeet(_playTime * 0.93);
         }
 
-        // StylePlayer's update: the fade, the rates, the clock and the model's sample (StylePlayback.Step).
+        // StylePlayer's update: the fade, the rates, the clock, the model's sample and the direction (StylePlayback.Step),
+        // walking forward at 120 cm/s with some sway.
         double MainThread(out double clipTime)
         {
-            StylePlayback.Step(_model, _fader, ref _clock, Dt, 1.0, new ArrayBuffer<float>(_weights), out StyleRates rates, out StyleFrame frame);
+            StylePlayback.Step(_model, _fader, _direction, 120, 3, ref _clock, Dt, 1.0, new ArrayBuffer<float>(_weights), new ArrayBuffer<float>(_slots),
+                out StyleRates rates, out StyleFrame frame);
             clipTime = frame.Pose.FrameA / (_model.TargetFrames - 1);
             return frame.Pose.PhaseCycles + 1e-9 * rates.RootMotionScale;
         }
