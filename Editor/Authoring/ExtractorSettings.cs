@@ -2,6 +2,7 @@ using System;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Authoring
 {
