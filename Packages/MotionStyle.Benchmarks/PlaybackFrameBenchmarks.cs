@@ -155,7 +155,8 @@ namespace MotionStyle.Benchmarks
                 pose.AnklePosition += drift;
                 pose.ToePosition += drift;
                 double contact = TableSampling.Sample(_contactSlot, buffer, ContactTable.Channels, leg, phase);
-                FootPlantGoal goal = FootLock.Step(ref _feet[leg], contact, _neutralAnkle[leg], pose.AnklePosition, 1);
+                FootPlantGoal goal = FootLock.Step(ref _feet[leg], contact, _neutralAnkle[leg], _legs[leg].ToePosition, pose.AnklePosition, pose.ToePosition, 1, 1, out double yaw);
+                if (yaw != 0) pose.AnkleRotation = Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * pose.AnkleRotation;
                 FootPlantSolver.Solve(pose, goal, _settings, out LegCorrection corrected);
                 sum += corrected.KneePosition.Z;
             }

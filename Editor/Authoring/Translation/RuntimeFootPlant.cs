@@ -8,9 +8,9 @@ namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// The runtime's foot plant on BVH frames, frame by frame in play order, as the Unity style job does on a generic rig
-    /// (<c>StyleJob.PlantGenericLeg</c>): the neutral ankle at the same instant and the styled ankle go through
-    /// <see cref="FootLock.Step"/> with the neutral's contact weight, and the leg is solved by
-    /// <see cref="FootPlantSolver"/>, keeping the foot's world orientation. No look-ahead: each frame sees only the past.
+    /// (<c>StyleJob.PlantGenericLeg</c>): the neutral and styled ankle and toe at the same instant go through
+    /// <see cref="FootLock.Step"/> with the neutral's contact weight, and the leg is solved by <see cref="FootPlantSolver"/>, the foot keeping its
+    /// world orientation turned by the plant's yaw. No look-ahead in the stance: each frame sees only the past.
     /// </summary>
     static class RuntimeFootPlant
     {
@@ -29,6 +29,7 @@ namespace MotionStyle.Authoring.Translation
             var np = new Vec3[joints];
             var nq = new Quat[joints];
             var feet = new FootLockState[legs.Count];
+            double toeDown = FootTrajectories.ToeDownCmFor(legs);
             FootPlantSettings settings = FootPlantSettings.Default;
             for (int f = 0; f < styled.FrameCount; f++)
             {
@@ -37,9 +38,10 @@ namespace MotionStyle.Authoring.Translation
                 for (int leg = 0; leg < legs.Count; leg++)
                 {
                     LegJoints j = legs[leg];
-                    FootPlantGoal goal = FootLock.Step(ref feet[leg], contactWeight[f][leg], np[j.Ankle], p[j.Ankle], ikWeight[f]);
+                    int toe = j.HasToe ? j.Toe : j.Ankle;
+                    FootPlantGoal goal = FootLock.Step(ref feet[leg], contactWeight[f][leg], np[j.Ankle], np[toe], p[j.Ankle], p[toe], toeDown, ikWeight[f], out double yaw);
                     if (!(goal.ContactWeight > 0)) continue;
-                    FootPlantCorrection.SolveLegFrame(styled.Values, styled, f, j, goal, settings, p, q);
+                    FootPlantCorrection.SolveLegFrame(styled.Values, styled, f, j, goal, settings, p, q, yaw);
                 }
             }
         }

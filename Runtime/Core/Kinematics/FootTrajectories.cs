@@ -61,21 +61,19 @@ namespace MotionStyle.Core.Kinematics
                 rootPath[f] = positions[root];
                 rootParent[f] = rootParentIndex >= 0 ? rotations[rootParentIndex] : Quat.Identity;
             }
-            return new FootTrajectories(ankle, toe, rootPath, rootParent, ToeDownCmFor90CmLeg * legs.MeanLengthCm / 90);
+            return new FootTrajectories(ankle, toe, rootPath, rootParent, ToeDownCmFor(legs));
         }
 
         /// <summary>The toe height (cm above its floor, for a 90 cm leg) that counts as down: real stance toes stay within it.</summary>
         const double ToeDownCmFor90CmLeg = 1.0;
 
+        /// <summary>The toe's "down" height for these legs, cm (<see cref="ToeDownCm"/>).</summary>
+        public static double ToeDownCmFor(LegRig legs) => ToeDownCmFor90CmLeg * legs.MeanLengthCm / 90;
+
         /// <summary>True when the toe rather than the ankle is the point in contact at <paramref name="frame"/>.</summary>
-        public bool ToeIsLower(int leg, int frame, double ankleFloorCm, double toeFloorCm)
-        {
-            double toeHeight = Toe[leg][frame].Y - toeFloorCm;
-            if (toeHeight < Ankle[leg][frame].Y - ankleFloorCm) return true;
-            // A toe that is down and not rising carries the foot; a rising toe is the foot pivoting up about its heel.
-            bool rising = frame > 0 && Toe[leg][frame].Y > Toe[leg][frame - 1].Y;
-            return toeHeight < ToeDownCm && !rising;
-        }
+        public bool ToeIsLower(int leg, int frame, double ankleFloorCm, double toeFloorCm) =>
+            StanceStep.ToeIsLower(Ankle[leg][frame], Toe[leg][frame], frame > 0 ? Toe[leg][frame - 1] : Toe[leg][frame], frame > 0,
+                ankleFloorCm, toeFloorCm, ToeDownCm);
 
         /// <summary>
         /// Horizontal displacement (cm, Y zeroed) from <paramref name="frame"/> - 1 to <paramref name="frame"/> of the
@@ -94,7 +92,7 @@ namespace MotionStyle.Core.Kinematics
 
         /// <summary>How far the foot's lower point is below its floor level at <paramref name="frame"/>, cm (0 when above).</summary>
         public double Penetration(int leg, int frame, double ankleFloorCm, double toeFloorCm) =>
-            Math.Max(0, Math.Max(ankleFloorCm - Ankle[leg][frame].Y, toeFloorCm - Toe[leg][frame].Y));
+            StanceStep.Penetration(Ankle[leg][frame], Toe[leg][frame], ankleFloorCm, toeFloorCm);
 
         /// <summary>Horizontal (XZ) length of a vector, cm.</summary>
         public static double Horizontal(Vec3 v) => Math.Sqrt(v.X * v.X + v.Z * v.Z);

@@ -42,29 +42,15 @@ namespace MotionStyle.Core.Kinematics
             var yaw = new double[frames];
             foreach (ContactInterval contact in contacts[leg].Intervals)
             {
-                Vec3 slid = Vec3.Zero, heelPin = Vec3.Zero;
-                bool heelPinned = false, toeCarries = false;
+                var stance = new StanceState();
                 for (int f = contact.StartFrame; f <= contact.EndFrame; f++)
                 {
-                    // Once the toe carries the foot it carries it to the contact's end: a styled ankle dipping back below
-                    // the toe's level (a shuffling foot rocks) handed the foot back to the heel for a frame or two, and the
-                    // foot's turn about the toe snapped back, swinging the heel at 25 cm/s (elderly on dataset-2 neutrals).
-                    toeCarries = toeCarries || paths.ToeIsLower(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
-                    if (f > contact.StartFrame) slid += paths.SlideStep(leg, f, toeCarries);
+                    Vec3 ankle = paths.Ankle[leg][f], toe = paths.Toe[leg][f];
+                    int before = f > 0 ? f - 1 : f;
                     double lift = liftOutOfFloor ? paths.Penetration(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm) : 0;
+                    StanceStep.Step(ref stance, ankle, toe, paths.Ankle[leg][before], paths.Toe[leg][before], f > 0,
+                        contacts.AnkleFloorCm, contacts.ToeFloorCm, paths.ToeDownCm, lift, out offset[f], out yaw[f]);
                     weight[f] = 1;
-                    offset[f] = new Vec3(-slid.X, lift, -slid.Z);
-                    double heelDown = toeCarries ? HeelDownWeight(paths.Ankle[leg][f].Y - contacts.AnkleFloorCm, paths.ToeDownCm) : 0;
-                    if (heelDown <= 0) { heelPinned = false; continue; }
-                    // Both points down, the toe carrying: turn the foot about the pinned toe so the heel keeps its place.
-                    Vec3 ankle = paths.Ankle[leg][f], footVector = paths.Toe[leg][f] - ankle;
-                    Vec3 toe = paths.Toe[leg][f] + new Vec3(-slid.X, 0, -slid.Z);
-                    if (!heelPinned) { heelPin = ankle + new Vec3(-slid.X, 0, -slid.Z); heelPinned = true; }
-                    double turn = heelDown * YawFromTo(footVector, toe - heelPin);
-                    Vec3 turned = RotateAboutVertical(footVector, turn);
-                    Vec3 target = toe - turned;
-                    offset[f] = new Vec3(target.X - ankle.X, lift, target.Z - ankle.Z);
-                    yaw[f] = turn;
                 }
                 for (int k = 1; k <= blendInFrames; k++)
                 {
@@ -112,26 +98,6 @@ namespace MotionStyle.Core.Kinematics
             }
         }
 
-        // 1 while the heel is within the toe's "down" height of its floor, easing to 0 at twice that: the turn fades in
-        // as the heel lands and out as it lifts, so the foot never jumps between pinning one point and both.
-        static double HeelDownWeight(double heelHeight, double downHeight) =>
-            downHeight > 0 ? Ease(2 - heelHeight / downHeight) : 0;
-
-        // Signed angle (radians) about +Y turning the horizontal part of a onto that of b; 0 when either is vertical.
-        static double YawFromTo(Vec3 a, Vec3 b)
-        {
-            double cross = a.Z * b.X - a.X * b.Z, dot = a.X * b.X + a.Z * b.Z;
-            return cross == 0 && dot == 0 ? 0 : Math.Atan2(cross, dot);
-        }
-
-        /// <summary>v turned by <paramref name="angle"/> radians about +Y (right-handed: +X goes to -Z at 90 degrees).</summary>
-        internal static Vec3 RotateAboutVertical(Vec3 v, double angle)
-        {
-            double c = Math.Cos(angle), s = Math.Sin(angle);
-            return new Vec3(v.X * c + v.Z * s, v.Y, -v.X * s + v.Z * c);
-        }
-
-        // Smoothstep: zero slope at both ends, so the IK's influence starts and stops without a kink.
-        static double Ease(double t) => t <= 0 ? 0 : t >= 1 ? 1 : t * t * (3 - 2 * t);
+        static double Ease(double t) => StanceStep.Ease(t);
     }
 }

@@ -82,11 +82,11 @@ namespace MotionStyle.Internal
         {
             AnimationHumanStream human = stream.AsHuman();
             bool ik = FootIk && FootIkWeight > 0;
-            Vector3 neutralLeft = default, neutralRight = default;
+            HumanFoot left = default, right = default;
             if (ik)
             {
-                neutralLeft = human.GetGoalPositionFromPose(AvatarIKGoal.LeftFoot);
-                neutralRight = human.GetGoalPositionFromPose(AvatarIKGoal.RightFoot);
+                left = HumanFoot.Neutral(stream, human, AvatarIKGoal.LeftFoot, Legs, LegRig.LeftIndex);
+                right = HumanFoot.Neutral(stream, human, AvatarIKGoal.RightFoot, Legs, LegRig.RightIndex);
             }
             for (int c = 0; c < Channels; c++)
             {
@@ -104,36 +104,43 @@ namespace MotionStyle.Internal
                 human.bodyLocalPosition = body;
             }
             if (!ik) return;
-            PlantHumanFoot(human, AvatarIKGoal.LeftFoot, LegRig.LeftIndex, neutralLeft);
-            PlantHumanFoot(human, AvatarIKGoal.RightFoot, LegRig.RightIndex, neutralRight);
+            PlantHumanFoot(human, AvatarIKGoal.LeftFoot, LegRig.LeftIndex, left);
+            PlantHumanFoot(human, AvatarIKGoal.RightFoot, LegRig.RightIndex, right);
             human.SolveIK();
         }
 
         // Goal and stream positions are world space (AnimationHumanStream.GetGoalPositionFromPose,
         // TransformStreamHandle.GetPosition: "in world space", Unity scripting reference), so FootLock's world-space hold
-        // pins a stance foot while scaled root motion moves the character.
-        void PlantHumanFoot(AnimationHumanStream human, AvatarIKGoal goal, int foot, Vector3 neutral)
+        // pins a stance foot while scaled root motion moves the character. The styled toe is the neutral's, carried
+        // rigidly with the foot goal (the foot is one bone), so the toe is read only from the unmodified stream.
+        void PlantHumanFoot(AnimationHumanStream human, AvatarIKGoal goal, int foot, in HumanFoot neutral)
         {
-            Vector3 styled = human.GetGoalPositionFromPose(goal);
+            Vec3 styled = UnityConversions.ToCore(human.GetGoalPositionFromPose(goal));
+            Quat styledRotation = UnityConversions.ToCore(human.GetGoalRotationFromPose(goal));
+            Vec3 styledToe = styled + styledRotation.Rotate(neutral.ToeInFoot);
             FootLockState state = Feet[foot];
-            FootPlantGoal plant = FootLock.Step(ref state, ContactWeight(foot), UnityConversions.ToCore(neutral), UnityConversions.ToCore(styled), FootIkWeight);
+            FootPlantGoal plant = FootLock.Step(ref state, ContactWeight(foot), neutral.Ankle, neutral.Toe, styled, styledToe,
+                neutral.ToeDown, FootIkWeight, out double yaw);
             Feet[foot] = state;
             float w = (float)plant.ContactWeight;
             human.SetGoalPosition(goal, UnityConversions.ToUnity(plant.AnkleTarget));
             human.SetGoalWeightPosition(goal, w);
-            // Keep the styled foot's orientation: the solver would otherwise turn it toward the clip's goal.
-            human.SetGoalRotation(goal, human.GetGoalRotationFromPose(goal));
+            // The styled foot's orientation turned by the plant's yaw (heel held while the toe carries): the solver
+            // would otherwise turn it toward the clip's goal.
+            human.SetGoalRotation(goal, UnityConversions.ToUnity(HumanFoot.Turned(styledRotation, yaw)));
             human.SetGoalWeightRotation(goal, w);
         }
 
         void ProcessGeneric(AnimationStream stream)
         {
             bool ik = FootIk && FootIkWeight > 0;
-            Vector3 neutralLeft = default, neutralRight = default;
+            Vector3 neutralLeft = default, neutralRight = default, neutralLeftToe = default, neutralRightToe = default;
             if (ik)
             {
                 neutralLeft = Legs[LegRig.LeftIndex * JointsPerLeg + 2].GetPosition(stream);
                 neutralRight = Legs[LegRig.RightIndex * JointsPerLeg + 2].GetPosition(stream);
+                neutralLeftToe = Legs[LegRig.LeftIndex * JointsPerLeg + 3].GetPosition(stream);
+                neutralRightToe = Legs[LegRig.RightIndex * JointsPerLeg + 3].GetPosition(stream);
             }
             for (int b = 0; b < BoneCount; b++)
             {
@@ -151,8 +158,8 @@ namespace MotionStyle.Internal
                 HeightBone.SetLocalPosition(stream, local);
             }
             if (!ik) return;
-            PlantGenericLeg(stream, LegRig.LeftIndex, neutralLeft);
-            PlantGenericLeg(stream, LegRig.RightIndex, neutralRight);
+            PlantGenericLeg(stream, LegRig.LeftIndex, neutralLeft, neutralLeftToe);
+            PlantGenericLeg(stream, LegRig.RightIndex, neutralRight, neutralRightToe);
         }
 
         double Component(int bone, int axis)
@@ -161,7 +168,7 @@ namespace MotionStyle.Internal
             return c >= 0 ? Offsets[c] : 0.0;
         }
 
-        void PlantGenericLeg(AnimationStream stream, int leg, Vector3 neutralAnkle)
+        void PlantGenericLeg(AnimationStream stream, int leg, Vector3 neutralAnkle, Vector3 neutralToe)
         {
             int at = leg * JointsPerLeg;
             TransformStreamHandle hip = Legs[at], knee = Legs[at + 1], ankle = Legs[at + 2], toe = Legs[at + 3];
@@ -180,14 +187,17 @@ namespace MotionStyle.Internal
                 AnkleRotation = UnityConversions.ToCore(ankleRotation),
             };
             FootLockState state = Feet[leg];
-            FootPlantGoal goal = FootLock.Step(ref state, ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), pose.AnklePosition, FootIkWeight);
+            double toeDown = HumanFoot.ToeDownFor(pose.HipPosition, pose.KneePosition, pose.AnklePosition);
+            FootPlantGoal goal = FootLock.Step(ref state, ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), UnityConversions.ToCore(neutralToe),
+                pose.AnklePosition, pose.ToePosition, toeDown, FootIkWeight, out double yaw);
             Feet[leg] = state;
             if (!(goal.ContactWeight > 0)) return;
+            pose.AnkleRotation = HumanFoot.Turned(pose.AnkleRotation, yaw);
             FootPlantSolver.Solve(pose, goal, PlantSettings, out LegCorrection corrected);
             hip.SetRotation(stream, UnityConversions.ToUnity(corrected.HipRotation));
             knee.SetRotation(stream, UnityConversions.ToUnity(corrected.KneeRotation));
-            // Hip and knee moved the ankle's parent: restore the foot's animated world orientation.
-            ankle.SetRotation(stream, ankleRotation);
+            // Hip and knee moved the ankle's parent: restore the foot's animated world orientation (turned by the plant's yaw).
+            ankle.SetRotation(stream, UnityConversions.ToUnity(pose.AnkleRotation));
         }
 
         double ContactWeight(int foot)

@@ -140,7 +140,7 @@ namespace MotionStyle.Internal
             if (!m_Feet.IsCreated) m_Feet = Persistent(new FootLockState[2]);
 
             StyleSlot contactSlot = BuildContacts(binding.Contacts(), referenceContacts, referenceRate, anyCyclic, looped, out bool hasContacts);
-            bool legs = humanoid ? true : BuildLegs(animator, left, right);
+            bool legs = humanoid ? BuildHumanLegs(animator) : BuildLegs(animator, left, right);
             if (!m_Legs.IsCreated) m_Legs = Persistent(new TransformStreamHandle[2 * StyleJob.JointsPerLeg]);
             Job = new StyleJob
             {
@@ -207,6 +207,27 @@ namespace MotionStyle.Internal
                 handles[at + 1] = BindOnce(animator, legs[leg].Lower);
                 handles[at + 2] = BindOnce(animator, legs[leg].Foot);
                 handles[at + 3] = BindOnce(animator, legs[leg].Toes);
+            }
+            m_Legs = Persistent(handles);
+            return true;
+        }
+
+        // The humanoid's leg bones, for the neutral toe and leg length the foot plant reads (StyleJob's HumanFoot); a
+        // missing toe bone (optional in an avatar) falls back to the foot, which then pins only the ankle.
+        bool BuildHumanLegs(Animator animator)
+        {
+            HumanBodyBones[] bones =
+            {
+                HumanBodyBones.LeftUpperLeg, HumanBodyBones.LeftLowerLeg, HumanBodyBones.LeftFoot, HumanBodyBones.LeftToes,
+                HumanBodyBones.RightUpperLeg, HumanBodyBones.RightLowerLeg, HumanBodyBones.RightFoot, HumanBodyBones.RightToes,
+            };
+            var handles = new TransformStreamHandle[bones.Length];
+            for (int i = 0; i < bones.Length; i++)
+            {
+                Transform bone = animator.GetBoneTransform(bones[i]);
+                if (bone == null && i % StyleJob.JointsPerLeg == 3) bone = animator.GetBoneTransform(bones[i - 1]);
+                if (bone == null) return false;
+                handles[i] = BindOnce(animator, bone);
             }
             m_Legs = Persistent(handles);
             return true;

@@ -49,5 +49,18 @@ namespace UnityEngine
         public bool isHuman => throw null;
         public bool applyRootMotion { get => throw null; set => throw null; }
         public Avatar avatar { get => throw null; set => throw null; }
+        public Transform GetBoneTransform(HumanBodyBones humanBoneId) => throw null;
+    }
+
+    public enum HumanBodyBones
+    {
+        LeftUpperLeg = 1,
+        RightUpperLeg = 2,
+        LeftLowerLeg = 3,
+        RightLowerLeg = 4,
+        LeftFoot = 5,
+        RightFoot = 6,
+        LeftToes = 19,
+        RightToes = 20,
     }
 }
