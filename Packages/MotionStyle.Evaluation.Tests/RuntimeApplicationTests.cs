@@ -81,10 +81,11 @@ namespace MotionStyle.Evaluation.Tests
             Assert.Less(error, MaxMeanErrorCm, "mean body-frame error, cm");
         }
 
-        // The runtime plants the feet as the job does (FootLock + two-bone IK, frame by frame, no look-ahead); the offline
-        // correction plans each stance over the whole clip (heel-to-toe roll, root skate removal). Measured on this clip
-        // at 30 fps with 30 % jitter: skate 0.68 -> 0.19 cm/frame at run time (offline 0.70 -> 0.00; the real neutral's own
-        // 0.13), and 0.46 cm mean body-frame distance between the two corrected results. The bounds leave ~2x room.
+        // The runtime plants the feet as the job does (FootLock + two-bone IK, frame by frame, the offline stance rule
+        // stepped causally); the offline correction also removes the root's skate. Measured on this clip at 30 fps with
+        // 30 % jitter: skate 0.69 -> 0.095 cm/frame at run time (offline -> 0.018; the real neutral's own 0.13), and 0.40 cm
+        // mean body-frame distance between the two corrected results. Before the runtime held the toe (ankle-only lock):
+        // 0.19 cm/frame (0.28 of the skate before) and 0.46 cm. The skate bound (0.2 of before) leaves ~1.4x room.
         [Test]
         public void RuntimeFootPlant_CutsTheSkate_AndStaysNearTheOfflineCorrection()
         {
@@ -94,7 +95,7 @@ namespace MotionStyle.Evaluation.Tests
             double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false }).MeanCm;
             double before = runtime.SkateBefore!.Overall.MeanSlideCmPerFrame, after = runtime.SkateAfter!.Overall.MeanSlideCmPerFrame;
             TestContext.WriteLine($"runtime foot plant: skate {before:F3} -> {after:F3} cm/frame (offline -> {offline.SkateAfter!.Overall.MeanSlideCmPerFrame:F3}); mean body-frame distance to offline {error:F3} cm");
-            Assert.Less(after, 0.5 * before, "the per-frame lock removes most of the skate");
+            Assert.Less(after, 0.2 * before, "the per-frame plant removes most of the skate");
             Assert.Less(error, 1.0, "cm: the two corrections stay within a centimetre of each other on average");
         }
 
