@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Features;
 using MotionStyle.Authoring.Features;
 
 namespace MotionStyle.Authoring.Signal

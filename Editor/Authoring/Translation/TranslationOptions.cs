@@ -1,5 +1,6 @@
 using System;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Authoring.Translation
 {

@@ -2,6 +2,7 @@ using System;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Signal
 {
