@@ -11,13 +11,17 @@ namespace MotionStyle.Internal
     /// toe's place in the foot goal's frame, which the styled foot carries rigidly.
     /// </summary>
     /// <remarks>
-    /// Reading bound bones of a humanoid in a job is what Animation Rigging's constraints do on humanoid rigs (they bind
-    /// Animator.BindStreamTransform handles to the avatar's bones and read their world positions in
-    /// ProcessAnimation). TransformStreamHandle.GetPosition is the world position; AnimationHumanStream's
-    /// GetGoalPositionFromPose / GetGoalRotationFromPose are the goal's world place from the current pose, and
-    /// SetGoalPosition / SetGoalRotation with their weights drive SolveIK (Unity scripting reference,
-    /// AnimationHumanStream.SolveIK's example). The toe is read before the muscles change because whether the stream
-    /// re-derives bone transforms after SetMuscle within the same job is not documented.
+    /// A humanoid's bones can be read through stream handles in a job: Animation Rigging's constraints bind
+    /// Animator.BindStreamTransform handles to the avatar's bones and read their world positions in ProcessAnimation,
+    /// and Unity closed a report that writing a humanoid bone's position or scale through a TransformStreamHandle has no
+    /// effect as by design ("using a transform stream handle on a humanoid character limits the transform to what a
+    /// humanoid can do"; reading worked: github.com/zdirtywork/ByDesign_Unity-Bug-Report-Playable-IN-45608). So the toe
+    /// is only read, and the foot is moved through the IK goal: GetGoalPositionFromPose / GetGoalRotationFromPose give
+    /// the goal's world place in the current pose, SetGoalPosition / SetGoalRotation with their weights drive SolveIK
+    /// (docs.unity3d.com/ScriptReference/Animations.AnimationHumanStream.SolveIK.html, whose example sets a foot goal's
+    /// position and rotation). The humanoid foot goal has no toe of its own; the toe pivot is the goal's position and
+    /// yaw. The toe is read before the muscles change because whether the stream re-derives bone transforms after
+    /// SetMuscle within the same job is not documented.
     /// </remarks>
     struct HumanFoot
     {
