@@ -1,6 +1,7 @@
 using System;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
+using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 using NUnit.Framework;
 
@@ -107,6 +108,44 @@ namespace MotionStyle.Core.Tests.Playback
                 Assert.That(Vec3.Distance(corrected.AnklePosition, planted), Is.LessThan(StanceToleranceCm), $"frame {f}");
                 Assert.AreEqual(Vec3.Distance(hip, knee), Vec3.Distance(hip, corrected.KneePosition), 1e-9, "the thigh keeps its length");
             }
+        }
+
+        // One stance rule for both plants: stepped frame by frame over a real shuffling walk (its own contacts, the
+        // neutral points standing at the detected floors so the lock learns those floors), the runtime plant's offsets
+        // and foot turns on contact frames are the offline schedule's, to rounding.
+        [Test]
+        public void StanceFrames_MatchTheOfflineSchedule_OnARealShufflingWalk()
+        {
+            MotionClip clip = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_elderly_001.bvh"));
+            LegRig legs = LegDetection.Detect(clip.Skeleton);
+            FootContacts contacts = FootContactDetector.Detect(clip, legs);
+            FootTrajectories paths = FootTrajectories.Compute(clip, legs);
+            int checkedFrames = 0, turnedFrames = 0;
+            for (int leg = 0; leg < legs.Count; leg++)
+            {
+                PlantSchedule schedule = PlantSchedule.Build(paths, contacts, leg, 3, 3, true);
+                var state = new FootLockState();
+                var neutralAnkle = new Vec3(0, contacts.AnkleFloorCm, 0);
+                var neutralToe = new Vec3(0, contacts.ToeFloorCm, 0);
+                for (int f = 0; f < clip.FrameCount; f++)
+                {
+                    bool stance = contacts[leg].InContact[f];
+                    Vec3 ankle = paths.Ankle[leg][f];
+                    FootPlantGoal goal = FootLock.Step(ref state, stance ? 1 : 0, neutralAnkle, neutralToe, ankle, paths.Toe[leg][f], paths.ToeDownCm, 1,
+                        out double yaw);
+                    if (!stance) continue;
+                    Vec3 offset = goal.AnkleTarget - ankle;
+                    Assert.AreEqual(schedule.Offset[f].X, offset.X, 1e-9, $"leg {leg} frame {f}");
+                    Assert.AreEqual(schedule.Offset[f].Y, offset.Y, 1e-9, $"leg {leg} frame {f}");
+                    Assert.AreEqual(schedule.Offset[f].Z, offset.Z, 1e-9, $"leg {leg} frame {f}");
+                    Assert.AreEqual(schedule.FootYaw[f], yaw, 1e-12, $"leg {leg} frame {f}");
+                    checkedFrames++;
+                    if (yaw != 0) turnedFrames++;
+                }
+            }
+            TestContext.WriteLine($"{checkedFrames} stance frames compared, {turnedFrames} with the foot turned about the toe");
+            Assert.That(checkedFrames, Is.GreaterThan(clip.FrameCount / 2), "a slow walk stands most of the time");
+            Assert.That(turnedFrames, Is.GreaterThan(0), "the heel-keeping turn is exercised");
         }
     }
 }
