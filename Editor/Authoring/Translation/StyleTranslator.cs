@@ -41,19 +41,63 @@ namespace MotionStyle.Authoring.Translation
         public static TranslationResult Apply(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options = null)
         {
             Prepared p = Prepare(sets, target, options);
-            var shares = new ArrayBuffer<float>(p.Style.Shares);
-            StyleRates rates = p.Style.Model.Rates(shares, p.Options.Weight);
             double rate = p.Style.Target.FrameRate;
-            int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(rates) * rate) + 1);
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
-            var clock = new StyleClock();
+            // The same per-frame step as the runtime (StylePlayback), at the analysis rate with even steps.
+            var play = new Playback(p);
+            int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(play.Rates) * rate) + 1);
             for (int i = 0; i < m; i++)
             {
-                if (i > 0) p.Style.Model.Advance(ref clock, 1.0 / rate, rates);
-                p.Style.Model.Sample(clock, rates, out StyleFrame frame);
-                recorder.Record(frame, p.Style.Shares, (float)p.Options.Weight);
+                if (i > 0) play.Step(1.0 / rate);
+                recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, rates, p.Options.OutputFrameRate ?? target.FrameRate, null);
+            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, play.Rates, p.Options.OutputFrameRate ?? target.FrameRate, null, play);
+        }
+
+        // The playback's state, stepped as the player steps it (StylePlayback): the sets' weights held at their shares,
+        // the direction followed from the velocity of the frame just shown, and what the direction did (the notes of
+        // every direction met, and when it changed).
+        sealed class Playback
+        {
+            readonly Prepared _p;
+            readonly DirectionFollower _direction;
+            StyleClock _clock;
+            public readonly WeightFader Fader;
+            public readonly float[] Weights, Slots;
+            public readonly List<string> Notes;
+            public readonly List<double> ChangeSeconds = new List<double>();
+            public readonly List<TravelDirection> Changes = new List<TravelDirection>();
+            public StyleRates Rates;
+            public StyleFrame Frame;
+
+            public Playback(Prepared p)
+            {
+                _p = p;
+                int n = p.Style.Model.SetCount;
+                Fader = new WeightFader(n);
+                for (int i = 0; i < n; i++) Fader.SetTarget(i, p.Style.Shares[i]);
+                Fader.Begin(0);
+                Weights = new float[n];
+                Slots = new float[DirectionFollower.SlotCount(n)];
+                _direction = p.Style.NewFollower();
+                Notes = new List<string>(p.Style.DirectionNotes);
+                Step(0);
+            }
+
+            public double Seconds => _clock.Seconds;
+
+            public void Step(double dt)
+            {
+                double forward = 0, left = 0;
+                if (dt > 0) _p.Style.TravelVelocity(Frame, Rates, out forward, out left);
+                TravelDirection before = _direction.Direction;
+                StylePlayback.Step(_p.Style.Model, Fader, _direction, forward, left, ref _clock, dt, _p.Options.Weight,
+                    new ArrayBuffer<float>(Weights), new ArrayBuffer<float>(Slots), out Rates, out Frame);
+                if (_direction.Direction == before) return;
+                _p.Style.AddDirectionNotes(_direction.Direction, Notes);
+                ChangeSeconds.Add(_clock.Seconds);
+                Changes.Add(_direction.Direction);
+            }
         }
 
         /// <summary>
@@ -80,13 +124,6 @@ namespace MotionStyle.Authoring.Translation
             if (!(fps > 0 && fps <= 1000)) throw new ArgumentOutOfRangeException(nameof(frameRate), fps, "The frame rate must be in (0, 1000] Hz.");
             if (!(dtJitter >= 0 && dtJitter <= 0.9)) throw new ArgumentOutOfRangeException(nameof(dtJitter), dtJitter, "The time-step jitter must be in [0, 0.9].");
             Prepared p = Prepare(sets, target!, options);
-            StyleApplication model = p.Style.Model;
-            var fader = new WeightFader(model.SetCount);
-            for (int i = 0; i < model.SetCount; i++) fader.SetTarget(i, p.Style.Shares[i]);
-            fader.Begin(0);
-            var weights = new float[model.SetCount];
-            var buffer = new ArrayBuffer<float>(weights);
-            var clock = new StyleClock();
             var random = new Random(seed);
             double nominal = 1.0 / fps;
             var times = new List<double>();
@@ -94,21 +131,23 @@ namespace MotionStyle.Authoring.Translation
             LegRig? legs = LegDetection.TryDetect(target!.Skeleton);
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
-            StylePlayback.Step(model, fader, ref clock, 0, p.Options.Weight, buffer, out StyleRates rates, out StyleFrame frame);
-            double end = model.DurationSeconds(rates);
+            var play = new Playback(p);
+            float[] weights = play.Weights;
+            double end = p.Style.Model.DurationSeconds(play.Rates);
             for (int k = 0; ; k++)
             {
-                recorder.Record(frame, weights, (float)p.Options.Weight);
-                times.Add(clock.Seconds);
+                recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
+                times.Add(play.Seconds);
                 // The player's IK fades with the style's influence (StylePlayer.Step), so intensity 0 leaves the neutral alone.
                 double influence = 0;
                 for (int i = 0; i < weights.Length; i++) influence += Math.Abs(weights[i]);
                 ikWeights.Add(Math.Min(1.0, influence * p.Options.Weight));
-                if (clock.Seconds >= end - 1e-9) break;
+                if (play.Seconds >= end - 1e-9) break;
                 double dt = nominal * (1 + dtJitter * (2 * random.NextDouble() - 1));
-                if (clock.Seconds + dt > end) dt = end - clock.Seconds; // the last frame lands where the path ends
-                beforeStep?.Invoke(clock.Seconds, fader);
-                StylePlayback.Step(model, fader, ref clock, dt, p.Options.Weight, buffer, out rates, out frame);
+                if (play.Seconds + dt > end) dt = end - play.Seconds; // the last frame lands where the path ends
+                beforeStep?.Invoke(play.Seconds, play.Fader);
+                // The direction follows the velocity of the frame just played: the job reads the stream's root motion one frame behind.
+                play.Step(dt);
             }
             int frames = Math.Max(2, (int)Math.Round(end * fps) + 1);
             double[] captured = CapturePositions(times, fps, frames);
@@ -122,7 +161,7 @@ namespace MotionStyle.Authoring.Translation
                 RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
                 planted = ResampleByTime(p, feet, captured, fps);
             }
-            return Finish(p, ResampleByTime(p, played, captured, fps), poseFrames, fps, rates, fps, planted);
+            return Finish(p, ResampleByTime(p, played, captured, fps), poseFrames, fps, play.Rates, fps, planted, play);
         }
 
         // The neutral's contact weights (ContactTable, as the player binds them) at each played pose frame.
@@ -179,7 +218,10 @@ namespace MotionStyle.Authoring.Translation
             GaitPhase? phase = options.Alignment == AlignmentMode.Cotw ? null : GaitAnalysis.TryPhase(target);
             // Measured once per target: the application model keys what of each set transfers to it (DirectionRule).
             TravelDirection travel = TravelDirections.Classify(target);
-            BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel);
+            // And frame by frame: the direction the played frames travel, which the application follows (DirectionFollower).
+            TravelDirections.TryHeadingVelocities(target, out double[] forward, out double[] left);
+            BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel,
+                forward.Length > 0 ? forward : null, left.Length > 0 ? left : null);
             // The path is split over one gait cycle (gaits); other actions keep the track whole.
             double cycleFrames = style.Model.UsesPhase && phase != null ? phase.PeriodSeconds * target.FrameRate : 1;
             return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames), Travel = travel };
@@ -203,7 +245,8 @@ namespace MotionStyle.Authoring.Translation
             return result;
         }
 
-        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime)
+        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime,
+            Playback play)
         {
             MotionClip target = p.Target;
             if (Math.Abs(styled.FrameRate - outRate) > 1e-9) styled = ClipResampling.Resample(styled, outRate).WithName(target.Name + "_styled");
@@ -231,7 +274,9 @@ namespace MotionStyle.Authoring.Translation
             return new TranslationResult(styled, phase ? AlignmentMode.Phase : AlignmentMode.Cotw, 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
             {
                 Travel = p.Travel,
-                Warnings = p.Style.DirectionNotes,
+                Warnings = play.Notes.ToArray(),
+                DirectionChangeSeconds = play.ChangeSeconds.ToArray(),
+                DirectionChanges = play.Changes.ToArray(),
             };
         }
 

@@ -70,10 +70,29 @@ namespace MotionStyle.Core.Playback
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (set.Cycle == null || set.Cycle.Samples == 0) throw new ArgumentException("The SF set has no cycle form.", nameof(set));
-            double[][] offsets = DirectionRule.Offsets(set.Cycle, DirectionRule.For(set.Travel, targetTravel), movementScale);
+            double[][] offsets = DirectionRule.Offsets(set, targetTravel, movementScale);
             var zero = new double[offsets.Length][];
             for (int k = 0; k < zero.Length; k++) zero[k] = new double[channelOfDof.Length];
             return FromPhaseMajor(offsets, zero, channelOfDof, channels);
+        }
+
+        /// <summary>
+        /// The two tables a playback that follows the direction of travel (<see cref="DirectionFollower"/>) cross-fades
+        /// between for <paramref name="set"/>: <paramref name="full"/>, as <see cref="Bake"/> makes it for a target
+        /// travelling the set's own way, and <paramref name="postureOnly"/>, for one travelling the opposite way
+        /// (<see cref="DirectionRule"/>). A set that does not play by phase (timeline sets) has no direction rule: both are
+        /// the same table object, which <see cref="StyleMixer"/> lays out once.
+        /// </summary>
+        /// <exception cref="ArgumentException">As <see cref="Bake"/>.</exception>
+        public static void BakeForDirections(SecondaryFeatureSet set, int[] channelOfDof, int channels, bool looped,
+            double[]? styleFrameAtClipSample, double movementScale, out StyleTable full, out StyleTable postureOnly)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            full = Bake(set, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale, set.Travel);
+            TravelDirection opposite = DirectionRule.OppositeOf(set.Travel);
+            postureOnly = PlaysByPhase(set) && DirectionRule.For(set.Travel, opposite) == DirectionTransfer.PostureOnly
+                ? FromCycle(set, opposite, channelOfDof, channels, movementScale)
+                : full;
         }
 
         /// <summary>
