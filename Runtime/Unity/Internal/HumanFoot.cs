@@ -1,0 +1,58 @@
+using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Mathematics;
+using UnityEngine;
+using UnityEngine.Animations;
+
+namespace MotionStyle.Internal
+{
+    /// <summary>
+    /// One humanoid foot in the neutral pose, read before the style changes the stream: the foot goal, the toe bone
+    /// through a <see cref="TransformStreamHandle"/> bound to the avatar's toe (Animator.GetBoneTransform), and the
+    /// toe's place in the foot goal's frame, which the styled foot carries rigidly.
+    /// </summary>
+    /// <remarks>
+    /// A humanoid's bones can be read through stream handles in a job: Animation Rigging's constraints bind
+    /// Animator.BindStreamTransform handles to the avatar's bones and read their world positions in ProcessAnimation,
+    /// and Unity closed a report that writing a humanoid bone's position or scale through a TransformStreamHandle has no
+    /// effect as by design ("using a transform stream handle on a humanoid character limits the transform to what a
+    /// humanoid can do"; reading worked: github.com/zdirtywork/ByDesign_Unity-Bug-Report-Playable-IN-45608). So the toe
+    /// is only read, and the foot is moved through the IK goal: GetGoalPositionFromPose / GetGoalRotationFromPose give
+    /// the goal's world place in the current pose, SetGoalPosition / SetGoalRotation with their weights drive SolveIK
+    /// (docs.unity3d.com/ScriptReference/Animations.AnimationHumanStream.SolveIK.html, whose example sets a foot goal's
+    /// position and rotation). The humanoid foot goal has no toe of its own; the toe pivot is the goal's position and
+    /// yaw. The toe is read before the muscles change because whether the stream re-derives bone transforms after
+    /// SetMuscle within the same job is not documented.
+    /// </remarks>
+    struct HumanFoot
+    {
+        public Vec3 Ankle;
+        public Vec3 Toe;
+        /// <summary>Toe minus foot goal, in the foot goal's frame.</summary>
+        public Vec3 ToeInFoot;
+        /// <summary>The toe's "down" height for this leg, world units.</summary>
+        public double ToeDown;
+
+        /// <summary>The neutral foot; <paramref name="legs"/> holds upper leg, lower leg, foot, toe per leg.</summary>
+        public static HumanFoot Neutral(AnimationStream stream, AnimationHumanStream human, AvatarIKGoal goal, Unity.Collections.NativeArray<TransformStreamHandle> legs, int leg)
+        {
+            int at = leg * StyleJob.JointsPerLeg;
+            Vec3 ankle = UnityConversions.ToCore(human.GetGoalPositionFromPose(goal));
+            Quat rotation = UnityConversions.ToCore(human.GetGoalRotationFromPose(goal));
+            Vec3 toe = UnityConversions.ToCore(legs[at + 3].GetPosition(stream));
+            return new HumanFoot
+            {
+                Ankle = ankle,
+                Toe = toe,
+                ToeInFoot = rotation.Conjugate().Rotate(toe - ankle),
+                ToeDown = ToeDownFor(UnityConversions.ToCore(legs[at].GetPosition(stream)), UnityConversions.ToCore(legs[at + 1].GetPosition(stream)),
+                    UnityConversions.ToCore(legs[at + 2].GetPosition(stream))),
+            };
+        }
+
+        /// <summary>The toe's "down" height in the rig's units: 1 per 90 of leg length, as on BVH (FootTrajectories).</summary>
+        public static double ToeDownFor(Vec3 hip, Vec3 knee, Vec3 ankle) => (Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle)) / 90.0;
+
+        /// <summary>A foot rotation turned by <paramref name="yaw"/> radians about the world vertical.</summary>
+        public static Quat Turned(Quat foot, double yaw) => yaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * foot : foot;
+    }
+}
