@@ -68,7 +68,11 @@ namespace MotionStyle.Core.Kinematics
         const double ToeDownCmFor90CmLeg = 1.0;
 
         /// <summary>The toe's "down" height for these legs, cm (<see cref="ToeDownCm"/>).</summary>
-        public static double ToeDownCmFor(LegRig legs) => ToeDownCmFor90CmLeg * legs.MeanLengthCm / 90;
+        public static double ToeDownCmFor(LegRig legs) => ToeDownForLegLength(legs.MeanLengthCm);
+
+        /// <summary>The toe's "down" height for a leg (hip to knee to ankle) of <paramref name="legLength"/>, in the same
+        /// units: the one rule for BVH rigs in cm and for the Unity job's rig in its own units.</summary>
+        internal static double ToeDownForLegLength(double legLength) => ToeDownCmFor90CmLeg * legLength / 90;
 
         /// <summary>True when the toe rather than the ankle is the point in contact at <paramref name="frame"/>.</summary>
         public bool ToeIsLower(int leg, int frame, double ankleFloorCm, double toeFloorCm) =>

@@ -49,8 +49,9 @@ namespace MotionStyle.Internal
             };
         }
 
-        /// <summary>The toe's "down" height in the rig's units: 1 per 90 of leg length, as on BVH (FootTrajectories).</summary>
-        public static double ToeDownFor(Vec3 hip, Vec3 knee, Vec3 ankle) => (Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle)) / 90.0;
+        /// <summary>The toe's "down" height in the rig's units, by Core's one rule for a leg of this length.</summary>
+        public static double ToeDownFor(Vec3 hip, Vec3 knee, Vec3 ankle) =>
+            FootTrajectories.ToeDownForLegLength(Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle));
 
         /// <summary>A foot rotation turned by <paramref name="yaw"/> radians about the world vertical.</summary>
         public static Quat Turned(Quat foot, double yaw) => yaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * foot : foot;
