@@ -6,9 +6,9 @@ namespace MotionStyle.Authoring.Features
     /// <summary>An SF set plus the intermediate signals users plot (paper Figs. 2-4).</summary>
     public sealed class ExtractionResult
     {
-        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, AlignmentMode alignment)
+        internal ExtractionResult(SecondaryFeatureSet set, DofMatrix style, DofMatrix approx, DofMatrix warpedNeutral, double[][] postureSegments, double elapsedMs, AlignmentMode alignment, ExtractionStages stages)
         {
-            Set = set; Style = style; Approximation = approx; WarpedNeutral = warpedNeutral; PostureSegments = postureSegments; ElapsedMs = elapsedMs; Alignment = alignment;
+            Set = set; Style = style; Approximation = approx; WarpedNeutral = warpedNeutral; PostureSegments = postureSegments; ElapsedMs = elapsedMs; Alignment = alignment; Stages = stages;
         }
 
         /// <summary>The features.</summary>
@@ -23,6 +23,8 @@ namespace MotionStyle.Authoring.Features
         public double[][] PostureSegments { get; }
         /// <summary>Wall time of the extraction, milliseconds.</summary>
         public double ElapsedMs { get; }
+        /// <summary>Milliseconds per stage of this extraction.</summary>
+        public ExtractionStages Stages { get; }
         /// <summary>How N~ was aligned: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
         public AlignmentMode Alignment { get; }
     }
