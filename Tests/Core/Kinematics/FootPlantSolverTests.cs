@@ -77,12 +77,12 @@ namespace MotionStyle.Core.Tests.Kinematics
             var goalRight = new FootPlantGoal { AnkleTarget = poseRight.AnklePosition + new Vec3(-0.4, 0.2, 0.9), ContactWeight = 0.6 };
             FootPlantSettings settings = FootPlantSettings.Default;
             double sink = 0;
-            for (int i = 0; i < 1000; i++) sink += SolveBoth(poseLeft, poseRight, goalLeft, goalRight, settings);
             // Speed is measured in the benchmarks (Packages/MotionStyle.Benchmarks), never here; this checks allocations only.
             const int frames = 20000;
-            long allocatedBefore = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < frames; i++) sink += SolveBoth(poseLeft, poseRight, goalLeft, goalRight, settings);
-            long allocated = GC.GetAllocatedBytesForCurrentThread() - allocatedBefore;
+            long allocated = SteadyStateAllocation.OfBatch(() =>
+            {
+                for (int i = 0; i < frames; i++) sink += SolveBoth(poseLeft, poseRight, goalLeft, goalRight, settings);
+            });
             TestContext.WriteLine($"allocated {allocated} bytes over {frames} two-leg solves (checksum {sink:F1})");
             Assert.That(allocated, Is.EqualTo(0));
         }

@@ -137,14 +137,11 @@ namespace MotionStyle.Core.Tests.Playback
             StyleMixer mixer = Mixer(Set(), Identity);
             var weights = new[] { 1f };
             var output = new float[Dofs];
-            long Frames(int n)
+            long allocated = SteadyStateAllocation.OfBatch(() =>
             {
-                long before = GC.GetAllocatedBytesForCurrentThread();
-                for (int i = 0; i < n; i++) mixer.Evaluate(i * 0.01, 0, i / 60.0, weights, 1f, output);
-                return GC.GetAllocatedBytesForCurrentThread() - before;
-            }
-            Frames(200); // warm-up: JIT tiering and on-stack replacement allocate once
-            Assert.AreEqual(0, Frames(1000), "bytes allocated by 1000 frames");
+                for (int i = 0; i < 1000; i++) mixer.Evaluate(i * 0.01, 0, i / 60.0, weights, 1f, output);
+            });
+            Assert.AreEqual(0, allocated, "bytes allocated by 1000 frames");
         }
     }
 }

@@ -18,12 +18,8 @@ namespace MotionStyle.Core.Tests.Signal
             return s;
         }
 
-        static long AllocatedBy(Action body, int iterations)
-        {
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < iterations; i++) body();
-            return GC.GetAllocatedBytesForCurrentThread() - before;
-        }
+        static long AllocatedBy(Action body, int iterations) =>
+            SteadyStateAllocation.OfBatch(() => { for (int i = 0; i < iterations; i++) body(); });
 
         [TestCase(CueFit.LeastSquares)]
         [TestCase(CueFit.Interpolating)]
@@ -32,10 +28,7 @@ namespace MotionStyle.Core.Tests.Signal
             double[] y = Signal(1), n = Signal(2), approx = new double[Frames];
             var fitter = new CueSplineFitter(Frames, CueSpline.CueFrames(40, Frames), fit);
             double sink = 0;
-            for (int i = 0; i < 50; i++) { fitter.Fit(y, approx); sink += Correlation.Pearson(approx, n); }
-            long before = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 2000; i++) { fitter.Fit(y, approx); sink += Correlation.Pearson(approx, n); }
-            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            long allocated = AllocatedBy(() => { fitter.Fit(y, approx); sink += Correlation.Pearson(approx, n); }, 2000);
             Assert.AreEqual(0, allocated, $"bytes allocated over 2000 fits and correlations (checksum {sink:F3})");
         }
 
@@ -44,7 +37,6 @@ namespace MotionStyle.Core.Tests.Signal
         {
             double[] y = Signal(3), result = new double[Frames];
             Action body = () => SmoothingSpline.Smooth(y, 0.01, result);
-            AllocatedBy(body, 200); // warm-up: JIT tiering and on-stack replacement allocate once
             Assert.AreEqual(0, AllocatedBy(body, 500));
         }
 
@@ -56,7 +48,6 @@ namespace MotionStyle.Core.Tests.Signal
             var spline = new UniformCubicSpline(Frames);
             var resampled = new double[frames.Length];
             Action body = () => spline.Evaluate(y, frames, resampled);
-            AllocatedBy(body, 200);
             Assert.AreEqual(0, AllocatedBy(body, 500));
         }
     }
