@@ -16,32 +16,22 @@ namespace MotionStyle.Tests
     /// spine about x by 10 + 4 sin(2 pi phase) degrees; its posture-only table is 0.4 x 10 = 4 degrees throughout.
     /// </summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
-    public class StylePlayerDirectionTests
+    public class StylePlayerDirectionTests : FixedFrameTimeFixture
     {
-        const float FrameSeconds = 1f / 60f;
         const double Offset = 10, Amplitude = 4;
         // The smoothed velocity (0.5 s) and the 0.4 s cross-fade settle well within 2 s of walking.
         const int SettleFrames = 120;
         // Float tables and a rotation read back through the stream: a tenth of a degree.
         const float AngleToleranceDegrees = 0.1f;
 
-        float m_SavedCaptureDeltaTime;
         GameObject m_Root;
         StyleFeatureSet m_Set;
-
-        [SetUp]
-        public void SetUp()
-        {
-            m_SavedCaptureDeltaTime = Time.captureDeltaTime;
-            Time.captureDeltaTime = FrameSeconds;
-        }
 
         [TearDown]
         public void TearDown()
         {
             if (m_Root != null) Object.Destroy(m_Root);
             if (m_Set != null) Object.Destroy(m_Set);
-            Time.captureDeltaTime = m_SavedCaptureDeltaTime;
         }
 
         // Turned a quarter round, the character walks +x in the world but forward in its own frame: the direction is
