@@ -48,11 +48,17 @@ namespace MotionStyle.Authoring.Features
             var all = new List<MotionClip>(neutrals.Count + 1) { style };
             all.AddRange(neutrals);
             foreach (MotionClip clip in all) CheckDuration(clip.Name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
-            DofLayout layout = DofLayout.Create(all, options.RotationMode);
+            // Each clip's joint rotations are read twice, for the layout's reference (their mean) and for the encoding
+            // relative to it: the style's are computed once here, the neutrals' once per library.
+            JointRotations? styleRotations = null;
+            DofLayout layout = DofLayout.Create(all, options.RotationMode,
+                (c, l) => c == 0 ? styleRotations = new JointRotations(style, l) : library.Rotations(c - 1, l));
             stages.Mark("dof layout");
+            bool logMap = layout.Mode == RotationMode.LogMap;
             var clips = new ExtractionClip[neutrals.Count];
-            for (int i = 0; i < clips.Length; i++) clips[i] = FromBvh(neutrals[i], library.Gait(i), layout, options);
-            ExtractionClip styleClip = FromBvh(style, GaitAnalysis.TryPhase(style), layout, options);
+            for (int i = 0; i < clips.Length; i++)
+                clips[i] = FromBvh(neutrals[i], library.Gait(i), layout, options, logMap ? library.Rotations(i, layout) : null);
+            ExtractionClip styleClip = FromBvh(style, GaitAnalysis.TryPhase(style), layout, options, styleRotations);
             stages.Mark("encode");
             ExtractionResult result = Run(styleClip, clips, options, SkeletonDescriptions.Describe(layout), watch, stages);
             // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
@@ -62,9 +68,9 @@ namespace MotionStyle.Authoring.Features
         }
 
         /// <summary>A BVH clip encoded by <paramref name="layout"/> at the analysis rate, its gait phase and walking speed.</summary>
-        static ExtractionClip FromBvh(MotionClip clip, GaitPhase? gait, DofLayout layout, ExtractionOptions options)
+        static ExtractionClip FromBvh(MotionClip clip, GaitPhase? gait, DofLayout layout, ExtractionOptions options, JointRotations? rotations)
         {
-            EncodedMotion encoded = DofEncoder.Encode(clip, layout, options.WeightOfJoint);
+            EncodedMotion encoded = DofEncoder.Encode(clip, layout, options.WeightOfJoint, rotations);
             DofMatrix dofs = AtAnalysisRate(encoded.Dofs, options);
             double speed = WalkingSpeed.MeanCmPerSecond(encoded.Root, clip.FrameRate, gait?.PeriodSeconds ?? SpeedWindowSeconds);
             return new ExtractionClip(clip.Name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed);

@@ -16,11 +16,20 @@ namespace MotionStyle.Core.Dofs
         /// Encodes <paramref name="clip"/> with <paramref name="layout"/>. Weights come from <paramref name="weightOfJoint"/>
         /// (default <see cref="GaitWeights.ForJoint"/>); DOFs constant in this clip get weight 0.
         /// </summary>
-        public static EncodedMotion Encode(MotionClip clip, DofLayout layout, Func<string, double>? weightOfJoint = null)
+        public static EncodedMotion Encode(MotionClip clip, DofLayout layout, Func<string, double>? weightOfJoint = null) =>
+            Encode(clip, layout, weightOfJoint, null);
+
+        /// <summary>
+        /// <see cref="Encode(MotionClip, DofLayout, Func{string, double})"/> from the clip's <paramref name="rotations"/>
+        /// computed before (kept by a neutral library, or made for the layout's reference) instead of frame by frame.
+        /// </summary>
+        internal static EncodedMotion Encode(MotionClip clip, DofLayout layout, Func<string, double>? weightOfJoint, JointRotations? rotations)
         {
             Skeleton skeleton = layout.Skeleton;
             if (!ReferenceEquals(clip.Skeleton, skeleton) && !skeleton.IsCompatibleWith(clip.Skeleton, out string why))
                 throw new ArgumentException($"Clip '{clip.Name}' does not match the layout's skeleton: {why}.", nameof(clip));
+            if (rotations != null && !rotations.Fit(clip, layout))
+                throw new ArgumentException($"The rotations given are not those of clip '{clip.Name}' for this layout.", nameof(rotations));
             weightOfJoint ??= GaitWeights.ForJoint;
             int frames = clip.FrameCount;
             var signals = new double[layout.DofCount][];
@@ -48,7 +57,9 @@ namespace MotionStyle.Core.Dofs
                             if (source.Joint != lastJoint)
                             {
                                 lastJoint = source.Joint;
-                                Quat q = HeadingFreeLocalRotation(layout, frame, source.Joint, out double headingDeg);
+                                double headingDeg = 0;
+                                Quat q = rotations != null ? rotations.At(f, source.Joint) : HeadingFreeLocalRotation(layout, frame, source.Joint, out headingDeg);
+                                if (rotations != null && source.Joint == root) headingDeg = rotations.HeadingDegrees(f);
                                 if (source.Joint == root) heading[f] = f == 0 ? headingDeg : Euler.NearestEquivalent(headingDeg, heading[f - 1]);
                                 Quat relative = layout.Reference[source.Joint].Conjugate() * q;
                                 // Signs follow the previous frame; the first frame takes the one nearest the reference.
@@ -69,7 +80,9 @@ namespace MotionStyle.Core.Dofs
                 }
                 if (layout.Mode == RotationMode.Euler || !HasRotationVector(layout, root))
                 {
-                    HeadingFreeLocalRotation(layout, frame, root, out double h);
+                    double h = 0;
+                    if (rotations != null) h = rotations.HeadingDegrees(f);
+                    else HeadingFreeLocalRotation(layout, frame, root, out h);
                     heading[f] = f == 0 ? h : Euler.NearestEquivalent(h, heading[f - 1]);
                 }
             }

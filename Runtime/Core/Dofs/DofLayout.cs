@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Mathematics;
@@ -50,7 +51,14 @@ namespace MotionStyle.Core.Dofs
         /// is the mean of its (heading-free) rotation over every frame of every clip given.
         /// </summary>
         /// <exception cref="ArgumentException">No clips, or clips whose skeletons differ (the message says how).</exception>
-        public static DofLayout Create(IReadOnlyList<MotionClip> clips, RotationMode mode)
+        public static DofLayout Create(IReadOnlyList<MotionClip> clips, RotationMode mode) => Create(clips, mode, null);
+
+        /// <summary>
+        /// <see cref="Create(IReadOnlyList{MotionClip}, RotationMode)"/>, the reference read from <paramref name="rotationsOf"/>
+        /// (clip index, the layout without its reference: the rotations of that clip, computed or kept) instead of computed
+        /// frame by frame; the same numbers either way.
+        /// </summary>
+        internal static DofLayout Create(IReadOnlyList<MotionClip> clips, RotationMode mode, Func<int, DofLayout, JointRotations>? rotationsOf)
         {
             if (clips == null || clips.Count == 0) throw new ArgumentException("At least one clip is needed.", nameof(clips));
             Skeleton skeleton = clips[0].Skeleton;
@@ -100,7 +108,7 @@ namespace MotionStyle.Core.Dofs
             var reference = new Quat[skeleton.JointCount];
             for (int j = 0; j < reference.Length; j++) reference[j] = Quat.Identity;
             var layout = new DofLayout(skeleton, mode, motionRoot, sources.ToArray(), reference, dropped.ToArray());
-            if (mode == RotationMode.LogMap) ComputeReference(layout, clips, reference);
+            if (mode == RotationMode.LogMap) ComputeReference(layout, clips, reference, rotationsOf);
             return layout;
         }
 
@@ -159,24 +167,30 @@ namespace MotionStyle.Core.Dofs
             return new DofLayout(Skeleton, Mode, MotionRoot, Sources, reference, DroppedChannels);
         }
 
-        static void ComputeReference(DofLayout layout, IReadOnlyList<MotionClip> clips, Quat[] reference)
+        static void ComputeReference(DofLayout layout, IReadOnlyList<MotionClip> clips, Quat[] reference, Func<int, DofLayout, JointRotations>? rotationsOf)
         {
             Skeleton skeleton = layout.Skeleton;
             var sums = new double[skeleton.JointCount * 4];
             var firsts = new Quat[skeleton.JointCount];
             var haveFirst = new bool[skeleton.JointCount];
-            foreach (MotionClip clip in clips)
+            for (int c = 0; c < clips.Count; c++)
+            {
+                MotionClip clip = clips[c];
+                JointRotations? rotations = rotationsOf?.Invoke(c, layout);
+                if (rotations != null && !rotations.Fit(clip, layout))
+                    throw new ArgumentException($"The rotations given for clip {c} are not those of '{clip.Name}' for this layout.", nameof(rotationsOf));
                 for (int f = 0; f < clip.FrameCount; f++)
                 {
                     ReadOnlySpan<double> frame = clip.Frame(f);
                     for (int j = 0; j < skeleton.JointCount; j++)
                     {
-                        Quat q = DofEncoder.HeadingFreeLocalRotation(layout, frame, j, out _);
+                        Quat q = rotations != null ? rotations.At(f, j) : DofEncoder.HeadingFreeLocalRotation(layout, frame, j, out _);
                         if (!haveFirst[j]) { firsts[j] = q; haveFirst[j] = true; }
                         if (Quat.Dot(q, firsts[j]) < 0) q = q.Negated();
                         sums[j * 4] += q.W; sums[j * 4 + 1] += q.X; sums[j * 4 + 2] += q.Y; sums[j * 4 + 3] += q.Z;
                     }
                 }
+            }
             for (int j = 0; j < skeleton.JointCount; j++)
                 reference[j] = new Quat(sums[j * 4], sums[j * 4 + 1], sums[j * 4 + 2], sums[j * 4 + 3]).Normalized();
         }
