@@ -54,8 +54,24 @@ namespace MotionStyle.Authoring.Alignment
         {
             Validate(reference, sample, weights, frameRate);
             options ??= new CotwOptions();
+            return Align(new CotwProblem(reference, sample, weights, options.Kernel == CotwKernelPath.Scalar), frameRate, options);
+        }
+
+        /// <summary>
+        /// <paramref name="sample"/> prepared for warping onto <paramref name="reference"/> (prepared once for several
+        /// samples), after the checks of <see cref="Align(double[][], double[][], double[], double, CotwOptions?)"/>.
+        /// </summary>
+        /// <exception cref="ArgumentException">As <see cref="Align(double[][], double[][], double[], double, CotwOptions?)"/>.</exception>
+        internal static CotwProblem Prepare(CotwReference reference, double[][] sample, double frameRate, CotwKernelPath kernel)
+        {
+            Validate(reference.Signals, sample, reference.Weights, frameRate);
+            return new CotwProblem(reference, sample, kernel == CotwKernelPath.Scalar);
+        }
+
+        /// <summary>The search of <see cref="Align(double[][], double[][], double[], double, CotwOptions?)"/> on a prepared pair.</summary>
+        internal static CotwResult Align(CotwProblem problem, double frameRate, CotwOptions options)
+        {
             int[] lengths = options.SegmentLengths(frameRate), slacks = options.Slacks(frameRate);
-            var problem = new CotwProblem(reference, sample, weights, options.Kernel == CotwKernelPath.Scalar);
             int q = Math.Max(1, (int)Math.Round(frameRate / 30, MidpointRounding.AwayFromZero));
             int mR = problem.ReferenceFrames, mS = problem.SampleFrames;
 
@@ -116,7 +132,7 @@ namespace MotionStyle.Authoring.Alignment
             return new CotwSegmentation(referenceFrames, sampleFrames, count, fixedOptions.SlackMode).Allows(fixedOptions.Slacks(frameRate)[0]);
         }
 
-        static void Validate(double[][] reference, double[][] sample, double[] weights, double frameRate)
+        internal static void Validate(double[][] reference, double[][] sample, double[] weights, double frameRate)
         {
             if (reference == null) throw new ArgumentNullException(nameof(reference));
             if (sample == null) throw new ArgumentNullException(nameof(sample));

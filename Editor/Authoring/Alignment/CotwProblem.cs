@@ -6,43 +6,28 @@ using MotionStyle.Core.Signal;
 namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
-    /// One reference / sample pair prepared for CoTW: the weighted DOFs, their normalised weights, and the sample in a
-    /// frame-major, mean-removed copy padded to <see cref="CotwKernel.Lanes"/> DOFs, so the kernel reads one frame of
-    /// every DOF contiguously. DOFs of weight 0 are left out here and so cannot influence the path.
+    /// One reference / sample pair prepared for CoTW: the reference's side (<see cref="CotwReference"/>, shareable by
+    /// several samples) and the sample in a frame-major, mean-removed copy padded to <see cref="CotwKernel.Lanes"/> DOFs,
+    /// so the kernel reads one frame of every DOF contiguously.
     /// </summary>
     internal sealed class CotwProblem
     {
-        readonly double[] _path, _fraction, _centredReference, _referenceScale;
+        readonly double[] _path, _fraction;
         readonly int[] _index;
+        readonly CotwReference _reference;
 
         public CotwProblem(double[][] reference, double[][] sample, double[] weights, bool scalarKernel = false)
+            : this(new CotwReference(reference, weights), sample, scalarKernel)
         {
+        }
+
+        public CotwProblem(CotwReference reference, double[][] sample, bool scalarKernel = false)
+        {
+            _reference = reference;
             ScalarKernel = scalarKernel;
-            Reference = reference;
             Sample = sample;
-            Weights = weights;
-            ReferenceFrames = reference[0].Length;
             SampleFrames = sample[0].Length;
-
-            int active = 0;
-            double total = 0;
-            foreach (double w in weights)
-                if (w > 0) { active++; total += w; }
-            Active = new int[active];
-            for (int d = 0, k = 0; d < weights.Length; d++)
-                if (weights[d] > 0) Active[k++] = d;
-            int lanes = CotwKernel.Lanes;
-            Padded = Math.Max(lanes, (active + lanes - 1) / lanes * lanes);
-            NormalisedWeight = new double[Padded];
-            for (int k = 0; k < active; k++) NormalisedWeight[k] = weights[Active[k]] / total;
-
-            // Removing each DOF's mean keeps the single-pass variances free of cancellation for signals far from
-            // zero (root height in cm, say).
-            SampleFrameMajor = FrameMajorCentred(sample, Active, Padded, out _);
-            _centredReference = FrameMajorCentred(reference, Active, Padded, out double[] syy);
-            _referenceScale = new double[Padded];
-            for (int k = 0; k < active; k++)
-                _referenceScale[k] = syy[k] > Correlation.ConstantVariance * ReferenceFrames ? NormalisedWeight[k] / Math.Sqrt(syy[k]) : 0;
+            SampleFrameMajor = CotwReference.FrameMajorCentred(sample, reference.Active, reference.Padded, out _);
             _path = new double[ReferenceFrames];
             _index = new int[ReferenceFrames];
             _fraction = new double[ReferenceFrames];
@@ -50,17 +35,17 @@ namespace MotionStyle.Authoring.Alignment
 
         /// <summary>Use the scalar kernel even where SIMD is accelerated.</summary>
         public bool ScalarKernel { get; }
-        public double[][] Reference { get; }
+        public double[][] Reference => _reference.Signals;
         public double[][] Sample { get; }
-        public double[] Weights { get; }
-        public int ReferenceFrames { get; }
+        public double[] Weights => _reference.Weights;
+        public int ReferenceFrames => _reference.Frames;
         public int SampleFrames { get; }
         /// <summary>Indices of the DOFs with positive weight.</summary>
-        public int[] Active { get; }
+        public int[] Active => _reference.Active;
         /// <summary>Active DOF count rounded up to a multiple of <see cref="CotwKernel.Lanes"/>: the frame-major stride.</summary>
-        public int Padded { get; }
+        public int Padded => _reference.Padded;
         /// <summary>Weights of the active DOFs divided by their sum (zeros in the padding).</summary>
-        public double[] NormalisedWeight { get; }
+        public double[] NormalisedWeight => _reference.NormalisedWeight;
         /// <summary><c>[frame * Padded + activeDof]</c>, each DOF's mean removed.</summary>
         public double[] SampleFrameMajor { get; }
 
@@ -80,7 +65,7 @@ namespace MotionStyle.Authoring.Alignment
                 _fraction[r] = p - j;
             }
             double g = CotwKernel.WeightedCorrelation(SampleFrameMajor, Padded, _index, _fraction, ReferenceFrames,
-                _centredReference, 0, _referenceScale, 0, ScalarKernel);
+                _reference.Centred, 0, _reference.Scale, 0, ScalarKernel);
             return Math.Max(-1, Math.Min(1, g));
         }
 
@@ -107,34 +92,6 @@ namespace MotionStyle.Authoring.Alignment
                 int r0 = reference[i - 1], r1 = reference[i], x0 = sample[i - 1], span = sample[i] - x0, len = r1 - r0;
                 for (int r = r0; r <= r1; r++) path[r] = x0 + (double)(r - r0) * span / len;
             }
-        }
-
-        /// <summary>The active DOFs minus their means, frame-major with the given stride; also each DOF's sum of squares.</summary>
-        static double[] FrameMajorCentred(double[][] signals, int[] active, int stride, out double[] sumSquares)
-        {
-            int frames = signals[0].Length;
-            var mean = new double[active.Length];
-            for (int k = 0; k < active.Length; k++)
-            {
-                double[] x = signals[active[k]];
-                double m = 0;
-                for (int f = 0; f < frames; f++) m += x[f];
-                mean[k] = m / frames;
-            }
-            var target = new double[frames * stride];
-            sumSquares = new double[active.Length];
-            // Frame-outer so the writes are sequential; each source is still read in order.
-            for (int f = 0; f < frames; f++)
-            {
-                int o = f * stride;
-                for (int k = 0; k < active.Length; k++)
-                {
-                    double v = signals[active[k]][f] - mean[k];
-                    target[o + k] = v;
-                    sumSquares[k] += v * v;
-                }
-            }
-            return target;
         }
     }
 }

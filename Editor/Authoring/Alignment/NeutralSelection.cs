@@ -40,16 +40,21 @@ namespace MotionStyle.Authoring.Alignment
             bool screened = search == NeutralSearch.Screened && !options.IsFixed && neutrals.Count > 1;
             CotwOptions screening = ScreeningOptions(input.FrameRate, options);
             var alignments = new CotwResult[neutrals.Count];
+            // The input's side of every alignment is the same: prepared once; the winner's pair is reused to refine.
+            Cotw.Validate(input.Signals, neutrals[0].Signals, input.Weights, input.FrameRate); // before the input is read
+            var reference = new CotwReference(input.Signals, input.Weights);
+            var problems = new CotwProblem[neutrals.Count];
             int best = 0;
             for (int i = 0; i < alignments.Length; i++)
             {
                 CotwOptions used = screened && Cotw.IsFeasible(input.FrameCount, neutrals[i].FrameCount, input.FrameRate, screening) ? screening : options;
-                alignments[i] = Align(input, neutrals[i], used);
+                problems[i] = Cotw.Prepare(reference, neutrals[i].Signals, input.FrameRate, options.Kernel);
+                alignments[i] = Cotw.Align(problems[i], input.FrameRate, used);
                 if (alignments[i].Score > alignments[best].Score) best = i;
             }
             if (screened)
             {
-                CotwResult refined = Align(input, neutrals[best], options);
+                CotwResult refined = Cotw.Align(problems[best], input.FrameRate, options);
                 if (refined.Score >= alignments[best].Score) alignments[best] = refined;
             }
             return new NeutralSelectionResult(alignments, best, screened);
@@ -69,9 +74,6 @@ namespace MotionStyle.Authoring.Alignment
                 SlackMode = searched.SlackMode, Kernel = searched.Kernel,
             };
         }
-
-        static CotwResult Align(DofMatrix input, DofMatrix neutral, CotwOptions options) =>
-            Cotw.Align(input.Signals, neutral.Signals, input.Weights, input.FrameRate, options);
 
         static void CheckCompatible(DofMatrix input, DofMatrix neutral, int index)
         {

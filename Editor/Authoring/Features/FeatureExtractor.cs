@@ -7,6 +7,7 @@ using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring.Features
@@ -58,11 +59,13 @@ namespace MotionStyle.Authoring.Features
             var clips = new ExtractionClip[neutrals.Count];
             for (int i = 0; i < clips.Length; i++)
                 clips[i] = FromBvh(neutrals[i], library.Gait(i), layout, options, logMap ? library.Rotations(i, layout) : null);
-            ExtractionClip styleClip = FromBvh(style, GaitAnalysis.TryPhase(style), layout, options, styleRotations);
+            // The style's world positions serve its gait phase and its direction of travel.
+            GaitPhase? styleGait = GaitAnalysis.TryPhase(style, out Vec3[]? styleWorld);
+            ExtractionClip styleClip = FromBvh(style, styleGait, layout, options, styleRotations);
             stages.Mark("encode");
             ExtractionResult result = Run(styleClip, clips, options, SkeletonDescriptions.Describe(layout), watch, stages);
             // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
-            result.Set.Travel = TravelDirections.Classify(style);
+            result.Set.Travel = TravelDirections.Classify(style, styleWorld, out _, out _);
             result.Stages.Mark("travel direction");
             return result;
         }

@@ -39,10 +39,19 @@ namespace MotionStyle.Authoring.Features
         }
 
         /// <summary>The gait phase, or null when legs cannot be found or the clip is not a gait.</summary>
-        public static GaitPhase? TryPhase(MotionClip clip)
+        public static GaitPhase? TryPhase(MotionClip clip) => TryPhase(clip, out _);
+
+        /// <summary>
+        /// <see cref="TryPhase(MotionClip)"/>, also giving the world positions it computed (null when the legs were not
+        /// found), so the travel direction of the same clip need not compute them again.
+        /// </summary>
+        internal static GaitPhase? TryPhase(MotionClip clip, out Vec3[]? worldPositions)
         {
+            worldPositions = null;
             LegRig? legs = LegDetection.TryDetect(clip.Skeleton);
-            return legs == null ? null : Phase(clip, legs);
+            if (legs == null) return null;
+            worldPositions = ForwardKinematics.WorldPositions(clip);
+            return Phase(worldPositions, clip.Skeleton.JointCount, clip.FrameCount, clip.FrameRate, legs);
         }
     }
 }

@@ -45,14 +45,21 @@ namespace MotionStyle.Core.Kinematics
         /// The direction of <paramref name="clip"/>, with the angle of travel from the facing (degrees, positive to the
         /// body's left, 180 straight back) and the net speed in the heading frame (cm/s).
         /// </summary>
-        public static TravelDirection Classify(MotionClip clip, out double angleDegrees, out double speedCmPerSecond)
+        public static TravelDirection Classify(MotionClip clip, out double angleDegrees, out double speedCmPerSecond) =>
+            Classify(clip, null, out angleDegrees, out speedCmPerSecond);
+
+        /// <summary>
+        /// <see cref="Classify(MotionClip, out double, out double)"/> from the clip's world positions where they were computed
+        /// already (<see cref="ForwardKinematics.WorldPositions"/>; null computes them).
+        /// </summary>
+        internal static TravelDirection Classify(MotionClip clip, Vec3[]? worldPositions, out double angleDegrees, out double speedCmPerSecond)
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
             angleDegrees = 0;
             speedCmPerSecond = 0;
             if (LegDetection.TryDetect(clip.Skeleton) == null) return TravelDirection.Forward;
             if (MotionRoot.Find(clip) < 0) return TravelDirection.InPlace;
-            if (!TryHeadingSteps(clip, out double[] along, out double[] aside)) return TravelDirection.Forward;
+            if (!TryHeadingSteps(clip, worldPositions, out double[] along, out double[] aside)) return TravelDirection.Forward;
             return FromSteps(along, aside, clip.DurationSeconds, out angleDegrees, out speedCmPerSecond);
         }
 
@@ -67,7 +74,7 @@ namespace MotionStyle.Core.Kinematics
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
             forwardCmPerSecond = leftCmPerSecond = Array.Empty<double>();
-            if (!TryHeadingSteps(clip, out double[] along, out double[] aside)) return false;
+            if (!TryHeadingSteps(clip, null, out double[] along, out double[] aside)) return false;
             int n = clip.FrameCount;
             forwardCmPerSecond = new double[n];
             leftCmPerSecond = new double[n];
@@ -81,14 +88,15 @@ namespace MotionStyle.Core.Kinematics
         }
 
         // The root's displacement of each step f -> f + 1 in the heading frame (cm), the facing from the hips.
-        static bool TryHeadingSteps(MotionClip clip, out double[] along, out double[] aside)
+        static bool TryHeadingSteps(MotionClip clip, Vec3[]? worldPositions, out double[] along, out double[] aside)
         {
             along = aside = Array.Empty<double>();
             int root = MotionRoot.Find(clip);
             LegRig? legs = LegDetection.TryDetect(clip.Skeleton);
             if (root < 0 || legs == null || clip.FrameCount < 2) return false;
-            Vec3[] world = ForwardKinematics.WorldPositions(clip);
+            Vec3[] world = worldPositions ?? ForwardKinematics.WorldPositions(clip);
             int joints = clip.Skeleton.JointCount, n = clip.FrameCount;
+            if (world.Length != n * joints) throw new ArgumentException($"{world.Length} world positions for {n} frames of {joints} joints.", nameof(worldPositions));
             var path = new Vec3[n];
             var facing = new Vec3[n];
             var left = new Vec3[n];
