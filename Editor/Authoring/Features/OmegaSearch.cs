@@ -101,7 +101,8 @@ namespace MotionStyle.Authoring.Features
         sealed class DofLanes
         {
             readonly int _dofs, _frames, _width;
-            readonly double[][] _style, _neutral;
+            readonly double[][] _style;
+            readonly CentredLanes[] _neutral;
             readonly Vector<double>[] _approx;
             readonly double[] _r;
 
@@ -112,11 +113,12 @@ namespace MotionStyle.Authoring.Features
                 _width = Vector<double>.Count;
                 int blocks = (_dofs + _width - 1) / _width;
                 _style = new double[blocks][];
-                _neutral = new double[blocks][];
+                _neutral = new CentredLanes[blocks];
                 for (int b = 0; b < blocks; b++)
                 {
                     _style[b] = Interleave(style, b);
-                    _neutral[b] = Interleave(neutral, b);
+                    // The neutral's side of every omega's correlation, once.
+                    _neutral[b] = new CentredLanes(MemoryMarshal.Cast<double, Vector<double>>(Interleave(neutral, b)));
                 }
                 _approx = new Vector<double>[frames];
                 _r = new double[_width];
@@ -140,7 +142,7 @@ namespace MotionStyle.Authoring.Features
                 for (int b = 0; b < _style.Length; b++)
                 {
                     fitter.FitLanes(MemoryMarshal.Cast<double, Vector<double>>(_style[b]), _approx);
-                    Correlation.PearsonLanes(_approx, MemoryMarshal.Cast<double, Vector<double>>(_neutral[b]), _r);
+                    Correlation.PearsonLanes(_approx, _neutral[b], _r);
                     for (int l = 0; l < _width && b * _width + l < _dofs; l++) j[b * _width + l][k] = _r[l];
                 }
             }

@@ -38,22 +38,30 @@ namespace MotionStyle.Authoring.Signal
         /// <see cref="Pearson"/> of <c>Vector&lt;double&gt;.Count</c> pairs at once (lane l of every element is pair l) into
         /// <paramref name="r"/> (at least Vector&lt;double&gt;.Count long): lane by lane the same operations in the same order, so the same bits.
         /// </summary>
-        public static void PearsonLanes(ReadOnlySpan<Vector<double>> x, ReadOnlySpan<Vector<double>> y, Span<double> r)
+        public static void PearsonLanes(ReadOnlySpan<Vector<double>> x, ReadOnlySpan<Vector<double>> y, Span<double> r) =>
+            PearsonLanes(x, new CentredLanes(y), r);
+
+        /// <summary>
+        /// <see cref="PearsonLanes(ReadOnlySpan{Vector{double}}, ReadOnlySpan{Vector{double}}, Span{double})"/> with y's
+        /// side (its deviations from its mean and their sum of squares, which do not depend on x) computed once, for
+        /// many x correlated with one y (the omega search: every omega's fit against the aligned neutral). The same bits.
+        /// </summary>
+        internal static void PearsonLanes(ReadOnlySpan<Vector<double>> x, CentredLanes y, Span<double> r)
         {
             if (x.Length != y.Length)
                 throw new ArgumentException($"Signals must have the same length ({x.Length} vs {y.Length}).", nameof(y));
             int n = x.Length, lanes = Vector<double>.Count;
             if (r.Length < lanes) throw new ArgumentException($"Room for {lanes} correlations is needed, {r.Length} given.", nameof(r));
             if (n < 2) { r.Slice(0, lanes).Clear(); return; }
-            Vector<double> mx = Vector<double>.Zero, my = Vector<double>.Zero;
-            for (int i = 0; i < n; i++) { mx += x[i]; my += y[i]; }
-            var count = new Vector<double>(n);
-            mx /= count; my /= count;
-            Vector<double> sxy = Vector<double>.Zero, sxx = Vector<double>.Zero, syy = Vector<double>.Zero;
+            Vector<double> mx = Vector<double>.Zero;
+            for (int i = 0; i < n; i++) mx += x[i];
+            mx /= new Vector<double>(n);
+            ReadOnlySpan<Vector<double>> dy = y.Deviations;
+            Vector<double> sxy = Vector<double>.Zero, sxx = Vector<double>.Zero, syy = y.SumSquares;
             for (int i = 0; i < n; i++)
             {
-                Vector<double> dx = x[i] - mx, dy = y[i] - my;
-                sxy += dx * dy; sxx += dx * dx; syy += dy * dy;
+                Vector<double> dx = x[i] - mx;
+                sxy += dx * dy[i]; sxx += dx * dx;
             }
             for (int l = 0; l < lanes; l++)
             {
@@ -65,3 +73,4 @@ namespace MotionStyle.Authoring.Signal
         }
     }
 }
+
