@@ -118,22 +118,34 @@ namespace MotionStyle.Authoring.Features
                 {
                     _style[b] = Interleave(style, b);
                     // The neutral's side of every omega's correlation, once.
-                    _neutral[b] = new CentredLanes(MemoryMarshal.Cast<double, Vector<double>>(Interleave(neutral, b)));
+                    _neutral[b] = new CentredLanes(InterleaveVectors(neutral, b));
                 }
                 _approx = new Vector<double>[frames];
                 _r = new double[_width];
             }
 
-            // Lanes past the last DOF repeat it, so they hold ordinary numbers; their results are dropped.
+            Vector<double>[] InterleaveVectors(double[][] signals, int block)
+            {
+                var data = new Vector<double>[_frames];
+                Interleave(signals, block, MemoryMarshal.Cast<Vector<double>, double>(data));
+                return data;
+            }
+
             double[] Interleave(double[][] signals, int block)
             {
                 var data = new double[_frames * _width];
+                Interleave(signals, block, data);
+                return data;
+            }
+
+            // Lanes past the last DOF repeat it, so they hold ordinary numbers; their results are dropped.
+            void Interleave(double[][] signals, int block, Span<double> data)
+            {
                 for (int l = 0; l < _width; l++)
                 {
                     double[] signal = signals[Math.Min(block * _width + l, _dofs - 1)];
                     for (int f = 0; f < _frames; f++) data[f * _width + l] = signal[f];
                 }
-                return data;
             }
 
             /// <summary>J of every DOF at grid point <paramref name="k"/> into <c>j[dof][k]</c>.</summary>

@@ -12,10 +12,16 @@ namespace MotionStyle.Authoring.Signal
     {
         readonly Vector<double>[] _deviations;
 
-        public CentredLanes(ReadOnlySpan<Vector<double>> y)
+        /// <summary>Centres a copy of <paramref name="y"/>.</summary>
+        public CentredLanes(ReadOnlySpan<Vector<double>> y) : this(y.ToArray())
+        {
+        }
+
+        /// <summary>Centres <paramref name="y"/> in place (it becomes <see cref="Deviations"/>), so no second copy is made.</summary>
+        public CentredLanes(Vector<double>[] y)
         {
             int n = y.Length;
-            _deviations = new Vector<double>[n];
+            _deviations = y;
             if (n < 2) return; // Pearson is 0 here whatever the deviations
             Vector<double> my = Vector<double>.Zero;
             for (int i = 0; i < n; i++) my += y[i];
@@ -24,7 +30,7 @@ namespace MotionStyle.Authoring.Signal
             for (int i = 0; i < n; i++)
             {
                 Vector<double> dy = y[i] - my;
-                _deviations[i] = dy;
+                y[i] = dy;
                 syy += dy * dy;
             }
             SumSquares = syy;
