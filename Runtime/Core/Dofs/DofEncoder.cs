@@ -22,6 +22,7 @@ namespace MotionStyle.Core.Dofs
             if (!ReferenceEquals(clip.Skeleton, skeleton) && !skeleton.IsCompatibleWith(clip.Skeleton, out string why))
                 throw new ArgumentException($"Clip '{clip.Name}' does not match the layout's skeleton: {why}.", nameof(clip));
             weightOfJoint ??= GaitWeights.ForJoint;
+            clip = MotionRoot.CarriedBy(clip, layout.MotionRoot);
             int frames = clip.FrameCount;
             var signals = new double[layout.DofCount][];
             for (int d = 0; d < signals.Length; d++) signals[d] = new double[frames];
@@ -99,6 +100,7 @@ namespace MotionStyle.Core.Dofs
             int frames = dofs.FrameCount, channels = skeleton.ChannelCount;
             var values = new double[frames * channels];
             int rootJoint = layout.MotionRoot;
+            template = MotionRoot.CarriedBy(template, rootJoint); // ancestors at rest: the travel is the root track's alone
             int rootX = skeleton.PositionChannel(rootJoint, 0), rootZ = skeleton.PositionChannel(rootJoint, 2);
             Span<double> angles = stackalloc double[3];
             Span<double> previousAngles = stackalloc double[3];

@@ -32,7 +32,11 @@ namespace MotionStyle.Core.Dofs
         public Skeleton Skeleton { get; }
         /// <summary>How rotations are encoded.</summary>
         public RotationMode Mode { get; }
-        /// <summary>Index of the motion root: the first joint whose position channels move (Hips in the Bandai clips).</summary>
+        /// <summary>
+        /// Index of the motion root: the joint whose position channels carry the travel (Hips in the Bandai clips), one for
+        /// all the clips analysed together (<see cref="Kinematics.MotionRoot.ForClips"/>); a clip travelling on an
+        /// ancestor of it is read with that travel composed into it (<see cref="Kinematics.MotionRoot.CarriedBy"/>).
+        /// </summary>
         public int MotionRoot { get; }
         /// <summary>Where each DOF comes from, in DOF order.</summary>
         public DofSource[] Sources { get; }
@@ -58,9 +62,11 @@ namespace MotionStyle.Core.Dofs
                 if (!ReferenceEquals(clip.Skeleton, skeleton) && !skeleton.IsCompatibleWith(clip.Skeleton, out string why))
                     throw new ArgumentException($"Clip '{clip.Name}' has another skeleton than '{clips[0].Name}': {why}.", nameof(clips));
 
+            // One motion root for every clip, whichever joint each carries its travel on; the DOFs read the clips as that root carries them.
+            int motionRoot = Kinematics.MotionRoot.ForClips(clips);
+            clips = Array.ConvertAll(ToArray(clips), c => Kinematics.MotionRoot.CarriedBy(c, motionRoot));
             var varies = new bool[skeleton.ChannelCount];
             foreach (MotionClip clip in clips) MarkVaryingChannels(clip, varies);
-            int motionRoot = FindMotionRoot(skeleton, varies);
 
             var sources = new List<DofSource>();
             var dropped = new List<string>();
@@ -193,15 +199,11 @@ namespace MotionStyle.Core.Dofs
             }
         }
 
-        static int FindMotionRoot(Skeleton skeleton, bool[] varies)
+        static MotionClip[] ToArray(IReadOnlyList<MotionClip> clips)
         {
-            for (int j = 0; j < skeleton.JointCount; j++)
-                for (int axis = 0; axis < 3; axis++)
-                {
-                    int c = skeleton.PositionChannel(j, axis);
-                    if (c >= 0 && varies[c]) return j;
-                }
-            return 0;
+            var array = new MotionClip[clips.Count];
+            for (int i = 0; i < array.Length; i++) array[i] = clips[i];
+            return array;
         }
 
         static bool IsDistinct(ReadOnlySpan<int> axes) => axes.Length == 3 && axes[0] != axes[1] && axes[1] != axes[2] && axes[0] != axes[2];
