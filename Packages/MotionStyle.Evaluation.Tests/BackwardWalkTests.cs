@@ -25,7 +25,8 @@ namespace MotionStyle.Evaluation.Tests
         static readonly string[] Takes = { "001", "002" };
 
         // What the rule reaches: 13 of the 14 (style, source take) cases closer to the real backward take than the unchanged
-        // neutral (happy from take 001 misses by 0.02 cm). The full cycle form, as before the rule, reached 2.
+        // neutral, mean 12.13 cm (chimpira from take 002 misses by 0.23 cm; 14 of 14 at 12.27 before the backward neutral's
+        // travel on joint_Root was read onto the hips). The full cycle form, as before the rule: 4 (2 before that).
         const int AfterBeatsNeutralAtLeast = 13;
 
         [Test]

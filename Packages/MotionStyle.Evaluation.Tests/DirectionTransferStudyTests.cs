@@ -23,9 +23,11 @@ namespace MotionStyle.Evaluation.Tests
     /// </summary>
     public class DirectionTransferStudyTests
     {
-        // Held out, forward styles on the backward walk: every fold chose 0.4 on every part; 13 of 14 beat the neutral.
-        const int ForwardOnBackwardHeldOutBeats = 13;
-        // Held out, backward styles on the forward walks: the legs alone, every fold at 0.6; 10 of 14 (0.4 on every part: 5).
+        // Held out, forward styles on the backward walk: six folds chose 0.4 on every part (happy's 0.6); 12 of 14 beat the
+        // neutral, mean 12.13 cm. Before the backward neutral's travel (on joint_Root) was read onto the hips
+        // (MotionRoot.CarriedBy), 14 of 14 at 12.27 cm.
+        const int ForwardOnBackwardHeldOutBeats = 12;
+        // Held out, backward styles on the forward walks: the legs alone; 10 of 14, mean 9.26 cm (9.34 before CarriedBy).
         const int BackwardOnForwardHeldOutBeats = 10;
         // The candidate and the production rule build the same tables; what differs is float summation order at most.
         const double SamePathToleranceCm = 1e-6;
