@@ -51,7 +51,10 @@ namespace MotionStyle.Evaluation.Tests
             SecondaryFeatureSet full = DirectionTransferStudy.Copy(set, TravelDirection.InPlace);
             var w = DirectionRule.PostureOnlyWeight;
             SecondaryFeatureSet postureOnly = DirectionTransferStudy.MeanPoseSet(set, new DirectionTransferStudy.Candidate(w, w), TravelDirection.InPlace);
-            var options = new TranslationOptions { FootCorrection = false };
+            // Retimed by the cadence: since the neutrals' travel is read from the joint that carries it (walk_normal_002 on
+            // joint_Root), the set has a speed ratio, and the speed-based duration (the target's path at the style's speed)
+            // would end this there-and-back clip before its backward part; the test is about the direction.
+            var options = new TranslationOptions { FootCorrection = false, GaitDuration = GaitDuration.Cadence };
             TranslationResult Run(SecondaryFeatureSet s) => StyleTranslator.ApplyRuntime(new[] { new WeightedFeatureSet(s, 1) }, target, options, Fps, 0.3, seed: 3);
             TranslationResult followed = Run(set), fullRun = Run(full), postureRun = Run(postureOnly);
 
