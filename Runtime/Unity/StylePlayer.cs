@@ -268,12 +268,26 @@ namespace MotionStyle
                 m_ApplyTemporal ? m_Intensity : 0f, new NativeBuffer<float>(m_Binder.SetWeights), new NativeBuffer<float>(m_Binder.Weights),
                 out m_Rates, out StyleFrame frame);
             if (m_Direction.Direction != before) WarnAboutDirection(m_Direction.Direction);
-            // The clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
-            m_ClipPlayable.SetSpeed(1 / m_Rates.CadenceScale);
+            double clipTime = m_Model.TargetFrames > 1 ? frame.Pose.FrameA / (m_Model.TargetFrames - 1) : 0;
+            if (m_Model.UsesPhase)
+            {
+                // Gaits: the clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
+                m_ClipPlayable.SetSpeed(1 / m_Rates.CadenceScale);
+            }
+            else
+            {
+                // Other actions: the clip shows the target time the model maps this instant to (the style's timeline through
+                // the set's warp and the bound CoTW), the value `apply --runtime` poses (StyleFrame.TargetSeconds); speed 0
+                // so the graph does not move it. Root motion: one SetTime per frame streams the clip's root motion between
+                // the previous and the new time (see PlayClipAt).
+                PlayClipAt(frame.TargetSeconds);
+            }
 
             StyleJob job = m_Binder.Job;
             job.Phase = frame.Pose.PhaseCycles;
-            job.ClipTime = m_Model.TargetFrames > 1 ? frame.Pose.FrameA / (m_Model.TargetFrames - 1) : 0;
+            // Timeline tables are on the style's own timeline (the model's progress) on the timeline path, on the clip's time otherwise.
+            job.ClipTime = m_Model.UsesPhase ? clipTime : frame.Progress;
+            job.ContactTime = clipTime;
             job.Seconds = frame.Seconds; // the movement residual's clock: the output's own time
             job.RootMotionScale = (float)m_Rates.RootMotionScale;
             job.Intensity = m_Intensity;
@@ -351,12 +365,7 @@ namespace MotionStyle
         {
             bool looped = m_NeutralClip.isLooping;
             m_Binder.Build(m_Animator, m_Sets, m_Binding, looped, m_LeftLeg, m_RightLeg, m_NeutralClip.name);
-            // The clip playable loops the authored clip itself, so the model wraps it (GaitLoop.Loop); its "frames" are
-            // the bound phase samples over one play. The clock is kept across rebinds: the gait runs on.
-            double[] phase = m_Binding.PhaseCycles ?? new[] { (double)m_PhaseAtStart, m_PhaseAtStart + Math.Max(0.01, m_CyclesPerPlay) };
-            double length = Math.Max(1e-6, m_NeutralClip.length);
-            m_Model = StyleApplication.ForGait(m_Sets.Count > 0 ? m_Binder.Cadence : new[] { 1.0 }, m_Sets.Count > 0 ? m_Binder.Speed : new double?[] { null },
-                GaitLoop.Loop(phase), (phase.Length - 1) / length);
+            BuildModel();
             if (m_Sets.Count > 0 && m_Binder.Channels == 0)
                 Debug.LogWarning(m_Animator.isHuman
                     ? "StylePlayer: none of the sets' DOFs is a humanoid muscle; were they extracted from a generic rig?"

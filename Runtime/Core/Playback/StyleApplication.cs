@@ -95,6 +95,27 @@ namespace MotionStyle.Core.Playback
             return new StyleApplication(new[] { log }, new[] { -log }, null, (double[])targetFrameOfStyleFrame.Clone(), targetFrames, frameRate);
         }
 
+        /// <summary>
+        /// The timeline path as a player binds it, from what a player build holds: <paramref name="styleFrameOfClipFrame"/>
+        /// is the set's (fractional) frame for each of the clip's frames at <paramref name="frameRate"/> (the baked neutral
+        /// binding, <c>ClipAlignment.StyleFramesOfClipFrames</c>, the inverse of the map <see cref="ForTimeline"/> takes),
+        /// turned back into the target frame of each of the set's <paramref name="styleFrames"/> frames by
+        /// <see cref="Signal.LinearInterpolation.FrameOf"/>. Null (no alignment bound) stretches the style uniformly over
+        /// the clip's <paramref name="clipFrames"/> frames.
+        /// </summary>
+        /// <exception cref="ArgumentException">Fewer than 2 clip or style frames, or a rate that is not positive.</exception>
+        public static StyleApplication ForTimelineOfClip(double temporal, double[]? styleFrameOfClipFrame, int styleFrames, int clipFrames, double frameRate)
+        {
+            if (styleFrames < 2) throw new ArgumentException($"The set has {styleFrames} frame(s); at least 2 are needed.", nameof(styleFrames));
+            int frames = styleFrameOfClipFrame?.Length ?? clipFrames;
+            var map = new double[styleFrames];
+            for (int y = 0; y < styleFrames; y++)
+                map[y] = styleFrameOfClipFrame != null
+                    ? Signal.LinearInterpolation.FrameOf(styleFrameOfClipFrame, y)
+                    : y * (frames - 1) / (double)(styleFrames - 1);
+            return ForTimeline(temporal, map, frames, frameRate);
+        }
+
         /// <summary>The rates of the first <see cref="SetCount"/> weights at <paramref name="intensity"/> (see <see cref="StyleTiming"/>).</summary>
         public StyleRates Rates<TFloats>(TFloats weights, double intensity) where TFloats : struct, IBuffer<float> =>
             StyleTiming.Blend(weights, _logCadence, _logSpeed, SetCount, intensity);
@@ -133,6 +154,7 @@ namespace MotionStyle.Core.Playback
             {
                 _loop.Locate(clock.PoseFrame, rates.RootMotionScale < 1 - LoopTolerance, out frame.Pose);
                 frame.PathFrame = clock.PathFrame < 0 ? 0 : clock.PathFrame > last ? last : clock.PathFrame;
+                frame.TargetSeconds = frame.Pose.FrameA / FrameRate;
                 return;
             }
             double[] map = _targetFrameOfStyleFrame!;
@@ -140,6 +162,7 @@ namespace MotionStyle.Core.Playback
             double tau = Signal.LinearInterpolation.At(map, y);
             frame.Pose.FrameA = frame.Pose.FrameB = tau;
             frame.PathFrame = tau;
+            frame.TargetSeconds = tau / FrameRate;
         }
 
         static void CheckRatios(double[] ratios, double frameRate)

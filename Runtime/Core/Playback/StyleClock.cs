@@ -27,5 +27,11 @@ namespace MotionStyle.Core.Playback
         public double Progress;
         /// <summary>Output time, seconds.</summary>
         public double Seconds;
+        /// <summary>
+        /// The target's own time the pose shows, seconds (<see cref="PoseSample.FrameA"/> over the model's rate): on the
+        /// timeline path, where the style's timeline maps each instant to one target instant, the time a player sets its
+        /// clip to each frame (the Unity player's <c>SetTime</c>), the same value <c>apply --runtime</c> poses.
+        /// </summary>
+        public double TargetSeconds;
     }
 }

@@ -54,7 +54,8 @@ namespace MotionStyle.Internal
         // Written by the main thread every frame.
         public float RootMotionScale;
         public double Phase;
-        public double ClipTime;
+        public double ClipTime;     // what timeline tables are read at: the clip's normalised time, or the style's timeline progress (timeline path)
+        public double ContactTime;  // the clip's normalised time the pose shows (what the neutral's contacts are read at)
         public double Seconds;
         public float Intensity;
         public float FootIkWeight;
@@ -210,7 +211,7 @@ namespace MotionStyle.Internal
 
         double ContactWeight(int foot)
         {
-            double coordinate = ContactSlot.Coordinate == TableCoordinate.GaitPhase ? Phase : ClipTime;
+            double coordinate = ContactSlot.Coordinate == TableCoordinate.GaitPhase ? Phase : ContactTime;
             return TableSampling.Sample(ContactSlot, new NativeBuffer<float>(Contacts), ContactTable.Channels, foot, coordinate);
         }
     }

@@ -50,6 +50,15 @@ namespace MotionStyle.Internal
         public TravelDirection[] SetTravel { get; private set; } = Array.Empty<TravelDirection>();
         /// <summary>The root's velocity the job read from the stream last evaluation (element 0), m/s in the avatar's frame.</summary>
         public NativeArray<Vector3> TravelVelocity => m_TravelVelocity;
+        /// <summary>
+        /// Whether the binding plays the model's timeline path: one set, not played by gait phase (a non-gait set, or one
+        /// extracted by CoTW), its table on the style's own timeline (uniform over its frames, open) as the CLI bakes it.
+        /// </summary>
+        public bool Timeline { get; private set; }
+        /// <summary>Timeline path: the set's frame count and analysis rate, Hz.</summary>
+        public int TimelineFrames { get; private set; }
+        /// <summary>Timeline path: the set's analysis rate, Hz.</summary>
+        public double TimelineRate { get; private set; }
         /// <summary>DOFs of the sets that drive nothing on this rig.</summary>
         public int UnboundDofs { get; private set; }
         /// <summary>What the direction rule left out of the bound sets (<c>DirectionRule.Note</c>), one line each.</summary>
@@ -71,6 +80,7 @@ namespace MotionStyle.Internal
         {
             StyleJob previous = Job;
             (double[] cadence, double?[] speed, int unbound, FootContactSource source) kept = (Cadence, Speed, UnboundDofs, ContactSource);
+            (bool timeline, int frames, double rate) keptTimeline = (Timeline, TimelineFrames, TimelineRate);
             TravelDirection[] keptTravel = SetTravel;
             DetachBinding();
             try
@@ -82,6 +92,7 @@ namespace MotionStyle.Internal
                 DisposeBinding();
                 AttachBinding(previous);
                 (Cadence, Speed, UnboundDofs, ContactSource) = kept;
+                (Timeline, TimelineFrames, TimelineRate) = keptTimeline;
                 SetTravel = keptTravel;
                 throw;
             }
@@ -105,6 +116,7 @@ namespace MotionStyle.Internal
             Speed = new double?[n];
             var setTravel = new TravelDirection[n];
             bool anyCyclic = false;
+            Timeline = false;
             FootContacts referenceContacts = null;
             double referenceRate = 0;
             for (int i = 0; i < sets.Count; i++)
@@ -116,7 +128,13 @@ namespace MotionStyle.Internal
                 for (int d = 0; d < names.Length; d++) names[d] = core.Dofs[d].Name;
                 // The one direction rule (DirectionRule, in the core): what of the set transfers to this neutral's direction.
                 int[] channelOfDof = DofNames.Map(names, rig.Names);
-                StyleTable.BakeForDirections(core, channelOfDof, channels, looped, binding.AlignmentOf(sets[i]), 1, out tables[i], out tables[n + i]);
+                // One timeline set plays the model's timeline path (StyleApplication.ForTimelineOfClip, built by the player from
+                // the bound alignment): its table is the style's own open timeline, read at the model's progress, as BoundStyle
+                // bakes it. Several timeline sets (which the model refuses to blend) keep the clip-time tables of the alignment.
+                bool timeline = n == 1 && !StyleTable.PlaysByPhase(core);
+                if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.FrameCount, core.FrameRate);
+                StyleTable.BakeForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : binding.AlignmentOf(sets[i]), 1,
+                    out tables[i], out tables[n + i]);
                 setTravel[i] = core.Travel;
                 string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Travel, binding.Travel) : null;
                 if (note != null && !notes.Contains(note)) notes.Add(note);

@@ -48,6 +48,7 @@ namespace UnityEngine.Playables
         public static void SetSpeed<U>(this U playable, double value) where U : struct, IPlayable => throw null;
         public static double GetSpeed<U>(this U playable) where U : struct, IPlayable => throw null;
         public static double GetTime<U>(this U playable) where U : struct, IPlayable => throw null;
+        public static void SetTime<U>(this U playable, double value) where U : struct, IPlayable => throw null;
         public static void SetInputWeight<U>(this U playable, int inputIndex, float weight) where U : struct, IPlayable => throw null;
     }
 
