@@ -13,9 +13,10 @@ namespace MotionStyle
     /// <summary>
     /// Plays a neutral clip with one or more SF sets added: a PlayableGraph (clip -&gt; style job -&gt; the
     /// Animator) built in <c>OnEnable</c> and destroyed, with every native array, in <c>OnDisable</c>. The job adds
-    /// posture and movement at the clip's gait phase (cyclic sets) or normalised time, times each set's weight and
-    /// the <see cref="Intensity"/>; timing is Core's one application model (the clip steps at the style's cadence,
-    /// root motion is scaled to its ground speed); the root height is played; the feet are planted from the neutral's
+    /// posture and movement at the clip's gait phase (cyclic sets) or on the style's timeline, times each set's weight and
+    /// the <see cref="Intensity"/>; timing is Core's one application model (gaits: the clip steps at the style's cadence,
+    /// root motion is scaled to its ground speed; one non-gait set: the clip is set each frame to the target time the
+    /// model maps the style's timeline to, and ends with it); the root height is played; the feet are planted from the neutral's
     /// contacts. Switching moods (<see cref="SetStyle"/>) only changes weights inside
     /// the job: no graph rewire, no <c>Animator.Rebind</c>, so other animation jobs keep their state.
     /// </summary>
