@@ -90,6 +90,36 @@ namespace MotionStyle.Core.Tests.Translation
             Assert.AreEqual(targetSeconds, lastPlayer, 1e-9, "held on the target's last frame");
         }
 
+        [Test]
+        public void ForTimelineOfClip_InvertsTheBakedAlignment_OrStretchesUniformly()
+        {
+            // A baked alignment doubling speed halfway: style frame = clip frame over the first 50 clip frames, then 2 per
+            // clip frame (style frames 0..150 over clip frames 0..100). Its inverse at style frame y is y below 50, and
+            // 50 + (y - 50) / 2 above. Rate 50 Hz; temporal 1.5 (the style's 3 s over the clip's 2 s).
+            var baked = new double[101];
+            for (int i = 0; i < baked.Length; i++) baked[i] = i <= 50 ? i : 50 + 2.0 * (i - 50);
+            StyleApplication model = StyleApplication.ForTimelineOfClip(1.5, baked, 151, 101, 50);
+            StyleRates rates = model.Rates(new[] { 1.0 }, 1);
+            Assert.AreEqual(101, model.TargetFrames);
+            Assert.AreEqual(3.0, model.DurationSeconds(rates), 1e-12, "2 s of clip stretched by 1.5");
+            // Output 1 s is a third of the way through the style's timeline: style frame 50, clip frame 50, 1.0 s of clip.
+            // Output 2.5 s: style frame 125, clip frame 50 + 75 / 2 = 87.5, 1.75 s.
+            Assert.AreEqual(1.0, TargetSecondsAt(model, rates, 1.0), 1e-9);
+            Assert.AreEqual(1.75, TargetSecondsAt(model, rates, 2.5), 1e-9);
+            Assert.AreEqual(2.0, TargetSecondsAt(model, rates, 4.0), 1e-9, "held at the end");
+            // No alignment bound: the style stretched uniformly over the clip (output 2.5 s of 3 s is 5/6 of the clip's 2 s).
+            StyleApplication uniform = StyleApplication.ForTimelineOfClip(1.5, null, 151, 101, 50);
+            Assert.AreEqual(2.0 * 2.5 / 3.0, TargetSecondsAt(uniform, rates, 2.5), 1e-9);
+        }
+
+        static double TargetSecondsAt(StyleApplication model, in StyleRates rates, double seconds)
+        {
+            StyleClock clock = default;
+            model.Advance(ref clock, seconds, rates);
+            model.Sample(clock, rates, out StyleFrame frame);
+            return frame.TargetSeconds;
+        }
+
         // The model stepped as the player's Update steps it (StylePlayback.Step, weight 1 held), jittered steps, until `seconds`.
         static List<(double, double, double)> Play(StyleApplication player, StyleApplication runtime, double seconds)
         {
