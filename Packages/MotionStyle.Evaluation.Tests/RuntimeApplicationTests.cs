@@ -81,6 +81,27 @@ namespace MotionStyle.Evaluation.Tests
             Assert.Less(error, MaxMeanErrorCm, "mean body-frame error, cm");
         }
 
+        // The timeline (CoTW) path, the one the Unity player now plays for a non-gait set: the elderly take extracted by
+        // CoTW against the two shipped neutrals (`extract --alignment cotw`), applied to normal_003 by `apply` and by
+        // `apply --runtime` at 60 fps with 30 % jitter. The same bound as the gait path: only where the frames fall in time
+        // separates them.
+        [Test]
+        public void Runtime_MatchesOffline_OnTheTimelinePath()
+        {
+            MotionClip[] neutrals = { Clip("normal_001"), Clip("normal_002") };
+            SecondaryFeatureSet set = FeatureExtractor.Extract(Clip("elderly_001"), neutrals, new ExtractionOptions { Alignment = AlignmentMode.Cotw }).Set;
+            var sets = new[] { new WeightedFeatureSet(set, 1) };
+            var options = new TranslationOptions { FootCorrection = false, OutputFrameRate = 60, Alignment = AlignmentMode.Cotw };
+            TranslationResult offline = StyleTranslator.Apply(sets, Target.Value, options);
+            TranslationResult runtime = StyleTranslator.ApplyRuntime(sets, Target.Value, options, 60, 0.3, seed: 7);
+            Assert.AreEqual(AlignmentMode.Cotw, runtime.Alignment, "the timeline path");
+            double offlineSeconds = (offline.Clip.FrameCount - 1) / offline.Clip.FrameRate, runtimeSeconds = (runtime.Clip.FrameCount - 1) / runtime.Clip.FrameRate;
+            double error = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false }).MeanCm;
+            TestContext.WriteLine($"CoTW elderly on normal_003 at 60 fps, jitter 0.3: duration offline {offlineSeconds:F3} s, runtime {runtimeSeconds:F3} s; mean body-frame error {error:F4} cm");
+            Assert.AreEqual(offlineSeconds, runtimeSeconds, MaxDurationError * offlineSeconds, "duration");
+            Assert.Less(error, MaxMeanErrorCm, "mean body-frame error, cm");
+        }
+
         // The runtime plants the feet as the job does (FootLock + two-bone IK, frame by frame, the offline stance rule
         // stepped causally); the offline correction also removes the root's skate. Measured on this clip at 30 fps with
         // 30 % jitter: skate 0.69 -> 0.095 cm/frame at run time (offline -> 0.018; the real neutral's own 0.13), and 0.40 cm
