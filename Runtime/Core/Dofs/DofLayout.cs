@@ -72,6 +72,7 @@ namespace MotionStyle.Core.Dofs
 
             // One motion root for every clip, whichever joint each carries its travel on; the DOFs read the clips as that root carries them.
             int motionRoot = Kinematics.MotionRoot.ForClips(clips);
+            IReadOnlyList<MotionClip> given = clips;
             clips = Array.ConvertAll(ToArray(clips), c => Kinematics.MotionRoot.CarriedBy(c, motionRoot));
             var varies = new bool[skeleton.ChannelCount];
             foreach (MotionClip clip in clips) MarkVaryingChannels(clip, varies);
@@ -114,7 +115,7 @@ namespace MotionStyle.Core.Dofs
             var reference = new Quat[skeleton.JointCount];
             for (int j = 0; j < reference.Length; j++) reference[j] = Quat.Identity;
             var layout = new DofLayout(skeleton, mode, motionRoot, sources.ToArray(), reference, dropped.ToArray());
-            if (mode == RotationMode.LogMap) ComputeReference(layout, clips, reference, rotationsOf);
+            if (mode == RotationMode.LogMap) ComputeReference(layout, clips, given, reference, rotationsOf);
             return layout;
         }
 
@@ -173,7 +174,10 @@ namespace MotionStyle.Core.Dofs
             return new DofLayout(Skeleton, Mode, MotionRoot, Sources, reference, DroppedChannels);
         }
 
-        static void ComputeReference(DofLayout layout, IReadOnlyList<MotionClip> clips, Quat[] reference, Func<int, DofLayout, JointRotations>? rotationsOf)
+        // clips: as the motion root carries them (what the rotations are computed from); given: as passed to Create
+        // (what kept rotations were made for).
+        static void ComputeReference(DofLayout layout, IReadOnlyList<MotionClip> clips, IReadOnlyList<MotionClip> given, Quat[] reference,
+            Func<int, DofLayout, JointRotations>? rotationsOf)
         {
             Skeleton skeleton = layout.Skeleton;
             var sums = new double[skeleton.JointCount * 4];
@@ -183,7 +187,7 @@ namespace MotionStyle.Core.Dofs
             {
                 MotionClip clip = clips[c];
                 JointRotations? rotations = rotationsOf?.Invoke(c, layout);
-                if (rotations != null && !rotations.Fit(clip, layout))
+                if (rotations != null && !rotations.Fit(given[c], layout))
                     throw new ArgumentException($"The rotations given for clip {c} are not those of '{clip.Name}' for this layout.", nameof(rotationsOf));
                 for (int f = 0; f < clip.FrameCount; f++)
                 {

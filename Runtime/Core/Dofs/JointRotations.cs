@@ -17,7 +17,10 @@ namespace MotionStyle.Core.Dofs
         readonly double[] _heading;
         readonly int _joints;
 
-        /// <summary>Computes the rotations of <paramref name="clip"/> for <paramref name="layout"/>'s skeleton and motion root.</summary>
+        /// <summary>
+        /// Computes the rotations of <paramref name="clip"/> for <paramref name="layout"/>'s skeleton and motion root, as the
+        /// layout and the encoding read it: carried by that root (<see cref="Kinematics.MotionRoot.CarriedBy"/>).
+        /// </summary>
         internal JointRotations(MotionClip clip, DofLayout layout)
         {
             Skeleton skeleton = layout.Skeleton;
@@ -25,6 +28,7 @@ namespace MotionStyle.Core.Dofs
                 throw new ArgumentException($"Clip '{clip.Name}' does not match the layout's skeleton: {why}.", nameof(clip));
             Clip = clip;
             MotionRoot = layout.MotionRoot;
+            clip = Kinematics.MotionRoot.CarriedBy(clip, MotionRoot);
             _joints = skeleton.JointCount;
             _rotations = new Quat[clip.FrameCount * _joints];
             _heading = new double[clip.FrameCount];
@@ -39,7 +43,7 @@ namespace MotionStyle.Core.Dofs
             }
         }
 
-        /// <summary>The clip they were computed from.</summary>
+        /// <summary>The clip they were computed from (as given, before the motion root carries it).</summary>
         internal MotionClip Clip { get; }
 
         /// <summary>The motion root whose heading was taken out.</summary>
