@@ -51,8 +51,8 @@ public class CliApplyRuntimeTests
         var b = CliRunner.Run("apply", "-f", SampleSet("elderly"), "--neutral", neutral, "-o", runtime, "--runtime", "--fps", "60", "--dt-jitter", "0.3", "--no-foot-ik", "--json");
         Assert.AreEqual(0, b.code, b.stderr);
         JsonElement o = JsonDocument.Parse(b.stdout).RootElement;
-        // The shipped elderly set: speed ratio 0.6624 (the walk lasts 1 / 0.6624 = 1.51 times as long), cycle ratio 0.9504.
-        Assert.AreEqual(1 / 0.6623668374120777, o.GetProperty("timeScale").GetDouble(), 1e-9);
+        // The shipped elderly set: speed ratio 0.6641 (the walk lasts 1 / 0.6641 = 1.51 times as long), cycle ratio 0.9504.
+        Assert.AreEqual(1 / 0.6640916011006784, o.GetProperty("timeScale").GetDouble(), 1e-9);
         Assert.AreEqual(0.9504, o.GetProperty("cadenceScale").GetDouble(), 1e-9);
         MotionClip x = BvhReader.ReadFile(offline), y = BvhReader.ReadFile(runtime);
         Assert.AreEqual(60.0, y.FrameRate, 1e-9);

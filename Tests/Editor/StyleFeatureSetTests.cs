@@ -44,7 +44,7 @@ namespace MotionStyle.Tests
                 TemporalLength = 1.2345678901234567,
                 TemporalCycle = 0.987654321,
                 TemporalSource = TemporalRatio.Cycle,
-                SpeedRatio = 0.6623668374120777,
+                SpeedRatio = 0.6640916011006784,
                 Dofs = new[]
                 {
                     new DofFeature { Name = "Hips.rx", Weight = 2, Omega = 0.5 },

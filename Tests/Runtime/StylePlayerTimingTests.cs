@@ -10,14 +10,14 @@ namespace MotionStyle.Tests
     /// <summary>
     /// PlayMode: the player's timing is Core's application model. A walker whose clip moves its hips forward at 1 m/s
     /// (root motion, generic avatar with "Hips" as root-motion node) covers a fixed path; with the elderly sample's
-    /// ratios (cycle 0.9504, speed 0.6624, from Samples~/NpcWalkStyling/Styles/walk_elderly.sfset) it takes
-    /// 1 / 0.6624 = 1.51 times as long as the neutral.
+    /// ratios (cycle 0.9504, speed 0.6641, from Samples~/NpcWalkStyling/Styles/walk_elderly.sfset) it takes
+    /// 1 / 0.6641 = 1.51 times as long as the neutral.
     /// </summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
     public class StylePlayerTimingTests : FixedFrameTimeFixture
     {
         const float PathMetres = 3f, ClipSeconds = TestClipAssets.WalkSeconds;
-        const double ElderlyCycleRatio = 0.9504, ElderlySpeedRatio = 0.6624;
+        const double ElderlyCycleRatio = 0.9504, ElderlySpeedRatio = 0.6641;
         // 5 %: the bound on ground speed; a frame at 60 Hz is 0.6 % of the 3 s neutral walk.
         const double Tolerance = 0.05;
 

@@ -24,11 +24,11 @@ namespace MotionStyle.Core.Tests.Playback
         [Test]
         public void Rates_CombineCadenceAndSpeedGeometrically_AndRootMotionIsTheirProduct()
         {
-            // Elderly (cycle ratio 0.9504, speed ratio 0.6624, the shipped sample) half and half with a set at 1.2 / 1.1.
-            double[] logC = { Math.Log(0.9504), Math.Log(1.2) }, logS = { Math.Log(0.6624), Math.Log(1.1) };
+            // Elderly (cycle ratio 0.9504, speed ratio 0.6641, the shipped sample) half and half with a set at 1.2 / 1.1.
+            double[] logC = { Math.Log(0.9504), Math.Log(1.2) }, logS = { Math.Log(0.6641), Math.Log(1.1) };
             StyleRates r = StyleTiming.Blend(new[] { 0.5, 0.5 }, logC, logS, 1);
             Assert.AreEqual(Math.Sqrt(0.9504 * 1.2), r.CadenceScale, 1e-12);
-            Assert.AreEqual(Math.Sqrt(0.6624 * 1.1), r.SpeedRatio, 1e-12);
+            Assert.AreEqual(Math.Sqrt(0.6641 * 1.1), r.SpeedRatio, 1e-12);
             Assert.AreEqual(r.SpeedRatio * r.CadenceScale, r.RootMotionScale, 1e-12);
             StyleRates neutral = StyleTiming.Blend(new[] { 1.0, 1.0 }, logC, logS, 0);
             Assert.AreEqual(1.0, neutral.CadenceScale, 0.0);
