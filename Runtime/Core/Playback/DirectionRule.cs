@@ -39,6 +39,11 @@ namespace MotionStyle.Core.Playback
     /// full cycle form 0 of 14, every part at 40 % 5 (9.84 cm against 9.67), the best single weight (20 %) 9 held out
     /// (9.51); the legs' mean alone at 60 %, nothing above the hips, 10 of 14 held out (9.34 cm; every fold chose 60 %):
     /// a backward walk's torso and arms (leaning, looking back) do not carry forward, its leg carriage does.</para>
+    /// <para>The figures above were measured before two fixes of 2026-12-17 that changed the dataset-1 sets (one motion root
+    /// for clips that carry their travel on different joints; the walking speed of one-cycle loops). Re-measured after
+    /// both: forward on backward, every part at 40 % 14 of 14 in sample (12.11 cm), a single weight held out 14 of 14
+    /// (12.10; folds chose 50-60 %); backward on forward, the legs at 60 % 12 of 14 in sample (9.08), legs only held out
+    /// 12 of 14 (9.13; folds chose 40 % but once). The shipped weights stay: held out they are as good.</para>
     /// <para>Quarter turns keep the full form (the measure on strafing walks had it beating the neutral in
     /// 86-93 % of styles; the corpus has no strafing takes to re-measure it); left against right uses the forward
     /// style's weights (not measured).</para>
@@ -47,14 +52,14 @@ namespace MotionStyle.Core.Playback
     {
         /// <summary>
         /// Weight of the posture-only offset on every body part, on top of the blend weight, for a set from a forward
-        /// (or sideways) walk on a target travelling the opposite way: 13 of 14 beat the neutral at 0.4, held out as in
-        /// sample (12 at 0.3, 11 at 0.5 and 0.6, 9 at 0.7 and 1).
+        /// (or sideways) walk on a target travelling the opposite way: 14 of 14 beat the neutral at 0.4 (see the remarks for the
+        /// figures before and after the motion-root and walking-speed fixes).
         /// </summary>
         public const double PostureOnlyWeight = 0.4;
 
         /// <summary>
         /// Weight of the posture-only offset on the legs for a set from a backward walk on a forward target; its upper
-        /// body gets none. 10 of 14 beat the neutral held out (9 at 0.4 and 0.8 in sample).
+        /// body gets none. 12 of 14 beat the neutral at 0.6 and held out (see the remarks).
         /// </summary>
         public const double BackwardSourceLegWeight = 0.6;
 
