@@ -101,7 +101,8 @@ namespace MotionStyle.Authoring.Features
         sealed class DofLanes
         {
             readonly int _dofs, _frames, _width;
-            readonly double[][] _style, _neutral;
+            readonly double[][] _style;
+            readonly CentredLanes[] _neutral;
             readonly Vector<double>[] _approx;
             readonly double[] _r;
 
@@ -112,26 +113,39 @@ namespace MotionStyle.Authoring.Features
                 _width = Vector<double>.Count;
                 int blocks = (_dofs + _width - 1) / _width;
                 _style = new double[blocks][];
-                _neutral = new double[blocks][];
+                _neutral = new CentredLanes[blocks];
                 for (int b = 0; b < blocks; b++)
                 {
                     _style[b] = Interleave(style, b);
-                    _neutral[b] = Interleave(neutral, b);
+                    // The neutral's side of every omega's correlation, once.
+                    _neutral[b] = new CentredLanes(InterleaveVectors(neutral, b));
                 }
                 _approx = new Vector<double>[frames];
                 _r = new double[_width];
             }
 
-            // Lanes past the last DOF repeat it, so they hold ordinary numbers; their results are dropped.
+            Vector<double>[] InterleaveVectors(double[][] signals, int block)
+            {
+                var data = new Vector<double>[_frames];
+                Interleave(signals, block, MemoryMarshal.Cast<Vector<double>, double>(data));
+                return data;
+            }
+
             double[] Interleave(double[][] signals, int block)
             {
                 var data = new double[_frames * _width];
+                Interleave(signals, block, data);
+                return data;
+            }
+
+            // Lanes past the last DOF repeat it, so they hold ordinary numbers; their results are dropped.
+            void Interleave(double[][] signals, int block, Span<double> data)
+            {
                 for (int l = 0; l < _width; l++)
                 {
                     double[] signal = signals[Math.Min(block * _width + l, _dofs - 1)];
                     for (int f = 0; f < _frames; f++) data[f * _width + l] = signal[f];
                 }
-                return data;
             }
 
             /// <summary>J of every DOF at grid point <paramref name="k"/> into <c>j[dof][k]</c>.</summary>
@@ -140,7 +154,7 @@ namespace MotionStyle.Authoring.Features
                 for (int b = 0; b < _style.Length; b++)
                 {
                     fitter.FitLanes(MemoryMarshal.Cast<double, Vector<double>>(_style[b]), _approx);
-                    Correlation.PearsonLanes(_approx, MemoryMarshal.Cast<double, Vector<double>>(_neutral[b]), _r);
+                    Correlation.PearsonLanes(_approx, _neutral[b], _r);
                     for (int l = 0; l < _width && b * _width + l < _dofs; l++) j[b * _width + l][k] = _r[l];
                 }
             }
