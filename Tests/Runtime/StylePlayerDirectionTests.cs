@@ -16,23 +16,13 @@ namespace MotionStyle.Tests
     /// spine about x by 10 + 4 sin(2 pi phase) degrees; its posture-only table is 0.4 x 10 = 4 degrees throughout.
     /// </summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
-    public class StylePlayerDirectionTests : FixedFrameTimeFixture
+    public class StylePlayerDirectionTests : PlayerSceneFixture
     {
         const double Offset = 10, Amplitude = 4;
         // The smoothed velocity (0.5 s) and the 0.4 s cross-fade settle well within 2 s of walking.
         const int SettleFrames = 120;
         // Float tables and a rotation read back through the stream: a tenth of a degree.
         const float AngleToleranceDegrees = 0.1f;
-
-        GameObject m_Root;
-        StyleFeatureSet m_Set;
-
-        [TearDown]
-        public void TearDown()
-        {
-            if (m_Root != null) Object.Destroy(m_Root);
-            if (m_Set != null) Object.Destroy(m_Set);
-        }
 
         // Turned a quarter round, the character walks +x in the world but forward in its own frame: the direction is
         // the avatar-frame one (this is what checks that the stream's velocity is read in the avatar's frame).

@@ -17,7 +17,7 @@ namespace MotionStyle.Tests
     /// Documentation~/unity-verification.md: one SetTime a frame streams the clip's root motion from the previous time.
     /// </summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
-    public class StylePlayerTimelineTests : FixedFrameTimeFixture
+    public class StylePlayerTimelineTests : PlayerSceneFixture
     {
         // The style lasts half the neutral (temporal 0.5: 5 s over the 10 s clip), at the rig's analysis rate.
         const double Temporal = 0.5, Rate = StylePlayerTestRig.FrameRate;
@@ -25,16 +25,6 @@ namespace MotionStyle.Tests
         // Which frame's update the first evaluation follows is Unity's: one frame of the fastest clip motion (the map's
         // slope is steepest at the start, 600 sqrt(p) target frames) bounds it; see the per-frame check below.
         const int FramesAfterEnd = 60;
-
-        GameObject m_Root;
-        StyleFeatureSet m_Set;
-
-        [TearDown]
-        public void TearDown()
-        {
-            if (m_Root != null) Object.Destroy(m_Root);
-            if (m_Set != null) Object.Destroy(m_Set);
-        }
 
         // A non-gait set: a constant 2-degree hips pitch over 5 s of its own timeline, no cycle form.
         static SecondaryFeatureSet TimelineSet()

@@ -14,23 +14,14 @@ namespace MotionStyle.Tests
     /// 1 / 0.6641 = 1.51 times as long as the neutral.
     /// </summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
-    public class StylePlayerTimingTests : FixedFrameTimeFixture
+    public class StylePlayerTimingTests : PlayerSceneFixture
     {
         const float PathMetres = 3f, ClipSeconds = TestClipAssets.WalkSeconds;
         const double ElderlyCycleRatio = 0.9504, ElderlySpeedRatio = 0.6641;
         // 5 %: the bound on ground speed; a frame at 60 Hz is 0.6 % of the 3 s neutral walk.
         const double Tolerance = 0.05;
 
-        GameObject m_Root;
         AnimationClip m_Clip;
-        StyleFeatureSet m_Set;
-
-        [TearDown]
-        public void TearDown()
-        {
-            if (m_Root != null) Object.Destroy(m_Root);
-            if (m_Set != null) Object.Destroy(m_Set);
-        }
 
         [UnityTest]
         public IEnumerator ElderlyNpc_TakesLongerOverTheSamePath_ByItsSpeedRatio()
