@@ -2,11 +2,11 @@ using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using UnityEditor;
 using UnityEngine;
-using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Editor
 {

@@ -1,7 +1,7 @@
 using System;
 using System.IO;
-using MotionStyle.Cli.Commands;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Cli.Commands;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 

@@ -5,9 +5,9 @@ using System.Threading.Tasks;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Playback;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
 using MotionStyle.Core.Tests;
 using NUnit.Framework;
 

@@ -1,7 +1,7 @@
 using System;
-using MotionStyle.Core.Dofs;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;

@@ -1,7 +1,5 @@
 using System;
 using System.IO;
-using MotionStyle.Evaluation;
-using MotionStyle.Core.Tests;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
@@ -9,6 +7,8 @@ using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Tests;
+using MotionStyle.Evaluation;
 using NUnit.Framework;
 
 namespace MotionStyle.Evaluation.Tests

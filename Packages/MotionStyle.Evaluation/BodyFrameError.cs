@@ -3,10 +3,10 @@ using System;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Signal;
-using MotionStyle.Core.Signal;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Evaluation
 {
@@ -172,7 +172,7 @@ namespace MotionStyle.Evaluation
                     {
                         // Output frame f is at alignment-rate frame f * rate / outputRate; the path maps it to a real frame at that rate.
                         double at = Math.Min(f * rate / output.FrameRate, path.Length - 1);
-                        map[f] = Math.Min(Core.Signal.LinearInterpolation.At(path, at) * real.FrameRate / rate, mR - 1);
+                        map[f] = Math.Min(LinearInterpolation.At(path, at) * real.FrameRate / rate, mR - 1);
                     }
                     return map;
             }
@@ -189,7 +189,7 @@ namespace MotionStyle.Evaluation
         {
             var warped = new double[r.DofCount][];
             for (int d = 0; d < warped.Length; d++) warped[d] = Resampling.AtFrames(r.Signals[d], realFrames);
-            return Authoring.Signal.Similarity.Weighted(o.Signals, warped, o.Weights);
+            return Similarity.Weighted(o.Signals, warped, o.Weights);
         }
     }
 }

@@ -3,9 +3,9 @@ using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Features;
 
 namespace MotionStyle.Evaluation
 {

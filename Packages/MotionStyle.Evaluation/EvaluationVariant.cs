@@ -1,9 +1,9 @@
 using System;
-using MotionStyle.Core.Dofs;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Authoring.Translation;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 
 namespace MotionStyle.Evaluation

@@ -1,7 +1,7 @@
 #nullable enable
 using System;
-using MotionStyle.Core.Motion;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring.Alignment
 {

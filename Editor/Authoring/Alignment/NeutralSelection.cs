@@ -1,8 +1,8 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Core.Motion;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring.Alignment
 {

@@ -1,5 +1,5 @@
-using MotionStyle.Core.Features;
 using System.Collections.Generic;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Authoring.Alignment
 {

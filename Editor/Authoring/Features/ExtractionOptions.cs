@@ -1,8 +1,8 @@
 #nullable enable
 using System;
-using MotionStyle.Core.Dofs;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 
 namespace MotionStyle.Authoring.Features

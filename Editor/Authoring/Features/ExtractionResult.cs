@@ -1,5 +1,5 @@
-using MotionStyle.Core.Motion;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring.Features
 {

@@ -3,9 +3,9 @@ using System;
 using System.Collections.Generic;
 using System.Numerics;
 using System.Runtime.InteropServices;
-using MotionStyle.Core.Motion;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring.Features
 {

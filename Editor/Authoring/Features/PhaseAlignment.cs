@@ -1,5 +1,5 @@
-using MotionStyle.Core.Signal;
 using System;
+using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Authoring.Features
 {

@@ -1,10 +1,10 @@
 using System;
-using MotionStyle.Core.Serialization;
 using System.Collections.Generic;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Authoring.Features
 {

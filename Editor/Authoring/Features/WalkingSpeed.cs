@@ -1,6 +1,6 @@
 using System;
-using MotionStyle.Core.Dofs;
 using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Authoring.Features
 {

@@ -2,8 +2,8 @@
 using System;
 using System.Collections.Generic;
 using System.Numerics;
-using MotionStyle.Core.Features;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Features;
 
 namespace MotionStyle.Authoring.Signal
 {

@@ -4,9 +4,10 @@ using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Playback;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
+using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Authoring.Translation
 {
@@ -193,15 +194,15 @@ namespace MotionStyle.Authoring.Translation
 
         static double Blend(double[] values, PoseSample p)
         {
-            double a = MotionStyle.Core.Signal.LinearInterpolation.At(values, p.FrameA);
-            return p.BlendB > 0 ? a + p.BlendB * (MotionStyle.Core.Signal.LinearInterpolation.At(values, p.FrameB) - a) : a;
+            double a = LinearInterpolation.At(values, p.FrameA);
+            return p.BlendB > 0 ? a + p.BlendB * (LinearInterpolation.At(values, p.FrameB) - a) : a;
         }
 
         static double[]? AtRate(double[]? values, double rate, double analysisRate, int frames)
         {
             if (values == null || values.Length == 0) return null;
             var result = new double[frames];
-            for (int i = 0; i < frames; i++) result[i] = MotionStyle.Core.Signal.LinearInterpolation.At(values, i * rate / analysisRate);
+            for (int i = 0; i < frames; i++) result[i] = LinearInterpolation.At(values, i * rate / analysisRate);
             return result;
         }
 

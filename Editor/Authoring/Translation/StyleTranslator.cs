@@ -3,12 +3,12 @@ using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
-using MotionStyle.Core.Features;
-using MotionStyle.Core.Playback;
-using MotionStyle.Core.Signal;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
+using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Authoring.Translation
 {
@@ -288,7 +288,7 @@ namespace MotionStyle.Authoring.Translation
             for (int k = 0; k < frames; k++)
             {
                 double i = Math.Min(k * poseFramesRate / outRate, poseFrames.Length - 1);
-                double targetFrame = Core.Signal.LinearInterpolation.At(poseFrames, i) * toTarget;
+                double targetFrame = LinearInterpolation.At(poseFrames, i) * toTarget;
                 int nearest = Math.Max(0, Math.Min(source.FrameCount - 1, (int)Math.Round(targetFrame)));
                 left[k] = source.Left.InContact[nearest];
                 right[k] = source.Right.InContact[nearest];

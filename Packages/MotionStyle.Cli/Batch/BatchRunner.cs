@@ -9,9 +9,9 @@ using System.Threading.Tasks;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Authoring.Translation;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Features;
 
 namespace MotionStyle.Cli.Batch;
 

@@ -1,6 +1,6 @@
-using System.Linq;
 using System;
 using System.CommandLine;
+using System.Linq;
 using System.Text.Json;
 using System.Text.Json.Nodes;
 using MotionStyle.Authoring;

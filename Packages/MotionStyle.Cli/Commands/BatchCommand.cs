@@ -3,8 +3,8 @@ using System.Collections.Generic;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
-using MotionStyle.Cli.Batch;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Cli.Batch;
 using MotionStyle.Core.Serialization;
 using Spectre.Console;
 

@@ -1,19 +1,19 @@
-using MotionStyle.Authoring;
-using MotionStyle.Core.Signal;
-using MotionStyle.Authoring.Features;
-using MotionStyle.Authoring.Signal;
-using MotionStyle.Authoring.Translation;
-using MotionStyle.Core.Dofs;
 using System;
 using System.CommandLine;
 using System.Diagnostics;
 using System.IO;
 using System.Linq;
-using MotionStyle.Evaluation;
+using MotionStyle.Authoring;
+using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Translation;
+using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Core.Features;
+using MotionStyle.Core.Signal;
+using MotionStyle.Evaluation;
 
 namespace MotionStyle.Cli.Commands;
 

@@ -3,11 +3,11 @@ using System.Collections.Generic;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
-using MotionStyle.Cli.Report;
-using MotionStyle.Evaluation;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Cli.Report;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
+using MotionStyle.Evaluation;
 
 namespace MotionStyle.Cli.Commands;
 

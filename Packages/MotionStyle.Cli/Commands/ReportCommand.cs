@@ -5,15 +5,15 @@ using System.Globalization;
 using System.IO;
 using System.Linq;
 using System.Text;
-using MotionStyle.Cli.Report;
-using MotionStyle.Evaluation;
+using MotionStyle.Authoring;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Authoring.Translation;
+using MotionStyle.Cli.Report;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Authoring;
+using MotionStyle.Evaluation;
 
 namespace MotionStyle.Cli.Commands;
 

@@ -2,12 +2,12 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
-using MotionStyle.Evaluation;
+using MotionStyle.Authoring;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
+using MotionStyle.Evaluation;
 using ScottPlot;
-using MotionStyle.Authoring;
 
 namespace MotionStyle.Cli.Report;
 

@@ -2,9 +2,9 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
-using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Alignment
 {

@@ -1,9 +1,9 @@
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
-using NUnit.Framework;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
+using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Authoring
 {

@@ -2,11 +2,11 @@ using System;
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
-using MotionStyle.Core.Features;
-using MotionStyle.Core.Playback;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
 

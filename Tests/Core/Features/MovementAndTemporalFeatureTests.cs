@@ -1,7 +1,7 @@
 using System;
 using MotionStyle.Authoring.Features;
-using NUnit.Framework;
 using MotionStyle.Core.Features;
+using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Features
 {

@@ -1,8 +1,8 @@
 using System;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
-using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Features
 {

@@ -1,8 +1,8 @@
 using System;
 using System.Linq;
-using MotionStyle.Core.Dofs;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

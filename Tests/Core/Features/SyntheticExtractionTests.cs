@@ -1,10 +1,10 @@
 using System;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Signal;
-using MotionStyle.Core.Motion;
-using NUnit.Framework;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
 using MotionStyle.Core.Tests.Alignment;
+using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Features
 {

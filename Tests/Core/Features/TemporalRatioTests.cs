@@ -1,6 +1,6 @@
 using System;
-using MotionStyle.Core.Dofs;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

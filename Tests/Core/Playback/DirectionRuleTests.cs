@@ -1,8 +1,8 @@
 #nullable enable
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Playback;
 using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Playback;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
 

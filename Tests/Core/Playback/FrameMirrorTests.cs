@@ -1,9 +1,9 @@
 using System;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
-using MotionStyle.Core.Playback;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Playback

@@ -1,8 +1,8 @@
 using System;
 using MathNet.Numerics.Interpolation;
 using MotionStyle.Authoring.Signal;
-using NUnit.Framework;
 using MotionStyle.Core.Features;
+using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Signal
 {

@@ -1,8 +1,8 @@
 using System;
 using MotionStyle.Authoring.Signal;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
-using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Signal
 {

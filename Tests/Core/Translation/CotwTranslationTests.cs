@@ -1,9 +1,9 @@
 using System;
 using System.Linq;
-using MotionStyle.Core.Dofs;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
