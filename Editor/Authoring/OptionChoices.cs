@@ -2,9 +2,9 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
-using MotionStyle.Authoring.Translation;
 
 namespace MotionStyle.Authoring
 {

@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using MotionStyle.Core.Dofs;
+using MotionStyle.Core.Kinematics;
 
 namespace MotionStyle.Core.Features
 {
@@ -41,7 +42,7 @@ namespace MotionStyle.Core.Features
         public T ParseOr(string? word, T fallback) => TryParse(word, StringComparison.Ordinal, out T v) ? v : fallback;
     }
 
-    /// <summary>The words of the modes a set records, and of the DOF encoding.</summary>
+    /// <summary>The words of the modes a set records, of the DOF encoding and of the direction of travel.</summary>
     internal static class SetModeWords
     {
         public static readonly ModeWords<OmegaMode> Omega = new(("perDof", OmegaMode.PerDof), ("sequence", OmegaMode.Sequence));
@@ -50,5 +51,7 @@ namespace MotionStyle.Core.Features
         public static readonly ModeWords<AlignmentMode> Alignment = new(("auto", AlignmentMode.Auto), ("phase", AlignmentMode.Phase), ("cotw", AlignmentMode.Cotw));
         public static readonly ModeWords<TemporalRatio> Temporal = new(("cycle", TemporalRatio.Cycle), ("length", TemporalRatio.Length));
         public static readonly ModeWords<RotationMode> Rotation = new(("logMap", RotationMode.LogMap), ("euler", RotationMode.Euler));
+        public static readonly ModeWords<TravelDirection> Travel = new(("forward", TravelDirection.Forward), ("backward", TravelDirection.Backward),
+            ("left", TravelDirection.Left), ("right", TravelDirection.Right), ("inPlace", TravelDirection.InPlace));
     }
 }

@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using MotionStyle.Core.Features;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 
@@ -187,24 +188,14 @@ namespace MotionStyle.Core.Kinematics
             return inside ? candidate : previous;
         }
 
-        /// <summary>The name used in <c>.sfset</c> files and summaries ("forward", "backward", "left", "right", "inPlace").</summary>
-        public static string Name(TravelDirection direction) => direction switch
-        {
-            TravelDirection.Backward => "backward",
-            TravelDirection.Left => "left",
-            TravelDirection.Right => "right",
-            TravelDirection.InPlace => "inPlace",
-            _ => "forward",
-        };
+        /// <summary>The name used in <c>.sfset</c> files and summaries ("forward", "backward", "left", "right", "inPlace";
+        /// the one word table of the modes a set records, <c>SetModeWords</c>). A value outside the enum is "forward".</summary>
+        public static string Name(TravelDirection direction) =>
+            SetModeWords.Travel.Word(direction >= TravelDirection.Forward && direction <= TravelDirection.InPlace ? direction : TravelDirection.Forward);
 
-        /// <summary>Parses <see cref="Name"/>'s form; false for anything else.</summary>
-        public static bool TryParse(string? name, out TravelDirection direction)
-        {
-            for (var d = TravelDirection.Forward; d <= TravelDirection.InPlace; d++)
-                if (string.Equals(name, Name(d), StringComparison.Ordinal)) { direction = d; return true; }
-            direction = TravelDirection.Forward;
-            return false;
-        }
+        /// <summary>Parses <see cref="Name"/>'s form (exactly); false, and <see cref="TravelDirection.Forward"/>, for anything else.</summary>
+        public static bool TryParse(string? name, out TravelDirection direction) =>
+            SetModeWords.Travel.TryParse(name, StringComparison.Ordinal, out direction);
 
         // The horizontal component of step along axis's horizontal direction (0 for a vertical or zero axis).
         static double Component(Vec3 step, Vec3 axis)
