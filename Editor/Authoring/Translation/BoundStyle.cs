@@ -66,7 +66,7 @@ namespace MotionStyle.Authoring.Translation
         /// <param name="gaitDuration">Whether gaits cover ground at the sets' speed ratio or stretch with their cadence.</param>
         /// <param name="movementScale">Factor on the movement feature.</param>
         /// <param name="targetTravel">Which way the target travels relative to its facing, as a whole (gait path: what of each set transfers at first, <see cref="DirectionRule"/>).</param>
-        /// <param name="targetForwardCmPerSecond">The target's root velocity towards its facing per frame of its own rate, cm/s (<see cref="TravelDirections.TryHeadingVelocities"/>); null: not known, the direction stays <paramref name="targetTravel"/>.</param>
+        /// <param name="targetForwardCmPerSecond">The target's root velocity towards its facing per frame of its own rate, cm/s (<see cref="TravelDirections.TryHeadingVelocities(MotionClip, out double[], out double[])"/>); null: not known, the direction stays <paramref name="targetTravel"/>.</param>
         /// <param name="targetLeftCmPerSecond">The same towards the body's left.</param>
         /// <exception cref="ArgumentException">No sets, a share outside [0, 10], mismatched DOFs, no shared DOF, a path whose data is missing, or several sets with CoTW alignment (asked for, or the sets' own under Auto).</exception>
         public static BoundStyle Bind(IReadOnlyList<WeightedFeatureSet> sets, DofMatrix target, double[]? targetPhase,

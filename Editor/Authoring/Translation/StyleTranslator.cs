@@ -6,6 +6,7 @@ using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Signal;
@@ -215,11 +216,14 @@ namespace MotionStyle.Authoring.Translation
             if (target.FrameCount < 2) throw new ArgumentException($"Target '{target.Name}' has {target.FrameCount} frame(s); at least 2 are needed.", nameof(target));
             DofLayout layout = SkeletonDescriptions.LayoutFor(set, target.Skeleton);
             EncodedMotion encoded = DofEncoder.Encode(target, layout);
-            GaitPhase? phase = options.Alignment == AlignmentMode.Cotw ? null : GaitAnalysis.TryPhase(target);
+            // One forward kinematics of the target serves its gait phase, its direction and its per-frame velocities.
+            Vec3[]? world = null;
+            GaitPhase? phase = options.Alignment == AlignmentMode.Cotw ? null : GaitAnalysis.TryPhase(target, out world);
+            if (world == null && LegDetection.TryDetect(target.Skeleton) != null) world = ForwardKinematics.WorldPositions(target);
             // Measured once per target: the application model keys what of each set transfers to it (DirectionRule).
-            TravelDirection travel = TravelDirections.Classify(target);
+            TravelDirection travel = TravelDirections.Classify(target, world, out _, out _);
             // And frame by frame: the direction the played frames travel, which the application follows (DirectionFollower).
-            TravelDirections.TryHeadingVelocities(target, out double[] forward, out double[] left);
+            TravelDirections.TryHeadingVelocities(target, world, out double[] forward, out double[] left);
             BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel,
                 forward.Length > 0 ? forward : null, left.Length > 0 ? left : null);
             // The path is split over one gait cycle (gaits); other actions keep the track whole.

@@ -23,7 +23,7 @@ namespace MotionStyle.Core.Kinematics
 
     /// <summary>
     /// Measures a clip's <see cref="TravelDirection"/> once: the motion root's horizontal displacement, frame to frame,
-    /// expressed in the body's heading frame and summed (the per-frame form of the same steps, <see cref="TryHeadingVelocities"/>,
+    /// expressed in the body's heading frame and summed (the per-frame form of the same steps, <see cref="TryHeadingVelocities(MotionClip, out double[], out double[])"/>,
     /// and the same sectors with hysteresis are what <see cref="TravelTracker"/> follows at run time). The facing comes from the hips (forward = (left hip - right
     /// hip) x up), not from the root's rest orientation, so it holds for any rig whose legs are found, whatever way
     /// its rest pose faces.
@@ -71,11 +71,18 @@ namespace MotionStyle.Core.Kinematics
         /// step). What the per-frame direction (<see cref="TravelTracker"/>) follows; the whole clip's direction is their
         /// mean. False (and empty arrays) when the clip's legs or motion root cannot be found or it has under 2 frames.
         /// </summary>
-        public static bool TryHeadingVelocities(MotionClip clip, out double[] forwardCmPerSecond, out double[] leftCmPerSecond)
+        public static bool TryHeadingVelocities(MotionClip clip, out double[] forwardCmPerSecond, out double[] leftCmPerSecond) =>
+            TryHeadingVelocities(clip, null, out forwardCmPerSecond, out leftCmPerSecond);
+
+        /// <summary>
+        /// <see cref="TryHeadingVelocities(MotionClip, out double[], out double[])"/> from the clip's world positions where
+        /// they were computed already (<see cref="ForwardKinematics.WorldPositions"/>; null computes them).
+        /// </summary>
+        internal static bool TryHeadingVelocities(MotionClip clip, Vec3[]? worldPositions, out double[] forwardCmPerSecond, out double[] leftCmPerSecond)
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
             forwardCmPerSecond = leftCmPerSecond = Array.Empty<double>();
-            if (!TryHeadingSteps(clip, null, out double[] along, out double[] aside)) return false;
+            if (!TryHeadingSteps(clip, worldPositions, out double[] along, out double[] aside)) return false;
             int n = clip.FrameCount;
             forwardCmPerSecond = new double[n];
             leftCmPerSecond = new double[n];
