@@ -146,6 +146,7 @@ namespace MotionStyle
         public FootContactSource ContactSource => m_Binder?.ContactSource ?? FootContactSource.None;
 
         internal AnimationPlayableOutput Output { get; private set; } // the graph's output (tests check source and order)
+        internal AnimationClip PlayingClip => m_ClipPlayable.IsValid() ? m_ClipPlayable.GetAnimationClip() : null; // the clip the graph plays (tests)
         /// <summary>Set <paramref name="index"/> of the blend.</summary>
         public StyleFeatureSet GetStyle(int index) => m_Sets[index];
 
@@ -200,24 +201,13 @@ namespace MotionStyle
         void OnEnable()
         {
             m_Animator = GetComponent<Animator>();
+            m_PlayingSetup = CurrentSetup();
             if (m_NeutralClip == null || m_Animator == null)
             {
                 Debug.LogWarning("StylePlayer needs an Animator and a neutral clip; nothing plays.", this);
                 return;
             }
-            // The serialized list is where a player starts; once running (or set up by code before enabling), the
-            // blend it has is kept, so a disable/enable cycle does not reset the mood.
-            if (m_Sets.Count == 0)
-            {
-                foreach (StyleLayer layer in m_Styles)
-                    if (layer != null && layer.Set != null && !m_Sets.Contains(layer.Set) && Usable(layer.Set, true))
-                    {
-                        m_Sets.Add(layer.Set);
-                        m_Fader.Resize(m_Sets.Count);
-                        m_Fader.SetTarget(m_Sets.Count - 1, layer.Weight);
-                    }
-                m_Fader.Begin(0);
-            }
+            StartAuthoredList(); // the serialized Styles list, or the blend kept over a disable/enable (StylePlayer.Inspector.cs)
 
             // The baked binding goes in before the job data is built, so enabling builds the arrays once.
             ApplyNeutralBinding();
@@ -249,8 +239,6 @@ namespace MotionStyle
             m_Binder?.Dispose();
             m_Binder = null;
         }
-
-        void Update() => Step(Time.deltaTime);
 
         /// <summary>
         /// One frame of main-thread work: advance the fade, write the weights, set the clip's speed, and hand the

@@ -72,6 +72,7 @@ namespace UnityEngine.Animations
         public static AnimationClipPlayable Create(PlayableGraph graph, AnimationClip clip) => throw null;
         public PlayableHandle GetHandle() => throw null;
         public void SetApplyFootIK(bool value) => throw null;
+        public AnimationClip GetAnimationClip() => throw null;
     }
 
     public partial struct AnimationPlayableOutput : IPlayableOutput

@@ -50,6 +50,10 @@ namespace UnityEngine
         public bool applyRootMotion { get => throw null; set => throw null; }
         public Avatar avatar { get => throw null; set => throw null; }
         public Transform GetBoneTransform(HumanBodyBones humanBoneId) => throw null;
+        public bool hasTransformHierarchy => throw null;
+        public Vector3 deltaPosition => throw null;
+        public Quaternion deltaRotation => throw null;
+        public void ApplyBuiltinRootMotion() => throw null;
     }
 
     public enum HumanBodyBones
