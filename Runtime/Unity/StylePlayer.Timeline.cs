@@ -1,5 +1,7 @@
 using System;
 using MotionStyle.Core.Playback;
+using MotionStyle.Internal;
+using UnityEngine;
 using UnityEngine.Playables;
 
 namespace MotionStyle
@@ -11,7 +13,7 @@ namespace MotionStyle
     {
         void BuildModel()
         {
-            bool wasTimeline = m_Model != null && !m_Model.UsesPhase;
+            StyleApplication previous = m_Model;
             double length = Math.Max(1e-6, m_NeutralClip.length);
             if (m_Binder.Timeline)
             {
@@ -29,13 +31,13 @@ namespace MotionStyle
                 m_Model = StyleApplication.ForGait(m_Sets.Count > 0 ? m_Binder.Cadence : new[] { 1.0 }, m_Sets.Count > 0 ? m_Binder.Speed : new double?[] { null },
                     GaitLoop.Loop(phase), (phase.Length - 1) / length);
             }
-            // A change of path restarts the clock (the two paths' clocks mean different things) and the clip with it:
-            // SetTime twice, so the jump is not streamed as root motion (Unity bug IN-36756: it may still be, once).
-            if (wasTimeline != m_Binder.Timeline && m_Graph.IsValid())
+            // A change of path must not teleport the character (Core's PathSwitch): into the gait path the clip keeps its time
+            // and the clock is seeded from it; into the timeline path the clip jumps to the style's start and that one
+            // evaluation's root motion is discarded (OnAnimatorMove). The old SetTime(0) twice was streamed anyway (IN-36756).
+            if (previous != null && m_Graph.IsValid())
             {
-                m_Clock = default;
-                m_ClipPlayable.SetTime(0);
-                m_ClipPlayable.SetTime(0);
+                m_Clock = PathSwitch.Rebound(!previous.UsesPhase, m_Model, m_Clock, m_ClipPlayable.GetTime(), out bool discard);
+                m_DiscardRootMotion |= discard;
             }
         }
 
@@ -49,11 +51,21 @@ namespace MotionStyle
         // 120) and what Unity bug IN-36756 shows (even SetTime twice still moves the root). Clamped below the clip's end:
         // a looping clip wraps a time equal to its length to 0, which would jump back. Checked in Unity by
         // StylePlayerTimelineTests; see Documentation~/unity-verification.md.
-        void PlayClipAt(double seconds)
+        // With Timeline Clip set to Speed To Target (the fallback, one switch away), the clip is instead given the speed that
+        // brings it to the target over the coming frame, so Unity advances it as any playing clip; a target behind it
+        // (the timeline starting over) is set, and that jump's root motion discarded.
+        void PlayClipAt(double seconds, float deltaSeconds)
         {
             double end = Math.Max(0, m_NeutralClip.length - ClipEndMarginSeconds);
+            double target = seconds < 0 ? 0 : seconds > end ? end : seconds;
+            if (m_TimelineClip == TimelineClipDrive.SpeedToTarget)
+            {
+                if (PathSwitch.TrySpeedTo(m_ClipPlayable.GetTime(), target, deltaSeconds, out double speed)) { m_ClipPlayable.SetSpeed(speed); return; }
+                if (deltaSeconds <= 0) return; // a rebind's Step(0): the clip stays where it is until the next frame
+                m_DiscardRootMotion = true;
+            }
             m_ClipPlayable.SetSpeed(0);
-            m_ClipPlayable.SetTime(seconds < 0 ? 0 : seconds > end ? end : seconds);
+            if (m_ClipPlayable.GetTime() != target) m_ClipPlayable.SetTime(target); // a rebind's Step(0) sets the same time: not twice (Unity may skip the frame's root motion)
         }
 
         // A tenth of a millisecond: below any frame, above the float rounding of a clip length.

@@ -269,7 +269,7 @@ namespace MotionStyle
                 // the set's warp and the bound CoTW), the value `apply --runtime` poses (StyleFrame.TargetSeconds); speed 0
                 // so the graph does not move it. Root motion: one SetTime per frame streams the clip's root motion between
                 // the previous and the new time (see PlayClipAt).
-                PlayClipAt(frame.TargetSeconds);
+                PlayClipAt(frame.TargetSeconds, deltaSeconds);
             }
 
             StyleJob job = m_Binder.Job;
@@ -279,6 +279,7 @@ namespace MotionStyle
             job.ContactTime = clipTime;
             job.Seconds = frame.Seconds; // the movement residual's clock: the output's own time
             job.RootMotionScale = (float)m_Rates.RootMotionScale;
+            job.ScaleStreamVelocity = m_RootMotion == RootMotionPath.StreamVelocity; // else OnAnimatorMove scales the delta
             job.Intensity = m_Intensity;
             // The IK corrects what the style changes: it fades in and out with the style's influence, so a weight
             // of 0 leaves the neutral pose exactly as the clip has it (the soft IK limit would otherwise nudge it).

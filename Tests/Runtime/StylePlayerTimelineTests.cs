@@ -1,4 +1,5 @@
 using System.Collections;
+using MotionStyle.Internal;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Playback;
 using NUnit.Framework;
@@ -16,7 +17,7 @@ namespace MotionStyle.Tests
     /// at 10 m when the style's timeline ends (not wrap to the clip's start). This is the check of the root-motion claim in
     /// Documentation~/unity-verification.md: one SetTime a frame streams the clip's root motion from the previous time.
     /// </summary>
-    [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
+        [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
     public class StylePlayerTimelineTests : PlayerSceneFixture
     {
         // The style lasts half the neutral (temporal 0.5: 5 s over the 10 s clip), at the rig's analysis rate.
@@ -106,5 +107,59 @@ namespace MotionStyle.Tests
             Debug.Log($"timeline over {duration:F3} s: worst root offset from the model {worst * 100:F2} cm; at the end {last:F4} m");
             Assert.AreEqual(TestClipAssets.WalkMetresPerSecond * TestClipAssets.WalkSeconds, last, 0.01, "the whole clip's root motion once, held after the end");
         }
+
+#if UNITY_EDITOR // the Inspector edit goes through SerializedObject
+        // The review's A2 (Unity IN-36756): a gait walk, then a non-gait set (the timeline path), then the set removed (the
+        // gait path again). Before the fix each switch set the clip to 0 and Unity streamed the jump: the character leapt
+        // back by the clip's travel since its start. Now no frame moves the root backwards or by more than a frame of the
+        // clip's own travel (1 m/s x 1/60 s; the timeline plays the clip at most at 1 / temporal over the quadratic map's
+        // steepest stretch, 2 x, so twice that is the bound), on both root-motion paths.
+        [UnityTest]
+        public IEnumerator GaitToTimelineAndBack_NeverMovesTheRootBackOrByMoreThanTheClipsTravel(
+            [Values(false, true)] bool streamVelocity)
+        {
+            m_Root = new GameObject("Actor");
+            m_Root.SetActive(false);
+            var hips = new GameObject("Hips").transform;
+            hips.SetParent(m_Root.transform, false);
+            hips.localPosition = new Vector3(0f, 0.9f, 0f);
+            Animator animator = m_Root.AddComponent<Animator>();
+            animator.avatar = AvatarBuilder.BuildGenericAvatar(m_Root, "Hips");
+            animator.applyRootMotion = true;
+            m_Set = StyleFeatureSet.Create(TimelineSet());
+            m_Set.name = "Timeline";
+            StylePlayer player = m_Root.AddComponent<StylePlayer>();
+            player.RootMotion = streamVelocity ? RootMotionPath.StreamVelocity : RootMotionPath.AnimatorDelta;
+            player.NeutralClip = TestClipAssets.Load(TestClipAssets.WalkForward);
+            m_Root.SetActive(true);
+
+            double maxStep = 2 * TestClipAssets.WalkMetresPerSecond * FrameSeconds / Temporal + 1e-4;
+            float last = m_Root.transform.position.z;
+            IEnumerator Frames(int count, string stage)
+            {
+                for (int k = 0; k < count; k++)
+                {
+                    yield return null;
+                    float z = m_Root.transform.position.z;
+                    Assert.GreaterOrEqual(z, last - 1e-4f, $"{stage}, frame {k}: the root moves backwards");
+                    Assert.LessOrEqual(z - last, maxStep, $"{stage}, frame {k}: the root jumps");
+                    last = z;
+                }
+            }
+            yield return Frames(90, "neutral gait");
+            Assert.Greater(last, 1f, "the neutral walked 1.5 s at 1 m/s");
+            player.SetWeight(m_Set, 1f, 0f); // one non-gait set: the timeline path
+            yield return Frames(90, "into the timeline");
+            var so = new UnityEditor.SerializedObject(player); // off the (empty) Styles list: fades out, leaves, the gait path again
+            so.FindProperty("m_Styles").arraySize = 1;
+            so.FindProperty("m_Styles").GetArrayElementAtIndex(0).FindPropertyRelative("m_Set").objectReferenceValue = m_Set;
+            so.ApplyModifiedProperties();
+            yield return null;
+            so.FindProperty("m_Styles").arraySize = 0;
+            so.ApplyModifiedProperties();
+            yield return Frames(60, "back to the gait");
+            Assert.AreEqual(0, player.StyleCount, "the set left the blend");
+        }
+#endif
     }
 }

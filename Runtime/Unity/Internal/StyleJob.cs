@@ -53,6 +53,7 @@ namespace MotionStyle.Internal
 
         // Written by the main thread every frame.
         public float RootMotionScale;
+        public bool ScaleStreamVelocity; // write the scaled velocity to the stream (Root Motion: Stream Velocity)
         public double Phase;
         public double ClipTime;     // what timeline tables are read at: the clip's normalised time, or the style's timeline progress (timeline path)
         public double ContactTime;  // the clip's normalised time the pose shows (what the neutral's contacts are read at)
@@ -69,12 +70,19 @@ namespace MotionStyle.Internal
             // elderly 0.66 x 0.95, shorter steps). AnimationStream.velocity is the avatar velocity of the evaluated frame,
             // settable (https://docs.unity3d.com/ScriptReference/Animations.AnimationStream-velocity.html); the feet stay
             // planted because the IK pins them to the neutral's contacts.
-            if (RootMotionScale != 1f && RootMotionScale > 0f) stream.velocity = stream.velocity * RootMotionScale;
-            // The same velocity is the direction the body travels (DirectionFollower, stepped by the player next frame).
+            // On humanoids Unity ignores this write (IN-41394, Won't Fix), so by default the player scales Animator.deltaPosition
+            // in OnAnimatorMove instead (documented) and this write is the fallback, one switch away (Root Motion: Stream Velocity).
+            Vector3 velocity = stream.velocity;
+            if (RootMotionScale != 1f && RootMotionScale > 0f)
+            {
+                velocity *= RootMotionScale;
+                if (ScaleStreamVelocity) stream.velocity = velocity;
+            }
+            // The scaled velocity is the direction the body travels (DirectionFollower, stepped by the player next frame).
             // The reference does not name its space; it is read as the avatar's own frame (+Z its facing, +X its right),
             // the frame a clip's root motion is authored in, and a PlayMode test (StylePlayerDirectionTests) turns the
             // character to check it.
-            if (TravelVelocity.IsCreated) TravelVelocity[0] = stream.velocity;
+            if (TravelVelocity.IsCreated) TravelVelocity[0] = velocity;
         }
 
         public void ProcessAnimation(AnimationStream stream)

@@ -23,6 +23,7 @@ namespace UnityEngine
         public Quaternion(float x, float y, float z, float w) => throw null;
         public static Quaternion identity => throw null;
         public static Quaternion Euler(float x, float y, float z) => throw null;
+        public static Quaternion operator *(Quaternion lhs, Quaternion rhs) => throw null;
         public static float Angle(Quaternion a, Quaternion b) => throw null;
     }
 
