@@ -4,8 +4,10 @@ sub-folders that have their own .asmdef, and hidden `.`/`~` folders), C# 9, nets
 references, no project-wide Nullable, warnings as errors. Samples~ are compiled as Unity compiles them after import:
 scripts under an `Editor` folder into Assembly-CSharp-Editor, the rest into Assembly-CSharp, against the auto-referenced
 assemblies. UnityEngine/UnityEditor come from the compile-only stand-in (Packages/UnityStandIn), the Test Framework from
-Packages/UnityTestFrameworkStandIn, NUnit and MathNet.Numerics from the NuGet cache (versions from
-Directory.Packages.props).
+Packages/UnityTestFrameworkStandIn, NUnit from the NuGet cache (versions from Directory.Packages.props), MathNet from
+the package's vendored Editor-only plugin (Editor/Authoring/Plugins/MotionStyle.MathNet.Numerics.dll). Samples~ compile
+twice: in a project without MathNet and in one that has its own MathNet.Numerics.dll (UnityNuGet/NuGetForUnity,
+auto-referenced; the NuGet cache's copy stands in for it).
 
 Assemblies that also go into players (no `includePlatforms: ["Editor"]`) are compiled a second time as a player build
 compiles them: without UNITY_EDITOR, against the stand-in's Runtime half only, so editor API outside `#if UNITY_EDITOR`
@@ -133,8 +135,16 @@ def main():
 def compile_all(report):
     csc = csc_path()
     base = framework_refs()
+    # The package's own plugin (Editor-only, explicitly referenced: only asmdefs that list it see it), and the
+    # MathNet.Numerics.dll a user's project may already have from UnityNuGet or NuGetForUnity (auto-referenced there):
+    # the samples compile once without and once with it, as the two kinds of project do.
+    vendored = os.path.join(ROOT, "Editor", "Authoring", "Plugins", "MotionStyle.MathNet.Numerics.dll")
+    if not os.path.exists(vendored):
+        print(f"compile-as-unity: {os.path.relpath(vendored, ROOT)} is missing (python3 Packages/scripts/vendor-mathnet.py)")
+        return 1
     known = {"nunit.framework.dll": nuget_dll("NUnit", "nunit.framework.dll"),
-             "MathNet.Numerics.dll": nuget_dll("MathNet.Numerics", "MathNet.Numerics.dll")}
+             "MotionStyle.MathNet.Numerics.dll": vendored}
+    project_mathnet = nuget_dll("MathNet.Numerics", "MathNet.Numerics.dll")
     failed, results, built, built_player = 0, [], {}, {}
 
     def run(name, sources, refs, defines, player=False):
@@ -183,7 +193,10 @@ def compile_all(report):
             if r in assemblies: refs.append(built[r])
             elif r in TEST_FRAMEWORK: refs.append(runner)
             else: problems.append(f"{a['asmdef']}: reference {r} is neither a package asmdef nor the Test Framework")
-        precompiled = d.get("precompiledReferences", []) if d.get("overrideReferences", False) else ["MathNet.Numerics.dll"]
+        # Without overrideReferences an asmdef gets every auto-referenced plugin: the package ships none. A project's own
+        # MathNet would be added too; compiling without it is the stricter case (code naming MathNet types would fail in a
+        # fresh project, and only such code could be ambiguous with it), so it is left out here.
+        precompiled = d.get("precompiledReferences", []) if d.get("overrideReferences", False) else []
         for p in precompiled:
             if p in known: refs.append(known[p])
             else: problems.append(f"{a['asmdef']}: unknown precompiled reference {p}")
@@ -208,13 +221,13 @@ def compile_all(report):
         runtime = [s for s in every if s not in editor]
         auto = [n for n in order if assemblies[n]["data"].get("autoReferenced", True)]
         editor_only = {n for n in auto if assemblies[n]["data"].get("includePlatforms") == ["Editor"]}
-        common = [engine, known["MathNet.Numerics.dll"]]
-        print("Assembly-CSharp (Samples~)")
-        run("Assembly-CSharp", runtime, [built[n] for n in auto if n not in editor_only] + common, EDITOR_DEFINES)
-        run("Assembly-CSharp", runtime, [built_player.get(n, built[n]) for n in auto if n not in editor_only] + [engine_player, known["MathNet.Numerics.dll"]],
-            PLAYER_DEFINES, player=True)
-        print("Assembly-CSharp-Editor (Samples~)")
-        run("Assembly-CSharp-Editor", editor, [built[n] for n in auto] + [built["Assembly-CSharp"]] + common, EDITOR_DEFINES)
+        for project, extra in (("", []), (" + project MathNet", [project_mathnet])):
+            print(f"Assembly-CSharp (Samples~{project})")
+            run("Assembly-CSharp" + project, runtime, [built[n] for n in auto if n not in editor_only] + [engine] + extra, EDITOR_DEFINES)
+            run("Assembly-CSharp" + project, runtime, [built_player.get(n, built[n]) for n in auto if n not in editor_only] + [engine_player] + extra,
+                PLAYER_DEFINES, player=True)
+            print(f"Assembly-CSharp-Editor (Samples~{project})")
+            run("Assembly-CSharp-Editor" + project, editor, [built[n] for n in auto] + [built["Assembly-CSharp" + project], engine] + extra, EDITOR_DEFINES)
 
     for name, n, w, e, ok in results:
         print(f"  {name}: {n} files, {w} warnings, {e} errors")

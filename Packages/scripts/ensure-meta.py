@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Gives every file and folder Unity sees (package root files, Runtime/, Editor/, Tests/, Packages/) a .meta with a
-stable, unique GUID, and deletes orphan .meta files. Samples~ and dot-folders are left alone: Unity ignores them.
+stable, unique GUID and the importer Unity uses for its extension (an existing .meta with another importer is
+rewritten, its GUID kept), and deletes orphan .meta files. Dot-folders are left alone: Unity ignores them. Samples~ is
+ignored where it lies, but Unity copies each sample into Assets/ with its .meta files: without them every (re-)import
+mints new GUIDs and breaks scene references, so the files and folders inside each sample get metas too.
 Packages/ (the .NET build) needs metas too: a git-installed package is immutable, and Unity logs a warning for every
 path in it without a .meta (and writes the missing metas into an embedded or local checkout). Its asmdef's impossible
 define constraint keeps Unity from compiling any of it. Paths git ignores (local build or test output) are skipped:
@@ -14,8 +17,26 @@ TOP_FOLDERS = ["Runtime", "Editor", "Tests", "Packages"]
 def guid_for(rel):
     return hashlib.md5(("com.motionstyle.features/" + rel).encode()).hexdigest()
 
-def meta_text(path, rel):
-    g = guid_for(rel)
+# Unity imports these as TextAssets (Manual, "Text assets"); anything else unknown gets the DefaultImporter.
+TEXT_ASSET = (".txt", ".html", ".htm", ".xml", ".bytes", ".json", ".csv", ".yaml", ".fnt", ".md")
+# The package's scripted importers, by extension: the importer script's .meta holds the GUID the asset's .meta names.
+SCRIPTED = {".sfset": "Editor/Import/SfSetImporter.cs", ".bvh": "Editor/Import/BvhImporter.cs"}
+
+def importer_for(path):
+    """The importer section name Unity writes for this path."""
+    if os.path.isdir(path): return "DefaultImporter"
+    ext = os.path.splitext(path)[1].lower()
+    return {".cs": "MonoImporter", ".asmdef": "AssemblyDefinitionImporter", ".dll": "PluginImporter"}.get(ext) or \
+        ("TextScriptImporter" if ext in TEXT_ASSET else "ScriptedImporter" if ext in SCRIPTED else "DefaultImporter")
+
+def script_guid(rel):
+    with open(os.path.join(ROOT, rel + ".meta")) as fh:
+        for line in fh:
+            if line.startswith("guid: "): return line.split()[1]
+    raise SystemExit(f"ensure-meta: {rel}.meta has no guid")
+
+def meta_text(path, rel, g=None):
+    g = g or guid_for(rel)
     if os.path.isdir(path):
         return f"fileFormatVersion: 2\nguid: {g}\nfolderAsset: yes\nDefaultImporter:\n  externalObjects: {{}}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
     ext = os.path.splitext(path)[1].lower()
@@ -24,7 +45,18 @@ def meta_text(path, rel):
                 "  defaultReferences: []\n  executionOrder: 0\n  icon: {instanceID: 0}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n")
     if ext == ".asmdef":
         return f"fileFormatVersion: 2\nguid: {g}\nAssemblyDefinitionImporter:\n  externalObjects: {{}}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
-    if ext in (".md", ".json", ".txt"):
+    if ext == ".dll":
+        # Editor only, explicitly referenced: no player carries it, and no project assembly sees it unless it asks.
+        return (f"fileFormatVersion: 2\nguid: {g}\nPluginImporter:\n  externalObjects: {{}}\n  serializedVersion: 2\n  iconMap: {{}}\n"
+                "  executionOrder: {}\n  defineConstraints: []\n  isPreloaded: 0\n  isOverridable: 0\n  isExplicitlyReferenced: 1\n"
+                "  validateReferences: 1\n  platformData:\n  - first:\n      Any: \n    second:\n      enabled: 0\n      settings: {}\n"
+                "  - first:\n      Editor: Editor\n    second:\n      enabled: 1\n      settings:\n        DefaultValueInitialized: true\n"
+                "  userData: \n  assetBundleName: \n  assetBundleVariant: \n")
+    if ext in SCRIPTED:
+        return (f"fileFormatVersion: 2\nguid: {g}\nScriptedImporter:\n  internalIDToNameTable: []\n  externalObjects: {{}}\n"
+                "  serializedVersion: 2\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
+                f"  script: {{fileID: 11500000, guid: {script_guid(SCRIPTED[ext])}, type: 3}}\n")
+    if ext in TEXT_ASSET:
         return f"fileFormatVersion: 2\nguid: {g}\nTextScriptImporter:\n  externalObjects: {{}}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
     return f"fileFormatVersion: 2\nguid: {g}\nDefaultImporter:\n  externalObjects: {{}}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
 
@@ -64,12 +96,33 @@ def main():
             for n in filenames:
                 if n.endswith(".meta") and not os.path.exists(os.path.join(dirpath, n[:-5])):
                     os.remove(os.path.join(dirpath, n)); removed += 1
+    samples = os.path.join(ROOT, "Samples~")
+    for sample in sorted(os.listdir(samples)) if os.path.isdir(samples) else []:
+        base = os.path.join(samples, sample)
+        if not os.path.isdir(base) or not visible(sample): continue
+        for dirpath, dirnames, filenames in os.walk(base):
+            rel_dir = os.path.relpath(dirpath, ROOT)
+            dirnames[:] = sorted(d for d in dirnames if visible(d))
+            for n in dirnames + sorted(f for f in filenames if visible(f)):
+                assets.append(os.path.join(rel_dir, n))
+            for n in filenames:
+                if n.endswith(".meta") and not os.path.exists(os.path.join(dirpath, n[:-5])):
+                    os.remove(os.path.join(dirpath, n)); removed += 1
+    fixed = 0
     for rel in assets:
         meta = os.path.join(ROOT, rel + ".meta")
+        path = os.path.join(ROOT, rel)
         if not os.path.exists(meta):
-            with open(meta, "w") as fh: fh.write(meta_text(os.path.join(ROOT, rel), rel))
+            with open(meta, "w") as fh: fh.write(meta_text(path, rel))
             created += 1
-    print(f"ensure-meta: {created} created, {removed} orphans removed, {len(assets)} assets")
+            continue
+        with open(meta) as fh: text = fh.read()
+        if f"\n{importer_for(path)}:\n" not in text:
+            guid = next(l.split()[1] for l in text.splitlines() if l.startswith("guid: "))
+            with open(meta, "w") as fh: fh.write(meta_text(path, rel, guid))
+            print(f"ensure-meta: {rel}.meta: importer set to {importer_for(path)}")
+            fixed += 1
+    print(f"ensure-meta: {created} created, {fixed} importers fixed, {removed} orphans removed, {len(assets)} assets")
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -12,6 +12,8 @@ namespace MotionStyle.Cli.Tests.PackageTree;
 /// and folder Unity sees (Packages/ included: Unity warns once per meta-less path in an immutable package), the
 /// assembly definitions the architecture names, nothing compiled from Packages/, and no build output where Unity
 /// looks. Paths git ignores are skipped (a git install never has them), except bin/ and obj/, which are always wrong.
+/// Each .meta names the importer Unity uses for its extension (Samples~ included: Unity copies a sample with its metas,
+/// so without them every re-import mints new GUIDs), and the one plugin DLL is Editor-only and explicitly referenced.
 /// </summary>
 public static class PackageTreeCheck
 {
@@ -19,6 +21,27 @@ public static class PackageTreeCheck
     static readonly string[] TopFolders = { "Runtime", "Editor", "Tests", "Packages" };
     const string DotNetBuildOnlyAsmdef = "Packages/MotionStyle.DotNetBuildOnly.asmdef";
     static readonly Regex GuidLine = new(@"^guid: ([0-9a-f]{32})\s*$", RegexOptions.Multiline);
+    // Unity imports these as TextAssets (Manual, "Text assets"); the package's scripted importers claim .sfset and .bvh.
+    static readonly string[] TextAssetExtensions = { ".txt", ".html", ".htm", ".xml", ".bytes", ".json", ".csv", ".yaml", ".fnt", ".md" };
+    static readonly string[] ScriptedExtensions = { ".sfset", ".bvh" };
+    /// <summary>The plugin DLLs the package may ship (Editor-only, explicitly referenced).</summary>
+    public static readonly string[] EditorPlugins = { "Editor/Authoring/Plugins/MotionStyle.MathNet.Numerics.dll" };
+
+    /// <summary>The importer section a .meta for <paramref name="rel"/> must hold.</summary>
+    public static string ImporterFor(string root, string rel)
+    {
+        if (Directory.Exists(Path.Combine(root, rel))) return "DefaultImporter";
+        string ext = Path.GetExtension(rel).ToLowerInvariant();
+        return ext switch
+        {
+            ".cs" => "MonoImporter",
+            ".asmdef" => "AssemblyDefinitionImporter",
+            ".dll" => "PluginImporter",
+            _ when TextAssetExtensions.Contains(ext) => "TextScriptImporter",
+            _ when ScriptedExtensions.Contains(ext) => "ScriptedImporter",
+            _ => "DefaultImporter",
+        };
+    }
 
     /// <summary>Every problem found under <paramref name="root"/>; empty when the tree is sound.</summary>
     public static List<string> Check(string root)
@@ -38,6 +61,10 @@ public static class PackageTreeCheck
             assets.Add(top);
             CollectVisible(root, dir, ignored, assets, problems);
         }
+        string samples = Path.Combine(root, "Samples~");
+        if (Directory.Exists(samples))
+            foreach (string sample in Directory.EnumerateDirectories(samples).OrderBy(d => d, StringComparer.Ordinal))
+                if (Visible(Path.GetFileName(sample))) CollectVisible(root, sample, ignored, assets, problems);
 
         var guids = new Dictionary<string, string>();
         foreach (string rel in assets)
@@ -48,6 +75,11 @@ public static class PackageTreeCheck
             if (!m.Success) { problems.Add($"{rel}.meta has no 32-hex guid line"); continue; }
             if (guids.TryGetValue(m.Groups[1].Value, out string? other)) problems.Add($"{rel}.meta repeats the guid of {other}.meta");
             else guids[m.Groups[1].Value] = rel;
+            string text = File.ReadAllText(meta).Replace("\r\n", "\n");
+            string importer = ImporterFor(root, rel);
+            if (!text.Contains("\n" + importer + ":\n", StringComparison.Ordinal)) problems.Add($"{rel}.meta does not declare {importer} (what Unity imports it with)");
+            if (importer == "PluginImporter" && !IsEditorOnlyExplicitPlugin(text))
+                problems.Add($"{rel}.meta: the plugin must be Editor-only (Any disabled, Editor enabled) and explicitly referenced, or players and every project assembly get it");
         }
 
         UnitySourceRules.Check(root, problems);
@@ -99,13 +131,19 @@ public static class PackageTreeCheck
             else
             {
                 if (ignored.Contains(rel)) continue;
-                if (name.EndsWith(".dll", StringComparison.OrdinalIgnoreCase)) problems.Add($"{rel}: a DLL where Unity looks");
-                if (name.EndsWith(".cs", StringComparison.Ordinal) && FindAsmdef(root, Path.GetDirectoryName(entry)!) == null)
+                if (name.EndsWith(".dll", StringComparison.OrdinalIgnoreCase) && !EditorPlugins.Contains(rel)) problems.Add($"{rel}: a DLL where Unity looks");
+                if (name.EndsWith(".cs", StringComparison.Ordinal) && !rel.StartsWith("Samples~/", StringComparison.Ordinal) && FindAsmdef(root, Path.GetDirectoryName(entry)!) == null)
                     problems.Add($"{rel} is not covered by any .asmdef (Unity would not compile it)");
                 assets.Add(rel);
             }
         }
     }
+
+    static bool IsEditorOnlyExplicitPlugin(string meta) =>
+        meta.Contains("\n  isExplicitlyReferenced: 1\n", StringComparison.Ordinal)
+        && Regex.IsMatch(meta, @"- first:\n      Any: *\n    second:\n      enabled: 0\n")
+        && Regex.IsMatch(meta, @"- first:\n      Editor: Editor\n    second:\n      enabled: 1\n")
+        && !Regex.IsMatch(meta, @"- first:\n      (?!Any:|Editor:)[^\n]+\n    second:\n      enabled: 1\n");
 
     static string? FindAsmdef(string root, string dir)
     {

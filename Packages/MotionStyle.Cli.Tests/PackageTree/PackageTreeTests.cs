@@ -127,6 +127,40 @@ public class PackageTreeTests
         finally { Directory.Delete(copy, true); }
     }
 
+    [Test]
+    public void AWrongImporter_AMissingSampleMeta_AndAPlayerPlugin_AreCaught()
+    {
+        // The 2026-12-21 review: .yaml metas declared DefaultImporter (Unity imports .yaml as a TextAsset), Samples~ had no
+        // metas, and a plugin meta enabled for Any platform puts the DLL into every player build.
+        string copy = CopyTree();
+        try
+        {
+            string yaml = Path.Combine(copy, "Packages", "deploy", "k8s-merge-job.yaml.meta");
+            File.WriteAllText(yaml, File.ReadAllText(yaml).Replace("TextScriptImporter:", "DefaultImporter:"));
+            File.Delete(Path.Combine(copy, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly.sfset.meta"));
+            string plugin = Path.Combine(copy, "Editor", "Authoring", "Plugins", "MotionStyle.MathNet.Numerics.dll.meta");
+            File.WriteAllText(plugin, File.ReadAllText(plugin).Replace("      Any: \n    second:\n      enabled: 0", "      Any: \n    second:\n      enabled: 1"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems, Has.Some.EqualTo("Packages/deploy/k8s-merge-job.yaml.meta does not declare TextScriptImporter (what Unity imports it with)"));
+            Assert.That(problems, Has.Some.EqualTo("no .meta for Samples~/NpcWalkStyling/Styles/walk_elderly.sfset"));
+            Assert.That(problems, Has.Some.StartsWith("Editor/Authoring/Plugins/MotionStyle.MathNet.Numerics.dll.meta: the plugin must be Editor-only"));
+            Assert.That(problems, Has.Count.EqualTo(3), string.Join("\n", problems));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
+    [Test]
+    public void TheVendoredMathNet_IsTheNuGetAssemblyRenamed()
+    {
+        // Renamed so that a project with its own MathNet.Numerics.dll (UnityNuGet, NuGetForUnity) still compiles and loads
+        // its own: Unity groups precompiled assemblies by file name, Mono binds an unsigned assembly by its simple name.
+        string path = Path.Combine(Repo.Root, PackageTreeCheck.EditorPlugins[0]);
+        System.Reflection.AssemblyName name = System.Reflection.AssemblyName.GetAssemblyName(path);
+        Assert.That(name.Name, Is.EqualTo("MotionStyle.MathNet.Numerics"));
+        Assert.That(name.Version, Is.EqualTo(new Version(5, 0, 0, 0)), "MathNet.Numerics 5.0.0, the version the .NET build restores");
+        Assert.That(File.Exists(Path.ChangeExtension(path, null) + ".LICENSE.md"), "its MIT licence ships beside it");
+    }
+
     static string CopyTree()
     {
         string dest = Path.Combine(Path.GetTempPath(), "motionstyle-tree-" + Guid.NewGuid().ToString("N"));
