@@ -67,6 +67,7 @@ namespace MotionStyle
         Vector3 m_LastPosition;
         bool m_WarnedAboutMovement;
         bool m_WarnedAboutNeutralBinding;
+        bool m_WarnedAboutLegs;
 
         /// <summary>Raised once when a cross-fade has reached its target weights.</summary>
         public event Action<StylePlayer> FadeCompleted;
@@ -365,6 +366,8 @@ namespace MotionStyle
             // The direction carries over a rebind (the character keeps walking the way it was); a new graph starts at the binding's.
             m_Direction = new DirectionFollower(m_Binder.SetTravel, m_Direction?.Direction ?? m_Binding.Travel);
             foreach (string note in m_Binder.DirectionNotes) Debug.LogWarning($"StylePlayer: {note}.", this);
+            if (m_Binder.LegNote != null && !m_WarnedAboutLegs) Debug.LogWarning($"StylePlayer: {m_Binder.LegNote}.", this);
+            m_WarnedAboutLegs |= m_Binder.LegNote != null; // once per player: an optimized rig stays so
         }
 
         // Speed mismatch between root motion and legs is the commonest cause of foot sliding: warn once.

@@ -161,6 +161,22 @@ public class PackageTreeTests
         Assert.That(File.Exists(Path.ChangeExtension(path, null) + ".LICENSE.md"), "its MIT licence ships beside it");
     }
 
+    [Test]
+    public void ASecondStreamBindingCallSite_IsCaught()
+    {
+        // The review's A5: the root-height bone was bound with its own BindStreamTransform call on every rebuild.
+        string copy = CopyTree();
+        try
+        {
+            string binder = Path.Combine(copy, "Runtime", "Unity", "Internal", "StyleJobBinder.cs");
+            File.WriteAllText(binder, File.ReadAllText(binder).Replace("HeightBone = rig.HeightBone != null ? BindOnce(animator, rig.HeightBone) : default,",
+                "HeightBone = rig.HeightBone != null ? animator.BindStreamTransform(rig.HeightBone) : default,"));
+            var problems = PackageTreeCheck.Check(copy);
+            Assert.That(problems.Count(p => p.Contains("BindStreamTransform outside the one cached call")), Is.EqualTo(2), string.Join("\n", problems));
+        }
+        finally { Directory.Delete(copy, true); }
+    }
+
     static string CopyTree()
     {
         string dest = Path.Combine(Path.GetTempPath(), "motionstyle-tree-" + Guid.NewGuid().ToString("N"));

@@ -21,6 +21,25 @@ public static class UnitySourceRules
         CheckImporterExtensions(root, problems);
         CheckEditorOnlyCalls(root, problems);
         CheckAssetUndo(root, problems);
+        CheckStreamBindings(root, problems);
+    }
+
+    /// <summary>
+    /// Unity keeps every <c>Animator.BindStreamTransform</c> binding until the Animator is rebound
+    /// (AnimatorJobExtensions.bindings.cs), so the player binds each Transform once per enable through one cached call
+    /// (StyleJobBinder.BindOnce); a second call site (the root-height bone had one) piles bindings up on every rebuild.
+    /// </summary>
+    static void CheckStreamBindings(string root, List<string> problems)
+    {
+        string dir = Path.Combine(root, "Runtime", "Unity");
+        if (!Directory.Exists(dir)) return;
+        var sites = SourcesUnder(dir)
+            .SelectMany(file => File.ReadAllLines(file).Select((line, i) => (file, line: line.Trim(), i)))
+            .Where(x => x.line.Contains(".BindStreamTransform(", StringComparison.Ordinal) && !x.line.StartsWith("//", StringComparison.Ordinal))
+            .ToList();
+        if (sites.Count > 1)
+            foreach (var (file, _, i) in sites)
+                problems.Add($"{Relative(root, file)}:{i + 1}: BindStreamTransform outside the one cached call (StyleJobBinder.BindOnce)");
     }
 
     /// <summary>

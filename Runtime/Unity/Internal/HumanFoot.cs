@@ -49,6 +49,22 @@ namespace MotionStyle.Internal
             };
         }
 
+        /// <summary>
+        /// The neutral foot from its IK goal alone (a humanoid without bone Transforms, Core's <c>LegSource.HumanGoals</c>):
+        /// the toe is taken at the ankle (no toe pivot) and the toe-down height from a leg as long as the human scale.
+        /// </summary>
+        public static HumanFoot FromGoal(AnimationHumanStream human, AvatarIKGoal goal)
+        {
+            Vec3 ankle = UnityConversions.ToCore(human.GetGoalPositionFromPose(goal));
+            return new HumanFoot
+            {
+                Ankle = ankle,
+                Toe = ankle,
+                ToeInFoot = default,
+                ToeDown = FootTrajectories.ToeDownForLegLength(MotionStyle.Core.Playback.FootPlantRig.GoalsLegLength(human.humanScale)),
+            };
+        }
+
         /// <summary>The toe's "down" height in the rig's units, by Core's one rule for a leg of this length.</summary>
         public static double ToeDownFor(Vec3 hip, Vec3 knee, Vec3 ankle) =>
             FootTrajectories.ToeDownForLegLength(Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle));

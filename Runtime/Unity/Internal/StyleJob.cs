@@ -61,6 +61,8 @@ namespace MotionStyle.Internal
         public float Intensity;
         public float FootIkWeight;
 
+        public bool HumanLegsFromGoals; // a humanoid without bone Transforms: plant from the IK goals alone (Core's FootPlantRig)
+
         public const int JointsPerLeg = 4;
 
         public void ProcessRootMotion(AnimationStream stream)
@@ -102,8 +104,8 @@ namespace MotionStyle.Internal
             HumanFoot left = default, right = default;
             if (ik)
             {
-                left = HumanFoot.Neutral(stream, human, AvatarIKGoal.LeftFoot, Legs, LegRig.LeftIndex);
-                right = HumanFoot.Neutral(stream, human, AvatarIKGoal.RightFoot, Legs, LegRig.RightIndex);
+                left = HumanLegsFromGoals ? HumanFoot.FromGoal(human, AvatarIKGoal.LeftFoot) : HumanFoot.Neutral(stream, human, AvatarIKGoal.LeftFoot, Legs, LegRig.LeftIndex);
+                right = HumanLegsFromGoals ? HumanFoot.FromGoal(human, AvatarIKGoal.RightFoot) : HumanFoot.Neutral(stream, human, AvatarIKGoal.RightFoot, Legs, LegRig.RightIndex);
             }
             for (int c = 0; c < Channels; c++)
             {

@@ -67,6 +67,10 @@ namespace MotionStyle.Internal
         public int Channels => Job.Channels;
         /// <summary>Where the foot contacts came from, for the inspector and warnings.</summary>
         public FootContactSource ContactSource { get; private set; } = FootContactSource.None;
+        /// <summary>Where the foot plant reads the legs from (Core's FootPlantRig).</summary>
+        public LegSource Legs { get; private set; }
+        /// <summary>What to say once about the legs (an optimized humanoid planted from its goals), or null.</summary>
+        public string LegNote { get; private set; }
         /// <summary>Transforms bound to the Animator's stream since this binder was created (each once).</summary>
         public int StreamBindings => m_StreamHandles.Count;
 
@@ -179,6 +183,8 @@ namespace MotionStyle.Internal
             StyleSlot contactSlot = BuildContacts(binding.Contacts(), referenceContacts, referenceRate, anyCyclic, looped, out bool hasContacts);
             bool legs = humanoid ? BuildHumanLegs(animator) : BuildLegs(animator, left, right);
             if (!m_Legs.IsCreated) m_Legs = Persistent(new TransformStreamHandle[2 * StyleJob.JointsPerLeg]);
+            Legs = FootPlantRig.Choose(humanoid, legs, hasContacts, out string legNote);
+            LegNote = legNote;
             Job = new StyleJob
             {
                 Slots = m_Slots,
@@ -197,14 +203,15 @@ namespace MotionStyle.Internal
                 BoneCount = rig.Bones.Length,
                 BoneChannels = m_BoneChannels,
                 BoneReferences = m_BoneReferences,
-                FootIk = legs && hasContacts,
+                FootIk = Legs != LegSource.None,
+                HumanLegsFromGoals = Legs == LegSource.HumanGoals,
                 ContactSlot = contactSlot,
                 Contacts = m_Contacts,
                 Feet = m_Feet,
                 Legs = m_Legs,
                 PlantSettings = FootPlantSettings.Default,
                 HeightChannel = rig.HeightChannel,
-                HeightBone = rig.HeightBone != null ? animator.BindStreamTransform(rig.HeightBone) : default,
+                HeightBone = rig.HeightBone != null ? BindOnce(animator, rig.HeightBone) : default, // once per enable, as every bone
                 RootMotionScale = 1f,
             };
         }

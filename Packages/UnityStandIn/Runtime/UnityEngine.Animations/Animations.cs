@@ -24,6 +24,7 @@ namespace UnityEngine.Animations
 
     public partial struct AnimationHumanStream
     {
+        public float humanScale => throw null;
         public float GetMuscle(MuscleHandle muscle) => throw null;
         public void SetMuscle(MuscleHandle muscle, float value) => throw null;
         public Vector3 GetGoalPositionFromPose(AvatarIKGoal index) => throw null;
