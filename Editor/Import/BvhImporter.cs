@@ -11,12 +11,13 @@ namespace MotionStyle.Editor
 {
     /// <summary>
     /// Imports <c>.bvh</c> motion capture files as a prefab (a root object named after the file, with an
-    /// <see cref="Animator"/>, and one child GameObject per joint, named after it, at its OFFSET) and a generic
+    /// <see cref="Animator"/> whose generic Avatar (a sub-asset, root motion from the moving root joint) is built from the
+    /// hierarchy, and one child GameObject per joint, named after it, at its OFFSET) and a generic
     /// <see cref="AnimationClip"/> of the take (local position curves where the positions move, local rotation curves
     /// for every rotated joint). BVH's right-handed centimetres become Unity's left-handed metres by mirroring X; the
     /// conversion is Core's <see cref="BvhClipConversion"/>. A malformed file is an import error naming its line.
     /// </summary>
-    [ScriptedImporter(1, "bvh")]
+    [ScriptedImporter(2, "bvh")] // 2: the prefab gets a generic Avatar (re-imports BVH files imported before)
     public sealed class BvhImporter : ScriptedImporter
     {
         /// <summary>Smallest <see cref="Scale"/>.</summary>
@@ -65,8 +66,10 @@ namespace MotionStyle.Editor
 
             GameObject root = BuildHierarchy(name, conversion);
             AnimationClip clip = BuildClip(name, conversion, m_LoopTime);
+            Avatar avatar = BuildAvatar(name, root, conversion);
             ctx.AddObjectToAsset("root", root);
             ctx.AddObjectToAsset("clip", clip);
+            if (avatar != null) ctx.AddObjectToAsset("avatar", avatar);
             ctx.SetMainObject(root);
         }
 
@@ -89,6 +92,21 @@ namespace MotionStyle.Editor
                 transforms[j] = t;
             }
             return root;
+        }
+
+        // A generic Avatar, so the prefab's Animator binds its hierarchy as every imported model's does (stream handles
+        // resolve against the avatar's skeleton) and the clip streams root motion: the root-motion node is the first
+        // joint whose position moves (the BVH root, usually Hips), as Unity's importer picks a generic rig's root node.
+        static Avatar BuildAvatar(string name, GameObject root, BvhClipConversion conversion)
+        {
+            string motionNode = "";
+            foreach (BvhJointCurves joint in conversion.Joints)
+                if (joint.HasPositions) { motionNode = joint.Name; break; }
+            Avatar avatar = AvatarBuilder.BuildGenericAvatar(root, motionNode);
+            if (avatar == null || !avatar.isValid) return null; // the prefab still imports; a StylePlayer then binds without one
+            avatar.name = name + "Avatar";
+            root.GetComponent<Animator>().avatar = avatar;
+            return avatar;
         }
 
         static AnimationClip BuildClip(string name, BvhClipConversion conversion, bool loop)

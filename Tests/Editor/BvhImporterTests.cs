@@ -61,5 +61,18 @@ namespace MotionStyle.Tests
             Assert.AreEqual(-0.0200062f, hips.localPosition.z, 1e-6f);
             Assert.That(root.transform.Find("joint_Root/Hips/UpperLeg_L/LowerLeg_L/Foot_L/Toes_L"), Is.Not.Null);
         }
+
+        [Test]
+        public void ShippedBvh_ImportsAGenericAvatar_TheAnimatorUses()
+        {
+            // Before the fix the prefab's Animator had no Avatar (the path the NPC sample drives, and no root motion).
+            var root = AssetDatabase.LoadMainAssetAtPath(m_AssetPath) as GameObject;
+            Avatar avatar = root.GetComponent<Animator>().avatar;
+            Assert.That(avatar, Is.Not.Null, "the Animator has an Avatar");
+            Assert.That(avatar.isValid, Is.True);
+            Assert.That(avatar.isHuman, Is.False, "generic: the curves are Transform curves");
+            Assert.AreEqual("dataset-2_walk_normal_001Avatar", avatar.name);
+            Assert.AreSame(avatar, AssetDatabase.LoadAssetAtPath<Avatar>(m_AssetPath), "a sub-asset of the import, not a scene object");
+        }
     }
 }
