@@ -30,23 +30,37 @@ namespace MotionStyle.Editor
                     EditorGUILayout.HelpBox($"The neutral binding was baked for '{binding.ClipName}', not '{clip.name}', and is ignored: bake it again.", MessageType.Warning);
             }
             using (new EditorGUI.DisabledScope(clip == null || targets.Length != 1))
-                if (GUILayout.Button(BakeButton)) Bake(player, clip, binding);
+                if (GUILayout.Button(BakeButton))
+                {
+                    // The bake (CoTW, asset writes, a dialog on failure) runs once this GUI pass is over: modal work inside
+                    // the layout pass breaks the Inspector's layout groups. The set list is read now, as shown.
+                    List<StyleFeatureSet> sets = ListedSets();
+                    EditorApplication.delayCall += () => Bake(player, clip, binding, sets);
+                }
         }
 
-        void Bake(StylePlayer player, AnimationClip clip, StyleNeutralBinding assigned)
+        List<StyleFeatureSet> ListedSets()
         {
             var sets = new List<StyleFeatureSet>();
             SerializedProperty styles = serializedObject.FindProperty("m_Styles");
             for (int i = 0; styles != null && i < styles.arraySize; i++)
                 if (styles.GetArrayElementAtIndex(i).FindPropertyRelative("m_Set").objectReferenceValue is StyleFeatureSet set) sets.Add(set);
+            return sets;
+        }
+
+        static void Bake(StylePlayer player, AnimationClip clip, StyleNeutralBinding assigned, List<StyleFeatureSet> sets)
+        {
+            if (player == null || clip == null) return; // gone before the deferred bake ran
             var notes = new List<string>();
             try
             {
                 StyleNeutralBinding existing = assigned != null && (assigned.Clip == clip || assigned.Clip == null) ? assigned : NeutralBindingBaker.FindExisting(clip);
                 StyleNeutralBinding baked = NeutralBindingBaker.BakeToAsset(clip, sets, existing, null, notes);
-                serializedObject.Update();
-                serializedObject.FindProperty("m_NeutralBinding").objectReferenceValue = baked;
-                serializedObject.ApplyModifiedProperties();
+                using (var so = new SerializedObject(player))
+                {
+                    so.FindProperty("m_NeutralBinding").objectReferenceValue = baked;
+                    so.ApplyModifiedProperties();
+                }
                 AssetDatabase.SaveAssets();
                 Debug.Log(NeutralBindingBaker.Summary(baked, notes));
             }

@@ -70,7 +70,13 @@ namespace MotionStyle.Editor
                 foreach (SerializedProperty p in new[] { m_Temporal, m_TemporalSource, m_FrameRate, m_FrameCount })
                     if (p != null) EditorGUILayout.PropertyField(p);
             }
-            if (GUILayout.Button(Content.ExportJson)) Export();
+            // The file panel is modal: opened inside the layout pass it breaks the Inspector's layout groups
+            // ("EndLayoutGroup: BeginLayoutGroup must be called first"), so it opens once this GUI pass is over.
+            if (GUILayout.Button(Content.ExportJson))
+            {
+                var asset = (StyleFeatureSet)target;
+                EditorApplication.delayCall += () => Export(asset);
+            }
         }
 
         void Refresh()
@@ -102,9 +108,9 @@ namespace MotionStyle.Editor
             m_Movement = PreviewCurve.Uniform(CurvePreview.Column(movement, m_Dof), 0, dt);
         }
 
-        void Export()
+        static void Export(StyleFeatureSet asset)
         {
-            var asset = (StyleFeatureSet)target;
+            if (asset == null) return; // deleted before the panel opened
             string path = EditorUtility.SaveFilePanel(Content.ExportJson.text, "", AssetNaming.SanitizeFileName(AssetNaming.StyleNameOf(asset.name)) + AssetNaming.StyleSetFileExtension, "sfset");
             if (string.IsNullOrEmpty(path)) return;
             try

@@ -23,5 +23,7 @@ namespace UnityEditor
     {
         public static void Exit(int returnValue) => throw null;
         public static bool isCompiling => throw null;
+        public delegate void CallbackFunction();
+        public static CallbackFunction delayCall;
     }
 }
