@@ -147,6 +147,7 @@ namespace MotionStyle
         public FootContactSource ContactSource => m_Binder?.ContactSource ?? FootContactSource.None;
 
         internal AnimationPlayableOutput Output { get; private set; } // the graph's output (tests check source and order)
+        internal bool PlantsFromGoals => m_Binder?.Legs == LegSource.HumanGoals; // an optimized humanoid's feet (tests)
         internal AnimationClip PlayingClip => m_ClipPlayable.IsValid() ? m_ClipPlayable.GetAnimationClip() : null; // the clip the graph plays (tests)
         /// <summary>Set <paramref name="index"/> of the blend.</summary>
         public StyleFeatureSet GetStyle(int index) => m_Sets[index];

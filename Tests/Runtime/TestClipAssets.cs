@@ -27,6 +27,9 @@ namespace MotionStyle.Tests
         public const string WalkForward = "WalkForward";
         /// <summary>Walks backward: as <see cref="WalkForward"/> with the hips moving along -z.</summary>
         public const string WalkBackward = "WalkBackward";
+        /// <summary>A humanoid walk: the body (RootT) moving along +z at <see cref="WalkMetresPerSecond"/> human-scale units a
+        /// second for <see cref="WalkSeconds"/>, body height 1, no muscle curves (the humanoid rig's rest pose).</summary>
+        public const string HumanWalk = "HumanWalk";
         /// <summary>Length of <see cref="WalkForward"/>, seconds.</summary>
         public const float WalkSeconds = 10f;
         /// <summary>Ground speed of <see cref="WalkForward"/>, metres per second.</summary>
@@ -57,6 +60,7 @@ namespace MotionStyle.Tests
             Save(HipsClip(Other, 3f, false), folder);
             Save(WalkClip(WalkForward, 1f), folder);
             Save(WalkClip(WalkBackward, -1f), folder);
+            Save(HumanWalkClip(), folder);
             AssetDatabase.SaveAssets();
 #endif
         }
@@ -78,6 +82,20 @@ namespace MotionStyle.Tests
             clip.SetCurve("Hips", typeof(Transform), "localPosition.x", AnimationCurve.Constant(0f, WalkSeconds, 0f));
             clip.SetCurve("Hips", typeof(Transform), "localPosition.y", AnimationCurve.Constant(0f, WalkSeconds, 0.9f));
             clip.SetCurve("Hips", typeof(Transform), "localPosition.z", AnimationCurve.Linear(0f, 0f, WalkSeconds, sign * WalkMetresPerSecond * WalkSeconds));
+            return clip;
+        }
+
+        // Humanoid motion curves are the Animator's RootT/RootQ (what a humanoid clip's bindings are named).
+        static AnimationClip HumanWalkClip()
+        {
+            var clip = new AnimationClip { name = HumanWalk };
+            clip.SetCurve("", typeof(Animator), "RootT.x", AnimationCurve.Constant(0f, WalkSeconds, 0f));
+            clip.SetCurve("", typeof(Animator), "RootT.y", AnimationCurve.Constant(0f, WalkSeconds, 1f));
+            clip.SetCurve("", typeof(Animator), "RootT.z", AnimationCurve.Linear(0f, 0f, WalkSeconds, WalkMetresPerSecond * WalkSeconds));
+            clip.SetCurve("", typeof(Animator), "RootQ.x", AnimationCurve.Constant(0f, WalkSeconds, 0f));
+            clip.SetCurve("", typeof(Animator), "RootQ.y", AnimationCurve.Constant(0f, WalkSeconds, 0f));
+            clip.SetCurve("", typeof(Animator), "RootQ.z", AnimationCurve.Constant(0f, WalkSeconds, 0f));
+            clip.SetCurve("", typeof(Animator), "RootQ.w", AnimationCurve.Constant(0f, WalkSeconds, 1f));
             return clip;
         }
 
