@@ -1,19 +1,19 @@
 using System;
 using System.IO;
 using System.Linq;
-using System.Text.RegularExpressions;
 using MotionStyle.Core.Features;
 using NUnit.Framework;
 
 namespace MotionStyle.Cli.Tests.PackageTree;
 
 /// <summary>
-/// What players ship (Core and Runtime) exposes at most 100 public types, and the manual says how many: a new public
-/// type either replaces one or is counted in Documentation~/architecture.md.
+/// What players ship (Core and Runtime) exposes is exactly the reviewed listing in <c>player-api.approved.txt</c>: a
+/// change to the public surface is a diff of that file in the same commit, not a number under a budget. To accept a
+/// change, run this test with MOTIONSTYLE_APPROVE_API=1 (it rewrites the file) and review the diff.
 /// </summary>
 public class PlayerApiTests
 {
-    const int Budget = 100;
+    static readonly string Approved = Path.Combine(Repo.Root, "Packages", "MotionStyle.Cli.Tests", "PackageTree", "player-api.approved.txt");
 
     static Type[] PlayerTypes() =>
         typeof(SecondaryFeatureSet).Assembly.GetExportedTypes()
@@ -21,15 +21,31 @@ public class PlayerApiTests
             .ToArray();
 
     [Test]
-    public void PlayerAssemblies_ExportTheNumberOfTypesTheManualStates_WithinTheBudget()
+    public void PlayerAssemblies_ExportExactlyTheApprovedApi()
     {
-        Type[] types = PlayerTypes();
-        string manual = File.ReadAllText(Path.Combine(Repo.Root, "Documentation~", "architecture.md"));
-        Match stated = Regex.Match(manual, @"Core and Runtime only: (\d+) public types");
-        Assert.IsTrue(stated.Success, "architecture.md states the player assemblies' public type count");
-        string list = string.Join(", ", types.Select(t => t.FullName).OrderBy(n => n, StringComparer.Ordinal));
-        Assert.AreEqual(int.Parse(stated.Groups[1].Value), types.Length, "public types of Core + Runtime: " + list);
-        Assert.LessOrEqual(types.Length, Budget, list);
+        string actual = PublicApiListing.Of(typeof(SecondaryFeatureSet).Assembly, typeof(MotionStyle.StyleFeatureSet).Assembly);
+        if (Environment.GetEnvironmentVariable("MOTIONSTYLE_APPROVE_API") == "1")
+        {
+            File.WriteAllText(Approved, actual);
+            Assert.Pass($"wrote {Approved}; review its diff");
+        }
+        string approved = File.Exists(Approved) ? File.ReadAllText(Approved).Replace("\r\n", "\n") : "";
+        if (approved == actual) return;
+        string[] want = approved.Split('\n'), got = actual.Split('\n');
+        var added = got.Except(want).Take(40).ToArray();
+        var removed = want.Except(got).Take(40).ToArray();
+        Assert.Fail("The player assemblies' public API differs from player-api.approved.txt (rerun with MOTIONSTYLE_APPROVE_API=1 "
+            + "and review the diff).\nadded:\n  " + string.Join("\n  ", added) + "\nremoved:\n  " + string.Join("\n  ", removed));
+    }
+
+    [Test]
+    public void TheListing_NamesMembersWithTheirSignatures()
+    {
+        // The listing must see members, not only types: a changed parameter is an API change.
+        string listing = PublicApiListing.Of(typeof(SecondaryFeatureSet).Assembly);
+        StringAssert.Contains("sealed class MotionStyle.Core.Features.SecondaryFeatureSet", listing);
+        StringAssert.Contains("MotionStyle.Core.Signal.LinearInterpolation", listing);
+        StringAssert.Contains("public static System.Double FrameOf(System.ReadOnlySpan<System.Double> nonDecreasing, System.Double value)", listing);
     }
 
     [Test]
