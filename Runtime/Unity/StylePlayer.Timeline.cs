@@ -14,23 +14,10 @@ namespace MotionStyle
         void BuildModel()
         {
             StyleApplication previous = m_Model;
-            double length = Math.Max(1e-6, m_NeutralClip.length);
-            if (m_Binder.Timeline)
-            {
-                // One non-gait set: the model's timeline path, as `apply --runtime` binds it, from the baked alignment (or a
-                // uniform stretch without one); the clip is then set to the model's target time each frame (Step).
-                double rate = m_Binder.TimelineRate;
-                m_Model = StyleApplication.ForTimelineOfClip(m_Binder.Cadence[0], m_Binding.AlignmentOf(m_Sets[0]), Math.Max(2, m_Binder.TimelineFrames),
-                    Math.Max(2, (int)Math.Round(length * rate) + 1), rate);
-            }
-            else
-            {
-                // The clip playable loops the authored clip itself, so the model wraps it (GaitLoop.Loop); its "frames" are
-                // the bound phase samples over one play. The clock is kept across rebinds: the gait runs on.
-                double[] phase = m_Binding.PhaseCycles ?? new[] { (double)m_PhaseAtStart, m_PhaseAtStart + Math.Max(0.01, m_CyclesPerPlay) };
-                m_Model = StyleApplication.ForGait(m_Sets.Count > 0 ? m_Binder.Cadence : new[] { 1.0 }, m_Sets.Count > 0 ? m_Binder.Speed : new double?[] { null },
-                    GaitLoop.Loop(phase), (phase.Length - 1) / length);
-            }
+            // Core decides which path and builds it (PlayerModel); the clock is kept across rebinds on the same path.
+            m_Model = PlayerModel.Build(m_Binder.Timeline, m_Sets.Count > 0 ? m_Binder.Cadence : Array.Empty<double>(), m_Binder.Speed,
+                m_Binder.Timeline ? m_Binding.AlignmentOf(m_Sets[0]) : null, m_Binder.TimelineFrames, m_Binder.TimelineRate,
+                m_NeutralClip.length, m_Binding.PhaseCycles, m_PhaseAtStart, m_CyclesPerPlay);
             // A change of path must not teleport the character (Core's PathSwitch): into the gait path the clip keeps its time
             // and the clock is seeded from it; into the timeline path the clip jumps to the style's start and that one
             // evaluation's root motion is discarded (OnAnimatorMove). The old SetTime(0) twice was streamed anyway (IN-36756).

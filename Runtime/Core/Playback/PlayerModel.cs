@@ -1,0 +1,42 @@
+#nullable enable
+using System;
+
+namespace MotionStyle.Core.Playback
+{
+    /// <summary>
+    /// The application model a player builds for the sets bound to its neutral clip (the Unity StylePlayer on each
+    /// bind): one non-gait set plays the timeline path from its baked alignment (or a uniform stretch without one),
+    /// anything else the gait path over the clip's phase, as <c>apply --runtime</c> binds them.
+    /// </summary>
+    internal static class PlayerModel
+    {
+        /// <summary>Fewest gait cycles in one play of a clip with no bound phase (a typo of 0 would stop the clock).</summary>
+        public const double MinCyclesPerPlay = 0.01;
+
+        /// <summary>Builds the model.</summary>
+        /// <param name="timeline">The binding plays one set on the timeline path.</param>
+        /// <param name="cadence">Cycle ratio per set (empty: the neutral alone).</param>
+        /// <param name="speed">Walking-speed ratio per set (null entries: not measured).</param>
+        /// <param name="alignment">Timeline path: the set's frame for each clip frame, or null (uniform).</param>
+        /// <param name="timelineFrames">Timeline path: the set's frame count.</param>
+        /// <param name="timelineRate">Timeline path: the set's analysis rate, Hz.</param>
+        /// <param name="clipSeconds">The neutral clip's length, seconds.</param>
+        /// <param name="phaseCycles">Gait path: the bound phase samples over one play, or null (assumed from the two below).</param>
+        /// <param name="phaseAtStart">Gait phase at the clip's start when no phase is bound, cycles.</param>
+        /// <param name="cyclesPerPlay">Gait cycles in one play when no phase is bound.</param>
+        public static StyleApplication Build(bool timeline, double[] cadence, double?[] speed, double[]? alignment, int timelineFrames, double timelineRate,
+            double clipSeconds, double[]? phaseCycles, double phaseAtStart, double cyclesPerPlay)
+        {
+            double length = Math.Max(1e-6, clipSeconds);
+            if (timeline)
+                return StyleApplication.ForTimelineOfClip(cadence[0], alignment, Math.Max(2, timelineFrames),
+                    Math.Max(2, (int)Math.Round(length * timelineRate) + 1), timelineRate);
+            // The clip playable loops the authored clip itself, so the model wraps it (GaitLoop.Loop); its "frames" are the
+            // phase samples over one play.
+            double[] phase = phaseCycles ?? new[] { phaseAtStart, phaseAtStart + Math.Max(MinCyclesPerPlay, cyclesPerPlay) };
+            bool neutral = cadence.Length == 0;
+            return StyleApplication.ForGait(neutral ? new[] { 1.0 } : cadence, neutral ? new double?[] { null } : speed,
+                GaitLoop.Loop(phase), (phase.Length - 1) / length);
+        }
+    }
+}
