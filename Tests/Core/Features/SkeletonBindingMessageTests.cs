@@ -12,9 +12,9 @@ namespace MotionStyle.Core.Tests.Features
     /// <summary>Binding a set to a clip of another skeleton says which entry of the set differs, by JSON path, once per name.</summary>
     public class SkeletonBindingMessageTests
     {
-        // The shipped set; its extension changed from .sfset.json to .sfset, so either is taken.
+        // The shipped set (by its exact name: Samples~ now holds its .meta beside it).
         static SecondaryFeatureSet Sample() => SfSetJson.Read(
-            File.ReadAllText(Directory.GetFiles(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles"), "walk_feminine.sfset*")[0]), "sample.sfset");
+            File.ReadAllText(Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_feminine.sfset")), "sample.sfset");
 
         static MotionClip Clip() => BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
 
