@@ -159,6 +159,19 @@ public class PackageTreeTests
         Assert.That(name.Name, Is.EqualTo("MotionStyle.MathNet.Numerics"));
         Assert.That(name.Version, Is.EqualTo(new Version(5, 0, 0, 0)), "MathNet.Numerics 5.0.0, the version the .NET build restores");
         Assert.That(File.Exists(Path.ChangeExtension(path, null) + ".LICENSE.md"), "its MIT licence ships beside it");
+        // The same code as the package's DLL the .NET build references (MathNet.Numerics 5.0.0, netstandard2.0, restored):
+        // every type definition and method body count equal; only the names differ.
+        string nuget = Path.Combine(Environment.GetEnvironmentVariable("NUGET_PACKAGES") ?? Path.Combine(Environment.GetFolderPath(Environment.SpecialFolder.UserProfile), ".nuget", "packages"),
+            "mathnet.numerics", "5.0.0", "lib", "netstandard2.0", "MathNet.Numerics.dll");
+        if (!File.Exists(nuget)) Assert.Inconclusive($"{nuget} is not restored here; the content comparison is skipped");
+        Assert.That(Shape(path), Is.EqualTo(Shape(nuget)));
+    }
+
+    static (int types, int methods, string mvid) Shape(string dll)
+    {
+        using var pe = new System.Reflection.PortableExecutable.PEReader(File.OpenRead(dll));
+        System.Reflection.Metadata.MetadataReader md = System.Reflection.Metadata.PEReaderExtensions.GetMetadataReader(pe);
+        return (md.TypeDefinitions.Count, md.MethodDefinitions.Count, md.GetGuid(md.GetModuleDefinition().Mvid).ToString());
     }
 
     [Test]
