@@ -28,6 +28,15 @@ namespace MotionStyle.Authoring.Features
         public double OmegaMaxHz { get; set; } = 15;
         /// <summary>Grid step, Hz.</summary>
         public double OmegaStepHz { get; set; } = 0.25;
+        /// <summary>
+        /// Where omega stops on J(omega): 0, the first strict maximum over the grid; above 0, the lowest omega whose J is
+        /// within this of the maximum (the paper: "stop increasing omega as soon as the modelled signal resembles the
+        /// neutral"). J is a correlation, so the tolerance is in correlation units.
+        /// </summary>
+        public double OmegaTolerance { get; set; } = DefaultOmegaTolerance;
+
+        /// <summary>Default of <see cref="OmegaTolerance"/>.</summary>
+        public const double DefaultOmegaTolerance = 0;
         /// <summary>CoTW segment length and slack (null: searched over the documented grid).</summary>
         public CotwOptions Cotw { get; set; } = new CotwOptions();
         /// <summary>How the CoTW grid is spent on the neutral library.</summary>
@@ -72,6 +81,8 @@ namespace MotionStyle.Authoring.Features
                 throw new ArgumentOutOfRangeException(nameof(OmegaMaxHz), $"{OmegaMinHz}..{OmegaMaxHz}", "The omega grid must satisfy 0 < min <= max <= the analysis rate.");
             if (!(OmegaStepHz > 0) || (OmegaMaxHz - OmegaMinHz) / OmegaStepHz > 10000)
                 throw new ArgumentOutOfRangeException(nameof(OmegaStepHz), OmegaStepHz, "The omega step must be positive and give at most 10000 grid values.");
+            if (!(OmegaTolerance >= 0 && OmegaTolerance <= 1))
+                throw new ArgumentOutOfRangeException(nameof(OmegaTolerance), OmegaTolerance, "The omega tolerance is a correlation difference: 0..1.");
             if (!(PostureSmoothing >= 0 && PostureSmoothing <= 1))
                 throw new ArgumentOutOfRangeException(nameof(PostureSmoothing), PostureSmoothing, "r must be in [0, 1].");
             if (CycleHarmonics < 0 || CycleHarmonics > 32)

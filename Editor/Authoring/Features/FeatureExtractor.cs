@@ -213,6 +213,7 @@ namespace MotionStyle.Authoring.Features
                 Settings = new ExtractionSettings
                 {
                     OmegaMode = options.OmegaMode,
+                    OmegaTolerance = options.OmegaTolerance,
                     CueFit = options.CueFit,
                     CotwSegmentFrames = bestWarp.SegmentLengthFrames,
                     CotwSlackFrames = bestWarp.SlackFrames,

@@ -11,7 +11,9 @@ namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Eq. 9's cue rate: for every omega of the grid, the cue spline Y_approx of each DOF and J = rho(Y_approx, N~);
-    /// the per-DOF argmax of J, or the argmax of J_seq = sum u_i rho_i / sum u_i for the sequence.
+    /// per DOF from J, or for the sequence from J_seq = sum u_i rho_i / sum u_i, the omega <see cref="Pick"/> takes: the
+    /// argmax, or (<see cref="ExtractionOptions.OmegaTolerance"/> above 0) the paper's "stop increasing omega as soon as
+    /// the modelled signal resembles the neutral", the lowest omega whose J is within the tolerance of the maximum.
     /// J is computed for every DOF, weight 0 included: the paper's per-DOF J = rho(Y_approx, N~) does not involve the
     /// weights u, which enter only J_seq (and G). A weight-0 DOF (toes, fingers) skipped here would keep an all-zero J
     /// row and the grid's lowest omega, turning nearly all its motion into "movement" added on top of the target's.
@@ -82,13 +84,13 @@ namespace MotionStyle.Authoring.Features
                 jSeq[k] = weightSum > 0 ? seq / weightSum : 0;
             }
 
-            int seqBest = ArgMax(jSeq);
+            int seqBest = Pick(jSeq, options.OmegaTolerance);
             var chosenOmega = new double[dofs];
             var cueFrames = new int[dofs][];
             var approx = new double[dofs][];
             for (int d = 0; d < dofs; d++)
             {
-                int k = options.OmegaMode == OmegaMode.Sequence ? seqBest : ArgMax(j[d]);
+                int k = options.OmegaMode == OmegaMode.Sequence ? seqBest : Pick(j[d], options.OmegaTolerance);
                 chosenOmega[d] = omegas[k];
                 cueFrames[d] = CueSpline.CueFrames(counts[k], m);
                 approx[d] = new double[m];
@@ -158,6 +160,20 @@ namespace MotionStyle.Authoring.Features
                     for (int l = 0; l < _width && b * _width + l < _dofs; l++) j[b * _width + l][k] = _r[l];
                 }
             }
+        }
+
+        /// <summary>
+        /// The grid index omega stops at: the lowest whose J is within <paramref name="tolerance"/> of J's maximum over the
+        /// grid (J converges to an asymptote as omega grows, so on its plateau the argmax is decided by noise); 0 gives
+        /// the first strict maximum. Where J peaks and falls again this is the peak's rising side, never past it.
+        /// </summary>
+        internal static int Pick(double[] values, double tolerance)
+        {
+            int best = ArgMax(values);
+            if (!(tolerance > 0)) return best;
+            double enough = values[best] - tolerance;
+            for (int i = 0; i < best; i++) if (values[i] >= enough) return i;
+            return best;
         }
 
         static int ArgMax(double[] values)

@@ -40,10 +40,12 @@ public static class EvaluateCommand
         var cueFit = new Option<string>("--cue-fit") { Description = "Method variant: leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.CueFit.LeastSquares) };
         var gaitDuration = new Option<string>("--gait-duration") { Description = "Method variant: speed (default) or cadence.", DefaultValueFactory = _ => OptionChoices.Word(GaitDuration.Speed) };
         var temporal = new Option<string>("--temporal") { Description = "Method variant: cycle (default) or length (the paper's Eq. 14) as the set's temporal feature.", DefaultValueFactory = _ => OptionChoices.Word(TemporalRatio.Cycle) };
+        var omegaTolerance = new Option<double>("--omega-tolerance") { Description = "Method variant: where omega stops on J(omega), as extract's option.", DefaultValueFactory = _ => ExtractionOptions.DefaultOmegaTolerance };
+        var omegaMaxHz = new Option<double>("--omega-max") { Description = "Method variant: the omega grid's top, Hz.", DefaultValueFactory = _ => new ExtractionOptions().OmegaMaxHz };
         var variant = new Option<string?>("--variant") { Description = "A README row's whole method: default, cotw (CoTW alignment), paper (Euler DOFs, CoTW, interpolating cues, Eq. 14, uniform retiming) or no-residual (the defaults without the movement residual). Not combinable with the single method options." };
         var command = new Command("evaluate", "Evaluate style translation on a corpus against real styled takes and two baselines, or measure a clip's foot skate.")
         {
-            corpus, skate, json, styles, maxPairs, output, parallel, noTemporal, quiet, alignment, dofMode, cueFit, gaitDuration, temporal, variant,
+            corpus, skate, json, styles, maxPairs, output, parallel, noTemporal, quiet, alignment, dofMode, cueFit, gaitDuration, temporal, omegaTolerance, omegaMaxHz, variant,
         };
         command.SetAction(r => CliErrors.Run(() =>
         {
@@ -64,9 +66,11 @@ public static class EvaluateCommand
             options.Extraction.CueFit = OptionChoices.Parse<CueFit>(r.GetValue(cueFit), "--cue-fit");
             options.Translation.GaitDuration = OptionChoices.Parse<GaitDuration>(r.GetValue(gaitDuration), "--gait-duration");
             options.Extraction.Temporal = OptionChoices.Parse<TemporalRatio>(r.GetValue(temporal), "--temporal");
+            options.Extraction.OmegaTolerance = r.GetValue(omegaTolerance);
+            options.Extraction.OmegaMaxHz = r.GetValue(omegaMaxHz);
             if (r.GetValue(variant) is string named)
             {
-                foreach (Option single in new Option[] { alignment, dofMode, cueFit, gaitDuration, temporal })
+                foreach (Option single in new Option[] { alignment, dofMode, cueFit, gaitDuration, temporal, omegaTolerance, omegaMaxHz })
                     if (r.GetResult(single) is { Implicit: false })
                         throw new ArgumentException($"--variant sets the whole method; drop {single.Name} or --variant.");
                 EvaluationVariants.Configure(options, OptionChoices.Parse(named, "--variant",

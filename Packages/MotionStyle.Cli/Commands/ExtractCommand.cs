@@ -28,6 +28,7 @@ public static class ExtractCommand
         public Option<string> Alignment { get; } = new("--alignment") { Description = "auto (phase for gaits, default), phase or cotw.", DefaultValueFactory = _ => OptionChoices.Word(AlignmentMode.Auto) };
         public Option<double> Fps { get; } = new("--fps") { Description = "Analysis rate, Hz.", DefaultValueFactory = _ => 60.0 };
         public Option<string?> OmegaGrid { get; } = new("--omega-grid") { Description = "min:step:max in Hz (default 0.5:0.25:15)." };
+        public Option<double> OmegaTolerance { get; } = new("--omega-tolerance") { Description = "Where omega stops on J(omega): 0 the first maximum, above 0 the lowest omega whose J is within this of the maximum (the paper's 'as soon as').", DefaultValueFactory = _ => ExtractionOptions.DefaultOmegaTolerance };
         public Option<int?> Segment { get; } = new("--cotw-segment") { Description = "CoTW segment length, frames at the analysis rate (default: searched)." };
         public Option<int?> Slack { get; } = new("--cotw-slack") { Description = "CoTW slack, frames (default: searched)." };
         public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => OptionChoices.Word(CotwSlackMode.PerBoundary) };
@@ -37,7 +38,7 @@ public static class ExtractCommand
         public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
         public Option<bool> KeepSignals { get; } = new("--keep-signals") { Description = "Also write the per-frame movement, posture, warp path, neutral signals and J(omega) curves of gait sets (figures, research, apply --alignment cotw); by default a gait set holds its cycle form only." };
 
-        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Residual, Weights, KeepSignals };
+        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, OmegaTolerance, Segment, Slack, SlackMode, NeutralSearch, Temporal, Residual, Weights, KeepSignals };
 
         /// <summary>How the sets are written: compact (float32 matrices, no per-frame data a cycle form carries) unless --keep-signals.</summary>
         public SfSetWriteOptions WriteOptions(ParseResult r) => new() { KeepSignals = r.GetValue(KeepSignals), SinglePrecision = true };
@@ -58,6 +59,7 @@ public static class ExtractCommand
                 },
                 NeutralSearch = OptionChoices.Parse<NeutralSearch>(r.GetValue(NeutralSearch), "--neutral-search"),
                 Temporal = OptionChoices.Parse<TemporalRatio>(r.GetValue(Temporal), "--temporal"),
+                OmegaTolerance = r.GetValue(OmegaTolerance),
             };
             switch (OptionChoices.Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
             {

@@ -170,6 +170,8 @@ namespace MotionStyle.Core.Features
     {
         /// <summary>Per-DOF omega (J) or one for the sequence (J_seq).</summary>
         public OmegaMode OmegaMode { get; set; } = OmegaMode.PerDof;
+        /// <summary>Where omega stopped on J: 0 at the first maximum, else the lowest omega within this of the maximum.</summary>
+        public double OmegaTolerance { get; set; }
         /// <summary>Least-squares or interpolating (the paper) cue splines.</summary>
         public CueFit CueFit { get; set; } = CueFit.LeastSquares;
         /// <summary>Reference segment length CoTW used, frames at <see cref="SecondaryFeatureSet.FrameRate"/>.</summary>

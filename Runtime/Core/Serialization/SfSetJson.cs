@@ -76,11 +76,14 @@ namespace MotionStyle.Core.Serialization
             // Forward (the default) is left out, so forward sets stay as they were written.
             if (set.Travel != Kinematics.TravelDirection.Forward) o.Set("travel", Kinematics.TravelDirections.Name(set.Travel));
             ExtractionSettings st = set.Settings;
-            o.Set("settings", JsonValue.NewObject()
+            JsonValue settings = JsonValue.NewObject()
                 .Set("omegaMode", SetModeWords.Omega.Word(st.OmegaMode)).Set("cueFit", SetModeWords.CueFit.Word(st.CueFit))
                 .Set("cotwSegmentFrames", st.CotwSegmentFrames).Set("cotwSlackFrames", st.CotwSlackFrames)
                 .Set("postureSmoothing", st.PostureSmoothing).Set("alignment", SetModeWords.Alignment.Word(st.Alignment))
-                .Set("neutralSearch", SetModeWords.NeutralSearch.Word(st.NeutralSearch)));
+                .Set("neutralSearch", SetModeWords.NeutralSearch.Word(st.NeutralSearch));
+            // The first maximum (0) is left out, so sets extracted by it stay as they were written.
+            if (st.OmegaTolerance != 0) settings.Set("omegaTolerance", st.OmegaTolerance);
+            o.Set("settings", settings);
             return JsonWriter.Write(o, true);
         }
 
@@ -145,6 +148,7 @@ namespace MotionStyle.Core.Serialization
                 set.Settings = new ExtractionSettings
                 {
                     OmegaMode = Mode(Optional(st, "omegaMode"), "omegaMode", SetModeWords.Omega, OmegaMode.PerDof),
+                    OmegaTolerance = Optional(st, "omegaTolerance")?.AsDouble() ?? 0,
                     CueFit = Mode(Optional(st, "cueFit"), "cueFit", SetModeWords.CueFit, CueFit.LeastSquares),
                     CotwSegmentFrames = Optional(st, "cotwSegmentFrames")?.AsInt() ?? 0,
                     CotwSlackFrames = Optional(st, "cotwSlackFrames")?.AsInt() ?? 0,

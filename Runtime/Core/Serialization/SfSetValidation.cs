@@ -248,6 +248,8 @@ namespace MotionStyle.Core.Serialization
                     throw Fail($"cotwSlackFrames is {st.CotwSlackFrames}; it must be 0..{BvhReader.MaxFrames}", "settings", "cotwSlackFrames");
                 if (!(st.PostureSmoothing > 0 && st.PostureSmoothing <= 1))
                     throw Fail($"postureSmoothing is {N(st.PostureSmoothing)}; Eq. 13's r lies in (0, 1]", "settings", "postureSmoothing");
+                if (!(st.OmegaTolerance >= 0 && st.OmegaTolerance <= 1))
+                    throw Fail($"omegaTolerance is {N(st.OmegaTolerance)}; a correlation difference lies in [0, 1]", "settings", "omegaTolerance");
             }
 
             void CheckOmegaCurves(OmegaCurves w)
