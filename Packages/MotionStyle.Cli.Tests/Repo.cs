@@ -20,11 +20,14 @@ public static class Repo
     /// <summary>A clip shipped with the samples.</summary>
     public static string SampleClip(string name) => Path.Combine(Root, "Samples~", "NpcWalkStyling", "Clips", name);
 
-    /// <summary>The shared corpus, or null.</summary>
+    /// <summary>The shared corpus, or null: MOTIONSTYLE_SHARED_DATA where it names a folder, else ../shared/data beside the
+    /// repository (the rule of the Core tests' <c>TestData.SharedDataOrNull</c>).</summary>
     public static string? SharedData
     {
         get
         {
+            string? fromEnv = Environment.GetEnvironmentVariable("MOTIONSTYLE_SHARED_DATA");
+            if (!string.IsNullOrEmpty(fromEnv) && Directory.Exists(fromEnv)) return fromEnv;
             string d = Path.GetFullPath(Path.Combine(Root, "..", "shared", "data"));
             return Directory.Exists(d) ? d : null;
         }

@@ -8,7 +8,8 @@ namespace MotionStyle.Authoring.Alignment
 {
     /// <summary>
     /// Eq. 3's correspondence step: picks the neutral that best corresponds to a stylistic input, by the score G of
-    /// each neutral after CoTW. The extraction (<c>FeatureExtractor</c>) selects its neutral here.
+    /// each neutral after CoTW. The extraction (<c>FeatureExtractor</c>) selects its neutral here unless the style and every
+    /// candidate are gaits: then it scores G after the gait-phase alignment its features use.
     /// </summary>
     public static class NeutralSelection
     {

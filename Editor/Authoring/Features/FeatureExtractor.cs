@@ -135,36 +135,63 @@ namespace MotionStyle.Authoring.Features
             var n = new DofMatrix[candidates.Length];
             for (int i = 0; i < n.Length; i++) { candidates[i] = neutralClips[i].WithWeights(y.Weights); n[i] = candidates[i].Dofs; }
 
-            // Neutral selection by G after CoTW (Eqs. 2-3).
-            NeutralSelectionResult selection = NeutralSelection.Select(y, n, options.Cotw, options.NeutralSearch);
+            // Neutral selection by Eq. 3's G after the alignment the features use: gait phase where the style and every
+            // candidate are gaits (and CoTW is not asked for), CoTW otherwise (Eqs. 2-3). Chosen by G after CoTW, a
+            // gait's neutral was picked by an alignment the features never use, one that fails on takes of different
+            // cycle counts (CoTW's bounded slack cannot map 13 elderly cycles onto 8).
+            ClipPhase? stylePhase = styleClip.Phase;
+            bool phaseLibrary = options.Alignment != AlignmentMode.Cotw && stylePhase != null && Array.TrueForAll(candidates, c => c.Phase != null);
+            int bestIndex;
+            double[] g;
+            CotwResult? bestWarp = null;
+            bool screened = false;
+            double[] warpPath = Array.Empty<double>();
+            double[][] warped = Array.Empty<double[]>();
+            if (phaseLibrary)
+            {
+                g = new double[candidates.Length];
+                bestIndex = 0;
+                for (int i = 0; i < candidates.Length; i++)
+                {
+                    double[] path = PhaseAlignment.NeutralFramesForPhases(stylePhase!.Phase, candidates[i].Phase!.Phase);
+                    double[][] aligned = AtFrames(n[i], path);
+                    g[i] = Similarity.Weighted(y.Signals, aligned, y.Weights);
+                    if (i == 0 || g[i] > g[bestIndex]) { bestIndex = i; warpPath = path; warped = aligned; }
+                }
+            }
+            else
+            {
+                NeutralSelectionResult selection = NeutralSelection.Select(y, n, options.Cotw, options.NeutralSearch);
+                g = new double[candidates.Length];
+                for (int i = 0; i < g.Length; i++) g[i] = selection.Scores[i];
+                bestIndex = selection.BestIndex;
+                bestWarp = selection.Best;
+                screened = selection.Screened;
+            }
             stages.Mark("neutral selection");
             var scores = new NeutralScore[n.Length];
-            for (int i = 0; i < n.Length; i++) scores[i] = new NeutralScore { Neutral = candidates[i].Name, Score = selection.Scores[i] };
-            CotwResult bestWarp = selection.Best;
-            ExtractionClip chosen = candidates[selection.BestIndex];
+            for (int i = 0; i < n.Length; i++) scores[i] = new NeutralScore { Neutral = candidates[i].Name, Score = g[i] };
+            ExtractionClip chosen = candidates[bestIndex];
             DofMatrix neutral = chosen.Dofs;
-            ClipPhase? stylePhase = styleClip.Phase, neutralPhase = chosen.Phase;
+            ClipPhase? neutralPhase = chosen.Phase;
 
             // Temporal: Eq. 14 in seconds, and the ratio of gait-cycle periods.
             TemporalFeature temporal = TemporalFeature.Measure(options.Temporal, styleClip.DurationSeconds, chosen.DurationSeconds,
                 stylePhase?.PeriodSeconds, neutralPhase?.PeriodSeconds);
 
-            bool usePhase = options.Alignment == AlignmentMode.Phase || (options.Alignment == AlignmentMode.Auto && stylePhase != null && neutralPhase != null);
+            bool usePhase = phaseLibrary || options.Alignment == AlignmentMode.Phase || (options.Alignment == AlignmentMode.Auto && stylePhase != null && neutralPhase != null);
             if (usePhase && (stylePhase == null || neutralPhase == null))
                 throw new MotionDataException(stylePhase == null ? styleClip.Name : chosen.Name,
                     "shows no alternating steps: phase alignment (Alignment = Phase) needs gaits; Auto or CoTW aligns any action.");
 
-            double[] warpPath;
-            double[][] warped;
-            if (usePhase)
+            if (usePhase && !phaseLibrary)
             {
                 warpPath = PhaseAlignment.NeutralFramesForPhases(stylePhase!.Phase, neutralPhase!.Phase);
-                warped = new double[neutral.DofCount][];
-                for (int d = 0; d < warped.Length; d++) warped[d] = Resampling.AtFrames(neutral.Signals[d], warpPath);
+                warped = AtFrames(neutral, warpPath);
             }
-            else
+            else if (!usePhase)
             {
-                warpPath = bestWarp.SampleFrameOfReferenceFrame;
+                warpPath = bestWarp!.SampleFrameOfReferenceFrame;
                 warped = bestWarp.Warped;
             }
 
@@ -215,9 +242,10 @@ namespace MotionStyle.Authoring.Features
                     OmegaMode = options.OmegaMode,
                     OmegaTolerance = options.OmegaTolerance,
                     CueFit = options.CueFit,
-                    CotwSegmentFrames = bestWarp.SegmentLengthFrames,
-                    CotwSlackFrames = bestWarp.SlackFrames,
-                    NeutralSearch = selection.Screened ? NeutralSearch.Screened : NeutralSearch.Exhaustive,
+                    // A library chosen by phase ran no CoTW (0, 0) and scored every candidate in full.
+                    CotwSegmentFrames = bestWarp?.SegmentLengthFrames ?? 0,
+                    CotwSlackFrames = bestWarp?.SlackFrames ?? 0,
+                    NeutralSearch = screened ? NeutralSearch.Screened : NeutralSearch.Exhaustive,
                     PostureSmoothing = options.PostureSmoothing,
                     Alignment = usePhase ? AlignmentMode.Phase : AlignmentMode.Cotw,
                 },
@@ -256,6 +284,14 @@ namespace MotionStyle.Authoring.Features
         const double SpeedWindowSeconds = 1.0;
         static DofMatrix AtAnalysisRate(DofMatrix dofs, ExtractionOptions options) =>
             Math.Abs(dofs.FrameRate - options.AnalysisFrameRate) < 1e-9 ? dofs : dofs.Resample(options.AnalysisFrameRate);
+
+        /// <summary>Every DOF of <paramref name="clip"/> at the fractional frames <paramref name="frames"/>.</summary>
+        static double[][] AtFrames(DofMatrix clip, double[] frames)
+        {
+            var signals = new double[clip.DofCount][];
+            for (int d = 0; d < signals.Length; d++) signals[d] = Resampling.AtFrames(clip.Signals[d], frames);
+            return signals;
+        }
 
         static string[] Names(ExtractionClip[] clips)
         {
