@@ -52,7 +52,7 @@ public class CliDirectionTests
         Assert.AreEqual("backward", o.GetProperty("travel").GetString());
         JsonElement warnings = o.GetProperty("warnings");
         Assert.AreEqual(1, warnings.GetArrayLength());
-        Assert.AreEqual("target walks backward; style from a forward walk: posture only (40 %)", warnings[0].GetString());
+        Assert.AreEqual($"target walks backward; style from a forward walk: posture only ({MotionStyle.Core.Playback.DirectionRule.PostureOnlyWeight * 100:0} %)", warnings[0].GetString());
         StringAssert.Contains("warning: target walks backward", r.stderr);
     }
 
@@ -86,7 +86,7 @@ public class CliDirectionTests
         Assert.AreEqual("backward", first.GetProperty("travel").GetString());
         double join = clip.DurationSeconds * cycleRatio;
         Assert.That(first.GetProperty("seconds").GetDouble(), Is.InRange(join, join + 1.5), "after the pose reaches the join, s");
-        StringAssert.Contains("target walks backward; style from a forward walk: posture only (40 %)", o.GetProperty("warnings").ToString());
+        StringAssert.Contains($"target walks backward; style from a forward walk: posture only ({MotionStyle.Core.Playback.DirectionRule.PostureOnlyWeight * 100:0} %)", o.GetProperty("warnings").ToString());
     }
 
     [Test]

@@ -24,10 +24,11 @@ namespace MotionStyle.Evaluation.Tests
         static readonly string[] Styles = { "active", "angry", "childish", "chimpira", "feminine", "giant", "happy" };
         static readonly string[] Takes = { "001", "002" };
 
-        // What the rule reaches: 13 of the 14 (style, source take) cases closer to the real backward take than the unchanged
-        // neutral, mean 12.13 cm (chimpira from take 002 misses by 0.23 cm; 14 of 14 at 12.27 before the backward neutral's
-        // travel on joint_Root was read onto the hips). The full cycle form, as before the rule: 4 (2 before that).
-        const int AfterBeatsNeutralAtLeast = 13;
+        // In-sample pin: these 14 cases are the ones the rule's weight was selected on (DirectionTransferStudyTests), so
+        // this detects regressions and shows nothing held out. Measured 2026-12-24 with every part at 0.6 (the nested
+        // leave-one-style-out's choice): 12 of the 14 (style, source take) cases closer to the real backward take than the
+        // unchanged neutral, mean 12.14 cm (at 0.4: 14 of 14, 12.18). The full cycle form, as before the rule: 4.
+        const int InSampleAfterBeatsNeutralAtLeast = 12;
 
         [Test]
         public void ForwardStyles_OnABackwardWalk_BeatTheUnchangedNeutral()
@@ -73,7 +74,7 @@ namespace MotionStyle.Evaluation.Tests
                 CollectionAssert.AreEqual(new[] { DirectionRule.Note(TravelDirection.Forward, TravelDirection.Backward) }, warnings[i], "the result says what was left out");
             }
             TestContext.WriteLine($"| mean | | {meanNeutral:F2} | {meanBefore:F2} | {beatsBefore}/{cases} | {meanAfter:F2} | {beatsAfter}/{cases} |");
-            Assert.GreaterOrEqual(beatsAfter, AfterBeatsNeutralAtLeast, "cases closer to the real backward take than the unchanged neutral");
+            Assert.GreaterOrEqual(beatsAfter, InSampleAfterBeatsNeutralAtLeast, "cases closer to the real backward take than the unchanged neutral");
             Assert.Less(meanAfter, meanNeutral, "mean error against the unchanged neutral");
             Assert.Less(beatsBefore, beatsAfter, "the rule helps where the full cycle form did not");
         }

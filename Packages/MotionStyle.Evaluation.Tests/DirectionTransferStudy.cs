@@ -149,28 +149,88 @@ namespace MotionStyle.Evaluation.Tests
             chosenPerCase = new int[cases.Length];
             foreach (string style in Styles)
             {
-                int best = family[0], bestBeats = -1;
-                double bestMean = double.PositiveInfinity;
-                foreach (int k in family)
-                {
-                    double sum = 0;
-                    int count = 0, beats = 0;
-                    for (int i = 0; i < cases.Length; i++)
-                        if (cases[i].Style != style)
-                        {
-                            sum += errors[i][k];
-                            count++;
-                            if (errors[i][k] < cases[i].NeutralCm) beats++;
-                        }
-                    // By mean error, or (byCount) by cases beating the neutral, ties to the lower mean.
-                    bool better = byCount ? beats > bestBeats || beats == bestBeats && sum / count < bestMean - 1e-12 : sum / count < bestMean - 1e-12;
-                    if (better) { bestMean = sum / count; bestBeats = beats; best = k; }
-                }
+                int best = Choose(cases, errors, family, c => c.Style != style, byCount);
                 for (int i = 0; i < cases.Length; i++)
                     if (cases[i].Style == style) { heldOut[i] = errors[i][best]; chosenPerCase[i] = best; }
             }
             return heldOut;
         }
+
+        /// <summary>
+        /// Nested leave one style out, so the family is chosen inside the folds too: for each held-out style, every family
+        /// is scored by a leave-one-style-out over the six other styles alone (by the same criterion), the best family's
+        /// candidate is then chosen on those six and scored on the held-out style. Returns the held-out error per case, the
+        /// family (index into <paramref name="families"/>) and candidate chosen per case.
+        /// </summary>
+        public static double[] NestedHeldOut(Case[] cases, double[][] errors, int[][] families, bool byCount, out int[] familyPerCase, out int[] chosenPerCase)
+        {
+            var heldOut = new double[cases.Length];
+            familyPerCase = new int[cases.Length];
+            chosenPerCase = new int[cases.Length];
+            foreach (string outer in Styles)
+            {
+                int bestFamily = 0, bestBeats = -1;
+                double bestMean = double.PositiveInfinity;
+                for (int f = 0; f < families.Length; f++)
+                {
+                    double sum = 0;
+                    int count = 0, beats = 0;
+                    foreach (string inner in Styles)
+                    {
+                        if (inner == outer) continue;
+                        int k = Choose(cases, errors, families[f], c => c.Style != outer && c.Style != inner, byCount);
+                        for (int i = 0; i < cases.Length; i++)
+                            if (cases[i].Style == inner) { sum += errors[i][k]; count++; if (errors[i][k] < cases[i].NeutralCm) beats++; }
+                    }
+                    if (Better(byCount, beats, sum / count, bestBeats, bestMean)) { bestFamily = f; bestBeats = beats; bestMean = sum / count; }
+                }
+                int chosen = Choose(cases, errors, families[bestFamily], c => c.Style != outer, byCount);
+                for (int i = 0; i < cases.Length; i++)
+                    if (cases[i].Style == outer) { heldOut[i] = errors[i][chosen]; familyPerCase[i] = bestFamily; chosenPerCase[i] = chosen; }
+            }
+            return heldOut;
+        }
+
+        /// <summary>
+        /// The procedure on every style (what ships): the family with the best leave-one-style-out figure, then its candidate
+        /// best on all cases. Returns the family's index into <paramref name="families"/> and the candidate's column.
+        /// </summary>
+        public static (int Family, int Candidate) SelectOnAll(Case[] cases, double[][] errors, int[][] families, bool byCount)
+        {
+            int bestFamily = 0, bestBeats = -1;
+            double bestMean = double.PositiveInfinity;
+            for (int f = 0; f < families.Length; f++)
+            {
+                double[] held = HeldOut(cases, errors, families[f], out _, byCount);
+                if (Better(byCount, Beats(cases, held), held.Average(), bestBeats, bestMean)) { bestFamily = f; bestBeats = Beats(cases, held); bestMean = held.Average(); }
+            }
+            return (bestFamily, Choose(cases, errors, families[bestFamily], _ => true, byCount));
+        }
+
+        /// <summary>The candidate of <paramref name="family"/> best on the cases <paramref name="training"/> admits.</summary>
+        static int Choose(Case[] cases, double[][] errors, int[] family, Func<Case, bool> training, bool byCount)
+        {
+            int best = family[0], bestBeats = -1;
+            double bestMean = double.PositiveInfinity;
+            foreach (int k in family)
+            {
+                double sum = 0;
+                int count = 0, beats = 0;
+                for (int i = 0; i < cases.Length; i++)
+                    if (training(cases[i]))
+                    {
+                        sum += errors[i][k];
+                        count++;
+                        if (errors[i][k] < cases[i].NeutralCm) beats++;
+                    }
+                if (Better(byCount, beats, sum / count, bestBeats, bestMean)) { bestMean = sum / count; bestBeats = beats; best = k; }
+            }
+            return best;
+        }
+
+        // By mean error, or (byCount) by cases beating the neutral, ties to the lower mean.
+        static bool Better(bool byCount, int beats, double mean, int bestBeats, double bestMean) =>
+            byCount ? beats > bestBeats || beats == bestBeats && mean < bestMean - 1e-12 : mean < bestMean - 1e-12;
 
         /// <summary>Cases closer to the real take than the unchanged neutral.</summary>
         public static int Beats(Case[] cases, double[] errors)

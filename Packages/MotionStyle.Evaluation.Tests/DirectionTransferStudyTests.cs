@@ -17,18 +17,20 @@ namespace MotionStyle.Evaluation.Tests
     /// <summary>
     /// The study behind <see cref="DirectionRule"/>'s weights, on the shared dataset-1 walks: every candidate (the cycle
     /// form's phase mean at a weight on the upper body and one on the legs) on every case, both ways, and the
-    /// leave-one-style-out figures per family of candidates, choosing on six styles by the cases beating the unchanged
-    /// neutral (ties to the lower mean) and scoring the seventh. Asserts the held-out figures of the rule adopted for each
-    /// way and that the production path (<see cref="StyleTranslator"/> through the rule) is the candidate studied.
+    /// leave-one-style-out figures per family of candidates (choosing on six styles, scoring the seventh), and the nested
+    /// leave-one-style-out that chooses the family inside the folds too, by the mean error. Asserts that the shipped
+    /// weights are what that procedure selects on all seven styles, that the production path (<see cref="StyleTranslator"/>
+    /// through the rule) is the candidate studied, and the nested held-out figures against the unchanged neutral and
+    /// against timing alone (no posture).
     /// </summary>
     public class DirectionTransferStudyTests
     {
-        // Held out, forward styles on the backward walk: six folds chose 0.4 on every part (happy's 0.6); 12 of 14 beat the
-        // neutral, mean 12.13 cm. Before the backward neutral's travel (on joint_Root) was read onto the hips
-        // (MotionRoot.CarriedBy), 14 of 14 at 12.27 cm.
-        const int ForwardOnBackwardHeldOutBeats = 12;
-        // Held out, backward styles on the forward walks: the legs alone; 10 of 14, mean 9.26 cm (9.34 before CarriedBy).
-        const int BackwardOnForwardHeldOutBeats = 10;
+        // Nested held out, by the mean, measured on this corpus 2026-12-24 (after gait neutrals are chosen by phase): forward
+        // styles on the backward walk 12.24 cm, 12 of 14 (timing alone 12.59, 8 of 14; neutral 12.64); backward styles on
+        // the forward walks 9.13 cm, 12 of 14 (timing alone 9.40, 12 of 14; neutral 9.67). Held out on these clips, not on
+        // another dataset: the corpus has one actor and 7 styles.
+        const int ForwardOnBackwardNestedBeats = 12;
+        const int BackwardOnForwardNestedBeats = 12;
         // The candidate and the production rule build the same tables; what differs is float summation order at most.
         const double SamePathToleranceCm = 1e-6;
 
@@ -60,15 +62,30 @@ namespace MotionStyle.Evaluation.Tests
                     double[] column = errors.Select(row => row[k]).ToArray();
                     TestContext.WriteLine($"| {candidates[k]} | {column.Average():F3} | {DirectionTransferStudy.Beats(cases, column)}/{cases.Length} |");
                 }
-                var heldOut = new Dictionary<string, double[]>();
                 foreach (bool byCount in new[] { true, false })
                     foreach ((string name, int[] family) in families)
                     {
                         double[] held = DirectionTransferStudy.HeldOut(cases, errors, family, out int[] chosen, byCount);
-                        if (byCount) heldOut[name] = held;
                         string picks = string.Join(", ", DirectionTransferStudy.Styles.Select(s => $"{s}: {candidates[chosen[Array.FindIndex(cases, c => c.Style == s)]]}"));
                         TestContext.WriteLine($"held out ({(byCount ? "chosen by count" : "chosen by mean")}), {name}: {held.Average():F3} cm, beats {DirectionTransferStudy.Beats(cases, held)}/{cases.Length} ({picks})");
                     }
+
+                // Nested: the family chosen inside the folds as well. And timing alone (no posture on any part: the
+                // style's cadence and speed and the foot correction), the baseline posture has to beat.
+                int[][] familyIndices = families.Select(f => f.Item2).ToArray();
+                foreach (bool byCount in new[] { true, false })
+                {
+                    double[] nested = DirectionTransferStudy.NestedHeldOut(cases, errors, familyIndices, byCount, out int[] family, out int[] pick);
+                    string picks = string.Join(", ", DirectionTransferStudy.Styles.Select(s =>
+                    {
+                        int i = Array.FindIndex(cases, c => c.Style == s);
+                        return $"{s}: {families[family[i]].Item1} / {candidates[pick[i]]}";
+                    }));
+                    TestContext.WriteLine($"nested held out ({(byCount ? "chosen by count" : "chosen by mean")}): {nested.Average():F3} cm, beats {DirectionTransferStudy.Beats(cases, nested)}/{cases.Length} ({picks})");
+                }
+                int timingOnly = candidates.FindIndex(c => c.Upper == 0 && c.Lower == 0);
+                double[] timing = errors.Select(row => row[timingOnly]).ToArray();
+                TestContext.WriteLine($"timing alone (no posture): {timing.Average():F3} cm, beats {DirectionTransferStudy.Beats(cases, timing)}/{cases.Length}");
 
                 // The rule as shipped, through the production path, is the candidate studied.
                 Candidate rule = forwardOnBackward ? new Candidate(DirectionRule.PostureOnlyWeight, DirectionRule.PostureOnlyWeight) : new Candidate(0, DirectionRule.BackwardSourceLegWeight);
@@ -81,11 +98,15 @@ namespace MotionStyle.Evaluation.Tests
                     CollectionAssert.AreEqual(new[] { DirectionRule.Note(cases[i].Set.Travel, TravelDirections.Classify(cases[i].Target)) }, production.Warnings, cases[i].Label);
                 }
 
-                double[] adopted = heldOut[forwardOnBackward ? "all parts, one weight" : "legs only"];
-                Assert.GreaterOrEqual(DirectionTransferStudy.Beats(cases, adopted), forwardOnBackward ? ForwardOnBackwardHeldOutBeats : BackwardOnForwardHeldOutBeats, "held-out cases beating the neutral");
-                Assert.Less(adopted.Average(), neutralMean, "held-out mean against the unchanged neutral");
-                foreach ((string name, _) in families)
-                    Assert.LessOrEqual(adopted.Average(), heldOut[name].Average() + 1e-9, $"the adopted family wins held out against '{name}'");
+                // What ships is what the procedure selects on all seven styles; its nested held-out figures beat the
+                // unchanged neutral and timing alone.
+                (int shippedFamily, int shippedCandidate) = DirectionTransferStudy.SelectOnAll(cases, errors, familyIndices, byCount: false);
+                TestContext.WriteLine($"selected on all styles: {families[shippedFamily].Item1} / {candidates[shippedCandidate]}");
+                Assert.AreEqual(ruleColumn, shippedCandidate, $"the shipped rule is the selection ({candidates[shippedCandidate]})");
+                double[] adopted = DirectionTransferStudy.NestedHeldOut(cases, errors, familyIndices, false, out _, out _);
+                Assert.GreaterOrEqual(DirectionTransferStudy.Beats(cases, adopted), forwardOnBackward ? ForwardOnBackwardNestedBeats : BackwardOnForwardNestedBeats, "nested held-out cases beating the neutral");
+                Assert.Less(adopted.Average(), neutralMean, "nested held-out mean against the unchanged neutral");
+                Assert.Less(adopted.Average(), timing.Average(), "nested held-out mean against timing alone: posture adds");
             }
         }
     }

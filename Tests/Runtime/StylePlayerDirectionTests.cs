@@ -12,8 +12,8 @@ namespace MotionStyle.Tests
     /// <summary>
     /// PlayMode: the player follows the direction the character travels frame by frame (root motion read from the
     /// animation stream, AnimationStream.velocity) and plays a forward-walk set whole while it walks forward, only its
-    /// posture (DirectionRule: the phase mean at 40 %) while it walks backward, without a rebind. The set sways the
-    /// spine about x by 10 + 4 sin(2 pi phase) degrees; its posture-only table is 0.4 x 10 = 4 degrees throughout.
+    /// posture (DirectionRule: the phase mean at DirectionRule.PostureOnlyWeight) while it walks backward, without a rebind. The set sways the
+    /// spine about x by 10 + 4 sin(2 pi phase) degrees; its posture-only table is PostureOnlyWeight x 10 degrees throughout.
     /// </summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
     public class StylePlayerDirectionTests : PlayerSceneFixture

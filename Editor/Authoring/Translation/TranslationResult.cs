@@ -29,7 +29,7 @@ namespace MotionStyle.Authoring.Translation
         public SkateReport? SkateAfter { get; }
         /// <summary>Which way the target travels relative to its facing.</summary>
         public TravelDirection Travel { get; internal set; }
-        /// <summary>What of the style was left out and why (e.g. "target walks backward; style from a forward walk: posture only (40 %)"); empty when all of it applied.</summary>
+        /// <summary>What of the style was left out and why (e.g. "target walks backward; style from a forward walk: posture only (60 %)"); empty when all of it applied.</summary>
         public string[] Warnings { get; internal set; } = System.Array.Empty<string>();
         /// <summary>
         /// Output times, seconds, at which the direction the played frames travel changed (the application followed it:

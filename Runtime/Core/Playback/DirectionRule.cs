@@ -40,10 +40,15 @@ namespace MotionStyle.Core.Playback
     /// (9.51); the legs' mean alone at 60 %, nothing above the hips, 10 of 14 held out (9.34 cm; every fold chose 60 %):
     /// a backward walk's torso and arms (leaning, looking back) do not carry forward, its leg carriage does.</para>
     /// <para>The figures above were measured before two fixes of 2026-12-17 that changed the dataset-1 sets (one motion root
-    /// for clips that carry their travel on different joints; the walking speed of one-cycle loops). Re-measured after
-    /// both: forward on backward, every part at 40 % 14 of 14 in sample (12.11 cm), a single weight held out 14 of 14
-    /// (12.10; folds chose 50-60 %); backward on forward, the legs at 60 % 12 of 14 in sample (9.08), legs only held out
-    /// 12 of 14 (9.13; folds chose 40 % but once). The shipped weights stay: held out they are as good.</para>
+    /// for clips that carry their travel on different joints; the walking speed of one-cycle loops).</para>
+    /// <para>Selected by nested leave-one-style-out (2026-12-24, issue 20, after gait neutrals are chosen by phase): for each
+    /// held-out style the family (one weight on every part, upper body only, legs only, per part) is chosen by a
+    /// leave-one-style-out on the other six, its weight on those six, by the mean error (by the count of cases beating the
+    /// neutral, the nested figures are worse: 12.31 cm, 10 of 14 forward on backward). Forward on backward: held out 12.24
+    /// cm, 12 of 14 (neutral 12.64; timing alone, no posture: 12.59, 8 of 14), five folds choosing every part at 0.6; the
+    /// procedure on all seven styles: every part at 0.6 (in sample 12.14, 12 of 14; 0.4 gave 12.18, 14 of 14). Backward on
+    /// forward: held out 9.13 cm, 12 of 14 (neutral 9.67; timing alone 9.40, 12 of 14), legs only in five folds; on all
+    /// seven: the legs at 0.6 (in sample 9.08, 12 of 14). One actor, one dataset, 7 styles: effectively n = 7.</para>
     /// <para>Quarter turns keep the full form (the issue's measure on strafing walks had it beating the neutral in
     /// 86-93 % of styles; the corpus has no strafing takes to re-measure it); left against right uses the forward
     /// style's weights (not measured).</para>
@@ -52,14 +57,14 @@ namespace MotionStyle.Core.Playback
     {
         /// <summary>
         /// Weight of the posture-only offset on every body part, on top of the blend weight, for a set from a forward
-        /// (or sideways) walk on a target travelling the opposite way: 14 of 14 beat the neutral at 0.4 (see the remarks for the
-        /// figures before and after the motion-root and walking-speed fixes).
+        /// (or sideways) walk on a target travelling the opposite way: what the nested leave-one-style-out selects (see the
+        /// remarks; 0.4 before 2026-12-24).
         /// </summary>
-        public const double PostureOnlyWeight = 0.4;
+        public const double PostureOnlyWeight = 0.6;
 
         /// <summary>
         /// Weight of the posture-only offset on the legs for a set from a backward walk on a forward target; its upper
-        /// body gets none. 12 of 14 beat the neutral at 0.6 and held out (see the remarks).
+        /// body gets none: what the nested leave-one-style-out selects (see the remarks).
         /// </summary>
         public const double BackwardSourceLegWeight = 0.6;
 
@@ -80,7 +85,7 @@ namespace MotionStyle.Core.Playback
 
         /// <summary>
         /// The sentence a result carries about the direction (e.g. "target walks backward; style from a forward walk:
-        /// posture only (40 %)"), or null when everything transfers.
+        /// posture only (60 %)"), or null when everything transfers.
         /// </summary>
         public static string? Note(TravelDirection style, TravelDirection target)
         {

@@ -78,7 +78,7 @@ namespace MotionStyle.Core.Tests.Authoring
             DofBakeResult r = DofStyleBake.Apply(GaitSet(1.5, 0.4), target, Phase(241), new DofBakeOptions { TargetTravel = TravelDirection.Backward });
             Assert.AreEqual(361, r.Output.FrameCount, "timing transfers");
             Assert.AreEqual(target.Signals[0][60] + 0.4 * MotionStyle.Core.Playback.DirectionRule.PostureOnlyWeight, r.Output.Signals[0][90], 1e-6);
-            CollectionAssert.AreEqual(new[] { "target walks backward; style from a forward walk: posture only (40 %)" }, r.Warnings);
+            CollectionAssert.AreEqual(new[] { $"target walks backward; style from a forward walk: posture only ({MotionStyle.Core.Playback.DirectionRule.PostureOnlyWeight * 100:0} %)" }, r.Warnings);
             Assert.IsEmpty(DofStyleBake.Apply(GaitSet(1.5, 0.4), target, Phase(241)).Warnings, "forward on forward");
         }
 

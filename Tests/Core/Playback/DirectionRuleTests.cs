@@ -25,7 +25,7 @@ namespace MotionStyle.Core.Tests.Playback
 
         [Test]
         public void Note_SaysWhatWasLeftOut() =>
-            Assert.AreEqual("target walks backward; style from a forward walk: posture only (40 %)",
+            Assert.AreEqual($"target walks backward; style from a forward walk: posture only ({MotionStyle.Core.Playback.DirectionRule.PostureOnlyWeight * 100:0} %)",
                 DirectionRule.Note(TravelDirection.Forward, TravelDirection.Backward));
 
         // A 4-sample, 2-DOF cycle with known sums: posture + movement is (1, 10), (3, 10), (5, 10), (7, 10).
@@ -47,7 +47,7 @@ namespace MotionStyle.Core.Tests.Playback
         public void Offsets_PostureOnly_AreTheWeightedPhaseMean_InEverySample()
         {
             double[][] o = DirectionRule.Offsets(Cycle(), DirectionTransfer.PostureOnly);
-            // Means over the phase: (1 + 3 + 5 + 7) / 4 = 4 and 10; times the rule's 0.4.
+            // Means over the phase: (1 + 3 + 5 + 7) / 4 = 4 and 10; times the rule's weight.
             foreach (double[] row in o)
             {
                 Assert.AreEqual(4 * DirectionRule.PostureOnlyWeight, row[0], 1e-12);
@@ -62,13 +62,14 @@ namespace MotionStyle.Core.Tests.Playback
             StyleTable forward = StyleTable.Bake(set, new[] { 0, 1 }, 2, true);
             StyleTable backward = StyleTable.Bake(set, new[] { 0, 1 }, 2, true, targetTravel: TravelDirection.Backward);
             Assert.AreEqual(new[] { 1f, 10f, 3f, 10f, 5f, 10f, 7f, 10f }, forward.Values);
-            Assert.AreEqual(1.6f, backward.Values[0], 1e-6f);
-            Assert.AreEqual(1.6f, backward.Values[6], 1e-6f);
-            Assert.AreEqual(4f, backward.Values[7], 1e-6f);
+            // The phase means 4 and 10 at the rule's weight.
+            Assert.AreEqual((float)(4 * DirectionRule.PostureOnlyWeight), backward.Values[0], 1e-6f);
+            Assert.AreEqual((float)(4 * DirectionRule.PostureOnlyWeight), backward.Values[6], 1e-6f);
+            Assert.AreEqual((float)(10 * DirectionRule.PostureOnlyWeight), backward.Values[7], 1e-6f);
         }
 
-        // A backward set on a forward target keeps only its legs' mean pose, at the leg weight (held out: 10 of 14 beat the
-        // neutral, against 5 with every part at 0.4): the thigh DOF gets 0.6 x its mean, the spine none.
+        // A backward set on a forward target keeps only its legs' mean pose, at the leg weight (DirectionRule's remarks):
+        // the thigh DOF gets the leg weight x its mean, the spine none.
         [Test]
         public void BackwardSource_OnAForwardTarget_KeepsTheLegsMeanOnly()
         {
