@@ -24,6 +24,8 @@ namespace MotionStyle.Evaluation.Tests
             "not-confident", "old", "proud", "sad", "tired",
         };
 
+        // In-sample pin: each style is extracted against, and applied to, the same run_normal_001, so these figures detect
+        // regressions and show nothing held out (another dataset's runs: 3 of 6 beat the neutral, issue 20).
         // Measured 2026-12-17 with the motion root's travel taken from the joint each clip carries it on (MotionRootTravel:
         // 11.94 cm, 13 of 14) and the walking speed smoothed without pulling the path's ends inward (WalkingSpeed: the
         // one-cycle neutral loop's speed was about halved, so the speed ratios were up to 1.7x too high): 11.42, 14 of 14.
