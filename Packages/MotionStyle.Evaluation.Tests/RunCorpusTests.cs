@@ -31,6 +31,9 @@ namespace MotionStyle.Evaluation.Tests
         // one-cycle neutral loop's speed was about halved, so the speed ratios were up to 1.7x too high): 11.42, 14 of 14.
         const int BeatsNeutralAtLeast = 14;
         const double MeanMethodCm = 11.42, MeanNeutralCm = 14.10;
+        // The same outputs scored on every frame (no whole-cycle matching): the outputs last 0.6-1.3 s, and matching
+        // scored `old` on 18 of its 31 frames (4.51 cm; 9.37 on all of them). Measured 2026-12-24, in sample too.
+        const double MeanMethodAllFramesCm = 11.77;
         // The means are printed to two decimals in the docs; half a unit of the last place.
         const double MeanTolerance = 0.005;
         // Skate after correction: every run holds its feet to under this (cm/frame); before MotionRootTravel angry slid 10.1.
@@ -47,6 +50,7 @@ namespace MotionStyle.Evaluation.Tests
             var skate = new double[Styles.Length];
             var speed = new double?[Styles.Length];
             var temporal = new string[Styles.Length];
+            var allFramesCm = new double[Styles.Length];
             Parallel.For(0, Styles.Length, new ParallelOptions { MaxDegreeOfParallelism = 2 }, i =>
             {
                 MotionClip real = Read(Styles[i]);
@@ -54,13 +58,14 @@ namespace MotionStyle.Evaluation.Tests
                 TranslationResult result = StyleTranslator.Apply(set, target);
                 neutralCm[i] = BodyFrameError.Measure(target, real).MeanCm;
                 methodCm[i] = BodyFrameError.Measure(result.Clip, real).MeanCm;
+                allFramesCm[i] = BodyFrameError.Measure(result.Clip, real, new BodyFrameErrorOptions { MatchCycles = false }).MeanCm;
                 skate[i] = result.SkateAfter?.Overall.MeanSlideCmPerFrame ?? double.NaN;
                 speed[i] = set.SpeedRatio;
                 temporal[i] = $"{result.Alignment} {result.TimeScale:F3}";
             });
 
             int beats = 0;
-            double meanMethod = 0, meanNeutral = 0;
+            double meanMethod = 0, meanNeutral = 0, meanAllFrames = 0;
             TestContext.WriteLine("| style | method cm | neutral cm | skate after cm/frame | speed ratio | alignment, time scale |");
             TestContext.WriteLine("| --- | ---: | ---: | ---: | ---: | --- |");
             for (int i = 0; i < Styles.Length; i++)
@@ -68,6 +73,7 @@ namespace MotionStyle.Evaluation.Tests
                 if (methodCm[i] < neutralCm[i]) beats++;
                 meanMethod += methodCm[i] / Styles.Length;
                 meanNeutral += neutralCm[i] / Styles.Length;
+                meanAllFrames += allFramesCm[i] / Styles.Length;
                 string ratio = speed[i].HasValue ? speed[i]!.Value.ToString("F3") : "none";
                 TestContext.WriteLine($"| {Styles[i]} | {methodCm[i]:F2} | {neutralCm[i]:F2} | {skate[i]:F3} | {ratio} | {temporal[i]} |");
             }
@@ -75,6 +81,8 @@ namespace MotionStyle.Evaluation.Tests
             Assert.GreaterOrEqual(beats, BeatsNeutralAtLeast, "styles closer to the real styled run than the unchanged neutral");
             Assert.AreEqual(MeanNeutralCm, meanNeutral, MeanTolerance, "the unchanged neutral's mean error");
             Assert.AreEqual(MeanMethodCm, meanMethod, MeanTolerance, "the translation's mean error");
+            TestContext.WriteLine($"scored on every frame: {meanAllFrames:F4} cm");
+            Assert.AreEqual(MeanMethodAllFramesCm, meanAllFrames, MeanTolerance, "the translation's mean error on every frame");
             for (int i = 0; i < Styles.Length; i++)
             {
                 Assert.LessOrEqual(skate[i], SkateAfterAtMostCmPerFrame, $"{Styles[i]}: skate after correction");
