@@ -55,17 +55,14 @@ jobs:
         run: |
           mkdir -p "$PROJECT/Assets" "$PROJECT/Packages" "$PROJECT/ProjectSettings"
           printf 'm_EditorVersion: %s\n' "${{ matrix.unityVersion }}" > "$PROJECT/ProjectSettings/ProjectVersion.txt"
-          # file: paths are relative to the Packages/ folder; MathNet.Numerics comes from UnityNuGet (org.nuget.*),
-          # as the README's manifest block says.
+          # file: paths are relative to the Packages/ folder. No scoped registry: the package vendors its Editor-only
+          # MathNet (Editor/Plugins), so the manifest is what a user's "Add package from git URL" writes.
           cat > "$PROJECT/Packages/manifest.json" <<'JSON'
           {
             "dependencies": {
               "com.motionstyle.features": "file:../../package",
               "com.unity.test-framework": "1.1.33"
             },
-            "scopedRegistries": [
-              { "name": "Unity NuGet", "url": "https://unitynuget-registry.openupm.com", "scopes": ["org.nuget"] }
-            ],
             "testables": ["com.motionstyle.features"]
           }
           JSON
