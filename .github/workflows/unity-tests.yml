@@ -56,7 +56,7 @@ jobs:
           mkdir -p "$PROJECT/Assets" "$PROJECT/Packages" "$PROJECT/ProjectSettings"
           printf 'm_EditorVersion: %s\n' "${{ matrix.unityVersion }}" > "$PROJECT/ProjectSettings/ProjectVersion.txt"
           # file: paths are relative to the Packages/ folder. No scoped registry: the package vendors its Editor-only
-          # MathNet (Editor/Plugins), so the manifest is what a user's "Add package from git URL" writes.
+          # MathNet (Editor/Authoring/Plugins), so the manifest is what a user's "Add package from git URL" writes.
           cat > "$PROJECT/Packages/manifest.json" <<'JSON'
           {
             "dependencies": {
