@@ -265,7 +265,7 @@ namespace MotionStyle.Editor
             return d;
         }
 
-        // The set's frame for each clip frame by CoTW, or null when the set plays by gait phase or cannot be aligned.
+        // The clip's frame for each of the set's frames by CoTW (what the player's timeline path reads as it is), or null when the set plays by gait phase or cannot be aligned.
         static double[] Alignment(StyleFeatureSet set, AnimationClip clip, bool humanoid, List<string> notes)
         {
             SecondaryFeatureSet core = set.ToFeatureSet();
@@ -291,7 +291,7 @@ namespace MotionStyle.Editor
             }
             if (missing == signals.Length) throw new ArgumentException("the clip shares no DOF with the set (another rig?).");
             if (missing > 0) notes.Add($"'{set.name}': {missing} of its DOFs are not in the clip and are left out of the alignment.");
-            return ClipAlignment.StyleFramesOfClipFrames(core, signals);
+            return ClipAlignment.TargetFramesOfStyleFrames(core, signals);
         }
 
         // The clip's DOFs at the set's rate, encoded as the set's were (generic bones from the set's references).

@@ -14,9 +14,9 @@ namespace MotionStyle
     public sealed class StyleNeutralBinding : ScriptableObject
     {
         /// <summary>Layout version of the asset this code writes.</summary>
-        public const int CurrentVersion = 1;
+        public const int CurrentVersion = 2;
 
-        [SerializeField, Tooltip("Asset layout version, for migrations (this package writes 1).")]
+        [SerializeField, Tooltip("Asset layout version, for migrations (this package writes 2; 2 stores the alignment as the clip's frame per set frame).")]
         int m_Version = CurrentVersion;
         [SerializeField, Tooltip("The neutral clip this binding was baked from.")]
         AnimationClip m_Clip;
@@ -39,7 +39,7 @@ namespace MotionStyle
         [SerializeField, Tooltip("CoTW alignments of non-cyclic SF sets to this clip.")]
         List<BakedAlignment> m_Alignments = new List<BakedAlignment>();
 
-        /// <summary>One SF set's alignment to the clip: the set's fractional frame for each clip frame at the set's rate.</summary>
+        /// <summary>One SF set's alignment to the clip: the clip's fractional frame (at the set's rate) for each frame of the set.</summary>
         [Serializable]
         sealed class BakedAlignment
         {
@@ -47,8 +47,10 @@ namespace MotionStyle
             internal StyleFeatureSet m_Set;
             [SerializeField, Tooltip("Frames of the set when aligned (a re-extracted set of another length needs a new bake).")]
             internal int m_SetFrameCount;
-            [SerializeField, Tooltip("The set's fractional frame for each frame of the clip at the set's analysis rate.")]
-            internal double[] m_StyleFrames = Array.Empty<double>();
+            // Version 1 stored the inverse (m_StyleFrames, the set's frame per clip frame), which cannot carry a held
+            // stretch; it is no longer read: such a binding plays the set stretched over the clip until re-baked.
+            [SerializeField, Tooltip("The clip's fractional frame at the set's analysis rate for each frame of the set.")]
+            internal double[] m_ClipFrames = Array.Empty<double>();
         }
 
         /// <summary>Asset layout version.</summary>
@@ -92,17 +94,17 @@ namespace MotionStyle
         public StyleFeatureSet GetAlignedSet(int index) => m_Alignments[index].m_Set;
 
         /// <summary>
-        /// The baked alignment of <paramref name="set"/> (a copy: the set's frame per clip frame), false when none is
-        /// stored or it was baked for a set of another length.
+        /// The baked alignment of <paramref name="set"/> (a copy: the clip's frame per set frame), false when none is
+        /// stored, it was baked for a set of another length, or by version 1 (re-bake).
         /// </summary>
-        public bool TryGetAlignment(StyleFeatureSet set, out double[] styleFrames)
+        public bool TryGetAlignment(StyleFeatureSet set, out double[] clipFrames)
         {
-            styleFrames = null;
+            clipFrames = null;
             if (set == null) return false;
             foreach (BakedAlignment a in m_Alignments)
-                if (a != null && a.m_Set == set && a.m_StyleFrames.Length >= 2 && a.m_SetFrameCount == set.FrameCount)
+                if (a != null && a.m_Set == set && a.m_ClipFrames.Length >= 2 && a.m_SetFrameCount == set.FrameCount)
                 {
-                    styleFrames = (double[])a.m_StyleFrames.Clone();
+                    clipFrames = (double[])a.m_ClipFrames.Clone();
                     return true;
                 }
             return false;
@@ -132,13 +134,13 @@ namespace MotionStyle
             m_ContactFrameRate = contacts?.FrameRate ?? 0;
         }
 
-        /// <summary>Stores <paramref name="set"/>'s alignment (its frame per clip frame, from <c>ClipAlignment</c>); null removes it.</summary>
-        public void SetAlignment(StyleFeatureSet set, double[] styleFrames)
+        /// <summary>Stores <paramref name="set"/>'s alignment (the clip's frame per set frame, from <c>ClipAlignment</c>); null removes it.</summary>
+        public void SetAlignment(StyleFeatureSet set, double[] clipFrames)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             m_Alignments.RemoveAll(a => a == null || a.m_Set == set || a.m_Set == null);
-            if (styleFrames != null)
-                m_Alignments.Add(new BakedAlignment { m_Set = set, m_SetFrameCount = set.FrameCount, m_StyleFrames = (double[])styleFrames.Clone() });
+            if (clipFrames != null)
+                m_Alignments.Add(new BakedAlignment { m_Set = set, m_SetFrameCount = set.FrameCount, m_ClipFrames = (double[])clipFrames.Clone() });
         }
 
         /// <summary>Removes every alignment.</summary>
@@ -169,9 +171,10 @@ namespace MotionStyle
             {
                 BakedAlignment a = m_Alignments[i];
                 if (a == null || a.m_Set == null) return $"alignment {i} has no SF set";
-                if (a.m_StyleFrames.Length < 2) return $"the alignment of '{a.m_Set.name}' holds {a.m_StyleFrames.Length} frame(s); at least 2 are needed";
-                for (int f = 0; f < a.m_StyleFrames.Length; f++)
-                    if (double.IsNaN(a.m_StyleFrames[f]) || double.IsInfinity(a.m_StyleFrames[f])) return $"the alignment of '{a.m_Set.name}' is not finite at clip frame {f}";
+                if (m_Version < 2) continue; // a version-1 alignment is not read (see BakedAlignment)
+                if (a.m_ClipFrames.Length < 2) return $"the alignment of '{a.m_Set.name}' holds {a.m_ClipFrames.Length} frame(s); at least 2 are needed";
+                for (int f = 0; f < a.m_ClipFrames.Length; f++)
+                    if (double.IsNaN(a.m_ClipFrames[f]) || double.IsInfinity(a.m_ClipFrames[f])) return $"the alignment of '{a.m_Set.name}' is not finite at set frame {f}";
             }
             return null;
         }

@@ -30,19 +30,19 @@ namespace MotionStyle
         }
 
         /// <summary>
-        /// Caches a non-cyclic <paramref name="set"/>'s alignment to the neutral clip: the set's (fractional) frame for
-        /// each frame of the clip at the set's analysis rate, as <c>ClipAlignment.StyleFramesOfClipFrames</c> computes
+        /// Caches a non-cyclic <paramref name="set"/>'s alignment to the neutral clip: the clip's (fractional) frame at the
+        /// set's analysis rate for each frame of the set, as <c>ClipAlignment.TargetFramesOfStyleFrames</c> computes
         /// it by CoTW in the editor (the Neutral Binding bake does this; CoTW is extraction code and not in players).
         /// </summary>
         /// <exception cref="ArgumentException">The frames are empty or not finite.</exception>
-        public void BindAlignment(StyleFeatureSet set, double[] styleFrameOfClipFrame)
+        public void BindAlignment(StyleFeatureSet set, double[] clipFrameOfStyleFrame)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
-            if (styleFrameOfClipFrame == null || styleFrameOfClipFrame.Length == 0)
-                throw new ArgumentException("The alignment holds no frames.", nameof(styleFrameOfClipFrame));
-            foreach (double f in styleFrameOfClipFrame)
-                if (double.IsNaN(f) || double.IsInfinity(f)) throw new ArgumentException("The alignment holds a frame that is not finite.", nameof(styleFrameOfClipFrame));
-            m_Binding.SetAlignment(set, styleFrameOfClipFrame);
+            if (clipFrameOfStyleFrame == null || clipFrameOfStyleFrame.Length == 0)
+                throw new ArgumentException("The alignment holds no frames.", nameof(clipFrameOfStyleFrame));
+            foreach (double f in clipFrameOfStyleFrame)
+                if (double.IsNaN(f) || double.IsInfinity(f)) throw new ArgumentException("The alignment holds a frame that is not finite.", nameof(clipFrameOfStyleFrame));
+            m_Binding.SetAlignment(set, clipFrameOfStyleFrame);
             Rebind();
         }
 

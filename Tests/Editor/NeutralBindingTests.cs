@@ -104,7 +104,8 @@ namespace MotionStyle.Tests
 
             Assert.AreEqual(1, binding.AlignmentCount, string.Join("\n", notes));
             Assert.That(binding.TryGetAlignment(timeline, out double[] frames), Is.True);
-            Assert.AreEqual(SamplingGrid.FrameCount(clip.length, timeline.FrameRate), frames.Length);
+            Assert.AreEqual(timeline.FrameCount, frames.Length, "the clip's frame for each of the set's frames");
+            Assert.AreEqual(SamplingGrid.FrameCount(clip.length, timeline.FrameRate) - 1, frames[frames.Length - 1], 0.5, "CoTW aligns the ends (PlayerModel.StyleFramesOfClipFrames relies on it)");
             for (int f = 1; f < frames.Length; f++) Assert.That(frames[f], Is.GreaterThanOrEqualTo(frames[f - 1]), $"monotone at {f}");
             Assert.That(binding.TryGetAlignment(cyclic, out _), Is.False);
         }

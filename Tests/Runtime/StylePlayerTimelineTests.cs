@@ -46,16 +46,12 @@ namespace MotionStyle.Tests
             };
         }
 
-        // The baked alignment (the set's frame for each clip frame): quadratic, so the timeline is far from a uniform retiming.
+        // The baked alignment (the clip's frame for each set frame): a square root, so the timeline is far from a uniform retiming.
         static double[] Alignment()
         {
-            var styleFrames = new double[ClipFrames];
-            for (int i = 0; i < ClipFrames; i++)
-            {
-                double u = i / (double)(ClipFrames - 1);
-                styleFrames[i] = (StyleFrames - 1) * u * u;
-            }
-            return styleFrames;
+            var clipFrames = new double[StyleFrames];
+            for (int y = 0; y < StyleFrames; y++) clipFrames[y] = (ClipFrames - 1) * System.Math.Sqrt(y / (double)(StyleFrames - 1));
+            return clipFrames;
         }
 
         [UnityTest]

@@ -10,7 +10,9 @@ namespace MotionStyle.Authoring.Translation
     /// <summary>
     /// Binds a non-cyclic SF set to a neutral clip it was not extracted from, once, at bind time: the clip is
     /// aligned to the set's reference neutral by CoTW (the same composition the translator and the bake use), and the result is
-    /// turned around into "which style frame belongs to each clip frame", which is what playback reads.
+    /// kept as "which target frame belongs to each style frame", which is what playback reads (the player's neutral
+    /// binding bakes this map as it is: inverting it would turn a held stretch into a ramp, see
+    /// <c>StyleApplication.ForTimelineOfClip</c>).
     /// </summary>
     public static class ClipAlignment
     {
@@ -52,45 +54,6 @@ namespace MotionStyle.Authoring.Translation
             {
                 double g = y < set.WarpPath.Length ? set.WarpPath[y] : y * (set.NeutralFrameCount - 1) / (double)Math.Max(1, set.FrameCount - 1);
                 result[y] = LinearInterpolation.At(targetFrameOfNeutralFrame, g);
-            }
-            return result;
-        }
-
-        /// <summary>
-        /// For every frame of <paramref name="clipSignals"/> (the bound neutral, DOF-major <c>[dof][frame]</c>, the
-        /// set's DOFs at the set's frame rate), the set's fractional frame aligned to it: the inverse of
-        /// <see cref="TargetFramesOfStyleFrames"/>.
-        /// </summary>
-        /// <exception cref="ArgumentException">The set holds no neutral signals, or the DOF counts differ.</exception>
-        public static double[] StyleFramesOfClipFrames(SecondaryFeatureSet set, double[][] clipSignals, CotwOptions? options = null)
-        {
-            if (clipSignals == null) throw new ArgumentNullException(nameof(clipSignals));
-            double[] clipFrameOfStyleFrame = TargetFramesOfStyleFrames(set, clipSignals, options);
-            return Invert(clipFrameOfStyleFrame, clipSignals.Length > 0 ? clipSignals[0].Length : 0);
-        }
-
-        /// <summary>
-        /// Inverts a non-decreasing map <c>x -&gt; f(x)</c> given at x = 0..n-1: for each integer value
-        /// v = 0..<paramref name="valueCount"/>-1, the x where f first reaches v, interpolated linearly; values below
-        /// f(0) map to 0 and above f(n-1) to n-1. A flat stretch of f maps to its start.
-        /// </summary>
-        public static double[] Invert(double[] values, int valueCount)
-        {
-            if (values == null) throw new ArgumentNullException(nameof(values));
-            var result = new double[Math.Max(0, valueCount)];
-            int n = values.Length;
-            if (n == 0) return result;
-            int i = 0;
-            for (int v = 0; v < result.Length; v++)
-            {
-                while (i < n - 1 && values[i + 1] < v) i++;
-                if (v <= values[0]) result[v] = 0;
-                else if (v >= values[n - 1]) result[v] = n - 1;
-                else
-                {
-                    double a = values[i], b = values[i + 1];
-                    result[v] = b > a ? i + (v - a) / (b - a) : i;
-                }
             }
             return result;
         }

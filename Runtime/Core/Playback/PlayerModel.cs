@@ -17,7 +17,7 @@ namespace MotionStyle.Core.Playback
         /// <param name="timeline">The binding plays one set on the timeline path.</param>
         /// <param name="cadence">Cycle ratio per set (empty: the neutral alone).</param>
         /// <param name="speed">Walking-speed ratio per set (null entries: not measured).</param>
-        /// <param name="alignment">Timeline path: the set's frame for each clip frame, or null (uniform).</param>
+        /// <param name="alignment">Timeline path: the clip's frame for each of the set's frames, or null (uniform).</param>
         /// <param name="timelineFrames">Timeline path: the set's frame count.</param>
         /// <param name="timelineRate">Timeline path: the set's analysis rate, Hz.</param>
         /// <param name="clipSeconds">The neutral clip's length, seconds.</param>
@@ -37,6 +37,21 @@ namespace MotionStyle.Core.Playback
             bool neutral = cadence.Length == 0;
             return StyleApplication.ForGait(neutral ? new[] { 1.0 } : cadence, neutral ? new double?[] { null } : speed,
                 GaitLoop.Loop(phase), (phase.Length - 1) / length);
+        }
+
+        /// <summary>
+        /// The set's frame at each of the clip's frames, from the baked alignment (the clip's frame for each of the set's
+        /// frames), for the clip-time tables of several timeline sets (which play on the clip's own time, not the model's
+        /// timeline): the one inverse, <see cref="Signal.LinearInterpolation.FrameOf"/>, at clip frames
+        /// 0..round(last)+1-1 (CoTW aligns the ends, so the last style frame lands on the clip's last frame). Null stays null.
+        /// </summary>
+        public static double[]? StyleFramesOfClipFrames(double[]? clipFrameOfStyleFrame)
+        {
+            if (clipFrameOfStyleFrame == null || clipFrameOfStyleFrame.Length == 0) return null;
+            int frames = Math.Max(2, (int)Math.Round(clipFrameOfStyleFrame[clipFrameOfStyleFrame.Length - 1]) + 1);
+            var result = new double[frames];
+            for (int k = 0; k < frames; k++) result[k] = Signal.LinearInterpolation.FrameOf(clipFrameOfStyleFrame, k);
+            return result;
         }
     }
 }

@@ -96,24 +96,25 @@ namespace MotionStyle.Core.Playback
         }
 
         /// <summary>
-        /// The timeline path as a player binds it, from what a player build holds: <paramref name="styleFrameOfClipFrame"/>
-        /// is the set's (fractional) frame for each of the clip's frames at <paramref name="frameRate"/> (the baked neutral
-        /// binding, <c>ClipAlignment.StyleFramesOfClipFrames</c>, the inverse of the map <see cref="ForTimeline"/> takes),
-        /// turned back into the target frame of each of the set's <paramref name="styleFrames"/> frames by
-        /// <see cref="Signal.LinearInterpolation.FrameOf"/>. Null (no alignment bound) stretches the style uniformly over
-        /// the clip's <paramref name="clipFrames"/> frames.
+        /// The timeline path as a player binds it, from what a player build holds: <paramref name="clipFrameOfStyleFrame"/>
+        /// is the clip's (fractional) frame at <paramref name="frameRate"/> for each of the set's frames (the baked neutral
+        /// binding, <c>ClipAlignment.TargetFramesOfStyleFrames</c>: the very map <see cref="ForTimeline"/> takes, so the
+        /// player plays what <c>apply</c> plays, held stretches included); the clip has <paramref name="clipFrames"/> frames.
+        /// Null (no alignment bound) stretches the set's <paramref name="styleFrames"/> frames uniformly over the clip.
         /// </summary>
+        /// <remarks>
+        /// The binding carries the forward map, not its inverse: a held stretch of the map (several style frames on one
+        /// clip frame) is a jump in the inverse, which a per-clip-frame sampling turns into a ramp, so inverting it back
+        /// could not round-trip ([0,1,1,1,2] came back as [0,1,1.33,1.67,2]).
+        /// </remarks>
         /// <exception cref="ArgumentException">Fewer than 2 clip or style frames, or a rate that is not positive.</exception>
-        public static StyleApplication ForTimelineOfClip(double temporal, double[]? styleFrameOfClipFrame, int styleFrames, int clipFrames, double frameRate)
+        public static StyleApplication ForTimelineOfClip(double temporal, double[]? clipFrameOfStyleFrame, int styleFrames, int clipFrames, double frameRate)
         {
+            if (clipFrameOfStyleFrame != null) return ForTimeline(temporal, clipFrameOfStyleFrame, clipFrames, frameRate);
             if (styleFrames < 2) throw new ArgumentException($"The set has {styleFrames} frame(s); at least 2 are needed.", nameof(styleFrames));
-            int frames = styleFrameOfClipFrame?.Length ?? clipFrames;
             var map = new double[styleFrames];
-            for (int y = 0; y < styleFrames; y++)
-                map[y] = styleFrameOfClipFrame != null
-                    ? Signal.LinearInterpolation.FrameOf(styleFrameOfClipFrame, y)
-                    : y * (frames - 1) / (double)(styleFrames - 1);
-            return ForTimeline(temporal, map, frames, frameRate);
+            for (int y = 0; y < styleFrames; y++) map[y] = y * (clipFrames - 1) / (double)(styleFrames - 1);
+            return ForTimeline(temporal, map, clipFrames, frameRate);
         }
 
         /// <summary>The rates of the first <see cref="SetCount"/> weights at <paramref name="intensity"/> (see <see cref="StyleTiming"/>).</summary>

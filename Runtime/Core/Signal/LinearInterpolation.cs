@@ -34,16 +34,21 @@ namespace MotionStyle.Core.Signal
         }
 
         /// <summary>
-        /// The inverse of <see cref="At"/> on a non-decreasing signal: the fractional frame at which it reaches
-        /// <paramref name="value"/>, by binary search and linear interpolation; clamped to the ends. (The gait phase of
-        /// a frame and the frame of a phase are this pair.)
+        /// The inverse of <see cref="At"/> on a non-decreasing signal, and the only one in the package: the fractional
+        /// frame at which it reaches <paramref name="value"/>, by binary search and linear interpolation; clamped to the
+        /// ends (below the first sample: frame 0; at or above the last: the last frame; NaN: frame 0).
+        /// <para>Convention for a held stretch (equal neighbouring samples): a value equal to the held one maps to the
+        /// stretch's <em>last</em> frame, wherever the stretch lies, as "the last frame at which the signal is at or below
+        /// the value". A sampled inverse cannot carry a held stretch (it becomes a jump between two samples), so a caller
+        /// that needs the map itself keeps the forward map rather than inverting it twice (see
+        /// <c>StyleApplication.ForTimelineOfClip</c>). The gait phase of a frame and the frame of a phase are this pair.</para>
         /// </summary>
         /// <exception cref="ArgumentException">The signal is empty.</exception>
         public static double FrameOf(ReadOnlySpan<double> nonDecreasing, double value)
         {
             ReadOnlySpan<double> p = nonDecreasing;
             if (p.Length == 0) throw new ArgumentException("Cannot invert an empty signal.", nameof(nonDecreasing));
-            if (!(value > p[0])) return 0;
+            if (!(value >= p[0])) return 0;
             if (value >= p[p.Length - 1]) return p.Length - 1;
             int lo = 0, hi = p.Length - 1;
             while (hi - lo > 1)

@@ -43,16 +43,16 @@ namespace MotionStyle.Internal
             ? new FootContacts(new FootContactTrack((bool[])m_LeftContact.Clone()), new FootContactTrack((bool[])m_RightContact.Clone()), m_ContactFrameRate, 0, 0)
             : null;
 
-        public void SetAlignment(StyleFeatureSet set, double[] styleFrames)
+        public void SetAlignment(StyleFeatureSet set, double[] clipFrames)
         {
             m_Alignments.RemoveAll(a => a.Set == set || a.Set == null);
-            if (styleFrames != null) m_Alignments.Add(new SerializedAlignment(set, styleFrames));
+            if (clipFrames != null) m_Alignments.Add(new SerializedAlignment(set, clipFrames));
         }
 
         public double[] AlignmentOf(StyleFeatureSet set)
         {
             foreach (SerializedAlignment a in m_Alignments)
-                if (a.Set == set) return a.StyleFrames;
+                if (a.Set == set) return a.ClipFrames;
             return null;
         }
 
@@ -71,18 +71,18 @@ namespace MotionStyle.Internal
     {
         [SerializeField, Tooltip("The SF set aligned.")]
         StyleFeatureSet m_Set;
-        [SerializeField, Tooltip("The set's fractional frame for each frame of the neutral clip (analysis rate).")]
-        double[] m_StyleFrames = Array.Empty<double>();
+        [SerializeField, Tooltip("The neutral clip's fractional frame (at the set's analysis rate) for each frame of the set.")]
+        double[] m_ClipFrames = Array.Empty<double>();
 
         public SerializedAlignment() { }
 
-        public SerializedAlignment(StyleFeatureSet set, double[] styleFrames)
+        public SerializedAlignment(StyleFeatureSet set, double[] clipFrames)
         {
             m_Set = set;
-            m_StyleFrames = (double[])styleFrames.Clone();
+            m_ClipFrames = (double[])clipFrames.Clone();
         }
 
         public StyleFeatureSet Set => m_Set;
-        public double[] StyleFrames => m_StyleFrames.Length >= 2 ? m_StyleFrames : null;
+        public double[] ClipFrames => m_ClipFrames.Length >= 2 ? m_ClipFrames : null;
     }
 }

@@ -137,7 +137,7 @@ namespace MotionStyle.Internal
                 // bakes it. Several timeline sets (which the model refuses to blend) keep the clip-time tables of the alignment.
                 bool timeline = n == 1 && !StyleTable.PlaysByPhase(core);
                 if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.FrameCount, core.FrameRate);
-                StyleTable.BakeForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : binding.AlignmentOf(sets[i]), 1,
+                StyleTable.BakeForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : PlayerModel.StyleFramesOfClipFrames(binding.AlignmentOf(sets[i])), 1,
                     out tables[i], out tables[n + i]);
                 setTravel[i] = core.Travel;
                 string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Travel, binding.Travel) : null;

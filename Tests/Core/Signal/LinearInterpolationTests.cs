@@ -58,5 +58,20 @@ namespace MotionStyle.Core.Tests.Signal
             // Frame 2 (0.2 s) lies 1/7 of the way from the instant at 0.19 s to the one at 0.26 s.
             Assert.AreEqual(2 + 1 / 7.0, positions[2], RampTolerance);
         }
+
+        [Test]
+        public void FrameOf_AHeldStretch_MapsToItsLastFrame_WhereverItLies()
+        {
+            // The one convention: "the last frame at which the signal is at or below the value".
+            Assert.AreEqual(3.0, LinearInterpolation.FrameOf(new[] { 0.0, 1, 1, 1, 2 }, 1), 0, "inside");
+            Assert.AreEqual(2.0, LinearInterpolation.FrameOf(new[] { 1.0, 1, 1, 2 }, 1), 0, "at the start");
+            Assert.AreEqual(3.0, LinearInterpolation.FrameOf(new[] { 0.0, 2, 2, 2 }, 2), 0, "at the end");
+            Assert.AreEqual(3.5, LinearInterpolation.FrameOf(new[] { 0.0, 1, 1, 1, 2 }, 1.5), RampTolerance, "the ramp after it");
+            Assert.AreEqual(0.0, LinearInterpolation.FrameOf(new[] { 0.0, 1, 2 }, -1), 0, "below: frame 0");
+            Assert.AreEqual(0.0, LinearInterpolation.FrameOf(new[] { 0.0, 1, 2 }, double.NaN), 0, "NaN: frame 0");
+            // A round trip At(FrameOf(v)) = v for every value the signal reaches, held stretches included.
+            double[] p = { 0, 1, 1, 1, 2 };
+            for (double v = 0; v <= 2; v += 0.25) Assert.AreEqual(v, LinearInterpolation.At(p, LinearInterpolation.FrameOf(p, v)), RampTolerance, $"value {v}");
+        }
     }
 }

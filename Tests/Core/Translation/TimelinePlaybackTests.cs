@@ -53,13 +53,14 @@ namespace MotionStyle.Core.Tests.Translation
             Assert.IsFalse(StyleTable.PlaysByPhase(set), "a CoTW set plays on the timeline");
             Assert.AreEqual(Slowdown, set.Temporal, 0.02, "the temporal ratio (Eq. 14, durations)");
 
-            // What `apply --runtime` binds (BoundStyle, CoTW) and what the editor bakes for the player (StyleFramesOfClipFrames).
+            // What `apply --runtime` binds (BoundStyle, CoTW) and what the editor bakes for the player: the same map.
             EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
             BoundStyle bound = BoundStyle.Bind(new[] { new WeightedFeatureSet(set, 1) }, encoded.Dofs, null, AlignmentMode.Cotw, GaitDuration.Speed, 1);
             double[][] signals = SetOrder(set, bound.Target);
             double[] offlineMap = ClipAlignment.TargetFramesOfStyleFrames(set, signals);
-            double[] baked = ClipAlignment.StyleFramesOfClipFrames(set, signals);
+            double[] baked = (double[])offlineMap.Clone();
             int clipFrames = bound.Target.FrameCount;
+            Assert.AreEqual(clipFrames - 1, offlineMap[offlineMap.Length - 1], 0.5, "CoTW aligns the ends (PlayerModel.StyleFramesOfClipFrames relies on it)");
             double rate = set.FrameRate;
             StyleApplication player = StyleApplication.ForTimelineOfClip(set.Temporal, baked, set.FrameCount, clipFrames, rate);
 
@@ -91,13 +92,13 @@ namespace MotionStyle.Core.Tests.Translation
         }
 
         [Test]
-        public void ForTimelineOfClip_InvertsTheBakedAlignment_OrStretchesUniformly()
+        public void ForTimelineOfClip_PlaysTheBakedAlignment_OrStretchesUniformly()
         {
-            // A baked alignment doubling speed halfway: style frame = clip frame over the first 50 clip frames, then 2 per
-            // clip frame (style frames 0..150 over clip frames 0..100). Its inverse at style frame y is y below 50, and
-            // 50 + (y - 50) / 2 above. Rate 50 Hz; temporal 1.5 (the style's 3 s over the clip's 2 s).
-            var baked = new double[101];
-            for (int i = 0; i < baked.Length; i++) baked[i] = i <= 50 ? i : 50 + 2.0 * (i - 50);
+            // A baked alignment (clip frame per style frame) slowing halfway: clip frame = style frame over the first 50
+            // style frames, then half a clip frame per style frame (style frames 0..150 over clip frames 0..100). Rate
+            // 50 Hz; temporal 1.5 (the style's 3 s over the clip's 2 s).
+            var baked = new double[151];
+            for (int y = 0; y < baked.Length; y++) baked[y] = y <= 50 ? y : 50 + (y - 50) / 2.0;
             StyleApplication model = StyleApplication.ForTimelineOfClip(1.5, baked, 151, 101, 50);
             StyleRates rates = model.Rates(new[] { 1.0 }, 1);
             Assert.AreEqual(101, model.TargetFrames);
@@ -110,6 +111,35 @@ namespace MotionStyle.Core.Tests.Translation
             // No alignment bound: the style stretched uniformly over the clip (output 2.5 s of 3 s is 5/6 of the clip's 2 s).
             StyleApplication uniform = StyleApplication.ForTimelineOfClip(1.5, null, 151, 101, 50);
             Assert.AreEqual(2.0 * 2.5 / 3.0, TargetSecondsAt(uniform, rates, 2.5), 1e-9);
+        }
+
+        [Test]
+        public void ThePlayersTimeline_KeepsAHeldStretchOfTheMap()
+        {
+            // f = [0,1,1,1,2]: style frames 1..3 hold clip frame 1 (the style moves while the neutral waits). The player's
+            // path (ForTimelineOfClip on the baked map) must show clip frame 1 for all three, as apply's ForTimeline does;
+            // the old binding stored the inverse and inverted it back, which gave [0, 1, 1.33, 1.67, 2].
+            double[] f = { 0, 1, 1, 1, 2 };
+            const double rate = 10, temporal = 2; // the clip's 0.2 s stretched to 0.4 s: one style frame per 0.1 s
+            StyleApplication player = StyleApplication.ForTimelineOfClip(temporal, f, f.Length, 3, rate);
+            StyleApplication offline = StyleApplication.ForTimeline(temporal, f, 3, rate);
+            StyleRates rates = player.Rates(new[] { 1.0 }, 1);
+            for (int y = 0; y < f.Length; y++)
+            {
+                double seconds = y * 0.1;
+                Assert.AreEqual(f[y] / rate, TargetSecondsAt(player, rates, seconds), 1e-12, $"style frame {y}");
+                Assert.AreEqual(TargetSecondsAt(offline, rates, seconds), TargetSecondsAt(player, rates, seconds), 0, $"style frame {y}: as apply");
+            }
+        }
+
+        [Test]
+        public void ClipTimeTables_ReadTheOneInverse()
+        {
+            // Several timeline sets play on the clip's time: the set's frame per clip frame is FrameOf of the baked map
+            // (a held stretch at clip frame 1 maps to its last style frame, 3).
+            var styleFrames = PlayerModel.StyleFramesOfClipFrames(new double[] { 0, 1, 1, 1, 2 });
+            CollectionAssert.AreEqual(new[] { 0.0, 3.0, 4.0 }, styleFrames);
+            Assert.IsNull(PlayerModel.StyleFramesOfClipFrames(null));
         }
 
         static double TargetSecondsAt(StyleApplication model, in StyleRates rates, double seconds)
