@@ -62,10 +62,10 @@ namespace MotionStyle.Editor
             neutrals.RemoveAll(styles.Contains); // a clip is never its own neutral
             string output = StyleSetAssets.EnsureFolder(request.OutputFolder);
 
-            NeutralLibrary library;
+            SampledNeutrals library;
             try
             {
-                library = NeutralLibrary.Sample(neutrals, request.Settings, summary.GeneralErrors,
+                library = SampledNeutrals.Sample(neutrals, request.Settings, summary.GeneralErrors,
                     progress == null ? null : new Func<string, float, bool>((m, f) => progress(m, 0.2f * f)));
             }
             catch (OperationCanceledException)
@@ -98,7 +98,7 @@ namespace MotionStyle.Editor
             return summary;
         }
 
-        static BatchEntry ConvertOne(AnimationClip style, NeutralLibrary library, string output, BatchRequest request, AssetPathReservations reservations)
+        static BatchEntry ConvertOne(AnimationClip style, SampledNeutrals library, string output, BatchRequest request, AssetPathReservations reservations)
         {
             var entry = new BatchEntry { Clip = style.name, Source = AssetDatabase.GetAssetPath(style) };
             var watch = Stopwatch.StartNew();

@@ -29,12 +29,12 @@ namespace MotionStyle.Editor
         public double ElapsedMs { get; }
     }
 
-    /// <summary>Extracts a stylistic clip against a <see cref="NeutralLibrary"/> (sampling here, the method in Core).</summary>
+    /// <summary>Extracts a stylistic clip against a <see cref="SampledNeutrals"/> (sampling here, the method in Core).</summary>
     public static class ClipExtraction
     {
         /// <summary>Samples <paramref name="style"/> and runs <c>FeatureExtractor.Extract</c> against the library's neutrals of the same rig.</summary>
         /// <exception cref="ArgumentException">The clip cannot be read, the library has no neutral of its rig, or the extraction rejects the clips (the message says why).</exception>
-        public static ClipExtractionResult Extract(AnimationClip style, NeutralLibrary library)
+        public static ClipExtractionResult Extract(AnimationClip style, SampledNeutrals library)
         {
             if (style == null) throw new ArgumentNullException(nameof(style));
             if (library == null) throw new ArgumentNullException(nameof(library));
@@ -80,7 +80,7 @@ namespace MotionStyle.Editor
         }
 
         // The bones of the set's rotation DOFs, parents first, with the references they were measured from.
-        static SkeletonDescription GenericSkeleton(SecondaryFeatureSet set, SampledClip style, NeutralLibrary library)
+        static SkeletonDescription GenericSkeleton(SecondaryFeatureSet set, SampledClip style, SampledNeutrals library)
         {
             var bones = new List<string>();
             string heightPath = null;

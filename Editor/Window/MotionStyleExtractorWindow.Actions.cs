@@ -48,7 +48,7 @@ namespace MotionStyle.Editor
             AnimationClip clip = m_StyleClips[Clamp(m_AnalyzedClip, m_StyleClips.Count)];
             if (clip == null) throw new ArgumentException("The analyzed clip slot is empty.");
             var errors = new List<string>();
-            NeutralLibrary library = NeutralLibrary.Sample(NeutralClips(), Settings(), errors, Progress);
+            SampledNeutrals library = SampledNeutrals.Sample(NeutralClips(), Settings(), errors, Progress);
             Progress("Extracting " + clip.name, 0.9f);
             m_Analysis = ClipExtraction.Extract(clip, library);
             m_Messages.Clear();

@@ -26,7 +26,7 @@ namespace MotionStyle.Tests
             AnimationClip neutral = EditorTestClips.Save(EditorTestClips.HumanoidWalk("Walk", 2, 1, 0), EditorTestClips.Root);
             AnimationClip style = EditorTestClips.Save(EditorTestClips.HumanoidWalk("Sad Walk", 3, 1.5, 0.3), EditorTestClips.Root);
             var errors = new List<string>();
-            NeutralLibrary library = NeutralLibrary.Sample(new[] { neutral }, Humanoid(), errors);
+            SampledNeutrals library = SampledNeutrals.Sample(new[] { neutral }, Humanoid(), errors);
             Assert.IsEmpty(errors);
 
             ClipExtractionResult r = ClipExtraction.Extract(style, library);
@@ -48,7 +48,7 @@ namespace MotionStyle.Tests
         {
             AnimationClip neutral = EditorTestClips.Save(EditorTestClips.HumanoidWalk("Walk", 2, 1, 0), EditorTestClips.Root);
             AnimationClip style = EditorTestClips.Save(EditorTestClips.HumanoidWalk("Sad Walk", 3, 1.5, 0.3), EditorTestClips.Root);
-            NeutralLibrary library = NeutralLibrary.Sample(new[] { neutral }, Humanoid(), null);
+            SampledNeutrals library = SampledNeutrals.Sample(new[] { neutral }, Humanoid(), null);
             ClipExtractionResult r = ClipExtraction.Extract(style, library);
 
             var report = new BakeReport();

@@ -7,16 +7,20 @@ using UnityEngine;
 namespace MotionStyle.Editor
 {
     /// <summary>
-    /// The neutral clips, sampled once per run and reused for every stylistic clip. Generic neutrals share one reference
+    /// The Unity neutral clips of one extraction run, sampled once into DOF matrices (per rig) and reused for every
+    /// stylistic clip; the Unity side of what <c>MotionStyle.Authoring.Features.NeutralLibrary</c> is for BVH clips. It
+    /// is not built on that type because what it holds differs in kind: an <c>AnimationClip</c> is sampled by the
+    /// engine into DOFs (no skeleton for forward kinematics), while the core library prepares a BVH clip's gait phase and
+    /// joint rotations from its skeleton. Extraction itself is Core's in both (<c>FeatureExtractor.Extract</c>). Generic neutrals share one reference
     /// per bone: the first generic neutral's first-frame rotation, which every generic clip of the run is measured from
     /// (unless the settings ask for each clip's own first frame).
     /// </summary>
-    public sealed class NeutralLibrary
+    public sealed class SampledNeutrals
     {
         readonly List<SampledClip> _humanoid = new List<SampledClip>();
         readonly List<SampledClip> _generic = new List<SampledClip>();
 
-        NeutralLibrary(ExtractorSettings settings) { Settings = settings; }
+        SampledNeutrals(ExtractorSettings settings) { Settings = settings; }
 
         /// <summary>The settings the clips were sampled with.</summary>
         public ExtractorSettings Settings { get; }
@@ -37,12 +41,12 @@ namespace MotionStyle.Editor
         /// <paramref name="progress"/> (may be null) gets the clip name and a fraction and returns true to cancel.
         /// </summary>
         /// <exception cref="OperationCanceledException">The user cancelled.</exception>
-        public static NeutralLibrary Sample(IReadOnlyList<AnimationClip> clips, ExtractorSettings settings, List<string> errors, Func<string, float, bool> progress = null)
+        public static SampledNeutrals Sample(IReadOnlyList<AnimationClip> clips, ExtractorSettings settings, List<string> errors, Func<string, float, bool> progress = null)
         {
             if (clips == null) throw new ArgumentNullException(nameof(clips));
             if (settings == null) throw new ArgumentNullException(nameof(settings));
             settings.Validate();
-            var library = new NeutralLibrary(settings.Clone());
+            var library = new SampledNeutrals(settings.Clone());
             DofSpec[] humanoid = null;
             var genericRotations = new List<(AnimationClip clip, BoneRotationSet rotations, List<string> notes)>();
             for (int i = 0; i < clips.Count; i++)
