@@ -84,7 +84,13 @@ namespace MotionStyle.Authoring
             StyleApplication model = style.Model;
             double rate = style.Target.FrameRate;
             float intensity = (float)options.Weight;
-            StyleRates rates = model.Rates(new ArrayBuffer<float>(style.Shares), intensity);
+            // The weights held at the sets' shares (a fade of 0 s), stepped as the player and the CLI step them (StylePlayback).
+            var fader = new WeightFader(style.Shares.Length);
+            for (int i = 0; i < style.Shares.Length; i++) fader.SetTarget(i, style.Shares[i]);
+            fader.Begin(0);
+            var weights = new float[style.Shares.Length];
+            fader.CopyTo(new ArrayBuffer<float>(weights));
+            StyleRates rates = model.Rates(new ArrayBuffer<float>(weights), intensity);
             int m = Math.Max(2, (int)Math.Round(model.DurationSeconds(rates) * rate) + 1);
             int dofs = style.Target.DofCount;
             var output = new double[dofs][];
@@ -98,8 +104,7 @@ namespace MotionStyle.Authoring
             style.NewFollower().Split(new ArrayBuffer<float>(style.Shares), new ArrayBuffer<float>(slots));
             for (int i = 0; i < m; i++)
             {
-                if (i > 0) model.Advance(ref clock, 1.0 / rate, rates);
-                model.Sample(clock, rates, out StyleFrame frame);
+                StylePlayback.Step(model, fader, ref clock, i > 0 ? 1.0 / rate : 0, intensity, new ArrayBuffer<float>(weights), out rates, out StyleFrame frame);
                 style.Pose(frame, slots, intensity, pose);
                 for (int d = 0; d < dofs; d++) output[d][i] = pose[d];
                 poseFrames[i] = frame.Pose.BlendB < 0.5 ? frame.Pose.FrameA : frame.Pose.FrameB;

@@ -152,5 +152,39 @@ namespace MotionStyle.Core.Tests.Authoring
             // Measured 0.008: what decoding to Euler channels and encoding again costs (a different frame would differ by degrees).
             Assert.Less(worst, 0.05, "degrees/cm: the same frames up to the BVH decode/encode round trip");
         }
+
+        // The bake steps the model through StylePlayback.Step (the player's and the CLI's step); on the shipped elderly
+        // set it gives, bit for bit, what the model advanced and sampled by hand at even steps gives (the loop the bake
+        // had before): the same weights, rates, clock and poses.
+        [Test]
+        public void Bake_SteppedByStylePlayback_IsTheModelAdvancedByHand_BitForBit()
+        {
+            string stem = System.IO.Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly");
+            SecondaryFeatureSet set = SfSetJson.ReadFile(System.IO.File.Exists(stem + ".sfset") ? stem + ".sfset" : stem + ".sfset.json");
+            MotionClip target = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
+            EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
+            var phase = GaitAnalysis.TryPhase(target);
+            const double weight = 0.8;
+            DofBakeResult baked = DofStyleBake.Apply(set, encoded.Dofs, phase, new DofBakeOptions { Weight = weight });
+
+            BoundStyle style = BoundStyle.Bind(new[] { new WeightedFeatureSet(set, 1) }, encoded.Dofs, phase?.Phase, AlignmentMode.Auto, GaitDuration.Speed, 1, TravelDirection.Forward);
+            StyleRates rates = style.Model.Rates(new ArrayBuffer<float>(style.Shares), (float)weight);
+            double rate = style.Target.FrameRate;
+            int m = Math.Max(2, (int)Math.Round(style.Model.DurationSeconds(rates) * rate) + 1);
+            Assert.AreEqual(m, baked.Output.FrameCount);
+            var slots = new float[DirectionFollower.SlotCount(style.Shares.Length)];
+            style.NewFollower().Split(new ArrayBuffer<float>(style.Shares), new ArrayBuffer<float>(slots));
+            var pose = new double[style.Target.DofCount];
+            var clock = new StyleClock();
+            for (int i = 0; i < m; i++)
+            {
+                if (i > 0) style.Model.Advance(ref clock, 1.0 / rate, rates);
+                style.Model.Sample(clock, rates, out StyleFrame frame);
+                style.Pose(frame, slots, (float)weight, pose);
+                for (int d = 0; d < pose.Length; d++)
+                    if (pose[d] != baked.Output.Signals[d][i]) Assert.Fail($"frame {i}, DOF {d}: {baked.Output.Signals[d][i]:R} instead of {pose[d]:R}");
+                Assert.AreEqual(frame.PathFrame, baked.PathFrames[i], 0, $"path frame {i}");
+            }
+        }
     }
 }
