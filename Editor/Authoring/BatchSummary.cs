@@ -31,14 +31,38 @@ namespace MotionStyle.Authoring
         public string? Error { get; set; }
         /// <summary>Notes that did not stop the clip (dropped or constant DOFs ...).</summary>
         public List<string> Notes { get; } = new List<string>();
+        /// <summary>The targets the set was applied to (CLI batches with targets), in order.</summary>
+        public List<BatchAppliedTarget> Applied { get; } = new List<BatchAppliedTarget>();
 
         /// <summary>True when the clip was converted.</summary>
         public bool Succeeded => Error == null;
     }
 
+    /// <summary>One neutral a batch's SF set was applied to, and the foot skate before and after.</summary>
+    public sealed class BatchAppliedTarget
+    {
+        /// <summary>Records one application.</summary>
+        public BatchAppliedTarget(string target, string path, double? skateBefore, double? skateAfter)
+        {
+            Target = target; Path = path; SkateBefore = skateBefore; SkateAfter = skateAfter;
+        }
+
+        /// <summary>The target neutral's name.</summary>
+        public string Target { get; }
+        /// <summary>The styled clip written.</summary>
+        public string Path { get; }
+        /// <summary>Foot skate of the neutral, cm/frame.</summary>
+        public double? SkateBefore { get; }
+        /// <summary>Foot skate of the styled clip, cm/frame.</summary>
+        public double? SkateAfter { get; }
+    }
+
     /// <summary>
-    /// The result of a batch conversion: one <see cref="BatchEntry"/> per stylistic clip, as a Markdown table (for logs
-    /// and files), as aligned plain text, or as JSON; plus the process exit code of the headless entry point.
+    /// The result of a batch: one <see cref="BatchEntry"/> per stylistic clip, and the one report format of every
+    /// batch, the editor's (Unity <c>-executeMethod</c>, the extractor window) and the CLI's (<c>summary.md</c>,
+    /// <c>summary.json</c>): the results table (<see cref="ResultsMarkdown"/>) and each clip's JSON object
+    /// (<see cref="EntryJson"/>), neither holding a time, so the same inputs give the same bytes however a batch was split.
+    /// The editor adds a headline, its counts and times; plus the process exit code of the headless entry point.
     /// </summary>
     public sealed class BatchSummary
     {
@@ -86,28 +110,39 @@ namespace MotionStyle.Authoring
             return s;
         }
 
-        static readonly string[] Header = { "Clip", "Neutral", "Score", "Temporal", "Time (ms)", "Result" };
+        static readonly string[] Header = { "style clip", "neutral chosen", "G", "temporal", "result" };
 
-        /// <summary>A Markdown table, one row per clip, with the headline above and general errors below. '|' in cells is escaped.</summary>
+        /// <summary>A Markdown table, the headline above, the results table (<see cref="ResultsMarkdown"/>) and general errors below.</summary>
         public string ToMarkdown()
         {
             var sb = new StringBuilder();
             sb.Append("**Motion Style batch:** ").Append(Headline()).Append("\n\n");
-            sb.Append("| ").Append(string.Join(" | ", Header)).Append(" |\n");
-            sb.Append("| --- | --- | ---: | ---: | ---: | --- |\n");
-            foreach (BatchEntry e in Entries)
-            {
-                string[] cells = Cells(e);
-                sb.Append('|');
-                foreach (string c in cells) sb.Append(' ').Append(EscapeMarkdown(c)).Append(" |");
-                sb.Append('\n');
-            }
+            sb.Append(ResultsMarkdown(Entries));
             foreach (string g in GeneralErrors) sb.Append("\n- ").Append(EscapeMarkdown(g));
             if (GeneralErrors.Count > 0) sb.Append('\n');
             return sb.ToString();
         }
 
-        /// <summary>Plain text with aligned columns (for consoles without Markdown).</summary>
+        /// <summary>
+        /// The results table, one row per clip: style clip, neutral chosen, G, temporal ratio (and which), and the result
+        /// (what was written, with each styled target's skate, or why it failed). No times. '|' in cells is escaped.
+        /// </summary>
+        public static string ResultsMarkdown(IEnumerable<BatchEntry> entries)
+        {
+            if (entries == null) throw new ArgumentNullException(nameof(entries));
+            var sb = new StringBuilder();
+            sb.Append("| ").Append(string.Join(" | ", Header)).Append(" |\n");
+            sb.Append("| --- | --- | ---: | ---: | --- |\n");
+            foreach (BatchEntry e in entries)
+            {
+                sb.Append('|');
+                foreach (string c in Cells(e)) sb.Append(' ').Append(EscapeMarkdown(c)).Append(" |");
+                sb.Append('\n');
+            }
+            return sb.ToString();
+        }
+
+        /// <summary>Plain text with aligned columns (for consoles without Markdown): the results table's columns.</summary>
         public string ToText()
         {
             var rows = new List<string[]> { Header };
@@ -121,7 +156,7 @@ namespace MotionStyle.Authoring
             {
                 for (int c = 0; c < r.Length; c++)
                 {
-                    bool numeric = c >= 2 && c <= 4;
+                    bool numeric = c >= 2 && c <= 3;
                     string cell = numeric ? r[c].PadLeft(width[c]) : r[c].PadRight(width[c]);
                     sb.Append(c == 0 ? "" : "  ").Append(c == r.Length - 1 ? cell.TrimEnd() : cell);
                 }
@@ -131,12 +166,15 @@ namespace MotionStyle.Authoring
             return sb.ToString();
         }
 
-        /// <summary>The summary as JSON: counts, exit code, and per clip every field (null where unknown).</summary>
+        /// <summary>
+        /// The summary as JSON: counts, exit code, and per clip its <see cref="EntryJson"/> with the editor's source asset,
+        /// time and notes (null where unknown).
+        /// </summary>
         public string ToJson(bool indented = true)
         {
             var root = JsonValue.NewObject()
                 .Set("format", "motionstyle.batch")
-                .Set("version", 1)
+                .Set("version", 2)
                 .Set("clips", Entries.Count)
                 .Set("succeeded", SucceededCount)
                 .Set("failed", FailedCount)
@@ -148,17 +186,7 @@ namespace MotionStyle.Authoring
             {
                 var notes = JsonValue.NewArray();
                 foreach (string n in e.Notes) notes.Add(n);
-                entries.Add(JsonValue.NewObject()
-                    .Set("clip", e.Clip)
-                    .Set("source", e.Source)
-                    .Set("output", StringOrNull(e.Output))
-                    .Set("neutral", StringOrNull(e.Neutral))
-                    .Set("score", NumberOrNull(e.Score))
-                    .Set("temporal", NumberOrNull(e.Temporal))
-                    .Set("temporalSource", e.TemporalSource.HasValue ? JsonValue.From(OptionChoices.Word(e.TemporalSource.Value)) : JsonValue.Null)
-                    .Set("ms", Round(e.ElapsedMs))
-                    .Set("error", StringOrNull(e.Error))
-                    .Set("notes", notes));
+                entries.Add(EntryJson(e).Set("source", e.Source).Set("ms", Round(e.ElapsedMs)).Set("notes", notes));
             }
             root.Set("entries", entries);
             var general = JsonValue.NewArray();
@@ -167,15 +195,54 @@ namespace MotionStyle.Authoring
             return JsonWriter.Write(root, indented);
         }
 
-        static string[] Cells(BatchEntry e) => new[]
+        /// <summary>
+        /// One clip as JSON, the fields of the results table: style, neutral, score (G), temporal, temporalSource,
+        /// output, error and the applied targets (target, path, skateBefore, skateAfter); null where unknown. No time.
+        /// </summary>
+        public static JsonValue EntryJson(BatchEntry e)
         {
-            e.Clip,
-            e.Neutral ?? "-",
-            e.Score.HasValue ? e.Score.Value.ToString("0.000", CultureInfo.InvariantCulture) : "-",
-            e.Temporal.HasValue ? e.Temporal.Value.ToString("0.000", CultureInfo.InvariantCulture) + (e.TemporalSource == TemporalRatio.Cycle ? " (cycle)" : "") : "-",
-            e.ElapsedMs.ToString("0", CultureInfo.InvariantCulture),
-            e.Succeeded ? (e.Output != null ? "ok: " + e.Output : "ok") : "FAILED: " + OneLine(e.Error!),
-        };
+            if (e == null) throw new ArgumentNullException(nameof(e));
+            var applied = JsonValue.NewArray();
+            foreach (BatchAppliedTarget a in e.Applied)
+                applied.Add(JsonValue.NewObject()
+                    .Set("target", a.Target)
+                    .Set("path", a.Path)
+                    .Set("skateBefore", NumberOrNull(a.SkateBefore))
+                    .Set("skateAfter", NumberOrNull(a.SkateAfter)));
+            return JsonValue.NewObject()
+                .Set("style", e.Clip)
+                .Set("neutral", StringOrNull(e.Neutral))
+                .Set("score", NumberOrNull(e.Score))
+                .Set("temporal", NumberOrNull(e.Temporal))
+                .Set("temporalSource", e.TemporalSource.HasValue ? JsonValue.From(OptionChoices.Word(e.TemporalSource.Value)) : JsonValue.Null)
+                .Set("output", StringOrNull(e.Output))
+                .Set("error", StringOrNull(e.Error))
+                .Set("applied", applied);
+        }
+
+        static string[] Cells(BatchEntry e)
+        {
+            string result;
+            if (!e.Succeeded) result = "FAILED: " + OneLine(e.Error!);
+            else
+            {
+                var parts = new List<string> { e.Output ?? "ok" };
+                foreach (BatchAppliedTarget a in e.Applied) parts.Add($"{a.Path} (skate {F3(a.SkateBefore)} -> {F3(a.SkateAfter)} cm/frame)");
+                result = string.Join("; ", parts);
+            }
+            return new[]
+            {
+                e.Clip,
+                e.Neutral ?? "-",
+                F3(e.Score),
+                e.Temporal.HasValue
+                    ? F3(e.Temporal) + (e.TemporalSource.HasValue ? " (" + OptionChoices.Word(e.TemporalSource.Value) + ")" : "")
+                    : "-",
+                result,
+            };
+        }
+
+        static string F3(double? v) => v.HasValue ? v.Value.ToString("F3", CultureInfo.InvariantCulture) : "-";
 
         static string OneLine(string s) => s.Replace("\r", " ").Replace("\n", " ");
 

@@ -16,12 +16,12 @@ public static class BatchMerge
     /// <exception cref="ArgumentException">No shard files, shards of different batches, a shard missing or twice, or a clip missing or twice.</exception>
     public static IReadOnlyList<BatchRow> Run(IReadOnlyList<string> folders, string output)
     {
-        var shards = new List<(string Folder, string Path, BatchSummary.ShardFile File)>();
+        var shards = new List<(string Folder, string Path, BatchFiles.ShardFile File)>();
         foreach (string folder in folders)
         {
             if (!Directory.Exists(folder)) throw new DirectoryNotFoundException($"{folder} is not a folder.");
             foreach (string path in Directory.GetFiles(folder, "shard-*-of-*.json").OrderBy(p => p, StringComparer.Ordinal))
-                shards.Add((folder, path, BatchSummary.ReadShard(path)));
+                shards.Add((folder, path, BatchFiles.ReadShard(path)));
         }
         if (shards.Count == 0) throw new ArgumentException($"No shard-K-of-N.json files in {string.Join(", ", folders)}.");
         int n = shards[0].File.Shards, total = shards[0].File.Total;
@@ -36,11 +36,11 @@ public static class BatchMerge
 
         var rows = new (BatchRow Row, string Folder)?[total];
         foreach (var s in shards)
-            foreach (BatchSummary.ShardRow r in s.File.Rows)
+            foreach (BatchFiles.ShardRow r in s.File.Rows)
             {
                 if (r.Index < 0 || r.Index >= total) throw new ArgumentException($"{s.Path}: clip index {r.Index} is outside 0..{total - 1}.");
                 if (rows[r.Index] != null) throw new ArgumentException($"{s.Path}: clip {r.Index} ({r.Row.Style}) is in two shards.");
-                rows[r.Index] = (BatchSummary.FromDto(r.Row, r.Ms), s.Folder);
+                rows[r.Index] = (BatchFiles.FromDto(r.Row, r.Ms), s.Folder);
             }
         int absent = Array.FindIndex(rows, r => r == null);
         if (absent >= 0) throw new ArgumentException($"Clip {absent} of {total} is in no shard.");

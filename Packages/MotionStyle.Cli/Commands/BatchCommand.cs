@@ -62,10 +62,10 @@ public static class BatchCommand
         string markdown;
         if (shard is (int sk, int sn))
         {
-            BatchSummary.WriteShard(output, sk, sn, all.Count, items, rows);
-            markdown = BatchSummary.Markdown(rows);
+            BatchFiles.WriteShard(output, sk, sn, all.Count, items, rows);
+            markdown = BatchFiles.Markdown(rows);
         }
-        else markdown = BatchSummary.WriteSummaries(output, rows);
+        else markdown = BatchFiles.WriteSummaries(output, rows);
         Console.Write(markdown);
         var failed = rows.Where(x => x.Error != null).ToList();
         string part = shard is (int pk, int pn) ? $" (shard {pk}/{pn} of {all.Count} clips; merge with 'motionstyle batch-merge')" : "";

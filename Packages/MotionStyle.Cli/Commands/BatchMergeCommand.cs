@@ -17,7 +17,7 @@ public static class BatchMergeCommand
         command.SetAction(r => CliErrors.Run(() =>
         {
             var rows = BatchMerge.Run(r.GetValue(folders)!, r.GetValue(output)!);
-            Console.Write(BatchSummary.WriteSummaries(r.GetValue(output)!, rows));
+            Console.Write(BatchFiles.WriteSummaries(r.GetValue(output)!, rows));
             int failed = rows.Count(x => x.Error != null);
             Console.WriteLine($"{rows.Count - failed} of {rows.Count} clips done; merged into {r.GetValue(output)}");
             return failed > 0 ? 1 : 0;

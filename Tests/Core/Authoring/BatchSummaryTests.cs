@@ -23,9 +23,11 @@ namespace MotionStyle.Core.Tests.Authoring
         public void Markdown_HasOneRowPerClip_AndEscapesPipes()
         {
             string md = TwoClipsOneFailed().ToMarkdown();
-            StringAssert.Contains("| Clip | Neutral | Score | Temporal | Time (ms) | Result |", md);
-            StringAssert.Contains("| Sad Walk | Walk 01 | 0.912 | 1.250 (cycle) | 1235 | ok: Assets/Out/Sad Walk.sfset.asset |", md);
-            StringAssert.Contains("| Broken | - | - | - | 3 | FAILED: Clip lasts 0.1 s \\| too short second line |", md);
+            // The one results table (the CLI's summary.md has it too): no times, so split batches merge to the same bytes.
+            StringAssert.Contains("| style clip | neutral chosen | G | temporal | result |\n| --- | --- | ---: | ---: | --- |\n", md);
+            StringAssert.Contains("| Sad Walk | Walk 01 | 0.912 | 1.250 (cycle) | Assets/Out/Sad Walk.sfset.asset |", md);
+            StringAssert.Contains("| Broken | - | - | - | FAILED: Clip lasts 0.1 s \\| too short second line |", md);
+            StringAssert.Contains(BatchSummary.ResultsMarkdown(TwoClipsOneFailed().Entries), md);
             StringAssert.Contains("1 of 2 clips converted, 1 failed", md);
         }
 
@@ -34,7 +36,7 @@ namespace MotionStyle.Core.Tests.Authoring
         {
             string[] lines = TwoClipsOneFailed().ToText().Split('\n');
             // Header and both rows start the Neutral column at the same offset.
-            int col = lines[1].IndexOf("Neutral", System.StringComparison.Ordinal);
+            int col = lines[1].IndexOf("neutral chosen", System.StringComparison.Ordinal);
             Assert.AreEqual(col, lines[2].IndexOf("Walk 01", System.StringComparison.Ordinal));
             Assert.AreEqual(col, lines[3].IndexOf("-", System.StringComparison.Ordinal));
         }
@@ -75,6 +77,24 @@ namespace MotionStyle.Core.Tests.Authoring
             s.GeneralErrors.Add("Neutral 'N3' could not be read: no curves.");
             StringAssert.Contains("- Neutral 'N3' could not be read", s.ToMarkdown());
             StringAssert.Contains("1 other error", s.Headline());
+        }
+
+        // The CLI's rows carry the styled targets: the result cell lists each with its skate, and the JSON object (the
+        // CLI's summary.json entry) holds them, with no time.
+        [Test]
+        public void AppliedTargets_AreListedInTheRowAndTheEntryJson()
+        {
+            var e = new BatchEntry { Clip = "elderly_001", Neutral = "normal_001", Score = 0.5741, Temporal = 0.9504, TemporalSource = TemporalRatio.Cycle, Output = "elderly_001.sfset", ElapsedMs = 812 };
+            e.Applied.Add(new BatchAppliedTarget("normal_003", "elderly_001__on__normal_003.bvh", 0.7037, 0.0177));
+            string md = BatchSummary.ResultsMarkdown(new[] { e });
+            StringAssert.Contains("| elderly_001 | normal_001 | 0.574 | 0.950 (cycle) | elderly_001.sfset; elderly_001__on__normal_003.bvh (skate 0.704 -> 0.018 cm/frame) |\n", md);
+            JsonValue json = BatchSummary.EntryJson(e);
+            Assert.AreEqual("elderly_001", json.Get("style").AsString());
+            Assert.AreEqual("cycle", json.Get("temporalSource").AsString());
+            JsonValue applied = json.Get("applied").Items[0];
+            Assert.AreEqual("normal_003", applied.Get("target").AsString());
+            Assert.AreEqual(0.0177, applied.Get("skateAfter").AsDouble(), 0);
+            Assert.IsFalse(json.TryGet("ms", out _), "no time in the shared entry");
         }
     }
 }

@@ -12,29 +12,36 @@ namespace MotionStyle.Cli.Batch;
 
 /// <summary>
 /// The files a batch leaves beside its results: <c>summary.md</c> and <c>summary.json</c> (what was made, no times, so
-/// the same inputs give the same bytes however the batch was split), <c>timings.json</c> (milliseconds per clip and per stage), and
+/// the same inputs give the same bytes however the batch was split; the one batch report format,
+/// <see cref="MotionStyle.Authoring.BatchSummary"/>, which the Unity batch writes too), <c>timings.json</c> (milliseconds per clip and per stage), and
 /// for one shard of a batch <c>shard-K-of-N.json</c> (its rows with their places in the whole batch) instead of the
 /// summaries, which <c>batch-merge</c> writes once every shard is done.
 /// </summary>
-public static class BatchSummary
+public static class BatchFiles
 {
     static readonly JsonSerializerOptions Indented = new() { WriteIndented = true };
 
-    /// <summary>The summary as a markdown table.</summary>
-    public static string Markdown(IReadOnlyList<BatchRow> rows)
+    /// <summary>The summary as a markdown table (<see cref="MotionStyle.Authoring.BatchSummary.ResultsMarkdown"/>).</summary>
+    public static string Markdown(IReadOnlyList<BatchRow> rows) => MotionStyle.Authoring.BatchSummary.ResultsMarkdown(rows.Select(Entry));
+
+    /// <summary>summary.json: every row's <see cref="MotionStyle.Authoring.BatchSummary.EntryJson"/>, in order.</summary>
+    public static string Json(IReadOnlyList<BatchRow> rows)
     {
-        var lines = new List<string>
+        var array = JsonValue.NewArray();
+        foreach (BatchRow r in rows) array.Add(MotionStyle.Authoring.BatchSummary.EntryJson(Entry(r)));
+        return JsonWriter.Write(array, true); // with its final newline
+    }
+
+    /// <summary>A row as the one batch report model holds it.</summary>
+    public static BatchEntry Entry(BatchRow r)
+    {
+        var e = new BatchEntry
         {
-            "| style clip | neutral chosen | G | temporal | result |",
-            "| --- | --- | ---: | ---: | --- |",
+            Clip = r.Style, Neutral = r.Neutral, Score = r.Score, Temporal = r.Temporal, TemporalSource = r.TemporalSource,
+            ElapsedMs = r.Milliseconds, Output = r.Output, Error = r.Error,
         };
-        foreach (BatchRow r in rows)
-        {
-            string result = r.Error != null ? "FAILED: " + r.Error.Replace("|", "\\|")
-                : string.Join("; ", new[] { r.Output! }.Concat(r.Applied.Select(a => $"{a.Path} (skate {F(a.SkateBefore)} -> {F(a.SkateAfter)} cm/frame)")));
-            lines.Add($"| {r.Style} | {r.Neutral ?? "-"} | {F(r.Score)} | {(r.Temporal.HasValue ? $"{r.Temporal.Value.ToString("F3", CultureInfo.InvariantCulture)} ({OptionChoices.Word(r.TemporalSource!.Value)})" : "-")} | {result} |");
-        }
-        return string.Join("\n", lines) + "\n";
+        foreach (var a in r.Applied) e.Applied.Add(new BatchAppliedTarget(a.Target, a.Path, a.SkateBefore, a.SkateAfter));
+        return e;
     }
 
     /// <summary>Writes summary.md, summary.json and timings.json into <paramref name="folder"/>; returns the markdown.</summary>
@@ -42,7 +49,7 @@ public static class BatchSummary
     {
         string markdown = Markdown(rows);
         AtomicFile.WriteAllText(Path.Combine(folder, "summary.md"), markdown);
-        AtomicFile.WriteAllText(Path.Combine(folder, "summary.json"), JsonSerializer.Serialize(rows.Select(Dto).ToList(), Indented) + "\n");
+        AtomicFile.WriteAllText(Path.Combine(folder, "summary.json"), Json(rows));
         AtomicFile.WriteAllText(Path.Combine(folder, "timings.json"),
             JsonSerializer.Serialize(rows.Select(r => new
             {
@@ -81,7 +88,7 @@ public static class BatchSummary
         }
     }
 
-    /// <summary>A row as summary.json holds it.</summary>
+    /// <summary>A row as a shard file holds it (the shard files are the CLI's own, read back by <c>batch-merge</c>).</summary>
     public static RowDto Dto(BatchRow r) => new()
     {
         Style = r.Style, Neutral = r.Neutral, Score = r.Score, Temporal = r.Temporal, TemporalSource = r.TemporalSource.HasValue ? OptionChoices.Word(r.TemporalSource.Value) : null, Output = r.Output, Error = r.Error,
@@ -92,9 +99,7 @@ public static class BatchSummary
     public static BatchRow FromDto(RowDto d, double ms) =>
         new(d.Style, d.Neutral, d.Score, d.Temporal, d.TemporalSource != null ? OptionChoices.Parse<TemporalRatio>(d.TemporalSource, "temporalSource") : null, ms, d.Output, d.Error, d.Applied.Select(a => (a.Target, a.Path, a.SkateBefore, a.SkateAfter)).ToList());
 
-    static string F(double? v) => v.HasValue ? v.Value.ToString("F3", CultureInfo.InvariantCulture) : "-";
-
-    /// <summary>One clip in summary.json.</summary>
+    /// <summary>One clip in a shard file.</summary>
     public sealed class RowDto
     {
         [System.Text.Json.Serialization.JsonPropertyName("style")] public string Style { get; set; } = "";
