@@ -30,5 +30,33 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.AreEqual(before.Z + z, after.Z, Tolerance);
             Assert.That(Quat.Dot(styled, Local), Is.GreaterThan(0), "same hemisphere as the input");
         }
+
+        // Apply writes the Quat members out on doubles for Mono's JIT; it must stay their composition bit for bit
+        // (the offline apply and the Unity job share it). Seeded rotations and offsets, plus the two small-angle branches.
+        [Test]
+        public void Apply_IsTheQuatComposition_BitForBit()
+        {
+            var random = new Random(20261224);
+            int checkedCount = 0;
+            for (int i = 0; i < 2000; i++)
+            {
+                Quat reference = Quat.FromAxisAngle(RandomUnit(random), 4 * random.NextDouble() - 2);
+                Quat local = i % 7 == 0 ? reference : Quat.FromAxisAngle(RandomUnit(random), 8 * random.NextDouble() - 4);
+                if (i % 5 == 0) local = local.Negated();
+                double scale = i % 11 == 0 ? 1e-12 : 40;
+                var offset = new Vec3(scale * (random.NextDouble() - 0.5), scale * (random.NextDouble() - 0.5), scale * (random.NextDouble() - 0.5));
+                Quat styled = RotationOffset.Apply(reference, local, offset);
+                Quat composed = reference * Quat.Exp((reference.Conjugate() * local).Log() + offset * (Math.PI / 180));
+                if (Quat.Dot(composed, local) < 0) composed = composed.Negated();
+                Assert.AreEqual(Bits(composed), Bits(styled), $"case {i}");
+                checkedCount++;
+            }
+            Assert.AreEqual(2000, checkedCount);
+        }
+
+        static Vec3 RandomUnit(Random random) =>
+            new Vec3(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5 + 1e-3).Normalized();
+
+        static string Bits(Quat q) => $"{BitConverter.DoubleToInt64Bits(q.W):X} {BitConverter.DoubleToInt64Bits(q.X):X} {BitConverter.DoubleToInt64Bits(q.Y):X} {BitConverter.DoubleToInt64Bits(q.Z):X}";
     }
 }
