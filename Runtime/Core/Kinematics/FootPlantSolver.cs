@@ -1,3 +1,4 @@
+using System;
 using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Kinematics
@@ -88,20 +89,32 @@ namespace MotionStyle.Core.Kinematics
             // The pole is a direction, not the knee point itself: a point that close to the hip-target line would
             // fall on its far side as soon as the target moves a little forward. So it is placed a leg's length out
             // from the knee, across the hip-ankle line, toward where the knee points (biased toward the toes).
-            Vec3 hipToAnkle = pose.AnklePosition - pose.HipPosition;
-            double length = Vec3.Distance(pose.KneePosition, pose.HipPosition) + Vec3.Distance(pose.AnklePosition, pose.KneePosition);
-            double axisSq = hipToAnkle.LengthSquared;
-            Vec3 pole = pose.KneePosition;
+            // On doubles, each operation in its Vec3 member's order (the same bits; Mono's JIT does not inline the members).
+            Vec3 hip = pose.HipPosition, knee = pose.KneePosition, ankle = pose.AnklePosition, toe = pose.ToePosition;
+            double hx = ankle.X - hip.X, hy = ankle.Y - hip.Y, hz = ankle.Z - hip.Z; // hip to ankle
+            double ux = knee.X - hip.X, uy = knee.Y - hip.Y, uz = knee.Z - hip.Z;     // thigh
+            double lx = ankle.X - knee.X, ly = ankle.Y - knee.Y, lz = ankle.Z - knee.Z; // shin
+            double length = Math.Sqrt(ux * ux + uy * uy + uz * uz) + Math.Sqrt(lx * lx + ly * ly + lz * lz);
+            double axisSq = hx * hx + hy * hy + hz * hz;
+            double poleX = knee.X, poleY = knee.Y, poleZ = knee.Z;
             if (axisSq > 0)
             {
-                Vec3 knee = pose.KneePosition - pose.HipPosition, forward = pose.ToePosition - pose.AnklePosition;
-                Vec3 kneeAcross = knee - hipToAnkle * (Vec3.Dot(knee, hipToAnkle) / axisSq);
-                Vec3 toesAcross = forward - hipToAnkle * (Vec3.Dot(forward, hipToAnkle) / axisSq);
-                double toesLength = toesAcross.Length;
-                Vec3 across = kneeAcross;
-                if (toesLength > 1e-9 * length) across += toesAcross * (settings.KneeForwardBiasFraction * length / toesLength);
-                double acrossLength = across.Length;
-                if (acrossLength > 1e-9 * length) pole += across * (length / acrossLength);
+                double fx = toe.X - ankle.X, fy = toe.Y - ankle.Y, fz = toe.Z - ankle.Z; // forward
+                double kneeT = (ux * hx + uy * hy + uz * hz) / axisSq, toesT = (fx * hx + fy * hy + fz * hz) / axisSq;
+                double ax = ux - hx * kneeT, ay = uy - hy * kneeT, az = uz - hz * kneeT;  // knee across the axis
+                double tx = fx - hx * toesT, ty = fy - hy * toesT, tz = fz - hz * toesT;  // toes across the axis
+                double toesLength = Math.Sqrt(tx * tx + ty * ty + tz * tz);
+                if (toesLength > 1e-9 * length)
+                {
+                    double bias = settings.KneeForwardBiasFraction * length / toesLength;
+                    ax += tx * bias; ay += ty * bias; az += tz * bias;
+                }
+                double acrossLength = Math.Sqrt(ax * ax + ay * ay + az * az);
+                if (acrossLength > 1e-9 * length)
+                {
+                    double reach = length / acrossLength;
+                    poleX += ax * reach; poleY += ay * reach; poleZ += az * reach;
+                }
             }
 
             var ik = new TwoBoneIkInput
@@ -112,7 +125,7 @@ namespace MotionStyle.Core.Kinematics
                 RootRotation = pose.HipRotation,
                 MidRotation = pose.KneeRotation,
                 Target = goal.AnkleTarget,
-                PoleHint = pole,
+                PoleHint = new Vec3(poleX, poleY, poleZ),
                 PoleWeight = 1,
                 Weight = goal.ContactWeight,
                 SoftFraction = settings.SoftFraction,
