@@ -89,20 +89,20 @@ namespace MotionStyle.Core.Kinematics
             // The pole is a direction, not the knee point itself: a point that close to the hip-target line would
             // fall on its far side as soon as the target moves a little forward. So it is placed a leg's length out
             // from the knee, across the hip-ankle line, toward where the knee points (biased toward the toes).
-            // On doubles, each operation in its Vec3 member's order (the same bits; Mono's JIT does not inline the members).
-            Vec3 hip = pose.HipPosition, knee = pose.KneePosition, ankle = pose.AnklePosition, toe = pose.ToePosition;
-            double hx = ankle.X - hip.X, hy = ankle.Y - hip.Y, hz = ankle.Z - hip.Z; // hip to ankle
-            double ux = knee.X - hip.X, uy = knee.Y - hip.Y, uz = knee.Z - hip.Z;     // thigh
-            double lx = ankle.X - knee.X, ly = ankle.Y - knee.Y, lz = ankle.Z - knee.Z; // shin
+            // On doubles, each operation in its Vec3 member's order (the same bits; Mono's JIT does not inline the members),
+            // read in place from the pose: a struct copy is a memory copy on Mono.
+            double hx = pose.AnklePosition.X - pose.HipPosition.X, hy = pose.AnklePosition.Y - pose.HipPosition.Y, hz = pose.AnklePosition.Z - pose.HipPosition.Z;
+            double ux = pose.KneePosition.X - pose.HipPosition.X, uy = pose.KneePosition.Y - pose.HipPosition.Y, uz = pose.KneePosition.Z - pose.HipPosition.Z;
+            double lx = pose.AnklePosition.X - pose.KneePosition.X, ly = pose.AnklePosition.Y - pose.KneePosition.Y, lz = pose.AnklePosition.Z - pose.KneePosition.Z;
             double length = Math.Sqrt(ux * ux + uy * uy + uz * uz) + Math.Sqrt(lx * lx + ly * ly + lz * lz);
             double axisSq = hx * hx + hy * hy + hz * hz;
-            double poleX = knee.X, poleY = knee.Y, poleZ = knee.Z;
+            double poleX = pose.KneePosition.X, poleY = pose.KneePosition.Y, poleZ = pose.KneePosition.Z;
             if (axisSq > 0)
             {
-                double fx = toe.X - ankle.X, fy = toe.Y - ankle.Y, fz = toe.Z - ankle.Z; // forward
+                double fx = pose.ToePosition.X - pose.AnklePosition.X, fy = pose.ToePosition.Y - pose.AnklePosition.Y, fz = pose.ToePosition.Z - pose.AnklePosition.Z;
                 double kneeT = (ux * hx + uy * hy + uz * hz) / axisSq, toesT = (fx * hx + fy * hy + fz * hz) / axisSq;
-                double ax = ux - hx * kneeT, ay = uy - hy * kneeT, az = uz - hz * kneeT;  // knee across the axis
-                double tx = fx - hx * toesT, ty = fy - hy * toesT, tz = fz - hz * toesT;  // toes across the axis
+                double ax = ux - hx * kneeT, ay = uy - hy * kneeT, az = uz - hz * kneeT;  // knee across the hip-ankle line
+                double tx = fx - hx * toesT, ty = fy - hy * toesT, tz = fz - hz * toesT;  // toes across it
                 double toesLength = Math.Sqrt(tx * tx + ty * ty + tz * tz);
                 if (toesLength > 1e-9 * length)
                 {
@@ -117,25 +117,10 @@ namespace MotionStyle.Core.Kinematics
                 }
             }
 
-            var ik = new TwoBoneIkInput
-            {
-                RootPosition = pose.HipPosition,
-                MidPosition = pose.KneePosition,
-                TipPosition = pose.AnklePosition,
-                RootRotation = pose.HipRotation,
-                MidRotation = pose.KneeRotation,
-                Target = goal.AnkleTarget,
-                PoleHint = new Vec3(poleX, poleY, poleZ),
-                PoleWeight = 1,
-                Weight = goal.ContactWeight,
-                SoftFraction = settings.SoftFraction,
-            };
-            TwoBoneIk.Solve(ik, out TwoBoneIkResult solved);
-            result.HipRotation = solved.RootRotation;
-            result.KneeRotation = solved.MidRotation;
+            TwoBoneIk.Solve(pose.HipPosition, pose.KneePosition, pose.AnklePosition, pose.HipRotation, pose.KneeRotation, goal.AnkleTarget,
+                poleX, poleY, poleZ, 1, goal.ContactWeight, settings.SoftFraction,
+                out result.HipRotation, out result.KneeRotation, out result.KneePosition, out result.AnklePosition);
             result.AnkleRotation = pose.AnkleRotation;
-            result.KneePosition = solved.MidPosition;
-            result.AnklePosition = solved.TipPosition;
         }
 
         /// <summary>A joint's local rotation from its parent's and its own world rotations.</summary>

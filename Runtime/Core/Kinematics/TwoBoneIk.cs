@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Kinematics
@@ -20,24 +21,36 @@ namespace MotionStyle.Core.Kinematics
         const double Degenerate = 1e-9;
 
         /// <summary>Solves one chain. See <see cref="TwoBoneIkInput"/> for the parameters.</summary>
+        public static void Solve(in TwoBoneIkInput input, out TwoBoneIkResult result) =>
+            Solve(input.RootPosition, input.MidPosition, input.TipPosition, input.RootRotation, input.MidRotation, input.Target,
+                input.PoleHint.X, input.PoleHint.Y, input.PoleHint.Z, input.PoleWeight, input.Weight, input.SoftFraction,
+                out result.RootRotation, out result.MidRotation, out result.MidPosition, out result.TipPosition);
+
+        /// <summary>
+        /// <see cref="Solve(in TwoBoneIkInput, out TwoBoneIkResult)"/> on the caller's own fields (the foot plant passes
+        /// its leg's), writing the four results where the caller keeps them; the outputs must not alias the inputs.
+        /// </summary>
         /// <remarks>
         /// It runs per leg per frame, so the <see cref="Vec3"/>/<see cref="Quat"/> operations of its common path (the
         /// products, rotations, crosses and normalisations) are written out on doubles, each in the order its member
-        /// computes it: the same bits as composing the members, without the struct calls and temporaries Mono's JIT
-        /// (Unity's) does not inline. The rare branches (straight limb, opposite directions) call the members.
-        /// <c>TwoBoneIkTests</c> checks it against the member composition bit for bit.
+        /// computes it: the same bits as composing the members, without the struct calls, copies and zeroed struct
+        /// locals Mono's JIT (Unity's) does not optimise away. The rare branches (straight limb, opposite directions,
+        /// a partial twist) call the members and park their struct in an output not yet written, for the same reason.
+        /// <c>SolverReferenceTests</c> checks it against the member form bit for bit.
         /// </remarks>
-        public static void Solve(in TwoBoneIkInput input, out TwoBoneIkResult result)
+        internal static void Solve(in Vec3 root, in Vec3 mid, in Vec3 tip, in Quat rootRotation, in Quat midRotation, in Vec3 target,
+            double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction,
+            out Quat newRootRotation, out Quat newMidRotation, out Vec3 newMid, out Vec3 newTip)
         {
-            double ax = input.RootPosition.X, ay = input.RootPosition.Y, az = input.RootPosition.Z;
-            double abx = input.MidPosition.X - ax, aby = input.MidPosition.Y - ay, abz = input.MidPosition.Z - az;
-            double bcx = input.TipPosition.X - input.MidPosition.X, bcy = input.TipPosition.Y - input.MidPosition.Y, bcz = input.TipPosition.Z - input.MidPosition.Z;
+            double ax = root.X, ay = root.Y, az = root.Z;
+            double abx = mid.X - ax, aby = mid.Y - ay, abz = mid.Z - az;
+            double bcx = tip.X - mid.X, bcy = tip.Y - mid.Y, bcz = tip.Z - mid.Z;
             double l1 = Math.Sqrt(abx * abx + aby * aby + abz * abz), l2 = Math.Sqrt(bcx * bcx + bcy * bcy + bcz * bcz);
-            double weight = input.Weight > 1.0 ? 1.0 : input.Weight; // Math.Min(1, weight), NaN kept
-            double tx = input.Target.X, ty = input.Target.Y, tz = input.Target.Z;
+            if (weight > 1.0) weight = 1.0; // Math.Min(1, weight), NaN kept
+            double tx = target.X, ty = target.Y, tz = target.Z;
             if (!(weight > 0) || !(l1 > 0) || !(l2 > 0) || !(Finite(tx) && Finite(ty) && Finite(tz)))
             {
-                Unchanged(input, out result);
+                newRootRotation = rootRotation; newMidRotation = midRotation; newMid = mid; newTip = tip;
                 return;
             }
             double reach = l1 + l2;
@@ -48,10 +61,10 @@ namespace MotionStyle.Core.Kinematics
             if (distance > Degenerate * reach) { dx = ttx / distance; dy = tty / distance; dz = ttz / distance; }
             else
             {
-                Vec3 fallback = Fallback(input.TipPosition - input.RootPosition, new Vec3(abx, aby, abz));
-                dx = fallback.X; dy = fallback.Y; dz = fallback.Z;
+                newTip = Fallback(tip - root, new Vec3(abx, aby, abz));
+                dx = newTip.X; dy = newTip.Y; dz = newTip.Z;
             }
-            double solved = SoftDistance(distance, l1, l2, input.SoftFraction);
+            double solved = SoftDistance(distance, l1, l2, softFraction);
 
             // 1. Bend: turn the mid joint about its hinge from its interior angle to the law-of-cosines angle.
             double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) / (l1 * l2));
@@ -60,11 +73,12 @@ namespace MotionStyle.Core.Kinematics
             double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             if (hingeLength <= Degenerate * l1 * l2)
             {
-                Vec3 h = StraightHinge(input, new Vec3(abx, aby, abz), l1);
-                hx = h.X; hy = h.Y; hz = h.Z;
-                hingeLength = h.Length;
+                newMid = StraightHinge(poleWeight, poleX - ax, poleY - ay, poleZ - az, new Vec3(abx, aby, abz), l1);
+                hx = newMid.X; hy = newMid.Y; hz = newMid.Z;
+                hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             }
-            // RotationBetweenAngles about the unit hinge, by half-angle identities: three square roots, no trig.
+            // Quat about the unit hinge by (interior angle - solved angle), by half-angle identities: three square
+            // roots are cheaper than four trig calls.
             double sin0 = Math.Sqrt(NonNegative(1 - cos0 * cos0)), sin1 = Math.Sqrt(NonNegative(1 - cos1 * cos1));
             double cosPhi = cos0 * cos1 + sin0 * sin1;
             double sinPhi = sin0 * cos1 - cos0 * sin1;
@@ -84,15 +98,15 @@ namespace MotionStyle.Core.Kinematics
             if (solved > 0) { fx = acx / solved; fy = acy / solved; fz = acz / solved; }
             else
             {
-                Vec3 f = new Vec3(acx, acy, acz).Normalized();
-                fx = f.X; fy = f.Y; fz = f.Z;
+                newTip = new Vec3(acx, acy, acz).Normalized();
+                fx = newTip.X; fy = newTip.Y; fz = newTip.Z;
             }
             double sw, sx, sy, sz;
             double fd = fx * dx + fy * dy + fz * dz;
             if (fd < -1 + 1e-12)
             {
-                Quat opposite = Quat.FromToUnit(new Vec3(fx, fy, fz), new Vec3(dx, dy, dz));
-                sw = opposite.W; sx = opposite.X; sy = opposite.Y; sz = opposite.Z;
+                newRootRotation = Quat.FromToUnit(new Vec3(fx, fy, fz), new Vec3(dx, dy, dz));
+                sw = newRootRotation.W; sx = newRootRotation.X; sy = newRootRotation.Y; sz = newRootRotation.Z;
             }
             else
             {
@@ -103,17 +117,43 @@ namespace MotionStyle.Core.Kinematics
                 else { sw = 1; sx = 0; sy = 0; sz = 0; }
             }
 
-            // 3. Twist about the root-target line so the knee points at the pole hint: hipDelta = twist * swing.
+            // 3. Twist about the root-target line so the knee points at the pole hint: hipDelta = twist * swing, the
+            // twist turning the mid joint's offset (swing.Rotate(ab)) to the pole's side, both seen in the plane
+            // normal to dir; identity when either is (nearly) on the axis, e.g. a fully extended chain.
             double pw = sw, px = sx, py = sy, pz = sz;
-            if (input.PoleWeight > 0)
+            if (poleWeight > 0)
             {
                 rx = 2 * (sy * abz - sz * aby); ry = 2 * (sz * abx - sx * abz); rz = 2 * (sx * aby - sy * abx);
-                Quat t = Twist(abx + sw * rx + (sy * rz - sz * ry), aby + sw * ry + (sz * rx - sx * rz), abz + sw * rz + (sx * ry - sy * rx),
-                    input.PoleHint.X - ax, input.PoleHint.Y - ay, input.PoleHint.Z - az, dx, dy, dz, input.PoleWeight > 1.0 ? 1.0 : input.PoleWeight);
-                pw = t.W * sw - t.X * sx - t.Y * sy - t.Z * sz;
-                px = t.W * sx + t.X * sw + t.Y * sz - t.Z * sy;
-                py = t.W * sy - t.X * sz + t.Y * sw + t.Z * sx;
-                pz = t.W * sz + t.X * sy - t.Y * sx + t.Z * sw;
+                double ox = abx + sw * rx + (sy * rz - sz * ry), oy = aby + sw * ry + (sz * rx - sx * rz), oz = abz + sw * rz + (sx * ry - sy * rx);
+                double hintX = poleX - ax, hintY = poleY - ay, hintZ = poleZ - az;
+                double md = ox * dx + oy * dy + oz * dz, hd = hintX * dx + hintY * dy + hintZ * dz;
+                double mx = ox - dx * md, my = oy - dy * md, mz = oz - dz * md;
+                double qx = hintX - dx * hd, qy = hintY - dy * hd, qz = hintZ - dz * hd;
+                double mm = mx * mx + my * my + mz * mz, qq = qx * qx + qy * qy + qz * qz;
+                const double degenerateSq = Degenerate * Degenerate;
+                double tw = 1, twx = 0, twy = 0, twz = 0;
+                if (mm > degenerateSq * (ox * ox + oy * oy + oz * oz) && qq > degenerateSq * (hintX * hintX + hintY * hintY + hintZ * hintZ))
+                {
+                    double inverse = 1 / Math.Sqrt(mm * qq);
+                    double cos = (mx * qx + my * qy + mz * qz) * inverse;
+                    double sin = ((my * qz - mz * qy) * dx + (mz * qx - mx * qz) * dy + (mx * qy - my * qx) * dz) * inverse;
+                    double weightOfPole = poleWeight > 1.0 ? 1.0 : poleWeight;
+                    if (weightOfPole >= 1 && cos > -1 + 1e-12)
+                    {
+                        double w = 1 + cos, x = dx * sin, y = dy * sin, z = dz * sin;
+                        double n = Math.Sqrt(w * w + x * x + y * y + z * z);
+                        if (n > 1e-300) { tw = w / n; twx = x / n; twy = y / n; twz = z / n; }
+                    }
+                    else
+                    {
+                        newMidRotation = Quat.FromAxisAngle(new Vec3(dx, dy, dz), weightOfPole * Math.Atan2(sin, cos));
+                        tw = newMidRotation.W; twx = newMidRotation.X; twy = newMidRotation.Y; twz = newMidRotation.Z;
+                    }
+                }
+                pw = tw * sw - twx * sx - twy * sy - twz * sz;
+                px = tw * sx + twx * sw + twy * sz - twz * sy;
+                py = tw * sy - twx * sz + twy * sw + twz * sx;
+                pz = tw * sz + twx * sy - twy * sx + twz * sw;
             }
             // kneeDelta = hipDelta * bend
             double kw = pw * bw - px * bx - py * by - pz * bz;
@@ -124,39 +164,39 @@ namespace MotionStyle.Core.Kinematics
             {
                 // Blending the changes from identity (normalised lerp) keeps weight 0 exact and costs no trig;
                 // the weights come from smooth contact ramps, so nlerp's uneven speed is not visible.
-                Quat hip = Nlerp(pw, px, py, pz, weight), knee = Nlerp(kw, kx, ky, kz, weight);
-                pw = hip.W; px = hip.X; py = hip.Y; pz = hip.Z;
-                kw = knee.W; kx = knee.X; ky = knee.Y; kz = knee.Z;
+                newRootRotation = Nlerp(pw, px, py, pz, weight);
+                pw = newRootRotation.W; px = newRootRotation.X; py = newRootRotation.Y; pz = newRootRotation.Z;
+                newMidRotation = Nlerp(kw, kx, ky, kz, weight);
+                kw = newMidRotation.W; kx = newMidRotation.X; ky = newMidRotation.Y; kz = newMidRotation.Z;
             }
 
             // Positions follow from the rotation changes applied to the input bone vectors, so lengths are exact.
             // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc).
             rx = 2 * (py * abz - pz * aby); ry = 2 * (pz * abx - px * abz); rz = 2 * (px * aby - py * abx);
-            double mx = ax + (abx + pw * rx + (py * rz - pz * ry));
-            double my = ay + (aby + pw * ry + (pz * rx - px * rz));
-            double mz = az + (abz + pw * rz + (px * ry - py * rx));
+            double jx = ax + (abx + pw * rx + (py * rz - pz * ry));
+            double jy = ay + (aby + pw * ry + (pz * rx - px * rz));
+            double jz = az + (abz + pw * rz + (px * ry - py * rx));
             rx = 2 * (ky * bcz - kz * bcy); ry = 2 * (kz * bcx - kx * bcz); rz = 2 * (kx * bcy - ky * bcx);
-            double ex = mx + (bcx + kw * rx + (ky * rz - kz * ry));
-            double ey = my + (bcy + kw * ry + (kz * rx - kx * rz));
-            double ez = mz + (bcz + kw * rz + (kx * ry - ky * rx));
-            if (!(Finite(mx) && Finite(my) && Finite(mz) && Finite(ex) && Finite(ey) && Finite(ez)))
+            double ex = jx + (bcx + kw * rx + (ky * rz - kz * ry));
+            double ey = jy + (bcy + kw * ry + (kz * rx - kx * rz));
+            double ez = jz + (bcz + kw * rz + (kx * ry - ky * rx));
+            if (!(Finite(jx) && Finite(jy) && Finite(jz) && Finite(ex) && Finite(ey) && Finite(ez)))
             {
-                Unchanged(input, out result);
+                newRootRotation = rootRotation; newMidRotation = midRotation; newMid = mid; newTip = tip;
                 return;
             }
-            Quat r = input.RootRotation, m = input.MidRotation;
-            result.RootRotation = new Quat(
-                pw * r.W - px * r.X - py * r.Y - pz * r.Z,
-                pw * r.X + px * r.W + py * r.Z - pz * r.Y,
-                pw * r.Y - px * r.Z + py * r.W + pz * r.X,
-                pw * r.Z + px * r.Y - py * r.X + pz * r.W);
-            result.MidRotation = new Quat(
-                kw * m.W - kx * m.X - ky * m.Y - kz * m.Z,
-                kw * m.X + kx * m.W + ky * m.Z - kz * m.Y,
-                kw * m.Y - kx * m.Z + ky * m.W + kz * m.X,
-                kw * m.Z + kx * m.Y - ky * m.X + kz * m.W);
-            result.MidPosition = new Vec3(mx, my, mz);
-            result.TipPosition = new Vec3(ex, ey, ez);
+            newRootRotation = new Quat(
+                pw * rootRotation.W - px * rootRotation.X - py * rootRotation.Y - pz * rootRotation.Z,
+                pw * rootRotation.X + px * rootRotation.W + py * rootRotation.Z - pz * rootRotation.Y,
+                pw * rootRotation.Y - px * rootRotation.Z + py * rootRotation.W + pz * rootRotation.X,
+                pw * rootRotation.Z + px * rootRotation.Y - py * rootRotation.X + pz * rootRotation.W);
+            newMidRotation = new Quat(
+                kw * midRotation.W - kx * midRotation.X - ky * midRotation.Y - kz * midRotation.Z,
+                kw * midRotation.X + kx * midRotation.W + ky * midRotation.Z - kz * midRotation.Y,
+                kw * midRotation.Y - kx * midRotation.Z + ky * midRotation.W + kz * midRotation.X,
+                kw * midRotation.Z + kx * midRotation.Y - ky * midRotation.X + kz * midRotation.W);
+            newMid = new Vec3(jx, jy, jz);
+            newTip = new Vec3(ex, ey, ez);
         }
 
         /// <summary>
@@ -177,14 +217,7 @@ namespace MotionStyle.Core.Kinematics
             return d < shortest ? shortest : d;
         }
 
-        static void Unchanged(in TwoBoneIkInput input, out TwoBoneIkResult result)
-        {
-            result.RootRotation = input.RootRotation;
-            result.MidRotation = input.MidRotation;
-            result.MidPosition = input.MidPosition;
-            result.TipPosition = input.TipPosition;
-        }
-
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // over Mono's 20-byte inlining limit
         static double Clamp(double cos) => cos < -1 ? -1 : cos > 1 ? 1 : cos;
 
         static Vec3 Fallback(Vec3 preferred, Vec3 other)
@@ -195,11 +228,11 @@ namespace MotionStyle.Core.Kinematics
 
         // A straight limb has no hinge of its own. Bending about pole x bone moves the mid joint toward the pole
         // once the swing has put the tip back on the target line; without a pole any perpendicular will do.
-        static Vec3 StraightHinge(in TwoBoneIkInput input, Vec3 ab, double l1)
+        static Vec3 StraightHinge(double poleWeight, double poleX, double poleY, double poleZ, Vec3 ab, double l1)
         {
-            if (input.PoleWeight > 0)
+            if (poleWeight > 0)
             {
-                Vec3 h = Vec3.Cross(input.PoleHint - input.RootPosition, ab);
+                Vec3 h = Vec3.Cross(new Vec3(poleX, poleY, poleZ), ab);
                 if (h.Length > Degenerate * l1 * l1) return h;
             }
             Vec3 any = Vec3.Cross(ab, Vec3.Up);
@@ -207,6 +240,7 @@ namespace MotionStyle.Core.Kinematics
         }
 
         // Math.Max(0, v) for the square roots' arguments: NaN stays NaN (they are never -0).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static double NonNegative(double v) => v < 0 ? 0 : v;
 
         // Double.IsFinite, which netstandard2.1's Mono profile lacks as an intrinsic: inf - inf and NaN - NaN are NaN.
@@ -217,30 +251,6 @@ namespace MotionStyle.Core.Kinematics
         {
             if (w < 0) { w = -w; x = -x; y = -y; z = -z; }
             return new Quat(1 - t + t * w, t * x, t * y, t * z).Normalized();
-        }
-
-        // Rotation about unit axis dir taking the mid joint's offset to the pole's side, both seen in the plane
-        // normal to dir; identity when either is (nearly) on the axis, e.g. a fully extended chain.
-        static Quat Twist(double midX, double midY, double midZ, double poleX, double poleY, double poleZ,
-            double dirX, double dirY, double dirZ, double poleWeight)
-        {
-            double md = midX * dirX + midY * dirY + midZ * dirZ, pd = poleX * dirX + poleY * dirY + poleZ * dirZ;
-            double mx = midX - dirX * md, my = midY - dirY * md, mz = midZ - dirZ * md;
-            double px = poleX - dirX * pd, py = poleY - dirY * pd, pz = poleZ - dirZ * pd;
-            double mm = mx * mx + my * my + mz * mz, pp = px * px + py * py + pz * pz;
-            const double degenerateSq = Degenerate * Degenerate;
-            if (!(mm > degenerateSq * (midX * midX + midY * midY + midZ * midZ)) || !(pp > degenerateSq * (poleX * poleX + poleY * poleY + poleZ * poleZ)))
-                return Quat.Identity;
-            double inverse = 1 / Math.Sqrt(mm * pp);
-            double cos = (mx * px + my * py + mz * pz) * inverse;
-            double sin = ((my * pz - mz * py) * dirX + (mz * px - mx * pz) * dirY + (mx * py - my * px) * dirZ) * inverse;
-            if (poleWeight >= 1 && cos > -1 + 1e-12)
-            {
-                double w = 1 + cos, x = dirX * sin, y = dirY * sin, z = dirZ * sin;
-                double n = Math.Sqrt(w * w + x * x + y * y + z * z);
-                return n > 1e-300 ? new Quat(w / n, x / n, y / n, z / n) : Quat.Identity;
-            }
-            return Quat.FromAxisAngle(new Vec3(dirX, dirY, dirZ), poleWeight * Math.Atan2(sin, cos));
         }
     }
 }
