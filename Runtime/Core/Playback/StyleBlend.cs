@@ -25,16 +25,42 @@ namespace MotionStyle.Core.Playback
             where TSlots : struct, IBuffer<StyleSlot>
             where TFloats : struct, IBuffer<float>
         {
-            for (int c = 0; c < channels; c++) output[c] = 0f;
+            // Live sets in pairs, each pair in one pass over the output (TableSampling.AccumulatePair); the first pass
+            // writes onto zeros rather than zeroing first. Same operations in the same order as one set at a time.
             int count = slots.Length;
-            for (int i = 0; i < count; i++)
+            bool first = true;
+            for (int i = NextLive(weights, intensity, 0, count, out float wa); i < count;)
             {
-                float w = weights[i] * intensity;
-                if (w == 0f) continue;
-                StyleSlot slot = slots[i];
-                double coordinate = slot.Coordinate == TableCoordinate.GaitPhase ? phaseCycles : clipTime;
-                TableSampling.Accumulate(slot, tables, channels, coordinate, w, output);
+                StyleSlot a = slots[i];
+                double coordinateA = a.Coordinate == TableCoordinate.GaitPhase ? phaseCycles : clipTime;
+                int j = NextLive(weights, intensity, i + 1, count, out float wb);
+                if (j >= count)
+                {
+                    TableSampling.Accumulate(a, coordinateA, wa, tables, channels, first, output);
+                    first = false;
+                    break;
+                }
+                StyleSlot b = slots[j];
+                double coordinateB = b.Coordinate == TableCoordinate.GaitPhase ? phaseCycles : clipTime;
+                TableSampling.AccumulatePair(a, coordinateA, wa, b, coordinateB, wb, tables, channels, first, output);
+                first = false;
+                i = NextLive(weights, intensity, j + 1, count, out wa);
             }
+            if (first)
+                for (int c = 0; c < channels; c++) output[c] = 0f;
+        }
+
+        // The first set at or after start whose weight times intensity is not exactly 0 (count when none), and that product.
+        static int NextLive<TFloats>(TFloats weights, float intensity, int start, int count, out float weight)
+            where TFloats : struct, IBuffer<float>
+        {
+            for (int i = start; i < count; i++)
+            {
+                weight = weights[i] * intensity;
+                if (weight != 0f) return i;
+            }
+            weight = 0f;
+            return count;
         }
 
         /// <summary>

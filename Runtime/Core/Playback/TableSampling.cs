@@ -53,6 +53,14 @@ namespace MotionStyle.Core.Playback
         /// to <paramref name="output"/>[0..channels).
         /// </summary>
         public static void Accumulate<TFloats>(in StyleSlot slot, TFloats table, int channels, double coordinate, float weight, TFloats output)
+            where TFloats : struct, IBuffer<float> =>
+            Accumulate(slot, coordinate, weight, table, channels, false, output);
+
+        /// <summary>
+        /// <see cref="Accumulate{TFloats}(in StyleSlot, TFloats, int, double, float, TFloats)"/>; when
+        /// <paramref name="first"/>, onto zeros instead of the output's values (0 + x: the bits of zeroing it first).
+        /// </summary>
+        internal static void Accumulate<TFloats>(in StyleSlot slot, double coordinate, float weight, TFloats table, int channels, bool first, TFloats output)
             where TFloats : struct, IBuffer<float>
         {
             Locate(coordinate, slot.Samples, slot.Periodic != 0, out int k0, out int k1, out double t);
@@ -61,7 +69,30 @@ namespace MotionStyle.Core.Playback
             for (int c = 0; c < channels; c++)
             {
                 float x0 = table[a + c];
-                output[c] += weight * (x0 + (table[b + c] - x0) * ft);
+                output[c] = (first ? 0f : output[c]) + weight * (x0 + (table[b + c] - x0) * ft);
+            }
+        }
+
+        /// <summary>
+        /// Two slots' <see cref="Accumulate{TFloats}(in StyleSlot, double, float, TFloats, int, bool, TFloats)"/> in one
+        /// pass over the output, the first slot's term added first (the same operations, so the same bits): per-element
+        /// buffer access is the cost on Mono's JIT (a call-free but bounds-checked load or store each), and a blend of two
+        /// sets reads and writes each output once instead of twice.
+        /// </summary>
+        internal static void AccumulatePair<TFloats>(in StyleSlot slotA, double coordinateA, float weightA,
+            in StyleSlot slotB, double coordinateB, float weightB, TFloats table, int channels, bool first, TFloats output)
+            where TFloats : struct, IBuffer<float>
+        {
+            Locate(coordinateA, slotA.Samples, slotA.Periodic != 0, out int a0, out int a1, out double ta);
+            Locate(coordinateB, slotB.Samples, slotB.Periodic != 0, out int b0, out int b1, out double tb);
+            int a = slotA.Start + a0 * channels, a2 = slotA.Start + a1 * channels;
+            int b = slotB.Start + b0 * channels, b2 = slotB.Start + b1 * channels;
+            float fa = (float)ta, fb = (float)tb;
+            for (int c = 0; c < channels; c++)
+            {
+                float xa = table[a + c], xb = table[b + c];
+                float o = (first ? 0f : output[c]) + weightA * (xa + (table[a2 + c] - xa) * fa);
+                output[c] = o + weightB * (xb + (table[b2 + c] - xb) * fb);
             }
         }
 
