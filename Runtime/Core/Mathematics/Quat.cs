@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Mathematics
 {
@@ -16,6 +17,7 @@ namespace MotionStyle.Core.Mathematics
         public readonly double Z;
 
         /// <summary>Creates a quaternion from its components (not normalised).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Quat(double w, double x, double y, double z) { W = w; X = x; Y = y; Z = z; }
 
         /// <summary>The identity rotation.</summary>
@@ -30,6 +32,7 @@ namespace MotionStyle.Core.Mathematics
         }
 
         /// <summary>Hamilton product: applying <paramref name="b"/> first, then <paramref name="a"/>.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Quat operator *(Quat a, Quat b) => new Quat(
             a.W * b.W - a.X * b.X - a.Y * b.Y - a.Z * b.Z,
             a.W * b.X + a.X * b.W + a.Y * b.Z - a.Z * b.Y,
@@ -37,6 +40,7 @@ namespace MotionStyle.Core.Mathematics
             a.W * b.Z + a.X * b.Y - a.Y * b.X + a.Z * b.W);
 
         /// <summary>The inverse of a unit quaternion.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Quat Conjugate() => new Quat(W, -X, -Y, -Z);
 
         /// <summary>The same rotation with the opposite sign.</summary>
@@ -46,6 +50,7 @@ namespace MotionStyle.Core.Mathematics
         public static double Dot(Quat a, Quat b) => a.W * b.W + a.X * b.X + a.Y * b.Y + a.Z * b.Z;
 
         /// <summary>Unit-length copy; a zero quaternion becomes the identity.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Quat Normalized()
         {
             double n = Math.Sqrt(W * W + X * X + Y * Y + Z * Z);
@@ -53,6 +58,7 @@ namespace MotionStyle.Core.Mathematics
         }
 
         /// <summary>Rotates a vector.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Vec3 Rotate(Vec3 v)
         {
             // t = 2 q_v x v; v' = v + w t + q_v x t

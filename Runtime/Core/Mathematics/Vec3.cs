@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Mathematics
 {
@@ -16,6 +17,7 @@ namespace MotionStyle.Core.Mathematics
         public readonly double Z;
 
         /// <summary>Creates a vector.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public Vec3(double x, double y, double z) { X = x; Y = y; Z = z; }
 
         /// <summary>The zero vector.</summary>
@@ -28,9 +30,9 @@ namespace MotionStyle.Core.Mathematics
         public static Vec3 UnitZ => new Vec3(0, 0, 1);
 
         /// <summary>Euclidean length.</summary>
-        public double Length => Math.Sqrt(X * X + Y * Y + Z * Z);
+        public double Length { [MethodImpl(MethodImplOptions.AggressiveInlining)] get => Math.Sqrt(X * X + Y * Y + Z * Z); }
         /// <summary>Squared length.</summary>
-        public double LengthSquared => X * X + Y * Y + Z * Z;
+        public double LengthSquared { [MethodImpl(MethodImplOptions.AggressiveInlining)] get => X * X + Y * Y + Z * Z; }
 
         /// <summary>This vector scaled to unit length; the zero vector stays zero.</summary>
         public Vec3 Normalized()
@@ -40,8 +42,10 @@ namespace MotionStyle.Core.Mathematics
         }
 
         /// <summary>Dot product.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static double Dot(Vec3 a, Vec3 b) => a.X * b.X + a.Y * b.Y + a.Z * b.Z;
         /// <summary>Cross product (right-handed).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vec3 Cross(Vec3 a, Vec3 b) =>
             new Vec3(a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X);
         /// <summary>Linear interpolation, t in [0, 1] (not clamped).</summary>
@@ -50,16 +54,22 @@ namespace MotionStyle.Core.Mathematics
         public static double Distance(Vec3 a, Vec3 b) => (a - b).Length;
 
         /// <summary>Sum.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vec3 operator +(Vec3 a, Vec3 b) => new Vec3(a.X + b.X, a.Y + b.Y, a.Z + b.Z);
         /// <summary>Difference.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vec3 operator -(Vec3 a, Vec3 b) => new Vec3(a.X - b.X, a.Y - b.Y, a.Z - b.Z);
         /// <summary>Negation.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vec3 operator -(Vec3 a) => new Vec3(-a.X, -a.Y, -a.Z);
         /// <summary>Scale.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vec3 operator *(Vec3 a, double s) => new Vec3(a.X * s, a.Y * s, a.Z * s);
         /// <summary>Scale.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vec3 operator *(double s, Vec3 a) => new Vec3(a.X * s, a.Y * s, a.Z * s);
         /// <summary>Division by a scalar.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Vec3 operator /(Vec3 a, double s) => new Vec3(a.X / s, a.Y / s, a.Z / s);
 
         /// <summary>True when every component is finite.</summary>
