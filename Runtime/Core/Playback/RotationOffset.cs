@@ -33,36 +33,29 @@ namespace MotionStyle.Core.Playback
             double qx = rw * lx + cx * lw + cy * lz - cz * ly;
             double qy = rw * ly - cx * lz + cy * lw + cz * lx;
             double qz = rw * lz + cx * ly - cy * lx + cz * lw;
-            // v = q.Log(): the shortest rotation's vector.
+            // v = q.Log(), the shortest rotation's vector: q's vector part times k (2 for a tiny angle, where 2 * x = x * 2).
             if (qw < 0) { qw = -qw; qx = -qx; qy = -qy; qz = -qz; }
-            double vx, vy, vz;
             double s = System.Math.Sqrt(qx * qx + qy * qy + qz * qz);
-            if (s < 1e-12) { vx = 2 * qx; vy = 2 * qy; vz = 2 * qz; }
-            else
-            {
-                double k = 2 * System.Math.Atan2(s, qw) / s;
-                vx = qx * k; vy = qy * k; vz = qz * k;
-            }
-            // e = Quat.Exp(v + offset in radians).
-            double ux = vx + offsetX * DegToRad, uy = vy + offsetY * DegToRad, uz = vz + offsetZ * DegToRad;
-            double ew, ex, ey, ez;
+            double k = s < 1e-12 ? 2 : 2 * System.Math.Atan2(s, qw) / s;
+            // u = v + offset in radians; e = Quat.Exp(u).
+            double ux = qx * k + offsetX * DegToRad, uy = qy * k + offsetY * DegToRad, uz = qz * k + offsetZ * DegToRad;
             double angle = System.Math.Sqrt(ux * ux + uy * uy + uz * uz);
-            if (angle < 1e-12)
-            {
-                Quat small = new Quat(1, 0.5 * ux, 0.5 * uy, 0.5 * uz).Normalized();
-                ew = small.W; ex = small.X; ey = small.Y; ez = small.Z;
-            }
-            else
-            {
-                double sinOver = System.Math.Sin(0.5 * angle) / angle;
-                ew = System.Math.Cos(0.5 * angle); ex = ux * sinOver; ey = uy * sinOver; ez = uz * sinOver;
-            }
+            if (angle < 1e-12) return Styled(reference, local, Quat.Exp(new Vec3(ux, uy, uz)));
+            double sinOver = System.Math.Sin(0.5 * angle) / angle, ew = System.Math.Cos(0.5 * angle);
+            double ex = ux * sinOver, ey = uy * sinOver, ez = uz * sinOver;
             // styled = reference * e, kept in the input's hemisphere so interpolation downstream takes the short way.
             double w = rw * ew - rx * ex - ry * ey - rz * ez;
             double x = rw * ex + rx * ew + ry * ez - rz * ey;
             double y = rw * ey - rx * ez + ry * ew + rz * ex;
             double z = rw * ez + rx * ey - ry * ex + rz * ew;
             return w * lw + x * lx + y * ly + z * lz < 0 ? new Quat(-w, -x, -y, -z) : new Quat(w, x, y, z);
+        }
+
+        // The end of Apply on the members, for the rare tiny-angle exponential.
+        static Quat Styled(in Quat reference, in Quat local, Quat e)
+        {
+            Quat styled = reference * e;
+            return Quat.Dot(styled, local) < 0 ? styled.Negated() : styled;
         }
     }
 }
