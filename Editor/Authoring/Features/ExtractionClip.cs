@@ -10,9 +10,9 @@ namespace MotionStyle.Authoring.Features
     /// </summary>
     internal sealed class ExtractionClip
     {
-        public ExtractionClip(string name, DofMatrix dofs, ClipPhase? phase, double durationSeconds, double? speedCmPerSecond)
+        public ExtractionClip(string name, DofMatrix dofs, ClipPhase? phase, double durationSeconds, double? speedCmPerSecond, double rigScale = 1)
         {
-            Name = name; Dofs = dofs; Phase = phase; DurationSeconds = durationSeconds; SpeedCmPerSecond = speedCmPerSecond;
+            Name = name; Dofs = dofs; Phase = phase; DurationSeconds = durationSeconds; SpeedCmPerSecond = speedCmPerSecond; RigScale = rigScale;
         }
 
         /// <summary>The clip's name, as the set records it.</summary>
@@ -23,12 +23,14 @@ namespace MotionStyle.Authoring.Features
         public ClipPhase? Phase { get; }
         /// <summary>The take's duration at its own rate, seconds (Eq. 14's m).</summary>
         public double DurationSeconds { get; }
-        /// <summary>Mean horizontal root speed, cm/s; null where it was not measured.</summary>
+        /// <summary>Mean horizontal root speed, the clip's length unit per second (cm/s for BVH in cm and Unity root motion); null where it was not measured.</summary>
         public double? SpeedCmPerSecond { get; }
+        /// <summary>The clip's legs over 90 cm in its own unit (Core's <c>RigScale</c>); 1 where the legs are not known (DOF matrices).</summary>
+        public double RigScale { get; }
 
         /// <summary>The same clip with <paramref name="weights"/> as its DOF weights.</summary>
         public ExtractionClip WithWeights(double[] weights) =>
-            new ExtractionClip(Name, new DofMatrix(Dofs.Names, weights, Dofs.FrameRate, Dofs.Signals), Phase, DurationSeconds, SpeedCmPerSecond);
+            new ExtractionClip(Name, new DofMatrix(Dofs.Names, weights, Dofs.FrameRate, Dofs.Signals), Phase, DurationSeconds, SpeedCmPerSecond, RigScale);
     }
 
     /// <summary>A gait phase sampled at the frames of the analysis-rate matrix.</summary>

@@ -76,7 +76,7 @@ namespace MotionStyle.Authoring.Features
             EncodedMotion encoded = DofEncoder.Encode(clip, layout, options.WeightOfJoint, rotations);
             DofMatrix dofs = AtAnalysisRate(encoded.Dofs, options);
             double speed = WalkingSpeed.MeanCmPerSecond(encoded.Root, clip.FrameRate, gait?.PeriodSeconds ?? SpeedWindowSeconds);
-            return new ExtractionClip(clip.Name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed);
+            return new ExtractionClip(clip.Name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed, RigScale.Of(clip.Skeleton));
         }
 
         /// <summary>
@@ -196,7 +196,7 @@ namespace MotionStyle.Authoring.Features
                 TemporalCycle = temporal.CycleRatio,
                 Temporal = temporal.Value,
                 TemporalSource = temporal.UsesCycleRatio ? TemporalRatio.Cycle : TemporalRatio.Length,
-                SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond),
+                SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond, styleClip.RigScale, chosen.RigScale),
                 Dofs = dofFeatures,
                 Movement = Transpose(movement),
                 Posture = Transpose(posture),

@@ -9,9 +9,6 @@ namespace MotionStyle.Authoring.Features
     /// <summary>Gait phase of a clip, from its feet through forward kinematics.</summary>
     public static class GaitAnalysis
     {
-        /// <summary>Leg length (cm) for which <see cref="GaitPhase.FromFootHeights"/>' thresholds are given; as the contacts' reference.</summary>
-        const double ReferenceLegLengthCm = 90;
-
         /// <summary>
         /// The gait phase of <paramref name="clip"/>, from the ankle heights of <paramref name="legs"/>; null when the clip
         /// is not a gait (fewer than two alternating swing peaks).
@@ -29,7 +26,7 @@ namespace MotionStyle.Authoring.Features
             var right = new double[frames];
             // Heights in centimetres of a 90 cm leg, whatever the rig's units (inches, decimetres) or size: the phase's
             // "not walking" threshold (feet never 1 cm apart) is given for that leg.
-            double toReference = legs.MeanLengthCm > 0 ? ReferenceLegLengthCm / legs.MeanLengthCm : 1;
+            double toReference = legs.MeanLengthCm > 0 ? RigScale.ReferenceLegLengthCm / legs.MeanLengthCm : 1;
             for (int f = 0; f < frames; f++)
             {
                 left[f] = world[f * joints + legs.Left.Ankle].Y * toReference;

@@ -32,15 +32,20 @@ namespace MotionStyle.Authoring.Features
             return length / ((n - 1) / frameRate);
         }
 
-        /// <summary>Below this root speed (cm/s) a take counts as in place and gets no speed ratio.</summary>
+        /// <summary>
+        /// Below this root speed a take counts as in place and gets no speed ratio: cm/s for a 90 cm leg, scaled by the
+        /// rig (<c>RigScale</c>), so the same walk in metres keeps its ratio.
+        /// </summary>
         public const double MinTravelCmPerSecond = 5.0;
 
         /// <summary>
-        /// The set's speed ratio, style speed over neutral speed (cm/s each); null where either was not measured or
-        /// either take stays in place (at most <see cref="MinTravelCmPerSecond"/>).
+        /// The set's speed ratio, style speed over neutral speed (each in its clip's unit per second); null where either
+        /// was not measured or either take stays in place (at most <see cref="MinTravelCmPerSecond"/> times its rig's
+        /// scale, <paramref name="styleRigScale"/> and <paramref name="neutralRigScale"/>: legs over 90 cm in the clip's unit).
         /// </summary>
-        public static double? Ratio(double? styleCmPerSecond, double? neutralCmPerSecond) =>
-            styleCmPerSecond is double style && neutralCmPerSecond is double neutral && neutral > MinTravelCmPerSecond && style > MinTravelCmPerSecond
+        public static double? Ratio(double? styleCmPerSecond, double? neutralCmPerSecond, double styleRigScale = 1, double neutralRigScale = 1) =>
+            styleCmPerSecond is double style && neutralCmPerSecond is double neutral
+            && neutral > MinTravelCmPerSecond * neutralRigScale && style > MinTravelCmPerSecond * styleRigScale
                 ? style / neutral : (double?)null;
     }
 }

@@ -57,6 +57,12 @@ namespace MotionStyle.Authoring.Translation
         public string[] DirectionNotes { get; private set; } = Array.Empty<string>();
 
         /// <summary>
+        /// The target rig's legs over 90 cm in its own unit (<see cref="RigScale"/>), which the direction follower's
+        /// standing threshold is scaled by: the target's velocities (<see cref="TravelVelocity"/>) are in its unit.
+        /// </summary>
+        public double TargetRigScale { get; set; } = 1;
+
+        /// <summary>
         /// Binds <paramref name="sets"/> to <paramref name="target"/> (any rate; DOFs matched by name).
         /// </summary>
         /// <param name="sets">The sets and their blend shares; several need cycle forms and the same DOFs.</param>
@@ -164,7 +170,7 @@ namespace MotionStyle.Authoring.Translation
         }
 
         /// <summary>A direction follower for these sets, starting at the target's whole-clip direction.</summary>
-        public DirectionFollower NewFollower() => new DirectionFollower(_setTravel, _targetTravel);
+        public DirectionFollower NewFollower() => new DirectionFollower(_setTravel, _targetTravel, DirectionFollower.DefaultFadeSeconds, TargetRigScale);
 
         /// <summary>
         /// The root's horizontal velocity in the body's heading frame at <paramref name="frame"/>, cm/s of output time: the

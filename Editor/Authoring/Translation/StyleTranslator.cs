@@ -226,6 +226,7 @@ namespace MotionStyle.Authoring.Translation
             TravelDirections.TryHeadingVelocities(target, world, out double[] forward, out double[] left);
             BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel,
                 forward.Length > 0 ? forward : null, left.Length > 0 ? left : null);
+            style.TargetRigScale = RigScale.Of(target.Skeleton);
             // The path is split over one gait cycle (gaits); other actions keep the track whole.
             double cycleFrames = style.Model.UsesPhase && phase != null ? phase.PeriodSeconds * target.FrameRate : 1;
             return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames), Travel = travel };

@@ -28,7 +28,7 @@ namespace MotionStyle.Core.Kinematics
     public sealed class ContactOptions
     {
         /// <summary>Leg length (thigh plus shin, cm) for which the distance and speed thresholds are given.</summary>
-        public double ReferenceLegLengthCm { get; set; } = 90;
+        public double ReferenceLegLengthCm { get; set; } = RigScale.ReferenceLegLengthCm;
         /// <summary>When false, thresholds are used as given, whatever the leg length.</summary>
         public bool ScaleWithLegLength { get; set; } = true;
         /// <summary>Percentile (0..100) of each foot point's height over the clip taken as that point's floor level.</summary>

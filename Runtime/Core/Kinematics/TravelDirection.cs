@@ -31,8 +31,9 @@ namespace MotionStyle.Core.Kinematics
     public static class TravelDirections
     {
         /// <summary>
-        /// Net speed below which a clip counts as <see cref="TravelDirection.InPlace"/>, cm/s: a tenth of the slowest walks
-        /// of the corpora (elderly, about 50 cm/s), well above the drift of a capture standing still (under 1 cm/s).
+        /// Net speed below which a clip counts as <see cref="TravelDirection.InPlace"/>, cm/s for a 90 cm leg (scaled by the
+        /// rig, <c>RigScale</c>: 0.05 m/s for the same walk in metres): a tenth of the slowest walks of the corpora
+        /// (elderly, about 50 cm/s), well above the drift of a capture standing still (under 1 cm/s).
         /// </summary>
         public const double InPlaceCmPerSecond = 5;
 
@@ -44,7 +45,8 @@ namespace MotionStyle.Core.Kinematics
 
         /// <summary>
         /// The direction of <paramref name="clip"/>, with the angle of travel from the facing (degrees, positive to the
-        /// body's left, 180 straight back) and the net speed in the heading frame (cm/s).
+        /// body's left, 180 straight back) and the net speed in the heading frame (the clip's length unit per second; the
+        /// in-place threshold is scaled by the rig's legs, so the direction does not depend on the unit).
         /// </summary>
         public static TravelDirection Classify(MotionClip clip, out double angleDegrees, out double speedCmPerSecond) =>
             Classify(clip, null, out angleDegrees, out speedCmPerSecond);
@@ -61,7 +63,7 @@ namespace MotionStyle.Core.Kinematics
             if (LegDetection.TryDetect(clip.Skeleton) == null) return TravelDirection.Forward;
             if (MotionRoot.Find(clip) < 0) return TravelDirection.InPlace;
             if (!TryHeadingSteps(clip, worldPositions, out double[] along, out double[] aside)) return TravelDirection.Forward;
-            return FromSteps(along, aside, clip.DurationSeconds, out angleDegrees, out speedCmPerSecond);
+            return FromSteps(along, aside, clip.DurationSeconds, RigScale.Of(clip.Skeleton), out angleDegrees, out speedCmPerSecond);
         }
 
         /// <summary>
@@ -121,7 +123,7 @@ namespace MotionStyle.Core.Kinematics
         }
 
         /// <summary>
-        /// The direction of a path of <paramref name="path"/> positions (cm) over <paramref name="durationSeconds"/>, the
+        /// The direction of a path of <paramref name="path"/> positions (cm of a human-scale body: Unity's humanoid body position in metres times 100) over <paramref name="durationSeconds"/>, the
         /// body facing <paramref name="facing"/> with its left towards <paramref name="left"/> at each sample (any length;
         /// only their horizontal directions count). The caller gives both axes, so either handedness works: Unity's
         /// humanoid body rotation q gives facing q(+Z) and left q(-X).
@@ -136,7 +138,7 @@ namespace MotionStyle.Core.Kinematics
             if (facing.Length != path.Length || left.Length != path.Length)
                 throw new ArgumentException($"{path.Length} positions, {facing.Length} facings and {left.Length} left axes.", nameof(facing));
             HeadingSteps(path, facing, left, out double[] along, out double[] aside);
-            return FromSteps(along, aside, durationSeconds, out angleDegrees, out speedCmPerSecond);
+            return FromSteps(along, aside, durationSeconds, 1, out angleDegrees, out speedCmPerSecond);
         }
 
         // Each step of the path in the heading at its middle (the mean of both samples' axes), cm.
@@ -153,17 +155,18 @@ namespace MotionStyle.Core.Kinematics
             }
         }
 
-        // The whole path's direction: its net displacement in the heading frame over the duration.
-        static TravelDirection FromSteps(double[] along, double[] aside, double durationSeconds, out double angleDegrees, out double speedCmPerSecond)
+        // The whole path's direction: its net displacement in the heading frame over the duration, classified at the speed
+        // a 90 cm leg would have (rigScale: the rig's legs over that).
+        static TravelDirection FromSteps(double[] along, double[] aside, double durationSeconds, double rigScale, out double angleDegrees, out double speedCmPerSecond)
         {
             double forward = 0, sideways = 0;
             for (int f = 0; f < along.Length; f++) { forward += along[f]; sideways += aside[f]; }
             speedCmPerSecond = durationSeconds > 0 ? Math.Sqrt(forward * forward + sideways * sideways) / durationSeconds : 0;
             angleDegrees = Math.Atan2(sideways, forward) * 180 / Math.PI;
-            return FromAngle(angleDegrees, speedCmPerSecond);
+            return FromAngle(angleDegrees, speedCmPerSecond / rigScale);
         }
 
-        /// <summary>The direction of travel at <paramref name="angleDegrees"/> from the facing (positive to the left) and <paramref name="speedCmPerSecond"/>.</summary>
+        /// <summary>The direction of travel at <paramref name="angleDegrees"/> from the facing (positive to the left) and <paramref name="speedCmPerSecond"/> (cm/s of a 90 cm leg: a clip's speed over its rig scale).</summary>
         public static TravelDirection FromAngle(double angleDegrees, double speedCmPerSecond)
         {
             if (!(speedCmPerSecond >= InPlaceCmPerSecond)) return TravelDirection.InPlace;

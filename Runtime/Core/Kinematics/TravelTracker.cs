@@ -23,22 +23,34 @@ namespace MotionStyle.Core.Kinematics
         public const double HysteresisDegrees = 10;
 
         /// <summary>
-        /// Speed below which the direction is kept, cm/s: half the slowest walks of the corpora (elderly, about 50 cm/s).
+        /// Speed below which the direction is kept, cm/s for a 90 cm leg (scaled by the rig given at construction): half the
+        /// slowest walks of the corpora (elderly, about 50 cm/s).
         /// Below it, as a walk stops and turns round, the velocity's angle is mostly sway.
         /// </summary>
         public const double MinimumCmPerSecond = 25;
 
         double _forward, _left;
         bool _primed;
+        readonly double _rigScale;
 
-        /// <summary>Starts travelling <paramref name="initial"/> (the whole clip's direction, measured at bind time).</summary>
-        public TravelTracker(TravelDirection initial) { Direction = initial; }
+        /// <summary>
+        /// Starts travelling <paramref name="initial"/> (the whole clip's direction, measured at bind time) on a rig of
+        /// <paramref name="rigScale"/> (its legs over 90 cm in its own length unit, <c>RigScale</c>; 1 for velocities in
+        /// cm of a human-scale body, as Unity's humanoid root motion gives).
+        /// </summary>
+        /// <exception cref="ArgumentException">The scale is not positive and finite.</exception>
+        public TravelTracker(TravelDirection initial, double rigScale = 1)
+        {
+            if (!(rigScale > 0) || double.IsInfinity(rigScale)) throw new ArgumentException($"The rig scale must be positive and finite, got {rigScale}.", nameof(rigScale));
+            Direction = initial;
+            _rigScale = rigScale;
+        }
 
         /// <summary>The direction now.</summary>
         public TravelDirection Direction { get; private set; }
 
         /// <summary>
-        /// Advances by <paramref name="deltaSeconds"/> with the root's velocity now, cm/s, towards the facing
+        /// Advances by <paramref name="deltaSeconds"/> with the root's velocity now (the rig's length unit per second), towards the facing
         /// (<paramref name="forwardCmPerSecond"/>) and the body's left (<paramref name="leftCmPerSecond"/>). Steps that
         /// are not positive and velocities that are not finite change nothing.
         /// </summary>
@@ -57,7 +69,7 @@ namespace MotionStyle.Core.Kinematics
                 _forward += a * (forwardCmPerSecond - _forward);
                 _left += a * (leftCmPerSecond - _left);
             }
-            double speed = Math.Sqrt(_forward * _forward + _left * _left);
+            double speed = Math.Sqrt(_forward * _forward + _left * _left) / _rigScale;
             double angle = Math.Atan2(_left, _forward) * 180 / Math.PI;
             Direction = TravelDirections.FromAngle(angle, speed, Direction, HysteresisDegrees, MinimumCmPerSecond);
             return Direction;

@@ -28,15 +28,17 @@ namespace MotionStyle.Core.Playback
 
         /// <summary>
         /// Follows a blend of sets extracted from clips travelling <paramref name="setTravel"/>, starting on a target
-        /// travelling <paramref name="initial"/> (the bound clip's whole-clip direction).
+        /// travelling <paramref name="initial"/> (the bound clip's whole-clip direction), whose velocities
+        /// (<see cref="Step"/>) are in the units of a rig of <paramref name="rigScale"/> (its legs over 90 cm, in its own
+        /// unit; 1 for cm of a human-scale body).
         /// </summary>
-        /// <exception cref="ArgumentException">The fade is negative or not finite.</exception>
-        public DirectionFollower(TravelDirection[] setTravel, TravelDirection initial, double fadeSeconds = DefaultFadeSeconds)
+        /// <exception cref="ArgumentException">The fade is negative or not finite, or the scale not positive and finite.</exception>
+        public DirectionFollower(TravelDirection[] setTravel, TravelDirection initial, double fadeSeconds = DefaultFadeSeconds, double rigScale = 1)
         {
             if (setTravel == null) throw new ArgumentNullException(nameof(setTravel));
             if (!(fadeSeconds >= 0) || double.IsInfinity(fadeSeconds)) throw new ArgumentException($"The fade must be a non-negative time, got {fadeSeconds}.", nameof(fadeSeconds));
             _setTravel = (TravelDirection[])setTravel.Clone();
-            _tracker = new TravelTracker(initial);
+            _tracker = new TravelTracker(initial, rigScale);
             _fadeSeconds = fadeSeconds;
             _postureOnly = new WeightFader(setTravel.Length);
             Retarget();

@@ -77,6 +77,23 @@ namespace MotionStyle.Core.Tests.Kinematics
             Assert.AreEqual(DirectionTransfer.Full, DirectionRule.For(TravelDirection.Forward, tracker.Direction));
         }
 
+        // The standing threshold scales with the rig: a backward walk at 0.4 m/s (40 cm/s, above the 25 cm/s of a 90 cm leg)
+        // turns a metre rig's tracker round; without the scale 0.4 units/s read as standing and nothing changed.
+        [Test]
+        public void Tracker_InMetres_FollowsTheWalkItFollowsInCentimetres()
+        {
+            var cm = new TravelTracker(TravelDirection.Forward);
+            var m = new TravelTracker(TravelDirection.Forward, 0.01);
+            for (int f = 0; f < 60; f++)
+            {
+                cm.Step(1 / 30.0, -40, 0);
+                m.Step(1 / 30.0, -0.4, 0);
+            }
+            Assert.AreEqual(TravelDirection.Backward, cm.Direction, "cm");
+            Assert.AreEqual(TravelDirection.Backward, m.Direction, "m");
+            Assert.Throws<ArgumentException>(() => new TravelTracker(TravelDirection.Forward, 0));
+        }
+
         // The whole clip's measure is the mean of the per-frame velocities: the same steps.
         [Test]
         public void PerFrameVelocities_AverageToTheWholeClipsSpeed()
