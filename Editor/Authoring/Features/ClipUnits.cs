@@ -24,7 +24,7 @@ namespace MotionStyle.Authoring.Features
 
         /// <summary>
         /// The factor that brings <paramref name="from"/>'s lengths to <paramref name="to"/>'s (the median ratio of their
-        /// bones, rounded to 4 significant digits so a factor written as 100 reads as 100) when both have the same joints and
+        /// bones) when both have the same joints and
         /// channels, their bones differ by one factor (each within 25 % of the median) and that factor is a unit's
         /// (<see cref="UnitRatio"/> or more either way); null otherwise: same units, other skeletons, or other proportions.
         /// </summary>
@@ -33,10 +33,25 @@ namespace MotionStyle.Authoring.Features
             if (from == null) throw new ArgumentNullException(nameof(from));
             if (to == null) throw new ArgumentNullException(nameof(to));
             if (!from.IsCompatibleWith(to, out _)) return null;
-            var ratios = new List<double>(from.JointCount);
-            for (int j = 0; j < from.JointCount; j++)
+            var a = new Vec3[from.JointCount];
+            var b = new Vec3[to.JointCount];
+            for (int j = 0; j < a.Length; j++) { a[j] = from.Joints[j].Offset; b[j] = to.Joints[j].Offset; }
+            return MismatchFactor(a, b);
+        }
+
+        /// <summary>
+        /// <see cref="MismatchFactor(Skeleton, Skeleton)"/> from the joints' rest offsets of two skeletons already known to
+        /// have the same joints (an SF set's recorded skeleton and a target's); null when the counts differ.
+        /// </summary>
+        public static double? MismatchFactor(IReadOnlyList<Vec3> from, IReadOnlyList<Vec3> to)
+        {
+            if (from == null) throw new ArgumentNullException(nameof(from));
+            if (to == null) throw new ArgumentNullException(nameof(to));
+            if (from.Count != to.Count) return null;
+            var ratios = new List<double>(from.Count);
+            for (int j = 0; j < from.Count; j++)
             {
-                double a = Length(from.Joints[j].Offset), b = Length(to.Joints[j].Offset);
+                double a = Length(from[j]), b = Length(to[j]);
                 if (a > 0 && b > 0 && !double.IsInfinity(a) && !double.IsInfinity(b)) ratios.Add(b / a);
             }
             if (ratios.Count == 0) return null;
@@ -46,8 +61,7 @@ namespace MotionStyle.Authoring.Features
             int consistent = 0;
             foreach (double r in ratios) if (Math.Abs(r / median - 1) <= ConsistentWithin) consistent++;
             if (consistent * 10 < ratios.Count * 9) return null;
-            double digits = Math.Pow(10, 3 - Math.Floor(Math.Log10(median)));
-            return Math.Round(median * digits) / digits;
+            return median;
         }
 
         /// <summary>
@@ -75,6 +89,9 @@ namespace MotionStyle.Authoring.Features
                 if (isPosition[i % channels]) values[i] *= factor;
             return new MotionClip(name ?? clip.Name, new Skeleton(joints), clip.FrameRate, clip.FrameCount, values);
         }
+
+        /// <summary>A factor as a message says it, 4 significant digits ("100", "0.3937", "2.54").</summary>
+        public static string Words(double factor) => factor.ToString("G4", System.Globalization.CultureInfo.InvariantCulture);
 
         static double Length(Vec3 v) => Math.Sqrt(v.X * v.X + v.Y * v.Y + v.Z * v.Z);
     }

@@ -27,5 +27,7 @@ namespace MotionStyle.Authoring.Features
         public ExtractionStages Stages { get; }
         /// <summary>How N~ was aligned: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
         public AlignmentMode Alignment { get; }
+        /// <summary>What the extraction changed about its input and the user should know (a style brought to its neutrals' length unit).</summary>
+        public string[] Warnings { get; internal set; } = System.Array.Empty<string>();
     }
 }

@@ -44,6 +44,7 @@ namespace MotionStyle.Authoring.Features
             if (style == null) throw new ArgumentNullException(nameof(style));
             if (library == null) throw new ArgumentNullException(nameof(library));
             IReadOnlyList<MotionClip> neutrals = library.Clips;
+            string? unitWarning = BringToNeutralsUnit(ref style, neutrals);
             var watch = Stopwatch.StartNew();
             var stages = new ExtractionStages();
             var all = new List<MotionClip>(neutrals.Count + 1) { style };
@@ -67,7 +68,27 @@ namespace MotionStyle.Authoring.Features
             // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
             result.Set.Travel = TravelDirections.Classify(style, styleWorld, out _, out _);
             result.Stages.Mark("travel direction");
+            if (unitWarning != null) result.Warnings = new[] { unitWarning };
             return result;
+        }
+
+        /// <summary>
+        /// A style written in another length unit than its neutrals (same skeleton, every bone the same factor longer,
+        /// <see cref="ClipUnits"/>) is scaled to theirs, and the returned warning says so: the set's position features are
+        /// then in the neutrals' unit, as the targets it will style. Neutrals in different units among themselves are refused.
+        /// </summary>
+        /// <exception cref="MotionDataException">Two neutrals are in different units (names both and the factor).</exception>
+        static string? BringToNeutralsUnit(ref MotionClip style, IReadOnlyList<MotionClip> neutrals)
+        {
+            for (int i = 1; i < neutrals.Count; i++)
+                if (ClipUnits.MismatchFactor(neutrals[0].Skeleton, neutrals[i].Skeleton) is double between)
+                    throw new MotionDataException(neutrals[i].Name, $"has the skeleton of neutral '{neutrals[0].Name}' with every bone {ClipUnits.Words(between)} times as long: "
+                        + "the neutrals are in different length units; convert them to one.");
+            if (!(ClipUnits.MismatchFactor(style.Skeleton, neutrals[0].Skeleton) is double factor)) return null;
+            string name = style.Name;
+            style = ClipUnits.Scaled(style, factor);
+            return $"'{name}' is in another length unit than its neutrals ('{neutrals[0].Name}' has the same skeleton with every bone {ClipUnits.Words(factor)} times as long): "
+                + $"the style was scaled by {ClipUnits.Words(factor)} to the neutrals' unit.";
         }
 
         /// <summary>A BVH clip encoded by <paramref name="layout"/> at the analysis rate, its gait phase and walking speed.</summary>

@@ -215,6 +215,7 @@ namespace MotionStyle.Authoring.Translation
             if (target == null) throw new ArgumentNullException(nameof(target));
             if (target.FrameCount < 2) throw new ArgumentException($"Target '{target.Name}' has {target.FrameCount} frame(s); at least 2 are needed.", nameof(target));
             DofLayout layout = SkeletonDescriptions.LayoutFor(set, target.Skeleton);
+            foreach (WeightedFeatureSet w in sets) if (w.Set != null) RefuseOtherUnit(w.Set, target);
             EncodedMotion encoded = DofEncoder.Encode(target, layout);
             // One forward kinematics of the target serves its gait phase, its direction and its per-frame velocities.
             Vec3[]? world = null;
@@ -230,6 +231,26 @@ namespace MotionStyle.Authoring.Translation
             // The path is split over one gait cycle (gaits); other actions keep the track whole.
             double cycleFrames = style.Model.UsesPhase && phase != null ? phase.PeriodSeconds * target.FrameRate : 1;
             return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames), Travel = travel };
+        }
+
+        // A set's position features (root height, path) are in its clips' length unit: added to a target in another unit they
+        // put the hips at a hundredth of their height or 94 m up. Refused rather than rescaled: the set's tables are derived
+        // data, and re-extracting against neutrals in the target's unit gives the set that unit exactly.
+        static void RefuseOtherUnit(SecondaryFeatureSet set, MotionClip target)
+        {
+            double[][] offsets = set.Skeleton.Offsets;
+            if (offsets.Length != target.Skeleton.JointCount) return;
+            var recorded = new Vec3[offsets.Length];
+            var own = new Vec3[offsets.Length];
+            for (int j = 0; j < offsets.Length; j++)
+            {
+                if (offsets[j] == null || offsets[j].Length != 3) return;
+                recorded[j] = new Vec3(offsets[j][0], offsets[j][1], offsets[j][2]);
+                own[j] = target.Skeleton.Joints[j].Offset;
+            }
+            if (ClipUnits.MismatchFactor(recorded, own) is double factor)
+                throw new MotionDataException(target.Name, $"is in another length unit than the SF set of '{set.StyleClip}': every bone is {ClipUnits.Words(factor)} times "
+                    + "as long as the set's skeleton, so its position features would be off by that factor. Re-extract the set against neutrals in this clip's unit, or convert the clip.");
         }
 
         // Where each output frame k / fps falls among the instants the player stepped to (increasing times): a fractional

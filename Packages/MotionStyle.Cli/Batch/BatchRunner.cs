@@ -106,6 +106,7 @@ public static class BatchRunner
             MotionClip style = BvhReader.ReadFile(file);
             double readMs = watch.Elapsed.TotalMilliseconds;
             ExtractionResult result = FeatureExtractor.Extract(style, library, options);
+            foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {file}: {w}");
             string setFile = name + SfSetJson.FileExtension;
             double beforeWrite = watch.Elapsed.TotalMilliseconds;
             SfSetJson.WriteFile(result.Set, Path.Combine(outputFolder, setFile), write);

@@ -107,6 +107,8 @@ public static class ExtractCommand
             var ns = r.GetValue(neutral)!.Select(BvhReader.ReadFile).ToList();
             ExtractionResult result = FeatureExtractor.Extract(s, ns, shared.Build(r));
             SfSetJson.WriteFile(result.Set, r.GetValue(output)!, shared.WriteOptions(r));
+            // Said on stderr too (as apply does), so a plain run does not pass over a style brought to its neutrals' unit.
+            foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
             Console.WriteLine(r.GetValue(json) ? Summary(result).ToJsonString(new JsonSerializerOptions { WriteIndented = true }) : Text(result, r.GetValue(output)!));
             return 0;
         }));
@@ -131,6 +133,7 @@ public static class ExtractCommand
             ["omegas"] = new JsonObject(set.Dofs.Select(d => new KeyValuePair<string, JsonNode?>(d.Name, Math.Round(d.Omega, 4)))),
             ["cotw"] = new JsonObject { ["segmentFrames"] = set.Settings.CotwSegmentFrames, ["slackFrames"] = set.Settings.CotwSlackFrames },
             ["elapsedMs"] = Math.Round(result.ElapsedMs, 2),
+            ["warnings"] = new JsonArray(result.Warnings.Select(w => (JsonNode?)System.Text.Json.Nodes.JsonValue.Create(w)).ToArray()),
         };
     }
 
