@@ -55,12 +55,15 @@ namespace MotionStyle.Authoring.Features
         /// everything): below the fold's harmonics it is mostly step-to-step variation, out of step with another take.
         /// </summary>
         public double ResidualCutoffHarmonics { get; set; } = DefaultResidualCutoffHarmonics;
-        /// <summary>DOFs whose residual RMS is at or below this (DOF units: degrees, cm) are not kept.</summary>
+        /// <summary>
+        /// DOFs whose residual RMS is at or below this are not kept: degrees for rotation DOFs, the same in cm of a 90 cm
+        /// leg for positions and in muscle units of that rotation for humanoid muscles (<see cref="ResidualExtraction.GateOf"/>).
+        /// </summary>
         public double ResidualThreshold { get; set; } = DefaultResidualThreshold;
 
         /// <summary>Default of <see cref="ResidualCutoffHarmonics"/>: half a harmonic above the fold's six.</summary>
         public const double DefaultResidualCutoffHarmonics = CycleFolding.DefaultHarmonics + 0.5;
-        /// <summary>Default of <see cref="ResidualThreshold"/>, DOF units.</summary>
+        /// <summary>Default of <see cref="ResidualThreshold"/>, degrees: a tenth of a degree, below what a viewer sees of a joint.</summary>
         public const double DefaultResidualThreshold = 0.1;
 
         /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first absurd setting.</summary>

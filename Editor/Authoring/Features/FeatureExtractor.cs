@@ -254,7 +254,7 @@ namespace MotionStyle.Authoring.Features
             stages.Mark("cycle form");
             if (set.Cycle != null && options.MovementResidual)
                 set.Residual = ResidualExtraction.Extract(movement, set.Cycle.Movement, stylePhase!.Phase, y.FrameRate,
-                    options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold, y.Names);
+                    options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold, y.Names, styleClip.RigScale);
             stages.Mark("residual");
             watch.Stop();
             return new ExtractionResult(set, y, y.WithSignals(omega.Approximation), y.WithSignals(warped), postureSegments, watch.Elapsed.TotalMilliseconds, set.Settings.Alignment, stages);

@@ -31,10 +31,14 @@ namespace MotionStyle.Authoring.Features
         /// <param name="phaseCycles">The gait phase of each frame, cycles.</param>
         /// <param name="frameRate">Analysis rate, Hz.</param>
         /// <param name="cutoffHz">Components below this frequency are left out (zero-phase high-pass); 0 keeps everything.</param>
-        /// <param name="thresholdRms">DOFs whose residual RMS is at or below this (DOF units) are not kept.</param>
+        /// <param name="thresholdRms">
+        /// DOFs whose residual RMS is at or below this are not kept: degrees for rotation DOFs, and the same gate in each
+        /// DOF's own unit for the others (<see cref="GateOf"/>; with no names, as given for every DOF).
+        /// </param>
         /// <param name="dofNames">The DOFs' names, to leave out those that must stay in step with the feet (null keeps all).</param>
+        /// <param name="rigScale">The clip's legs over 90 cm in its own length unit (Core's <c>RigScale</c>), for position DOFs.</param>
         public static MovementResidual? Extract(double[][] movement, double[][] cycleMovement, double[] phaseCycles, double frameRate,
-            double cutoffHz, double thresholdRms, IReadOnlyList<string>? dofNames = null)
+            double cutoffHz, double thresholdRms, IReadOnlyList<string>? dofNames = null, double rigScale = 1)
         {
             if (movement == null) throw new ArgumentNullException(nameof(movement));
             if (cycleMovement == null) throw new ArgumentNullException(nameof(cycleMovement));
@@ -54,7 +58,8 @@ namespace MotionStyle.Authoring.Features
                 double[] kept = cutoffHz > 0 ? HighPass(residual, cutoffHz, frameRate) : (double[])residual.Clone();
                 double sum = 0;
                 foreach (double v in kept) sum += v * v;
-                if (!(Math.Sqrt(sum / frames) > thresholdRms)) continue;
+                double gate = dofNames != null && d < dofNames.Count ? GateOf(dofNames[d], thresholdRms, rigScale) : thresholdRms;
+                if (!(Math.Sqrt(sum / frames) > gate)) continue;
                 for (int f = 0; f < frames; f++) kept[f] = MovementResidual.Round(kept[f]);
                 dofs.Add(d);
                 columns.Add(kept);
@@ -67,6 +72,29 @@ namespace MotionStyle.Authoring.Features
                 for (int k = 0; k < dofs.Count; k++) values[f][k] = columns[k][f];
             }
             return new MovementResidual { Dofs = dofs.ToArray(), Values = values };
+        }
+
+        /// <summary>
+        /// Degrees of joint rotation one humanoid muscle unit stands for: a muscle's -1..1 spans its range, and Unity's
+        /// default ranges run from 80 degrees (spine front-back, -40..40) to 160 (forearm stretch, -80..80), so one unit
+        /// is 40-80 degrees; the middle, 60.
+        /// </summary>
+        public const double DegreesPerMuscleUnit = 60;
+
+        /// <summary>
+        /// The residual's RMS gate for DOF <paramref name="dofName"/>, given as <paramref name="degrees"/> of rotation: as
+        /// given for rotation DOFs ("Joint.rx", "Joint.Zrotation"); the same number of centimetres of a 90 cm leg for
+        /// positions ("Root.height", "Joint.Xposition", "RootT.y"), times <paramref name="rigScale"/>; and for humanoid
+        /// muscles (any other name) the muscle units of that rotation (<see cref="DegreesPerMuscleUnit"/>). One gate in
+        /// degrees once read as 0.1 muscle units, 6 degrees, and switched the residual off for humanoid clips.
+        /// </summary>
+        public static double GateOf(string dofName, double degrees, double rigScale = 1)
+        {
+            if (dofName == null) throw new ArgumentNullException(nameof(dofName));
+            if (DofNames.TryParseRotation(dofName, out _, out _) || dofName.EndsWith("rotation", StringComparison.Ordinal)) return degrees;
+            if (dofName.EndsWith(".height", StringComparison.Ordinal) || dofName.EndsWith("position", StringComparison.Ordinal)
+                || dofName == DofNames.HumanoidRootHeight) return degrees * rigScale;
+            return degrees / DegreesPerMuscleUnit;
         }
 
         /// <summary>

@@ -72,5 +72,29 @@ namespace MotionStyle.Core.Tests.Features
             (movement, cycle, phase) = Build(tremor: 0);
             Assert.IsNull(ResidualExtraction.Extract(movement, cycle, phase, Rate, 6.5 * GaitHz, 0.1, new[] { "LowerArm_L.rx", "LowerArm_R.rx" }));
         }
+
+        // One gate per unit kind. A 7 Hz tremor of amplitude A keeps an RMS of 0.67 A / sqrt 2 = 0.47 A after the high-pass:
+        // 0.02 muscle units (1.2 degrees) is kept on a humanoid muscle (gate 0.1 / 60 = 0.0017 units; the one 0.1 gate of
+        // before dropped it, as it dropped every muscle tremor under 6 degrees); 0.02 degrees on a rotation DOF is not
+        // (under the 0.1-degree gate); 1 cm on a position DOF is kept in cm (gate 0.1) and in metres (0.01 m, gate 0.001 m).
+        [TestCase("Left Forearm Stretch", 0.02, 1.0, true)]
+        [TestCase("LowerArm_L.rx", 0.02, 1.0, false)]
+        [TestCase("Chest.Xposition", 1.0, 1.0, true)]
+        [TestCase("Chest.Xposition", 0.01, 0.01, true)]
+        [TestCase("Chest.Xposition", 0.001, 0.01, false)]
+        public void TheGate_IsPerUnitKind(string dof, double tremor, double rigScale, bool kept)
+        {
+            var (movement, cycle, phase) = Build(tremor);
+            MovementResidual? r = ResidualExtraction.Extract(movement, cycle, phase, Rate, 6.5 * GaitHz, ExtractionOptions.DefaultResidualThreshold,
+                new[] { dof, "LowerArm_R.rx" }, rigScale);
+            Assert.AreEqual(kept, r != null, dof);
+        }
+
+        [TestCase("Spine.Zrotation", 0.1)]
+        [TestCase("Hips.height", 0.1)]
+        [TestCase("RootT.y", 0.1)]
+        [TestCase("Left Upper Leg Front-Back", 0.1 / 60)]
+        public void GateOf_GivesEachKindItsUnit(string dof, double expected) =>
+            Assert.AreEqual(expected, ResidualExtraction.GateOf(dof, 0.1), 1e-15);
     }
 }
