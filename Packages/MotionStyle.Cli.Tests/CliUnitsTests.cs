@@ -73,4 +73,23 @@ public class CliUnitsTests
         Assert.AreEqual(1, stderr.Trim().Split('\n').Length, "one line");
         Assert.IsFalse(File.Exists(output));
     }
+
+    // Skate is printed in the target file's unit and says which: "cm" for a centimetre rig, otherwise "units" with the
+    // legs' length (0.801 m here, 80.1 cm in the shipped file). Before, a metre walk's skate read "0.007 cm/frame".
+    [Test]
+    public void Apply_PrintsSkateInTheFilesUnit_AndSaysWhich()
+    {
+        string set = Path.Combine(_dir, "m.sfset"), target = InMetres("normal_003");
+        Assert.AreEqual(0, CliRunner.Run("extract", "--style", InMetres("elderly_001"), "--neutral", InMetres("normal_001"), "-o", set).code);
+        var (code, stdout, stderr) = CliRunner.Run("apply", "-f", set, "--neutral", target, "-o", Path.Combine(_dir, "o.bvh"));
+        Assert.AreEqual(0, code, stderr);
+        StringAssert.Contains("units/frame (legs 0.801 units long)", stdout);
+        StringAssert.DoesNotContain("cm/frame", stdout);
+        var (_, json, _) = CliRunner.Run("apply", "-f", set, "--neutral", target, "-o", Path.Combine(_dir, "o.bvh"), "--json");
+        Assert.AreEqual("units", (string?)JsonNode.Parse(json)!["lengthUnit"]);
+        Assert.AreEqual(0.8007, (double)JsonNode.Parse(json)!["legLength"]!, 0.0001, "m");
+        string cmSet = Path.Combine(Repo.Root, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly.sfset");
+        var (_, cmJson, _) = CliRunner.Run("apply", "-f", cmSet, "--neutral", Sample("normal_003"), "-o", Path.Combine(_dir, "c.bvh"), "--json");
+        Assert.AreEqual("cm", (string?)JsonNode.Parse(cmJson)!["lengthUnit"]);
+    }
 }

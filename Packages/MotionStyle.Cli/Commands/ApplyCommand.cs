@@ -54,10 +54,15 @@ public static class ApplyCommand
                 : StyleTranslator.Apply(blend, target, options));
             BvhWriter.WriteFile(result.Clip, r.GetValue(output)!, 6);
             JsonObject summary = Summary(result, set);
+            LegRig? legs = LegDetection.TryDetect(target.Skeleton);
+            // Lengths are in the target file's unit; which one is said (additive keys; the skate keys keep their names).
+            summary["lengthUnit"] = LengthUnits.Word(legs);
+            summary["legLength"] = legs?.MeanLengthCm;
+            string unit = LengthUnits.Word(legs), note = LengthUnits.Note(legs) is string n ? $" ({n})" : "";
             // Said on stderr too, so a plain run does not pass over what was left out.
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
             Console.WriteLine(r.GetValue(json) ? summary.ToJsonString(new JsonSerializerOptions { WriteIndented = true })
-                : $"{set.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {OptionChoices.Word(result.Alignment)}); skate {Skate(result.SkateBefore)} -> {Skate(result.SkateAfter ?? result.SkateBefore)} -> {r.GetValue(output)}");
+                : $"{set.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {OptionChoices.Word(result.Alignment)}); skate {Skate(result.SkateBefore, unit)} -> {Skate(result.SkateAfter ?? result.SkateBefore, unit)}{note} -> {r.GetValue(output)}");
             return 0;
         }));
         return command;
@@ -91,5 +96,8 @@ public static class ApplyCommand
         ["warnings"] = new JsonArray(result.Warnings.Select(w => (JsonNode?)System.Text.Json.Nodes.JsonValue.Create(w)).ToArray()),
     };
 
-    static string Skate(SkateReport? r) => r == null ? "n/a" : $"{r.Overall.MeanSlideCmPerFrame:F3} cm/frame";
+    // Three decimals of a cm; three significant digits of another unit (metres: 0.00704, not 0.007).
+    static string Skate(SkateReport? r, string unit) => r == null ? "n/a"
+        : (unit == "cm" ? r.Overall.MeanSlideCmPerFrame.ToString("F3", System.Globalization.CultureInfo.InvariantCulture)
+            : r.Overall.MeanSlideCmPerFrame.ToString("G3", System.Globalization.CultureInfo.InvariantCulture)) + $" {unit}/frame";
 }

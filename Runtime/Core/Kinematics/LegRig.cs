@@ -33,6 +33,12 @@ namespace MotionStyle.Core.Kinematics
         public double MeanLengthCm => 0.5 * (_legs[0].LengthCm + _legs[1].LengthCm);
 
         /// <summary>
+        /// <see cref="MeanLengthCm"/> over the 90 cm leg every distance and speed threshold is given for, in the clip's own
+        /// unit: about 1 for an adult in cm, 0.01 in metres, 0.39 in inches (the one rule, Core's <c>RigScale</c>).
+        /// </summary>
+        public double Scale => RigScale.Of(this);
+
+        /// <summary>
         /// A rig from explicit joint names (exact, case-sensitive, as the skeleton spells them). Toe names may be
         /// null when the rig has no toes.
         /// </summary>
