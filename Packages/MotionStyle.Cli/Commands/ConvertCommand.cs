@@ -14,7 +14,7 @@ public static class ConvertCommand
     {
         var input = new Argument<string>("input") { Description = "BVH file to read." };
         var output = new Option<string>("--output", "-o") { Description = "BVH file to write.", Required = true };
-        var fps = new Option<double?>("--fps") { Description = "Resample to this frame rate, Hz (rotations as log-map vectors, cubic)." };
+        var fps = new Option<double?>("--fps") { Description = "Resample to this frame rate, Hz (rotations as log-map vectors, cubic, each value within its four neighbouring frames; round((frames - 1) x new / old) + 1 frames: the duration to within half an output frame)." };
         var decimals = new Option<int?>("--decimals") { Description = "Fixed decimals for channel values (default: exact round-trip)." };
         var command = new Command("convert", "Read a BVH file and write it back, optionally resampled.") { input, output, fps, decimals };
         command.SetAction(r => CliErrors.Run(() => Run(r.GetValue(input)!, r.GetValue(output)!, r.GetValue(fps), r.GetValue(decimals), Console.Out)));

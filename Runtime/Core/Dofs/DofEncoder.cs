@@ -108,9 +108,10 @@ namespace MotionStyle.Core.Dofs
             Skeleton skeleton = layout.Skeleton;
             if (dofs.DofCount != layout.DofCount)
                 throw new ArgumentException($"Expected {layout.DofCount} DOFs, got {dofs.DofCount}.", nameof(dofs));
-            if (root.FrameCount != dofs.FrameCount)
+            // A matrix without DOFs (a root-only clip: only the path and heading move) holds no frame count: the root's is the clip's.
+            if (dofs.DofCount > 0 && root.FrameCount != dofs.FrameCount)
                 throw new ArgumentException($"Root track has {root.FrameCount} frames, DOFs {dofs.FrameCount}.", nameof(root));
-            int frames = dofs.FrameCount, channels = skeleton.ChannelCount;
+            int frames = dofs.DofCount > 0 ? dofs.FrameCount : root.FrameCount, channels = skeleton.ChannelCount;
             var values = new double[frames * channels];
             int rootJoint = layout.MotionRoot;
             template = MotionRoot.CarriedBy(template, rootJoint); // ancestors at rest: the travel is the root track's alone

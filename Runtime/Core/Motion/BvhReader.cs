@@ -43,6 +43,7 @@ namespace MotionStyle.Core.Motion
         public static MotionClip Parse(string text, string sourceName, string? clipName = null)
         {
             if (text == null) throw new ArgumentNullException(nameof(text));
+            text = WithLineFeeds(text);
             var lexer = new Lexer(text, sourceName);
             lexer.Expect("HIERARCHY");
             var joints = new List<Joint>();
@@ -136,7 +137,10 @@ namespace MotionStyle.Core.Motion
                 else if (token == "End")
                 {
                     lexer.Expect("Site");
-                    lexer.Expect("{");
+                    // Some exporters name the end site ("End Site Head_end"); Blender's importer ignores the name, as here.
+                    if (!lexer.RestOfLine().EndsWith("{", StringComparison.Ordinal)) lexer.Expect("{");
+                    if (endSite.HasValue)
+                        throw lexer.Error($"joint '{ErrorText.Cut(name)}' has a second End Site: a joint holds one end offset (make the second a JOINT without channels)");
                     lexer.Expect("OFFSET");
                     endSite = new Vec3(lexer.NextNumber("End Site x"), lexer.NextNumber("End Site y"), lexer.NextNumber("End Site z"));
                     lexer.Expect("}");
@@ -149,6 +153,18 @@ namespace MotionStyle.Core.Motion
             }
             if (endSite.HasValue)
                 joints[index] = new Joint(name, parent, offset, channels, endSite);
+        }
+
+        /// <summary>
+        /// <paramref name="text"/> with its line breaks as '\n': classic Mac exporters end lines with a lone '\r', which
+        /// Blender's importer and three.js read; without this the whole file was one line ("file ends after 0 frames").
+        /// Text with '\n' line ends (or '\r\n', whose '\r' the tokenizer skips as white space) comes back as it is.
+        /// </summary>
+        static string WithLineFeeds(string text)
+        {
+            int cr = text.IndexOf('\r');
+            if (cr < 0 || (cr + 1 < text.Length && text[cr + 1] == '\n')) return text;
+            return text.Replace("\r\n", "\n").Replace('\r', '\n');
         }
 
         /// <summary>
