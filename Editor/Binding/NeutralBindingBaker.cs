@@ -225,7 +225,7 @@ namespace MotionStyle.Editor
             Quat[] rotation = Rotation(clip, curves, BodyRotation, times);
             Vec3 net = body != null ? body[body.Length - 1] - body[0] : Vec3.Zero;
             bool moves = body != null && clip.length > 0 && Math.Sqrt(net.X * net.X + net.Z * net.Z) / clip.length > InPlaceSpeed;
-            if (body != null && rotation != null) travel = Travel(body, rotation, clip.length, notes);
+            if (body != null && rotation != null) travel = Travel(Samples(body, rotation, clip.length), notes);
             if (!moves) notes.Add("The clip walks in place (no horizontal root motion): contacts are found by foot height alone.");
             contacts = GoalContacts.Detect(GoalContacts.ToWorld(left, body, rotation), GoalContacts.ToWorld(right, body, rotation), rate, null, moves);
             if (contacts.Left.ContactFrameCount == 0 || contacts.Right.ContactFrameCount == 0)
@@ -239,17 +239,27 @@ namespace MotionStyle.Editor
         /// </summary>
         internal static TravelDirection MeasureTravel(AnimationClip clip, double rate, List<string> notes)
         {
+            TravelSamples samples = TravelSamplesOf(clip, rate);
+            return samples != null ? Travel(samples, notes) : TravelDirection.Forward;
+        }
+
+        /// <summary>
+        /// The humanoid body's path and facing of <paramref name="clip"/> sampled at <paramref name="rate"/>, what the
+        /// extraction measures a set's direction from (as it does this binding's); null without body curves.
+        /// </summary>
+        internal static TravelSamples TravelSamplesOf(AnimationClip clip, double rate)
+        {
             Dictionary<string, EditorCurveBinding> curves = AnimatorCurves(clip);
             double[] times = SamplingGrid.Times(clip.length, rate);
             Vec3[] body = Vector(clip, curves, BodyPosition, times);
             Quat[] rotation = Rotation(clip, curves, BodyRotation, times);
-            return body != null && rotation != null ? Travel(body, rotation, clip.length, notes) : TravelDirection.Forward;
+            return body != null && rotation != null ? Samples(body, rotation, clip.length) : null;
         }
 
         // The body's travel in its own heading frame (TravelDirections, the core's one classifier). Unity is left-handed:
         // the humanoid body faces q(+Z) with its left at q(-X); body positions are in metres (human scale), the
         // classifier's threshold in cm.
-        static TravelDirection Travel(Vec3[] body, Quat[] rotation, double seconds, List<string> notes)
+        static TravelSamples Samples(Vec3[] body, Quat[] rotation, double seconds)
         {
             var path = new Vec3[body.Length];
             var facing = new Vec3[body.Length];
@@ -260,7 +270,12 @@ namespace MotionStyle.Editor
                 facing[f] = rotation[f].Rotate(Vec3.UnitZ);
                 left[f] = -rotation[f].Rotate(Vec3.UnitX);
             }
-            TravelDirection d = TravelDirections.Classify(path, facing, left, seconds, out double angle, out _);
+            return new TravelSamples(path, facing, left, seconds);
+        }
+
+        static TravelDirection Travel(TravelSamples samples, List<string> notes)
+        {
+            TravelDirection d = samples.Classify(out double angle);
             if (d != TravelDirection.Forward) notes.Add($"The clip travels {TravelDirections.Name(d)} ({angle:0} degrees from its facing).");
             return d;
         }

@@ -104,11 +104,13 @@ namespace MotionStyle.Authoring.Features
         /// Extracts from DOF matrices (e.g. sampled Unity clips) with the same DOF names. Gait phases, where known, are given
         /// per frame of each matrix (at its own rate); without them the CoTW path is used and no cycle form is made.
         /// Ground speeds, where measured (mean horizontal root speed in cm/s, e.g. from root motion), give the set its
-        /// speed ratio, which sets how fast a translated gait covers ground.
+        /// speed ratio, which sets how fast a translated gait covers ground. The style's body path and facing
+        /// (<paramref name="styleTravel"/>, e.g. Unity's humanoid body position and rotation) give the set its direction of
+        /// travel, measured as the BVH path measures it; without them the set says forward, and a warning says it was not measured.
         /// </summary>
         public static ExtractionResult Extract(DofMatrix style, IReadOnlyList<DofMatrix> neutrals, ExtractionOptions? options, string styleName,
             IReadOnlyList<string> neutralNames, GaitPhase? stylePhase = null, IReadOnlyList<GaitPhase?>? neutralPhases = null,
-            double? styleSpeedCmPerSecond = null, IReadOnlyList<double>? neutralSpeedsCmPerSecond = null)
+            double? styleSpeedCmPerSecond = null, IReadOnlyList<double>? neutralSpeedsCmPerSecond = null, TravelSamples? styleTravel = null)
         {
             if (neutralSpeedsCmPerSecond != null && neutrals != null && neutralSpeedsCmPerSecond.Count != neutrals.Count)
                 throw new ArgumentException($"{neutralSpeedsCmPerSecond.Count} neutral speeds for {neutrals.Count} neutrals.", nameof(neutralSpeedsCmPerSecond));
@@ -135,7 +137,15 @@ namespace MotionStyle.Authoring.Features
                     speeds ? neutralSpeedsCmPerSecond![i] : (double?)null, options);
             ExtractionClip styleClip = FromMatrix(style, styleName, stylePhase, speeds ? styleSpeedCmPerSecond : null, options);
             stages.Mark("encode");
-            return Run(styleClip, clips, options, new SkeletonDescription(), watch, stages);
+            ExtractionResult result = Run(styleClip, clips, options, new SkeletonDescription(), watch, stages);
+            // The style's direction of travel, as the BVH overload measures it (a backward walk's set must say so, or its
+            // full cycle form lands on forward targets).
+            if (styleTravel != null)
+                result.Set.Travel = styleTravel.Classify(out _);
+            else
+                result.Warnings = new[] { $"'{styleName}': no body path was given, so the set's direction of travel was not measured (forward assumed)." };
+            result.Stages.Mark("travel direction");
+            return result;
         }
 
         static ExtractionClip FromMatrix(DofMatrix clip, string name, GaitPhase? gait, double? speed, ExtractionOptions options)
