@@ -44,23 +44,28 @@ namespace MotionStyle.Authoring
             public string Help { get; }
         }
 
-        static readonly Option[] Options =
+        // The folders and switches of the batch itself, then every extraction option of the one surface (ExtractionChoices,
+        // the CLI's fourteen, by their batch names).
+        static readonly Option[] Options = BuildOptions();
+
+        static Option[] BuildOptions()
         {
-            new Option("-styleFolder", Arity.Value, "folder of stylistic clips (required)"),
-            new Option("-neutralFolder", Arity.Value, "folder of neutral clips, the library (required)"),
-            new Option("-outputFolder", Arity.Value, "folder under Assets/ for the SF set assets (required)"),
-            new Option("-recursive", Arity.Flag, "also take clips from subfolders"),
-            new Option("-overwrite", Arity.Flag, "replace assets of the same name instead of adding ' 1', ' 2' ..."),
-            new Option("-summary", Arity.Value, "write the JSON summary to this file"),
-            new Option("-rig", Arity.Value, Words(OptionChoices.Words<RigType>()) + " (default auto)"),
-            new Option("-weights", Arity.Value, "gait | uniform DOF weight preset (default gait)"),
-            new Option("-omegaMode", Arity.Value, Words(OptionChoices.Words<OmegaMode>()) + " (default perDof)"),
-            new Option("-alignment", Arity.Value, Words(OptionChoices.Words<AlignmentMode>()) + " (default auto)"),
-            new Option("-analysisRate", Arity.Value, "analysis rate in Hz, 10..1000 (default 60)"),
-            new Option("-cotwSegment", Arity.Value, "CoTW segment length in frames (with -cotwSlack; default searched)"),
-            new Option("-cotwSlack", Arity.Value, "CoTW slack in frames (with -cotwSegment; default searched)"),
-            new Option("-allowUnknownArgs", Arity.Flag, "skip arguments this tool does not know instead of failing"),
-        };
+            var options = new List<Option>
+            {
+                new Option("-styleFolder", Arity.Value, "folder of stylistic clips (required)"),
+                new Option("-neutralFolder", Arity.Value, "folder of neutral clips, the library (required)"),
+                new Option("-outputFolder", Arity.Value, "folder under Assets/ for the SF set assets (required)"),
+                new Option("-recursive", Arity.Flag, "also take clips from subfolders"),
+                new Option("-overwrite", Arity.Flag, "replace assets of the same name instead of adding ' 1', ' 2' ..."),
+                new Option("-summary", Arity.Value, "write the JSON summary to this file"),
+                new Option("-rig", Arity.Value, Words(OptionChoices.Words<RigType>()) + " (default auto)"),
+                new Option("-weights", Arity.Value, "gait | uniform DOF weight preset (default gait)"),
+            };
+            foreach (ExtractionOption o in ExtractionChoices.All)
+                options.Add(new Option(o.BatchName, o.IsFlag ? Arity.Flag : Arity.Value, o.Help));
+            options.Add(new Option("-allowUnknownArgs", Arity.Flag, "skip arguments this tool does not know instead of failing"));
+            return options.ToArray();
+        }
 
         // Unity's own command-line arguments (Editor command line reference): these are skipped, with their value when they take one.
         static readonly string[] UnityFlags =
@@ -174,22 +179,27 @@ namespace MotionStyle.Authoring
                 s.Rig = Choice(() => OptionChoices.Parse<RigType>(rig, "-rig"), "-rig");
             if (values.TryGetValue("-weights", out string? weights))
                 s.Weights = Choice(() => OptionChoices.Parse(weights, "-weights", ("gait", true), ("uniform", false)), "-weights") ? BodyPartWeights.Gait() : BodyPartWeights.Uniform();
-            if (values.TryGetValue("-omegaMode", out string? omega))
-                s.OmegaMode = Choice(() => OptionChoices.Parse<OmegaMode>(omega, "-omegaMode"), "-omegaMode");
-            if (values.TryGetValue("-alignment", out string? alignment))
-                s.Alignment = Choice(() => OptionChoices.Parse<AlignmentMode>(alignment, "-alignment"), "-alignment");
-            if (values.TryGetValue("-analysisRate", out string? rate))
-                s.AnalysisRateHz = Number(rate!, "-analysisRate", "a rate in Hz");
-            bool hasSegment = values.TryGetValue("-cotwSegment", out string? segment);
-            bool hasSlack = values.TryGetValue("-cotwSlack", out string? slack);
+            bool hasSegment = values.ContainsKey("-cotwSegment"), hasSlack = values.ContainsKey("-cotwSlack");
             if (hasSegment != hasSlack)
                 throw new BatchArgumentException("Give -cotwSegment and -cotwSlack together, or neither (both are then searched).", hasSegment ? "-cotwSlack" : "-cotwSegment");
-            if (hasSegment)
+            // Each extraction option through the one parser on its own first, so an error names the option it is about.
+            foreach (ExtractionOption o in ExtractionChoices.All)
             {
-                s.CotwSegmentFrames = Integer(segment!, "-cotwSegment");
-                s.CotwSlackFrames = Integer(slack!, "-cotwSlack");
+                if (!values.TryGetValue(o.BatchName, out string? word)) continue;
+                var alone = new ExtractionChoices();
+                alone[o.Key] = o.IsFlag ? "true" : word;
+                try { alone.ToOptions(x => x.BatchName); }
+                catch (ArgumentException e) { throw new BatchArgumentException(FirstLine(e.Message), o.BatchName); }
+                s.Choices[o.Key] = alone[o.Key];
             }
             try { s.Validate(); }
+            catch (ArgumentException e) when (!(e is ArgumentOutOfRangeException))
+            {
+                // The one parser's message starts with the option it is about ("-omegaGrid: ...").
+                string message = FirstLine(e.Message);
+                int colon = message.IndexOf(':');
+                throw new BatchArgumentException(message, colon > 0 ? message.Substring(0, colon) : "-analysisRate");
+            }
             catch (ArgumentOutOfRangeException e)
             {
                 string arg = e.ParamName switch
@@ -217,18 +227,6 @@ namespace MotionStyle.Authoring
         {
             try { return parse(); }
             catch (ArgumentException e) { throw new BatchArgumentException(e.Message, name); }
-        }
-
-        static double Number(string value, string name, string what)
-        {
-            if (double.TryParse(value, NumberStyles.Float, CultureInfo.InvariantCulture, out double d) && !double.IsNaN(d) && !double.IsInfinity(d)) return d;
-            throw new BatchArgumentException($"{name} needs {what} (e.g. 60), got '{value}'.", name);
-        }
-
-        static int Integer(string value, string name)
-        {
-            if (int.TryParse(value, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n)) return n;
-            throw new BatchArgumentException($"{name} needs a whole number of frames, got '{value}'.", name);
         }
 
         static Option? Find(string arg)

@@ -1,4 +1,5 @@
 using System;
+using System.Globalization;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
@@ -27,8 +28,10 @@ namespace MotionStyle.Authoring
     }
 
     /// <summary>
-    /// What the extractor window and the batch entry point let users set, in one place: rig, DOF weights by body part,
-    /// omega mode and grid, CoTW (searched or given), alignment. <see cref="ToExtractionOptions"/> builds Core's options.
+    /// What the extractor window and the batch entry point let users set, in one place: how clips are read (rig, generic
+    /// reference, body-part weights, root height) and the extraction options, which are the CLI's
+    /// (<see cref="Choices"/>, the one option surface; the typed properties below read and write it).
+    /// <see cref="ToExtractionOptions"/> builds Core's options.
     /// </summary>
     public sealed class ExtractorSettings
     {
@@ -40,54 +43,88 @@ namespace MotionStyle.Authoring
         public BodyPartWeights Weights { get; set; } = BodyPartWeights.Gait();
         /// <summary>Keep the root height as a DOF.</summary>
         public bool IncludeRootHeight { get; set; } = true;
-        /// <summary>Analysis rate, Hz (the conventions' 60).</summary>
-        public double AnalysisRateHz { get; set; } = 60;
-        /// <summary>Per-DOF omega (J) or one for the sequence (J_seq).</summary>
-        public OmegaMode OmegaMode { get; set; } = OmegaMode.PerDof;
-        /// <summary>Lowest omega of the grid, Hz.</summary>
-        public double OmegaMinHz { get; set; } = 0.5;
-        /// <summary>Highest omega of the grid, Hz.</summary>
-        public double OmegaMaxHz { get; set; } = 15;
+        /// <summary>The 14 extraction options as words (the CLI's and the batch's); unset ones take Core's defaults.</summary>
+        public ExtractionChoices Choices { get; set; } = new ExtractionChoices();
+
+        /// <summary>Analysis rate, Hz (<c>fps</c>).</summary>
+        public double AnalysisRateHz
+        {
+            get => Choices["fps"] is string w && double.TryParse(w, NumberStyles.Float, CultureInfo.InvariantCulture, out double v) ? v : Defaults.AnalysisFrameRate;
+            set => Choices["fps"] = value.ToString("R", CultureInfo.InvariantCulture);
+        }
+        /// <summary>Per-DOF omega (J) or one for the sequence (J_seq) (<c>omega-mode</c>).</summary>
+        public OmegaMode OmegaMode
+        {
+            get => Choices["omega-mode"] is string w && OptionWord<OmegaMode>(w, out OmegaMode m) ? m : Defaults.OmegaMode;
+            set => Choices["omega-mode"] = OptionChoices.Word(value);
+        }
+        /// <summary>Lowest omega of the grid, Hz (<c>omega-grid</c>).</summary>
+        public double OmegaMinHz { get => Grid()[0]; set => SetGrid(value, Grid()[1], Grid()[2]); }
         /// <summary>Omega grid step, Hz.</summary>
-        public double OmegaStepHz { get; set; } = 0.25;
-        /// <summary>How the neutral is aligned to the style.</summary>
-        public AlignmentMode Alignment { get; set; } = AlignmentMode.Auto;
-        /// <summary>CoTW reference segment length, frames at the analysis rate; null searches the grid.</summary>
-        public int? CotwSegmentFrames { get; set; }
-        /// <summary>CoTW slack, frames at the analysis rate; null searches the grid.</summary>
-        public int? CotwSlackFrames { get; set; }
+        public double OmegaStepHz { get => Grid()[1]; set => SetGrid(Grid()[0], value, Grid()[2]); }
+        /// <summary>Highest omega of the grid, Hz.</summary>
+        public double OmegaMaxHz { get => Grid()[2]; set => SetGrid(Grid()[0], Grid()[1], value); }
+        /// <summary>How the neutral is aligned to the style (<c>alignment</c>).</summary>
+        public AlignmentMode Alignment
+        {
+            get => Choices["alignment"] is string w && OptionWord<AlignmentMode>(w, out AlignmentMode m) ? m : Defaults.Alignment;
+            set => Choices["alignment"] = OptionChoices.Word(value);
+        }
+        /// <summary>CoTW reference segment length, frames at the analysis rate; null searches the grid (<c>cotw-segment</c>).</summary>
+        public int? CotwSegmentFrames { get => Frames("cotw-segment"); set => Choices["cotw-segment"] = value?.ToString(CultureInfo.InvariantCulture); }
+        /// <summary>CoTW slack, frames at the analysis rate; null searches the grid (<c>cotw-slack</c>).</summary>
+        public int? CotwSlackFrames { get => Frames("cotw-slack"); set => Choices["cotw-slack"] = value?.ToString(CultureInfo.InvariantCulture); }
+
+        static readonly ExtractionOptions Defaults = new ExtractionOptions();
 
         /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first absurd setting.</summary>
         public void Validate()
         {
             if (Weights == null) throw new ArgumentOutOfRangeException(nameof(Weights), "Weights are required.");
+            if (Choices == null) throw new ArgumentOutOfRangeException(nameof(Choices), "Choices are required.");
             if (CotwSegmentFrames.HasValue != CotwSlackFrames.HasValue)
                 throw new ArgumentOutOfRangeException(nameof(CotwSlackFrames), "Give both the CoTW segment length and the slack, or neither (searched).");
             if (CotwSlackFrames.HasValue && CotwSlackFrames.Value < 0)
                 throw new ArgumentOutOfRangeException(nameof(CotwSlackFrames), CotwSlackFrames.Value, "The CoTW slack cannot be negative.");
             if (CotwSegmentFrames.HasValue && CotwSegmentFrames.Value < CotwSlackFrames!.Value + 4)
                 throw new ArgumentOutOfRangeException(nameof(CotwSegmentFrames), CotwSegmentFrames.Value, $"CoTW segments must be at least slack + 4 = {CotwSlackFrames.Value + 4} frames.");
-            ToExtractionOptions().Validate();
+            ToExtractionOptions();
         }
 
-        /// <summary>Core's options for these settings (weights are not part of them: they travel in the DOF matrices).</summary>
-        public ExtractionOptions ToExtractionOptions() => new ExtractionOptions
-        {
-            AnalysisFrameRate = AnalysisRateHz,
-            OmegaMode = OmegaMode,
-            OmegaMinHz = OmegaMinHz,
-            OmegaMaxHz = OmegaMaxHz,
-            OmegaStepHz = OmegaStepHz,
-            Alignment = Alignment,
-            Cotw = new CotwOptions { SegmentLengthFrames = CotwSegmentFrames, SlackFrames = CotwSlackFrames },
-        };
+        /// <summary>Core's options for these settings, through the one option parser (body-part weights are not part of them: they travel in the DOF matrices).</summary>
+        /// <exception cref="ArgumentException">An option's word is not one of its words or out of range (named by its batch name).</exception>
+        public ExtractionOptions ToExtractionOptions() => Choices.ToOptions(o => o.BatchName);
 
         /// <summary>An independent copy.</summary>
         public ExtractorSettings Clone()
         {
             var copy = (ExtractorSettings)MemberwiseClone();
             copy.Weights = Weights.Clone();
+            copy.Choices = Choices.Clone();
             return copy;
+        }
+
+        double[] Grid()
+        {
+            if (Choices["omega-grid"] is string g)
+            {
+                string[] p = g.Split(':');
+                if (p.Length == 3 && double.TryParse(p[0], NumberStyles.Float, CultureInfo.InvariantCulture, out double lo)
+                    && double.TryParse(p[1], NumberStyles.Float, CultureInfo.InvariantCulture, out double step)
+                    && double.TryParse(p[2], NumberStyles.Float, CultureInfo.InvariantCulture, out double hi)) return new[] { lo, step, hi };
+            }
+            return new[] { Defaults.OmegaMinHz, Defaults.OmegaStepHz, Defaults.OmegaMaxHz };
+        }
+
+        void SetGrid(double lo, double step, double hi) =>
+            Choices["omega-grid"] = string.Join(":", lo.ToString("R", CultureInfo.InvariantCulture), step.ToString("R", CultureInfo.InvariantCulture), hi.ToString("R", CultureInfo.InvariantCulture));
+
+        int? Frames(string key) => Choices[key] is string w && int.TryParse(w, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n) ? n : (int?)null;
+
+        static bool OptionWord<T>(string word, out T value) where T : struct, Enum
+        {
+            try { value = OptionChoices.Parse<T>(word, ""); return true; }
+            catch (ArgumentException) { value = default; return false; }
         }
     }
 }

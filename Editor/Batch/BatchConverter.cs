@@ -112,7 +112,7 @@ namespace MotionStyle.Editor
                 entry.TemporalSource = r.Set.TemporalSource;
                 entry.Notes.AddRange(r.Notes);
                 string path = request.Overwrite ? reservations.ReserveStyleSetOverwriting(output, style.name) : reservations.ReserveStyleSet(output, style.name);
-                StyleSetAssets.Write(r.Set, path, request.RegisterUndo);
+                StyleSetAssets.Write(r.Set, path, request.RegisterUndo, request.Settings.Choices.KeepSignals);
                 entry.Output = path;
             }
             catch (Exception e) when (e is ArgumentException || e is Authoring.Features.MotionDataException || e is InvalidOperationException || e is FormatException || e is ArithmeticException)

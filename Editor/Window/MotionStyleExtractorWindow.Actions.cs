@@ -108,7 +108,15 @@ namespace MotionStyle.Editor
 
         static bool Progress(string message, float fraction) => EditorUtility.DisplayCancelableProgressBar(Content.ProgressTitle, message, fraction);
 
-        ExtractorSettings Settings() => new ExtractorSettings
+        ExtractorSettings Settings()
+        {
+            ExtractorSettings settings = FieldSettings();
+            for (int i = 0; i < m_AdvancedWords.Length && i < ExtractionChoices.All.Count; i++)
+                if (!string.IsNullOrWhiteSpace(m_AdvancedWords[i])) settings.Choices[ExtractionChoices.All[i].Key] = m_AdvancedWords[i];
+            return settings;
+        }
+
+        ExtractorSettings FieldSettings() => new ExtractorSettings
         {
             Rig = m_Rig,
             GenericReference = m_GenericReference,

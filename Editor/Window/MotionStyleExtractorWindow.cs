@@ -41,6 +41,9 @@ namespace MotionStyle.Editor
         [SerializeField] int m_CotwSegment = 30;
         [SerializeField] int m_CotwSlack = 6;
         [SerializeField] string m_OutputFolder = "Assets/Motion Styles";
+        // Every extraction option of the one surface (ExtractionChoices.All, the CLI's), as words; empty keeps the default.
+        [SerializeField] bool m_Advanced;
+        [SerializeField] string[] m_AdvancedWords = Array.Empty<string>();
         // Analysis view
         [SerializeField] int m_AnalyzedClip = 0;
         [SerializeField] int m_PreviewDof = 0;
@@ -158,6 +161,21 @@ namespace MotionStyle.Editor
             EditorGUILayout.PropertyField(m_NeutralClipsProperty, Content.NeutralClips, true);
         }
 
+        // All 14 extraction options by their CLI names (tooltips: the CLI's help); a word given here overrides the fields above.
+        void DrawAdvanced()
+        {
+            m_Advanced = EditorGUILayout.Foldout(m_Advanced, new GUIContent("Advanced: every extraction option (as the CLI names them)"), true);
+            if (!m_Advanced) return;
+            if (m_AdvancedWords.Length != ExtractionChoices.All.Count) Array.Resize(ref m_AdvancedWords, ExtractionChoices.All.Count);
+            EditorGUI.indentLevel++;
+            for (int i = 0; i < m_AdvancedWords.Length; i++)
+            {
+                ExtractionOption o = ExtractionChoices.All[i];
+                m_AdvancedWords[i] = EditorGUILayout.TextField(new GUIContent(o.CliName, o.Help), m_AdvancedWords[i] ?? "");
+            }
+            EditorGUI.indentLevel--;
+        }
+
         void DrawOptions()
         {
             EditorGUILayout.Space();
@@ -177,6 +195,7 @@ namespace MotionStyle.Editor
                 EditorGUILayout.PropertyField(m_CotwSegmentProperty, Content.CotwSegment);
                 EditorGUILayout.PropertyField(m_CotwSlackProperty, Content.CotwSlack);
             }
+            DrawAdvanced();
             EditorGUILayout.PropertyField(m_OutputFolderProperty, Content.OutputFolder);
             if (!AssetNaming.IsUnderAssets(m_OutputFolderProperty.stringValue)) EditorGUILayout.HelpBox(Content.OutputNotUnderAssets, MessageType.Warning);
 

@@ -19,76 +19,43 @@ namespace MotionStyle.Cli.Commands;
 /// <summary><c>motionstyle extract --style S.bvh --neutral N1.bvh [--neutral N2.bvh ...] -o F.sfset</c>.</summary>
 public static class ExtractCommand
 {
-    /// <summary>Options shared by extract and batch.</summary>
+    /// <summary>
+    /// Options shared by extract and batch: the one extraction option surface (<see cref="ExtractionChoices"/>, which the
+    /// Unity window and batch use too), as System.CommandLine options.
+    /// </summary>
     public sealed class Shared
     {
-        public Option<string> DofMode { get; } = new("--dof-mode") { Description = "Rotation DOFs: logMap (default) or euler (the paper's joint angles).", DefaultValueFactory = _ => OptionChoices.Word(RotationMode.LogMap) };
-        public Option<string> OmegaMode { get; } = new("--omega-mode") { Description = "perDof (argmax J per DOF, default) or sequence (argmax J_seq).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.OmegaMode.PerDof) };
-        public Option<string> CueFit { get; } = new("--cue-fit") { Description = "leastSquares (default) or interpolating (the paper).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.CueFit.LeastSquares) };
-        public Option<string> Alignment { get; } = new("--alignment") { Description = "auto (phase for gaits, default), phase or cotw.", DefaultValueFactory = _ => OptionChoices.Word(AlignmentMode.Auto) };
-        public Option<double> Fps { get; } = new("--fps") { Description = "Analysis rate, Hz.", DefaultValueFactory = _ => 60.0 };
-        public Option<string?> OmegaGrid { get; } = new("--omega-grid") { Description = "min:step:max in Hz (default 0.5:0.25:15)." };
-        public Option<int?> Segment { get; } = new("--cotw-segment") { Description = "CoTW segment length, frames at the analysis rate (default: searched)." };
-        public Option<int?> Slack { get; } = new("--cotw-slack") { Description = "CoTW slack, frames (default: searched)." };
-        public Option<string> SlackMode { get; } = new("--cotw-slack-mode") { Description = "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack).", DefaultValueFactory = _ => OptionChoices.Word(CotwSlackMode.PerBoundary) };
-        public Option<string> NeutralSearch { get; } = new("--neutral-search") { Description = "screened (default: one CoTW configuration per candidate, the grid for the winner) or exhaustive (the grid for every candidate).", DefaultValueFactory = _ => OptionChoices.Word(MotionStyle.Core.Features.NeutralSearch.Screened) };
-        public Option<string> Temporal { get; } = new("--temporal") { Description = "The set's temporal feature: cycle (gait-cycle period ratio where both clips are gaits, default) or length (the paper's Eq. 14, take durations). The speed ratio is kept either way.", DefaultValueFactory = _ => OptionChoices.Word(TemporalRatio.Cycle) };
-        public Option<string> Residual { get; } = new("--residual") { Description = "Gaits: the movement the cycle form does not explain, played on the output's own time: highpass (only above the fold's harmonics, default), all, or off.", DefaultValueFactory = _ => "highpass" };
-        public Option<string[]> Weights { get; } = new("--weight") { Description = "JOINT=W overrides of the gait weights (repeatable).", AllowMultipleArgumentsPerToken = true };
-        public Option<bool> KeepSignals { get; } = new("--keep-signals") { Description = "Also write the per-frame movement, posture, warp path, neutral signals and J(omega) curves of gait sets (figures, research, apply --alignment cotw); by default a gait set holds its cycle form only." };
+        readonly Dictionary<string, Option> _options = new(StringComparer.Ordinal);
 
-        public IEnumerable<Option> All => new Option[] { DofMode, OmegaMode, CueFit, Alignment, Fps, OmegaGrid, Segment, Slack, SlackMode, NeutralSearch, Temporal, Residual, Weights, KeepSignals };
+        public Shared()
+        {
+            foreach (ExtractionOption o in ExtractionChoices.All)
+                _options[o.Key] = o.IsFlag ? new Option<bool>(o.CliName) { Description = o.Help }
+                    : o.Key == "weight" ? new Option<string[]>(o.CliName) { Description = o.Help, AllowMultipleArgumentsPerToken = true }
+                    : new Option<string?>(o.CliName) { Description = o.Help };
+        }
+
+        public IEnumerable<Option> All => ExtractionChoices.All.Select(o => _options[o.Key]);
+
+        /// <summary>The words given on the command line.</summary>
+        public ExtractionChoices Choices(ParseResult r)
+        {
+            var c = new ExtractionChoices();
+            foreach (ExtractionOption o in ExtractionChoices.All)
+                c[o.Key] = _options[o.Key] switch
+                {
+                    Option<bool> flag => r.GetValue(flag) ? "true" : null,
+                    Option<string[]> list => r.GetValue(list) is { Length: > 0 } values ? string.Join(",", values) : null,
+                    Option<string?> word => r.GetValue(word),
+                    _ => null,
+                };
+            return c;
+        }
 
         /// <summary>How the sets are written: compact (float32 matrices, no per-frame data a cycle form carries) unless --keep-signals.</summary>
-        public SfSetWriteOptions WriteOptions(ParseResult r) => new() { KeepSignals = r.GetValue(KeepSignals), SinglePrecision = true };
+        public SfSetWriteOptions WriteOptions(ParseResult r) => new() { KeepSignals = Choices(r).KeepSignals, SinglePrecision = true };
 
-        public ExtractionOptions Build(ParseResult r)
-        {
-            var o = new ExtractionOptions
-            {
-                AnalysisFrameRate = r.GetValue(Fps),
-                RotationMode = OptionChoices.Parse<RotationMode>(r.GetValue(DofMode), "--dof-mode"),
-                OmegaMode = OptionChoices.Parse<OmegaMode>(r.GetValue(OmegaMode), "--omega-mode"),
-                CueFit = OptionChoices.Parse<CueFit>(r.GetValue(CueFit), "--cue-fit"),
-                Alignment = OptionChoices.Parse<AlignmentMode>(r.GetValue(Alignment), "--alignment"),
-                Cotw = new CotwOptions
-                {
-                    SegmentLengthFrames = r.GetValue(Segment), SlackFrames = r.GetValue(Slack),
-                    SlackMode = OptionChoices.Parse<CotwSlackMode>(r.GetValue(SlackMode), "--cotw-slack-mode"),
-                },
-                NeutralSearch = OptionChoices.Parse<NeutralSearch>(r.GetValue(NeutralSearch), "--neutral-search"),
-                Temporal = OptionChoices.Parse<TemporalRatio>(r.GetValue(Temporal), "--temporal"),
-            };
-            switch (OptionChoices.Parse(r.GetValue(Residual)!, "--residual", ("highpass", 0), ("all", 1), ("off", 2)))
-            {
-                case 1: o.ResidualCutoffHarmonics = 0; break;
-                case 2: o.MovementResidual = false; break;
-            }
-            if (r.GetValue(OmegaGrid) is string grid)
-            {
-                string[] p = grid.Split(':');
-                if (p.Length != 3 || !double.TryParse(p[0], System.Globalization.CultureInfo.InvariantCulture, out double lo)
-                    || !double.TryParse(p[1], System.Globalization.CultureInfo.InvariantCulture, out double step)
-                    || !double.TryParse(p[2], System.Globalization.CultureInfo.InvariantCulture, out double hi))
-                    throw new ArgumentException($"--omega-grid '{grid}' is not min:step:max in Hz.");
-                o.OmegaMinHz = lo; o.OmegaStepHz = step; o.OmegaMaxHz = hi;
-            }
-            string[] overrides = r.GetValue(Weights) ?? Array.Empty<string>();
-            if (overrides.Length > 0)
-            {
-                var map = new Dictionary<string, double>(StringComparer.OrdinalIgnoreCase);
-                foreach (string kv in overrides)
-                {
-                    int eq = kv.IndexOf('=');
-                    if (eq <= 0 || !double.TryParse(kv[(eq + 1)..], System.Globalization.CultureInfo.InvariantCulture, out double w) || w < 0 || double.IsInfinity(w))
-                        throw new ArgumentException($"--weight '{kv}' is not JOINT=W with W a finite number >= 0.");
-                    map[kv[..eq]] = w;
-                }
-                o.WeightOfJoint = joint => map.TryGetValue(joint, out double w) ? w : GaitWeights.ForJoint(joint);
-            }
-            o.Validate();
-            return o;
-        }
+        public ExtractionOptions Build(ParseResult r) => Choices(r).ToOptions();
     }
 
     /// <summary>Builds the command.</summary>
