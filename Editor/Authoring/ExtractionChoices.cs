@@ -30,7 +30,7 @@ namespace MotionStyle.Authoring
     }
 
     /// <summary>
-    /// The one option surface of extraction: the 14 options of <c>extract</c> and <c>batch</c>, as words keyed by
+    /// The one option surface of extraction: the 15 options of <c>extract</c> and <c>batch</c>, as words keyed by
     /// <see cref="ExtractionOption.Key"/>, and the one parser that turns them into Core's <see cref="ExtractionOptions"/>.
     /// The CLI fills it from its command line, the Unity batch from <c>-executeMethod</c>'s, the extractor window from
     /// its fields and its advanced foldout; an unset option keeps <see cref="ExtractionOptions"/>' default, so no front
@@ -47,6 +47,7 @@ namespace MotionStyle.Authoring
             new ExtractionOption("alignment", "-alignment", "auto (phase for gaits, default), phase or cotw."),
             new ExtractionOption("fps", "-analysisRate", "Analysis rate, Hz (default 60)."),
             new ExtractionOption("omega-grid", "-omegaGrid", "min:step:max in Hz (default 0.5:0.25:15)."),
+            new ExtractionOption("omega-tolerance", "-omegaTolerance", "Where omega stops on J(omega): 0 the first maximum (default), above 0 the lowest omega whose J is within this of the maximum (the paper's 'as soon as')."),
             new ExtractionOption("cotw-segment", "-cotwSegment", "CoTW segment length, frames at the analysis rate (default: searched)."),
             new ExtractionOption("cotw-slack", "-cotwSlack", "CoTW slack, frames (default: searched)."),
             new ExtractionOption("cotw-slack-mode", "-cotwSlackMode", "boundary (each boundary within slack of nominal, default) or cumulative (Nielsen's COW: shifts add up, boundary i within min(i, N-i) x slack)."),
@@ -109,6 +110,8 @@ namespace MotionStyle.Authoring
             string N(string key) => name(Known(key));
             var o = new ExtractionOptions();
             if (this["fps"] is string fps) o.AnalysisFrameRate = Rate(fps, N("fps"));
+            if (this["omega-tolerance"] is string tolerance)
+                o.OmegaTolerance = TryNumber(tolerance, out double t) ? t : throw new ArgumentException($"{N("omega-tolerance")} needs a number, got '{tolerance}'.");
             if (this["dof-mode"] is string dof) o.RotationMode = OptionChoices.Parse<RotationMode>(dof, N("dof-mode"));
             if (this["omega-mode"] is string omega) o.OmegaMode = OptionChoices.Parse<OmegaMode>(omega, N("omega-mode"));
             if (this["cue-fit"] is string cue) o.CueFit = OptionChoices.Parse<CueFit>(cue, N("cue-fit"));

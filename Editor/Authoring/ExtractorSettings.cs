@@ -43,7 +43,7 @@ namespace MotionStyle.Authoring
         public BodyPartWeights Weights { get; set; } = BodyPartWeights.Gait();
         /// <summary>Keep the root height as a DOF.</summary>
         public bool IncludeRootHeight { get; set; } = true;
-        /// <summary>The 14 extraction options as words (the CLI's and the batch's); unset ones take Core's defaults.</summary>
+        /// <summary>The 15 extraction options as words (the CLI's and the batch's); unset ones take Core's defaults.</summary>
         public ExtractionChoices Choices { get; set; } = new ExtractionChoices();
 
         /// <summary>Analysis rate, Hz (<c>fps</c>).</summary>

@@ -161,7 +161,7 @@ namespace MotionStyle.Editor
             EditorGUILayout.PropertyField(m_NeutralClipsProperty, Content.NeutralClips, true);
         }
 
-        // All 14 extraction options by their CLI names (tooltips: the CLI's help); a word given here overrides the fields above.
+        // All 15 extraction options by their CLI names (tooltips: the CLI's help); a word given here overrides the fields above.
         void DrawAdvanced()
         {
             m_Advanced = EditorGUILayout.Foldout(m_Advanced, new GUIContent("Advanced: every extraction option (as the CLI names them)"), true);

@@ -11,7 +11,7 @@ namespace MotionStyle.Cli.Tests;
 /// <summary>
 /// One option surface for extraction (<see cref="ExtractionChoices"/>): the CLI's <c>extract</c>/<c>batch</c>, the Unity
 /// batch (<c>-executeMethod</c>, <see cref="BatchArguments"/>) and the extractor window (<see cref="ExtractorSettings"/>,
-/// whose advanced foldout writes the same words) reach all 14 options and build the same options from the same words.
+/// whose advanced foldout writes the same words) reach all 15 options (the 14 of the review and --omega-tolerance) and build the same options from the same words.
 /// Before, the Unity window and batch reached 5 of the 14 (rate, omega grid and mode, alignment, a fixed CoTW).
 /// </summary>
 public class OptionSurfaceTests
@@ -20,17 +20,17 @@ public class OptionSurfaceTests
     static readonly (string Key, string Word)[] NonDefault =
     {
         ("dof-mode", "euler"), ("omega-mode", "sequence"), ("cue-fit", "interpolating"), ("alignment", "cotw"), ("fps", "30"),
-        ("omega-grid", "1:0.5:10"), ("cotw-segment", "20"), ("cotw-slack", "4"), ("cotw-slack-mode", "cumulative"),
+        ("omega-grid", "1:0.5:10"), ("omega-tolerance", "0.005"), ("cotw-segment", "20"), ("cotw-slack", "4"), ("cotw-slack-mode", "cumulative"),
         ("neutral-search", "exhaustive"), ("temporal", "length"), ("residual", "off"), ("weight", "Hips=3,Head=0.5"), ("keep-signals", "true"),
     };
 
     static string Describe(ExtractionOptions o) => string.Join(" ", o.RotationMode, o.OmegaMode, o.CueFit, o.Alignment, o.AnalysisFrameRate,
-        o.OmegaMinHz, o.OmegaStepHz, o.OmegaMaxHz, o.Cotw.SegmentLengthFrames, o.Cotw.SlackFrames, o.Cotw.SlackMode, o.NeutralSearch, o.Temporal,
+        o.OmegaMinHz, o.OmegaStepHz, o.OmegaMaxHz, o.OmegaTolerance, o.Cotw.SegmentLengthFrames, o.Cotw.SlackFrames, o.Cotw.SlackMode, o.NeutralSearch, o.Temporal,
         o.MovementResidual, o.ResidualCutoffHarmonics, o.WeightOfJoint?.Invoke("Hips"), o.WeightOfJoint?.Invoke("Head"), o.WeightOfJoint?.Invoke("UpperLeg_L"));
 
     [Test]
-    public void TheSurface_HasTheFourteenOptions_OfExtract() =>
-        Assert.AreEqual(14, ExtractionChoices.All.Count);
+    public void TheSurface_HasTheFifteenOptions_OfExtract() =>
+        Assert.AreEqual(15, ExtractionChoices.All.Count);
 
     [Test]
     public void Cli_UnityBatch_AndWindowSettings_BuildTheSameOptions_FromTheSameWords()
@@ -59,7 +59,7 @@ public class OptionSurfaceTests
         Assert.AreEqual(Describe(cli), Describe(window.ToExtractionOptions()), "window = CLI");
         Assert.IsTrue(batch.Choices.KeepSignals && window.Choices.KeepSignals);
         // And the words really moved the options off their defaults (LogMap PerDof LeastSquares Auto 60 0.5 0.25 15 ...).
-        StringAssert.StartsWith("Euler Sequence Interpolating Cotw 30 1 0.5 10 20 4 Cumulative Exhaustive Length False", Describe(cli));
+        StringAssert.StartsWith("Euler Sequence Interpolating Cotw 30 1 0.5 10 0.005 20 4 Cumulative Exhaustive Length False", Describe(cli));
     }
 
     [Test]
