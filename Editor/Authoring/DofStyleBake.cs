@@ -85,6 +85,7 @@ namespace MotionStyle.Authoring
             double rate = style.Target.FrameRate;
             float intensity = (float)options.Weight;
             StyleRates rates = model.Rates(new ArrayBuffer<float>(style.Shares), intensity);
+            OutputLimits.Frames(model, style.Shares, intensity, rate, "target of " + set.StyleClip);
             int m = Math.Max(2, (int)Math.Round(model.DurationSeconds(rates) * rate) + 1);
             int dofs = style.Target.DofCount;
             var output = new double[dofs][];

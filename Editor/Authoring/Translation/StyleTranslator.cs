@@ -42,17 +42,20 @@ namespace MotionStyle.Authoring.Translation
         public static TranslationResult Apply(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options = null)
         {
             Prepared p = Prepare(sets, target, options);
-            double rate = p.Style.Target.FrameRate;
-            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
-            // The same per-frame step as the runtime (StylePlayback), at the analysis rate with even steps.
+            double outRate = p.Options.OutputFrameRate ?? target.FrameRate;
+            // The analysis rate, unless the set's is far above the output's (a 1000 Hz set): the cost follows the output.
+            double rate = OutputLimits.StepRate(p.Style.Target.FrameRate, outRate);
+            // The same per-frame step as the runtime (StylePlayback), with even steps; the output's length checked before anything is recorded.
             var play = new Playback(p);
+            OutputLimits.Frames(p.Style.Model, p.Style.Shares, p.Options.Weight, outRate, target.Name);
             int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(play.Rates) * rate) + 1);
+            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
             for (int i = 0; i < m; i++)
             {
                 if (i > 0) play.Step(1.0 / rate);
                 recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, play.Rates, p.Options.OutputFrameRate ?? target.FrameRate, null, play);
+            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, play.Rates, outRate, null, play);
         }
 
         // The playback's state, stepped as the player steps it (StylePlayback): the sets' weights held at their shares,
@@ -133,6 +136,7 @@ namespace MotionStyle.Authoring.Translation
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
             var play = new Playback(p);
+            OutputLimits.Frames(p.Style.Model, p.Style.Shares, p.Options.Weight, fps, target.Name);
             float[] weights = play.Weights;
             double end = p.Style.Model.DurationSeconds(play.Rates);
             for (int k = 0; ; k++)

@@ -124,6 +124,13 @@ namespace MotionStyle.Core.Playback
         public StyleRates Rates(double[] weights, double intensity) => StyleTiming.Blend(weights, _logCadence, _logSpeed, intensity);
 
         /// <summary>
+        /// True when the blend's cadence and speed at these weights are within the ratios' range before any clamp
+        /// (<see cref="StyleTiming.IsInRange"/>): offline application refuses what a player would play at the bound.
+        /// </summary>
+        internal bool RatesInRange(double[] weights, double intensity, out double cadence, out double speed) =>
+            StyleTiming.IsInRange(weights, _logCadence, _logSpeed, intensity, out cadence, out speed);
+
+        /// <summary>
         /// How long the result takes to cover the target at constant <paramref name="rates"/>, seconds: the target's path
         /// at the style's speed (gaits), or the style's stretched timeline (other actions).
         /// </summary>

@@ -63,6 +63,55 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.AreEqual(1 / (1.2 * 1.2), PoseSpeed(new[] { 1.0 }, new[] { 1.2 }, 2), Tolerance);
         }
 
+        // Each ratio is validated to 1/20..20 but ratio^weight is not: 0.25 at intensity 5 is 1/1024, at 10 about 1e-6, and
+        // a player's clock then barely moves (or, for 20^10, runs 1e13 times fast). The blend is clamped to the same range.
+        [TestCase(5.0, 0.05)]
+        [TestCase(10.0, 0.05)]
+        [TestCase(-10.0, 20.0)]
+        public void Rates_ExaggeratedBeyondTheRatioRange_AreClamped(double intensity, double expected)
+        {
+            double[] log = { StyleTiming.LogRatio(0.25) };
+            StyleRates r = StyleTiming.Blend(new[] { 1.0 }, log, log, intensity);
+            Assert.AreEqual(expected, r.SpeedRatio, 1e-12);
+            Assert.AreEqual(expected, r.CadenceScale, 1e-12);
+            Assert.IsFalse(StyleTiming.IsInRange(new[] { 1.0 }, log, log, intensity, out double cadence, out _));
+            Assert.AreEqual(Math.Pow(0.25, intensity), cadence, 1e-9 * cadence, "the unclamped value, for the refusal's message");
+            Assert.IsTrue(StyleTiming.IsInRange(new[] { 1.0 }, log, log, 2, out _, out _), "0.25^2 = 1/16 is inside");
+            Assert.IsTrue(StyleTiming.IsInRange(new[] { 1.0 }, new[] { StyleTiming.LogRatio(0.05) }, log, 1, out _, out _), "a set at the bound itself");
+        }
+
+        [Test]
+        public void Rates_NonFiniteWeightOrIntensity_AreTheNeutrals()
+        {
+            double[] log = { StyleTiming.LogRatio(0.25) };
+            StyleRates nanWeight = StyleTiming.Blend(new ArrayBuffer<float>(new[] { float.NaN }), log, log, 1, 1);
+            StyleRates infIntensity = StyleTiming.Blend(new[] { 1.0 }, log, log, double.PositiveInfinity);
+            Assert.AreEqual(1.0, nanWeight.SpeedRatio, 0.0);
+            Assert.AreEqual(1.0, nanWeight.CadenceScale, 0.0);
+            Assert.AreEqual(0.05, infIntensity.SpeedRatio, 1e-12, "infinite intensity: the bound, not 0");
+        }
+
+        // The player's clock over an hour of 60 fps frames at intensity 10 on a 1/4-speed set: finite and advancing
+        // between 1/20 and 20 target frames per output frame (before: 1e-6 of one, a clip that never moves).
+        [Test]
+        public void PlayerClock_AtExtremeIntensity_StaysFiniteAndWithinTheRange()
+        {
+            var loopPhase = new double[121];
+            for (int i = 0; i < loopPhase.Length; i++) loopPhase[i] = i / 60.0;
+            StyleApplication model = StyleApplication.ForGait(new[] { 4.0 }, new double?[] { 0.25 }, GaitLoop.Open(loopPhase), 60);
+            var fader = new WeightFader(1);
+            fader.SetTarget(0, 1);
+            fader.Begin(0);
+            var weights = new ArrayBuffer<float>(new float[1]);
+            var clock = new StyleClock();
+            for (int k = 0; k < 60 * 3600; k++)
+                StylePlayback.Step(model, fader, ref clock, 1.0 / 60, 10, weights, out StyleRates _, out StyleFrame _);
+            double frames = 60 * 3600;
+            Assert.IsTrue(double.IsFinite(clock.PoseFrame) && double.IsFinite(clock.PathFrame));
+            Assert.AreEqual(frames / 20, clock.PoseFrame, 1e-6 * frames, "cadence 4^10 clamped to 20: 1/20 of a frame per frame");
+            Assert.AreEqual(frames * 0.05, clock.PathFrame, 1e-6 * frames, "speed 0.25^10 clamped to 1/20");
+        }
+
         [Test]
         public void Speed_BadRatios_CountAsOne()
         {
