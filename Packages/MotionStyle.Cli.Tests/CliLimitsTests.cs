@@ -52,4 +52,39 @@ public class CliLimitsTests
         StringAssert.Contains("1024 times", stderr);
         Assert.IsFalse(File.Exists(output));
     }
+
+    /// <summary>The shipped normal_003 walk with one value replaced (frame 4, channel 0: the root's X position).</summary>
+    string EditedClip(string name, string value)
+    {
+        string[] lines = File.ReadAllLines(Repo.SampleClip("dataset-2_walk_normal_003.bvh"));
+        int frameTime = Array.FindIndex(lines, l => l.StartsWith("Frame Time", StringComparison.Ordinal));
+        string[] row = lines[frameTime + 5].Split(new[] { ' ', '\t' }, StringSplitOptions.RemoveEmptyEntries);
+        row[0] = value;
+        lines[frameTime + 5] = string.Join(" ", row);
+        string path = Path.Combine(_dir, name);
+        File.WriteAllLines(path, lines);
+        return path;
+    }
+
+    [Test]
+    public void ConvertApplyAndExtract_OfAClipWithAValueNearDblMax_ExitTwoNamingTheFileAndFrame()
+    {
+        // Before: convert --fps 60 exited 0 writing NaN tokens its own reader refused; apply wrote 421 NaN frames (exit 0);
+        // extract failed with "... (Parameter 'value')" naming no file.
+        string clip = EditedClip("big.bvh", "3e307");
+        string output = Path.Combine(_dir, "out.bvh");
+        foreach (string[] args in new[]
+        {
+            new[] { "convert", clip, "-o", output, "--fps", "60" },
+            new[] { "apply", "-f", ShippedSet("walk_elderly"), "--neutral", clip, "-o", output },
+            new[] { "extract", "--style", clip, "--neutral", Repo.SampleClip("dataset-2_walk_normal_001.bvh"), "-o", Path.Combine(_dir, "big.sfset") },
+        })
+        {
+            var (code, _, stderr) = CliRunner.Run(args);
+            Assert.AreEqual(2, code, args[0] + ": " + stderr);
+            AssertOneLineNaming(stderr, clip);
+            StringAssert.Contains("frame 4, channel 0", stderr);
+            Assert.IsFalse(File.Exists(output));
+        }
+    }
 }

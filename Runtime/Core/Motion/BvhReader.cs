@@ -22,6 +22,13 @@ namespace MotionStyle.Core.Motion
         public const int MaxJoints = 4096, MaxDepth = 256, MaxFrames = 10_000_000;
         /// <summary>Frame times outside this range (seconds) are rejected as absurd.</summary>
         public const double MinFrameTime = 1e-4, MaxFrameTime = 10.0;
+        /// <summary>
+        /// Largest magnitude of a channel value or an offset: 1e20 (1e14 km in millimetres, or 3e17 turns in degrees).
+        /// No motion has more, and below it every sum, product and interpolation of values stays finite (1e20 to the
+        /// fifteenth power is still a double), where from about 3e307 resampling wrote Infinity and NaN. Far enough above
+        /// any real value that the number parser's edge cases (2^53, 20-digit integers) still read.
+        /// </summary>
+        public const double MaxMagnitude = 1e20;
         /// <summary>Frames the buffer holds before it first grows: small clips never resize.</summary>
         const int InitialFrameCapacity = 1024;
 
@@ -60,6 +67,7 @@ namespace MotionStyle.Core.Motion
             if (token != "MOTION")
                 throw lexer.Error($"expected MOTION or ROOT after the hierarchy, found '{ErrorText.Cut(token)}'");
 
+            CheckOffsets(lexer, joints);
             Skeleton skeleton;
             try { skeleton = new Skeleton(joints); }
             catch (ArgumentException e) { throw lexer.Error(e.Message); }
@@ -90,6 +98,19 @@ namespace MotionStyle.Core.Motion
             double rounded = Math.Round(rate);
             if (Math.Abs(rate - rounded) < 1e-4 * rounded) rate = rounded;
             return new MotionClip(clipName ?? sourceName, skeleton, rate, frames, values);
+        }
+
+        // After the numbers are parsed (whichever parser read them): a value no motion can have is refused where it is read.
+        static void CheckOffsets(Lexer lexer, List<Joint> joints)
+        {
+            foreach (Joint j in joints)
+            {
+                Vec3 o = j.Offset, e = j.EndSite ?? default;
+                if (!(Math.Abs(o.X) <= MaxMagnitude && Math.Abs(o.Y) <= MaxMagnitude && Math.Abs(o.Z) <= MaxMagnitude))
+                    throw lexer.Error($"joint '{ErrorText.Cut(j.Name)}': OFFSET {o.X.ToString("R", CultureInfo.InvariantCulture)} {o.Y.ToString("R", CultureInfo.InvariantCulture)} {o.Z.ToString("R", CultureInfo.InvariantCulture)} is outside +-1e20");
+                if (!(Math.Abs(e.X) <= MaxMagnitude && Math.Abs(e.Y) <= MaxMagnitude && Math.Abs(e.Z) <= MaxMagnitude))
+                    throw lexer.Error($"joint '{ErrorText.Cut(j.Name)}': End Site offset is outside +-1e20");
+            }
         }
 
         static void ParseJoint(Lexer lexer, List<Joint> joints, HashSet<string> names, int parent, int depth)
@@ -292,6 +313,17 @@ namespace MotionStyle.Core.Motion
             /// as frames are actually read, never past what the rest of the text can hold (every value needs a character
             /// and a separator), so a header claiming more frames than the file has costs only what the file holds.
             /// </summary>
+            // One frame's values, once parsed: none past MaxMagnitude (the frame and channel named).
+            void CheckMagnitudes(double[] values, int offset, int channels, int frame)
+            {
+                for (int c = 0; c < channels; c++)
+                {
+                    double v = values[offset + c];
+                    if (!(Math.Abs(v) <= MaxMagnitude))
+                        throw Error($"frame {frame}, channel {c}: {v.ToString("R", CultureInfo.InvariantCulture)} is outside +-1e20, which no motion reaches");
+                }
+            }
+
             public double[] ReadFrames(int frames, int channels, int frameLine)
             {
                 // Move past the end of the Frame Time line.
@@ -338,6 +370,7 @@ namespace MotionStyle.Core.Motion
                     }
                     if (count != channels || !store)
                         throw Error($"frame {frame} has {count} values, expected {channels}");
+                    CheckMagnitudes(values, offset, channels, frame);
                     frame++;
                 }
                 // Anything after the last frame must be blank.

@@ -17,8 +17,25 @@ namespace MotionStyle.Core.Motion
         /// <param name="clip">The clip.</param>
         /// <param name="path">Destination.</param>
         /// <param name="decimals">Fixed decimals for channel values, or null for the shortest text that reads back to the same double.</param>
-        public static void WriteFile(MotionClip clip, string path, int? decimals = null) =>
+        /// <exception cref="MotionFormatException">A value the reader would refuse (past <see cref="BvhReader.MaxMagnitude"/>, not finite): nothing is written.</exception>
+        public static void WriteFile(MotionClip clip, string path, int? decimals = null)
+        {
+            CheckReadable(clip, path);
             AtomicFile.WriteAllText(path, Write(clip, decimals));
+        }
+
+        // What we write must read back: the reader's value bound, checked before a byte is written (resampling a clip at
+        // the bound can land an unwrapped angle a fraction of a turn past it).
+        static void CheckReadable(MotionClip clip, string path)
+        {
+            if (clip == null) throw new ArgumentNullException(nameof(clip));
+            double[] values = clip.Values;
+            int channels = Math.Max(1, clip.ChannelCount);
+            for (int i = 0; i < values.Length; i++)
+                if (!(Math.Abs(values[i]) <= BvhReader.MaxMagnitude))
+                    throw new MotionFormatException(path, 0,
+                        $"not written: frame {i / channels}, channel {i % channels} would be {values[i].ToString("R", CultureInfo.InvariantCulture)}, past the +-1e20 the reader takes");
+        }
 
         /// <summary>BVH text for <paramref name="clip"/>.</summary>
         public static string Write(MotionClip clip, int? decimals = null)

@@ -168,10 +168,27 @@ namespace MotionStyle.Core.Serialization
             System.IO.Directory.Exists(path) ? throw new JsonException(path, 0, 0, null, "is a folder, not an SF set file") : Read(System.IO.File.ReadAllText(path), path);
 
         /// <summary>Writes an SF set file atomically, every field at double precision.</summary>
-        public static void WriteFile(SecondaryFeatureSet set, string path) => AtomicFile.WriteAllText(path, Write(set));
+        public static void WriteFile(SecondaryFeatureSet set, string path) => WriteFile(set, path, SfSetWriteOptions.Full);
 
         /// <summary>Writes an SF set file atomically as <paramref name="options"/> say.</summary>
-        public static void WriteFile(SecondaryFeatureSet set, string path, SfSetWriteOptions options) => AtomicFile.WriteAllText(path, Write(set, options));
+        public static void WriteFile(SecondaryFeatureSet set, string path, SfSetWriteOptions options) => AtomicFile.WriteAllText(path, Checked(set, path, options));
+
+        // The text of a set that our own reader will take back: the reader's checks run before anything is written, and
+        // a value JSON cannot hold (NaN, Infinity) is refused naming the file, not a .NET parameter.
+        static string Checked(SecondaryFeatureSet set, string path, SfSetWriteOptions options)
+        {
+            try
+            {
+                SfSetValidation.Check(set, path);
+                return Write(set, options);
+            }
+            catch (JsonException e) { throw new JsonException(path, 0, 0, e.JsonPath, "not written: " + e.Problem, e); }
+            catch (ArgumentException e) when (!(e is ArgumentNullException))
+            {
+                string problem = e.ParamName != null ? e.Message.Replace($" (Parameter '{e.ParamName}')", "") : e.Message;
+                throw new JsonException(path, 0, 0, null, "not written: " + problem, e);
+            }
+        }
 
         static JsonValue WriteSkeleton(SkeletonDescription s)
         {
