@@ -128,7 +128,7 @@ namespace MotionStyle.Core.Serialization
                 foreach (JsonValue s in sim.Items)
                     scores.Add(new NeutralScore { Neutral = s.Get("neutral").AsString(), Score = s.Get("score").AsDouble() });
             set.Similarity = scores.ToArray();
-            if (Optional(o, "cycle") is JsonValue c && c.Kind == JsonKind.Object)
+            if (OptionalObject(o, "cycle") is JsonValue c)
                 set.Cycle = new CycleForm
                 {
                     StylePeriodSeconds = c.Get("stylePeriodSeconds").AsDouble(),
@@ -137,11 +137,11 @@ namespace MotionStyle.Core.Serialization
                     Movement = c.Get("movement").AsDoubleMatrix(),
                     Posture = c.Get("posture").AsDoubleMatrix(),
                 };
-            if (Optional(o, "movementResidual") is JsonValue r && r.Kind == JsonKind.Object)
+            if (OptionalObject(o, "movementResidual") is JsonValue r)
                 set.Residual = new MovementResidual { Dofs = IntArray(r.Get("dofs")), Values = r.Get("values").AsDoubleMatrix() };
-            if (Optional(o, "omegaCurves") is JsonValue w && w.Kind == JsonKind.Object)
+            if (OptionalObject(o, "omegaCurves") is JsonValue w)
                 set.Omega = new OmegaCurves { OmegaHz = w.Get("omegaHz").AsDoubleArray(), J = w.Get("j").AsDoubleMatrix(), JSeq = w.Get("jSeq").AsDoubleArray() };
-            if (Optional(o, "settings") is JsonValue st && st.Kind == JsonKind.Object)
+            if (OptionalObject(o, "settings") is JsonValue st)
                 set.Settings = new ExtractionSettings
                 {
                     OmegaMode = Mode(Optional(st, "omegaMode"), "omegaMode", SetModeWords.Omega, OmegaMode.PerDof),
@@ -243,6 +243,16 @@ namespace MotionStyle.Core.Serialization
         }
 
         static JsonValue? Optional(JsonValue o, string key) => o.TryGet(key, out JsonValue? v) ? v : null;
+
+        // An optional object: absent or null is absent; any other kind is refused with its path, never read as absent
+        // ("cycle": [] would otherwise turn a phase-applied gait set into a CoTW one).
+        static JsonValue? OptionalObject(JsonValue o, string key)
+        {
+            JsonValue? v = Optional(o, key);
+            if (v == null || v.Kind == JsonKind.Null || v.Kind == JsonKind.Object) return v?.Kind == JsonKind.Object ? v : null;
+            string found = v.Kind switch { JsonKind.Array => "an array", JsonKind.Number => "a number", JsonKind.String => "a string", _ => "a boolean" };
+            throw v.CreateError($"{key} must be an object (or absent), found {found}");
+        }
 
         static JsonValue Strings(string[] values)
         {
