@@ -22,7 +22,7 @@ namespace MotionStyle.Authoring.Translation
         /// <param name="set">The SF set (its neutral signals and warp).</param>
         /// <param name="targetSignals">The target, DOF-major <c>[dof][frame]</c> in the set's DOF order at the set's rate; a null row is a DOF the target lacks (left out of the alignment).</param>
         /// <param name="options">CoTW settings; null for the defaults.</param>
-        /// <exception cref="ArgumentException">The set holds no neutral signals, the DOF counts differ, or no DOF is shared.</exception>
+        /// <exception cref="ArgumentException">The set holds no neutral signals or no warp path of its frames, the DOF counts differ, or no DOF is shared.</exception>
         public static double[] TargetFramesOfStyleFrames(SecondaryFeatureSet set, double[]?[] targetSignals, CotwOptions? options = null)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
@@ -31,6 +31,9 @@ namespace MotionStyle.Authoring.Translation
                 throw new ArgumentException("The SF set holds no neutral signals to align the target to (CoTW path).", nameof(set));
             if (targetSignals.Length != set.DofCount)
                 throw new ArgumentException($"The target has {targetSignals.Length} DOFs, the SF set {set.DofCount}.", nameof(targetSignals));
+            // A made-up linear warp would apply the style out of step with its neutral (skate 3.85 cm/frame instead of 2.20).
+            if (set.WarpPath.Length != set.FrameCount)
+                throw new ArgumentException($"'{set.StyleClip}' has a warp path of {set.WarpPath.Length} of its {set.FrameCount} frames, which the CoTW path needs: re-extract it with --keep-signals, or apply it by phase.", nameof(set));
             var reference = new List<double[]>();
             var sample = new List<double[]>();
             var weights = new List<double>();
@@ -50,8 +53,7 @@ namespace MotionStyle.Authoring.Translation
             var result = new double[Math.Max(1, set.FrameCount)];
             for (int y = 0; y < result.Length; y++)
             {
-                double g = y < set.WarpPath.Length ? set.WarpPath[y] : y * (set.NeutralFrameCount - 1) / (double)Math.Max(1, set.FrameCount - 1);
-                result[y] = LinearInterpolation.At(targetFrameOfNeutralFrame, g);
+                result[y] = LinearInterpolation.At(targetFrameOfNeutralFrame, set.WarpPath[y]);
             }
             return result;
         }
