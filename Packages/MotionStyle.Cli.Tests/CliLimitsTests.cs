@@ -87,4 +87,27 @@ public class CliLimitsTests
             Assert.IsFalse(File.Exists(output));
         }
     }
+
+    [Test]
+    public void ApplyAndConvert_AtARateOutsideTheRange_ExitTwo_AndInfoAgreesWithWhatIsWritten()
+    {
+        // Before: apply/convert --fps 0.001 wrote Frame Time 1000 (exit 0), which info then refused.
+        string clip = Repo.SampleClip("dataset-2_walk_normal_003.bvh");
+        string output = Path.Combine(_dir, "out.bvh");
+        foreach (string[] args in new[]
+        {
+            new[] { "convert", clip, "-o", output, "--fps", "0.001" },
+            new[] { "convert", clip, "-o", output, "--fps", "1001" },
+            new[] { "apply", "-f", ShippedSet("walk_elderly"), "--neutral", clip, "-o", output, "--fps", "0.001" },
+        })
+        {
+            var (code, _, stderr) = CliRunner.Run(args);
+            Assert.AreEqual(2, code, string.Join(" ", args) + ": " + stderr);
+            StringAssert.Contains("--fps is", stderr);
+            StringAssert.Contains("1..1000 Hz", stderr);
+            Assert.IsFalse(File.Exists(output));
+        }
+        Assert.AreEqual(0, CliRunner.Run("convert", clip, "-o", output, "--fps", "1000").code);
+        Assert.AreEqual(0, CliRunner.Run("info", output).code, "what convert writes at the top of the range, info reads");
+    }
 }

@@ -125,7 +125,7 @@ namespace MotionStyle.Authoring.Translation
             double? frameRate = null, double dtJitter = 0, int seed = 1, Action<double, WeightFader>? beforeStep = null)
         {
             double fps = frameRate ?? target?.FrameRate ?? 0;
-            if (!(fps > 0 && fps <= 1000)) throw new ArgumentOutOfRangeException(nameof(frameRate), fps, "The frame rate must be in (0, 1000] Hz.");
+            MotionClip.CheckFrameRate(fps, nameof(frameRate));
             if (!(dtJitter >= 0 && dtJitter <= 0.9)) throw new ArgumentOutOfRangeException(nameof(dtJitter), dtJitter, "The time-step jitter must be in [0, 0.9].");
             Prepared p = Prepare(sets, target!, options);
             var random = new Random(seed);

@@ -1,6 +1,7 @@
 using System;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring.Translation
 {
@@ -37,8 +38,7 @@ namespace MotionStyle.Authoring.Translation
         public void Validate()
         {
             CheckWeight(Weight);
-            if (OutputFrameRate.HasValue && !(OutputFrameRate > 0 && OutputFrameRate <= 1000))
-                throw new ArgumentOutOfRangeException(nameof(OutputFrameRate), OutputFrameRate, "The output rate must be in (0, 1000] Hz.");
+            if (OutputFrameRate.HasValue) MotionClip.CheckFrameRate(OutputFrameRate.Value, nameof(OutputFrameRate));
             CheckMovementScale(MovementScale);
         }
 

@@ -33,6 +33,7 @@ public static class ApplyCommand
         var command = new Command("apply", "Apply an SF set to a neutral clip (style translation), with foot-plant correction.") { features, mix, neutral, output, weight, noIk, alignment, fps, runtime, jitter, seed, json };
         command.SetAction(r => CliErrors.Run(() =>
         {
+            if (r.GetValue(fps) is double rate) MotionClip.CheckFrameRate(rate, "--fps");
             SecondaryFeatureSet[] all = r.GetValue(features)!.Select(SfSetJson.ReadFile).ToArray();
             double[] shares = r.GetValue(mix) is string m
                 ? m.Split(',').Select(x => double.TryParse(x, System.Globalization.NumberStyles.Float, System.Globalization.CultureInfo.InvariantCulture, out double v) ? v : throw new ArgumentException($"--mix '{m}' is not a list of numbers.")).ToArray()

@@ -24,8 +24,16 @@ public static class ConvertCommand
     /// <summary>Converts <paramref name="inputPath"/> into <paramref name="outputPath"/>.</summary>
     public static int Run(string inputPath, string outputPath, double? fps, int? decimals, TextWriter log)
     {
+        if (fps.HasValue) MotionClip.CheckFrameRate(fps.Value, "--fps");
         MotionClip clip = BvhReader.ReadFile(inputPath);
-        if (fps.HasValue) clip = ClipResampling.Resample(clip, fps.Value);
+        if (fps.HasValue)
+        {
+            // The resampled clip must read back: at most the reader's frames, checked before anything is allocated.
+            double frames = (clip.FrameCount - 1) * fps.Value / clip.FrameRate + 1;
+            if (frames > BvhReader.MaxFrames)
+                throw new CliInputException($"{inputPath}: {clip.FrameCount} frames at {clip.FrameRate:0.###} Hz would be {frames:0} at {fps.Value:0.###} Hz, over the {BvhReader.MaxFrames} frames a BVH file may hold.", null!);
+            clip = CliErrors.Naming(inputPath, () => ClipResampling.Resample(clip, fps.Value));
+        }
         BvhWriter.WriteFile(clip, outputPath, decimals);
         log.WriteLine($"wrote {outputPath}: {clip.FrameCount} frames at {clip.FrameRate:0.###} fps");
         return 0;

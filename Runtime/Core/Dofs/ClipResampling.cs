@@ -11,11 +11,10 @@ namespace MotionStyle.Core.Dofs
         /// log-map vectors (cubic), not Euler channels, so a channel that wraps at 180 degrees or drifts near gimbal lock
         /// interpolates correctly; the path and heading are resampled cubically.
         /// </summary>
-        /// <exception cref="ArgumentOutOfRangeException">The rate is not in (0, 1000] Hz.</exception>
+        /// <exception cref="ArgumentOutOfRangeException">The rate is outside <see cref="MotionClip.MinFrameRate"/>..<see cref="MotionClip.MaxFrameRate"/> Hz.</exception>
         public static MotionClip Resample(MotionClip clip, double frameRate)
         {
-            if (!(frameRate > 0) || frameRate > 1000)
-                throw new ArgumentOutOfRangeException(nameof(frameRate), frameRate, "Frame rate must be in (0, 1000] Hz.");
+            MotionClip.CheckFrameRate(frameRate, nameof(frameRate));
             if (Math.Abs(frameRate - clip.FrameRate) < 1e-9) return clip.WithName(clip.Name);
             DofLayout layout = DofLayout.Create(new[] { clip }, RotationMode.LogMap);
             EncodedMotion encoded = DofEncoder.Encode(clip, layout);

@@ -20,8 +20,8 @@ namespace MotionStyle.Core.Motion
     {
         /// <summary>Limits that keep hostile or broken files from exhausting memory or the stack.</summary>
         public const int MaxJoints = 4096, MaxDepth = 256, MaxFrames = 10_000_000;
-        /// <summary>Frame times outside this range (seconds) are rejected as absurd.</summary>
-        public const double MinFrameTime = 1e-4, MaxFrameTime = 10.0;
+        /// <summary>Frame times outside this range (seconds) are rejected: the one frame-rate range, <see cref="MotionClip.MinFrameRate"/>..<see cref="MotionClip.MaxFrameRate"/> Hz.</summary>
+        public const double MinFrameTime = 1 / MotionClip.MaxFrameRate, MaxFrameTime = 1 / MotionClip.MinFrameRate;
         /// <summary>
         /// Largest magnitude of a channel value or an offset: 1e20 (1e14 km in millimetres, or 3e17 turns in degrees).
         /// No motion has more, and below it every sum, product and interpolation of values stays finite (1e20 to the
@@ -84,8 +84,9 @@ namespace MotionStyle.Core.Motion
             lexer.Expect("Frame");
             lexer.Expect("Time:");
             double frameTime = lexer.NextNumber("Frame Time");
-            if (!(frameTime >= MinFrameTime && frameTime <= MaxFrameTime))
-                throw lexer.Error($"Frame Time {frameTime.ToString(CultureInfo.InvariantCulture)} s is outside {MinFrameTime}..{MaxFrameTime} s");
+            int timeLine = lexer.Line;
+            if (!(frameTime > 0))
+                throw lexer.Error($"Frame Time {frameTime.ToString(CultureInfo.InvariantCulture)} s is outside {MinFrameTime}..{MaxFrameTime} s ({MotionClip.MinFrameRate}..{MotionClip.MaxFrameRate} Hz)");
 
             int channels = skeleton.ChannelCount;
             long total = (long)frames * channels;
@@ -97,6 +98,9 @@ namespace MotionStyle.Core.Motion
             double rate = 1.0 / frameTime;
             double rounded = Math.Round(rate);
             if (Math.Abs(rate - rounded) < 1e-4 * rounded) rate = rounded;
+            // The range on the rate as stored (after rounding), so what the writer writes for 1000 Hz reads back.
+            if (!(rate >= MotionClip.MinFrameRate && rate <= MotionClip.MaxFrameRate))
+                throw new MotionFormatException(sourceName, timeLine, $"Frame Time {frameTime.ToString(CultureInfo.InvariantCulture)} s is {rate.ToString("0.###", CultureInfo.InvariantCulture)} Hz, outside {MotionClip.MinFrameRate}..{MotionClip.MaxFrameRate} Hz");
             return new MotionClip(clipName ?? sourceName, skeleton, rate, frames, values);
         }
 

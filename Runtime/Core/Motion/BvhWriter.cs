@@ -29,6 +29,8 @@ namespace MotionStyle.Core.Motion
         static void CheckReadable(MotionClip clip, string path)
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
+            if (!(clip.FrameRate >= MotionClip.MinFrameRate && clip.FrameRate <= MotionClip.MaxFrameRate))
+                throw new MotionFormatException(path, 0, $"not written: {clip.FrameRate.ToString("R", CultureInfo.InvariantCulture)} Hz is outside the {MotionClip.MinFrameRate}..{MotionClip.MaxFrameRate} Hz the reader takes");
             double[] values = clip.Values;
             int channels = Math.Max(1, clip.ChannelCount);
             for (int i = 0; i < values.Length; i++)

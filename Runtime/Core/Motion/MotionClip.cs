@@ -8,6 +8,22 @@ namespace MotionStyle.Core.Motion
     /// </summary>
     public sealed class MotionClip
     {
+        /// <summary>
+        /// The one range of frame rates, Hz, everywhere a rate enters or leaves the program: the BVH reader (Frame Time
+        /// 0.001..1 s) and writer, SF sets, <c>apply --fps</c>, <c>convert --fps</c>, <c>info</c>. Below 1 Hz nothing is
+        /// motion capture; above 1000 Hz nothing samples motion, and a set or output that fast costs gigabytes.
+        /// </summary>
+        public const double MinFrameRate = 1, MaxFrameRate = 1000;
+
+        /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> when <paramref name="hz"/> is outside <see cref="MinFrameRate"/>..<see cref="MaxFrameRate"/>.</summary>
+        /// <param name="hz">The rate.</param>
+        /// <param name="what">What it is, for the message and the parameter ("--fps", "frameRate").</param>
+        public static void CheckFrameRate(double hz, string what)
+        {
+            if (!(hz >= MinFrameRate && hz <= MaxFrameRate))
+                throw new ArgumentOutOfRangeException(what, hz, $"{what} is {hz.ToString("R", System.Globalization.CultureInfo.InvariantCulture)} Hz; frame rates must be {MinFrameRate}..{MaxFrameRate} Hz.");
+        }
+
         /// <summary>Creates a clip over existing channel data (not copied).</summary>
         /// <exception cref="ArgumentException">The data length is not frames x channels, or the rate is not positive.</exception>
         public MotionClip(string name, Skeleton skeleton, double frameRate, int frameCount, double[] values)

@@ -24,7 +24,7 @@ namespace MotionStyle.Core.Serialization
     public static class SfSetValidation
     {
         /// <summary>Analysis frame rates outside this range (Hz) are refused: below, a set of a few frames would stretch to gigabytes; above, nothing samples motion that fast.</summary>
-        public const double MinFrameRate = 1, MaxFrameRate = 1000;
+        public const double MinFrameRate = MotionClip.MinFrameRate, MaxFrameRate = MotionClip.MaxFrameRate;
         /// <summary>Temporal and speed ratios outside [1 / this, this]: no style plays twenty times slower or faster than its neutral.</summary>
         public const double MaxSpeedRatio = 20;
         /// <summary>Length ratios (Eq. 14, informative only) outside [1 / this, this]: clip lengths, not styles, decide it.</summary>
