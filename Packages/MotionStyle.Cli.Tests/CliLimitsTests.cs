@@ -1,5 +1,6 @@
 using System;
 using System.IO;
+using System.Linq;
 using System.Text.Json.Nodes;
 using NUnit.Framework;
 
@@ -109,5 +110,53 @@ public class CliLimitsTests
         }
         Assert.AreEqual(0, CliRunner.Run("convert", clip, "-o", output, "--fps", "1000").code);
         Assert.AreEqual(0, CliRunner.Run("info", output).code, "what convert writes at the top of the range, info reads");
+    }
+
+    // Before: exit 1 and 21 lines of help (System.CommandLine's default), where the README promises exit 2 and one line.
+    [TestCase("apply --weight abc", "Cannot parse argument 'abc' for option '--weight'")]
+    [TestCase("info a.bvh --no-such-option", "--no-such-option")]
+    [TestCase("apply -f x.sfset", "Option '--neutral' is required")]
+    [TestCase("no-such-command", "no-such-command")]
+    public void UsageErrors_ExitTwo_WithOneLine(string commandLine, string expected)
+    {
+        var (code, stdout, stderr) = CliRunner.Run(commandLine.Split(' '));
+        Assert.AreEqual(2, code, stderr);
+        string[] lines = stderr.TrimEnd().Split('\n');
+        Assert.AreEqual(1, lines.Length, stderr);
+        StringAssert.StartsWith("error: ", lines[0]);
+        StringAssert.Contains(expected, lines[0]);
+        StringAssert.Contains("--help)", lines[0]);
+        Assert.AreEqual("", stdout, "no help text on a usage error");
+    }
+
+    [Test]
+    public void Help_StillExitsZero()
+    {
+        var (code, stdout, _) = CliRunner.Run("apply", "--help");
+        Assert.AreEqual(0, code);
+        StringAssert.Contains("--features", stdout);
+    }
+
+    [Test]
+    public void OutOfRangeOptionsAndUnusableClips_NameTheFile_WithoutDotNetParameterSuffixes()
+    {
+        string neutral = Repo.SampleClip("dataset-2_walk_normal_003.bvh"), set = ShippedSet("walk_elderly");
+        string output = Path.Combine(_dir, "out.bvh");
+        // Before: "The style weight must be in [0, 10]. (Parameter 'Weight') got 20."
+        var (code, _, stderr) = CliRunner.Run("apply", "-f", set, "--neutral", neutral, "-o", output, "--weight", "20");
+        Assert.AreEqual(2, code, stderr);
+        AssertOneLineNaming(stderr, set);
+        StringAssert.Contains("[0, 10]. (got 20)", stderr);
+        // A one-frame clip resampled: before, "Root track has 1 frames, DOFs 0. (Parameter 'root')" naming no file.
+        string[] lines = File.ReadAllLines(neutral);
+        int framesLine = Array.FindIndex(lines, l => l.StartsWith("Frames:", StringComparison.Ordinal));
+        string one = Path.Combine(_dir, "one.bvh");
+        File.WriteAllLines(one, lines.Take(framesLine).Append("Frames: 1").Concat(lines.Skip(framesLine + 1).Take(2)));
+        var (convertCode, _, convertErr) = CliRunner.Run("convert", one, "-o", output, "--fps", "60");
+        if (convertCode != 0)
+        {
+            Assert.AreEqual(2, convertCode, convertErr);
+            AssertOneLineNaming(convertErr, one);
+        }
     }
 }

@@ -1,3 +1,5 @@
+using System;
+using System.Linq;
 using System.CommandLine;
 using MotionStyle.Cli.Commands;
 
@@ -7,7 +9,20 @@ namespace MotionStyle.Cli;
 public static class Program
 {
     /// <summary>Entry point; exit codes: 0 success, 1 some inputs failed, 2 usage or input error.</summary>
-    public static int Main(string[] args) => BuildRoot().Parse(args).Invoke();
+    public static int Main(string[] args)
+    {
+        ParseResult parsed = BuildRoot().Parse(args);
+        // A usage error is one line and exit 2, as every other bad input (System.CommandLine's own: 21 lines of help, exit 1).
+        if (parsed.Errors.Count > 0)
+        {
+            Command command = parsed.CommandResult.Command;
+            string help = command is RootCommand ? "motionstyle --help" : $"motionstyle {command.Name} --help";
+            string errors = string.Join("; ", parsed.Errors.Select(e => e.Message.TrimEnd('.')).Distinct());
+            Console.Error.WriteLine("error: " + CliErrors.OneLine($"{errors} (see {help})"));
+            return CliErrors.InputError;
+        }
+        return parsed.Invoke();
+    }
 
     /// <summary>The command tree (shared with the tests).</summary>
     public static RootCommand BuildRoot()

@@ -1,5 +1,6 @@
 using System;
 using System.IO;
+using System.Text.RegularExpressions;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
@@ -43,9 +44,18 @@ public static class CliErrors
         }
     }
 
-    /// <summary>The message on one line of at most <see cref="ErrorText.MaxMessageLength"/> characters ("Actual value was" folded in, the parameter name kept).</summary>
-    public static string OneLine(Exception e) =>
-        ErrorText.OneLine(e.Message.Replace("\r\n", " ").Replace("Actual value was", "got"));
+    /// <summary>
+    /// The message on one line of at most <see cref="ErrorText.MaxMessageLength"/> characters, without .NET's
+    /// " (Parameter 'x')" suffix, which reads as ours to a user ("Actual value was 20." becomes "(got 20)").
+    /// </summary>
+    public static string OneLine(Exception e) => OneLine(e.Message);
+
+    /// <summary><see cref="OneLine(Exception)"/> of a message.</summary>
+    public static string OneLine(string message) =>
+        ErrorText.OneLine(ParameterSuffix.Replace(message, m => m.Groups[1].Success ? $" (got {m.Groups[1].Value.Trim()})" : ""));
+
+    // " (Parameter 'name')", optionally followed by the line "Actual value was X." (ArgumentOutOfRangeException).
+    static readonly Regex ParameterSuffix = new Regex(@"\s*\(Parameter '[^']*'\)(?:\s*Actual value was (.*?)\.?\s*$)?", RegexOptions.Singleline | RegexOptions.CultureInvariant);
 
     /// <summary>Failures that come from the input rather than from a bug.</summary>
     public static bool IsExpected(Exception e) =>
