@@ -13,9 +13,11 @@ using MotionStyle.Core.Serialization;
 namespace MotionStyle.Fuzz;
 
 /// <summary>
-/// Fuzzes the BVH and SF-set readers for a fixed time with a fixed seed, and applies some accepted sets to a clip. Fails
-/// (exit 1) on any untyped exception, any input that allocates more than 64 MiB + 64x its own size while being read, any
-/// typed message that is not one line of at most 500 characters naming the file and place, and any NaN in an output.
+/// Fuzzes the BVH and SF-set readers for a fixed time with a fixed seed, and exercises what they accept at the limits
+/// (<see cref="Exercises"/>: sets applied at weights and blends over 0..10, also onto accepted clips, clips resampled at
+/// 1..1000 Hz, everything written read back). Fails (exit 1) on any untyped exception, any input that allocates more
+/// than 64 MiB + 64x its own size while being read, any typed message that is not one line of at most 500 characters
+/// naming the file and place, any NaN or Infinity in an output, and anything written that our reader refuses.
 /// </summary>
 public static class Program
 {
@@ -35,9 +37,14 @@ public static class Program
         // Mutating and parsing a 2 MB set takes tens of milliseconds: fuzz mostly cropped copies (60 frames, 80 neutral frames).
         List<string> smallSets = setSeeds.Select(t => Crop(t, 60, 80)).ToList();
         MotionClip target = BvhReader.ReadFile(Path.Combine(clips, "dataset-2_walk_normal_003.bvh"));
+        SecondaryFeatureSet[] shipped = setSeeds.Select(t => SfSetJson.Read(t, "shipped.sfset")).ToArray();
 
         var mutator = new Mutator(seed);
         var stats = new Stats();
+        using var exercises = new Exercises(new Random(seed));
+        stats.Exercises = exercises;
+        SecondaryFeatureSet? previous = null;
+        long clipsAccepted = 0;
         var watch = Stopwatch.StartNew();
         for (long i = 0; watch.Elapsed.TotalSeconds < seconds; i++)
         {
@@ -45,14 +52,27 @@ public static class Program
             {
                 int pick = mutator.Random.Next(10);
                 string text = pick == 0 ? mutator.HostileBvhHeader() : mutator.Mutate(bvhSeeds[mutator.Random.Next(bvhSeeds.Count)]);
-                Read(stats.Bvh, text, "fuzz.bvh", t => BvhReader.Parse(t, "fuzz.bvh"));
+                object? clip = Read(stats.Bvh, text, "fuzz.bvh", t => BvhReader.Parse(t, "fuzz.bvh"));
+                if (clip is MotionClip c && applyEvery > 0)
+                {
+                    clipsAccepted++;
+                    // Resampled as convert --fps does; now and then a shipped set applied onto it (a neutral at the limits).
+                    if (clipsAccepted % 4 == 0) exercises.Run(Exercises.Resampling, () => exercises.Convert(c));
+                    if (clipsAccepted % (16L * applyEvery) == 0) exercises.Run(Exercises.Applying, () => exercises.Apply(shipped[mutator.Random.Next(shipped.Length)], null, c));
+                }
             }
             else
             {
                 List<string> pool = mutator.Random.Next(50) == 0 ? setSeeds : smallSets;
                 string text = mutator.Mutate(pool[mutator.Random.Next(pool.Count)]);
                 object? set = Read(stats.Sets, text, "fuzz.sfset.json", t => SfSetJson.Read(t, "fuzz.sfset.json"));
-                if (set is SecondaryFeatureSet s && applyEvery > 0 && stats.Sets.Accepted % applyEvery == 0) Apply(stats, s, target);
+                if (set is SecondaryFeatureSet s && applyEvery > 0)
+                {
+                    SecondaryFeatureSet? other = previous;
+                    if (stats.Sets.Accepted % 4 == 0) exercises.Run(Exercises.Writing, () => exercises.WriteThenRead(s));
+                    if (stats.Sets.Accepted % applyEvery == 0) exercises.Run(Exercises.Applying, () => exercises.Apply(s, other, target));
+                    previous = s;
+                }
             }
         }
         stats.Print(watch.Elapsed.TotalSeconds, seed);
@@ -107,25 +127,6 @@ public static class Program
         if (allocated > BaseBudgetBytes + BudgetPerInputByte * size)
             stats.Note(stats.OverBudget, $"{size}-byte input allocated {allocated} bytes: {Head(text)}");
         return result;
-    }
-
-    static void Apply(Stats stats, SecondaryFeatureSet set, MotionClip target)
-    {
-        stats.Applied++;
-        try
-        {
-            TranslationResult r = StyleTranslator.Apply(set, target);
-            if (r.Clip.Values.Any(v => double.IsNaN(v) || double.IsInfinity(v)) || double.IsNaN(r.TimeScale) || double.IsInfinity(r.TimeScale))
-                stats.Note(stats.NonFinite, $"time scale {r.TimeScale}, {r.Clip.FrameCount} frames");
-        }
-        catch (Exception e) when (e is ArgumentException || e is InvalidOperationException || e is FormatException)
-        {
-            stats.ApplyRefused++;
-        }
-        catch (Exception e)
-        {
-            stats.Note(stats.Untyped, "apply: " + e.GetType().Name + ": " + e.Message);
-        }
     }
 
     /// <summary>The set cut to its first <paramref name="frames"/> frames and its neutral to <paramref name="neutralFrames"/> (the warp stays inside).</summary>
@@ -183,12 +184,11 @@ public static class Program
     sealed class Stats
     {
         public readonly ReaderStats Bvh = new(), Sets = new();
-        public long Applied, ApplyRefused;
-        public readonly List<string> Untyped = new(), NonFinite = new();
+        public Exercises? Exercises;
         public void Note(List<string> list, string what) => list.Add(ErrorText.OneLine(what));
 
-        public bool Failed => Bvh.Untyped.Count + Sets.Untyped.Count + Untyped.Count + Bvh.OverBudget.Count + Sets.OverBudget.Count
-                              + Bvh.BadMessages.Count + Sets.BadMessages.Count + NonFinite.Count > 0;
+        public bool Failed => Bvh.Untyped.Count + Sets.Untyped.Count + Bvh.OverBudget.Count + Sets.OverBudget.Count
+                              + Bvh.BadMessages.Count + Sets.BadMessages.Count > 0 || Exercises?.Failed == true;
 
         public void Print(double seconds, int seed)
         {
@@ -200,8 +200,7 @@ public static class Program
                                   $"{r.Bytes / 1048576.0:F0} MiB read in {r.ReadSeconds:F1} s; max allocated {r.MaxAllocated / 1048576.0:F1} MiB, max {r.MaxPerByte:F1} bytes per input byte");
                 foreach (string s in r.Untyped.Concat(r.BadMessages).Concat(r.OverBudget).Take(10)) Console.WriteLine("    " + s);
             }
-            Console.WriteLine($"  apply: {Applied} accepted sets applied, {ApplyRefused} refused with a typed error, {Untyped.Count} untyped, {NonFinite.Count} non-finite outputs");
-            foreach (string s in Untyped.Concat(NonFinite).Take(10)) Console.WriteLine("    " + s);
+            Exercises?.Print();
             Console.WriteLine(Failed ? "FAILED" : "passed");
         }
     }
