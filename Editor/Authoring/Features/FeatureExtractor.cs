@@ -48,7 +48,11 @@ namespace MotionStyle.Authoring.Features
             var stages = new ExtractionStages();
             var all = new List<MotionClip>(neutrals.Count + 1) { style };
             all.AddRange(neutrals);
-            foreach (MotionClip clip in all) CheckDuration(clip.Name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
+            foreach (MotionClip clip in all)
+            {
+                CheckDuration(clip.Name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
+                CheckLength(clip.Name, clip.DurationSeconds, options.AnalysisFrameRate);
+            }
             // Each clip's joint rotations are read twice, for the layout's reference (their mean) and for the encoding
             // relative to it: the style's are computed once here, the neutrals' once per library.
             JointRotations? styleRotations = null;
@@ -105,7 +109,12 @@ namespace MotionStyle.Authoring.Features
                     if (d.Names[k] != style.Names[k]) throw new ArgumentException($"DOF {k} is '{d.Names[k]}' in a neutral and '{style.Names[k]}' in the style.", nameof(neutrals));
             }
             CheckDuration(styleName, style.DurationSeconds, style.FrameCount, style.FrameRate);
-            for (int i = 0; i < neutrals.Count; i++) CheckDuration(neutralNames[i], neutrals[i].DurationSeconds, neutrals[i].FrameCount, neutrals[i].FrameRate);
+            CheckLength(styleName, style.DurationSeconds, options.AnalysisFrameRate);
+            for (int i = 0; i < neutrals.Count; i++)
+            {
+                CheckDuration(neutralNames[i], neutrals[i].DurationSeconds, neutrals[i].FrameCount, neutrals[i].FrameRate);
+                CheckLength(neutralNames[i], neutrals[i].DurationSeconds, options.AnalysisFrameRate);
+            }
             // Speeds count only in pairs: without the neutrals' the style's says nothing.
             bool speeds = styleSpeedCmPerSecond.HasValue && neutralSpeedsCmPerSecond != null;
             var clips = new ExtractionClip[neutrals.Count];
@@ -249,6 +258,23 @@ namespace MotionStyle.Authoring.Features
             if (durationSeconds < MinimumSeconds)
                 throw new MotionDataException(clip, FormattableString.Invariant(
                     $"lasts {durationSeconds:0.###} s ({frames} frames at {frameRate} Hz): too short to analyse (at least {MinimumSeconds} s)."));
+        }
+
+        /// <summary>
+        /// Most frames a clip may have at the analysis rate: 36,000, ten minutes at 60 Hz. Extraction holds about ten
+        /// copies of a clip's DOFs at once and peaks near 9 KB per analysis frame (a 64-DOF walk: 556 MB at 60,000 frames),
+        /// so this bound keeps one extraction under about 350 MB; longer takes are refused before anything is encoded.
+        /// </summary>
+        public const int MaxAnalysisFrames = 36_000;
+
+        /// <summary>Throws, naming the clip, when it would have more than <see cref="MaxAnalysisFrames"/> frames at <paramref name="analysisRate"/>.</summary>
+        /// <exception cref="MotionDataException">The clip is too long to extract.</exception>
+        public static void CheckLength(string clip, double durationSeconds, double analysisRate)
+        {
+            double frames = Math.Round(durationSeconds * analysisRate) + 1;
+            if (frames > MaxAnalysisFrames)
+                throw new MotionDataException(clip, FormattableString.Invariant(
+                    $"lasts {durationSeconds:0.#} s, {frames:0} frames at the {analysisRate:0.###} Hz analysis rate: extraction takes at most {MaxAnalysisFrames} ({MaxAnalysisFrames / analysisRate:0} s); cut it into takes."));
         }
 
         /// <summary>Averaging window for the walking speed of a take that is not a gait, seconds.</summary>

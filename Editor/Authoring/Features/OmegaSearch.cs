@@ -58,7 +58,6 @@ namespace MotionStyle.Authoring.Features
             for (int d = 0; d < dofs; d++) j[d] = new double[g];
             var jSeq = new double[g];
             var buffer = new double[m];
-            var fitters = new CueSplineFitter[g];
             double weightSum = 0;
             foreach (double w in style.Weights) weightSum += w;
             // Where the runtime accelerates Vector<double> (.NET; not Unity's Mono), DOFs are fitted and correlated
@@ -67,13 +66,15 @@ namespace MotionStyle.Authoring.Features
             DofLanes? lanes = Vector.IsHardwareAccelerated ? new DofLanes(style.Signals, warpedNeutral, m) : null;
             for (int k = 0; k < g; k++)
             {
-                fitters[k] = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
-                if (lanes != null && fitters[k].FitsLanes) lanes.Correlate(fitters[k], j, k);
+                // One fitter at a time: each holds 36 bytes per frame, and keeping all 59 cost 2 KB per analysis frame
+                // (the largest share of a long clip's memory); the chosen ones are built again below.
+                var fitter = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
+                if (lanes != null && fitter.FitsLanes) lanes.Correlate(fitter, j, k);
                 else
                     for (int d = 0; d < dofs; d++)
                     {
                         // Constant DOFs give J = 0 (Pearson's convention) at every omega; their movement is 0 whatever omega.
-                        fitters[k].Fit(style.Signals[d], buffer);
+                        fitter.Fit(style.Signals[d], buffer);
                         j[d][k] = Correlation.Pearson(buffer, warpedNeutral[d]);
                     }
                 double seq = 0;
@@ -86,13 +87,24 @@ namespace MotionStyle.Authoring.Features
             var chosenOmega = new double[dofs];
             var cueFrames = new int[dofs][];
             var approx = new double[dofs][];
+            var chosen = new int[dofs];
             for (int d = 0; d < dofs; d++)
             {
-                int k = options.OmegaMode == OmegaMode.Sequence ? seqBest : ArgMax(j[d]);
+                int k = chosen[d] = options.OmegaMode == OmegaMode.Sequence ? seqBest : ArgMax(j[d]);
                 chosenOmega[d] = omegas[k];
                 cueFrames[d] = CueSpline.CueFrames(counts[k], m);
-                approx[d] = new double[m];
-                fitters[k].Fit(style.Signals[d], approx[d]);
+            }
+            // Each chosen omega's fitter built once more (the same construction, so the same bits) for the DOFs that chose it.
+            for (int k = 0; k < g; k++)
+            {
+                CueSplineFitter? fitter = null;
+                for (int d = 0; d < dofs; d++)
+                {
+                    if (chosen[d] != k) continue;
+                    fitter ??= new CueSplineFitter(m, cueFrames[d], options.CueFit);
+                    approx[d] = new double[m];
+                    fitter.Fit(style.Signals[d], approx[d]);
+                }
             }
             return new Result(chosenOmega, cueFrames, approx, new OmegaCurves { OmegaHz = omegas.ToArray(), J = j, JSeq = jSeq });
         }

@@ -25,6 +25,13 @@ public static class CliErrors
             Console.Error.WriteLine("error: " + OneLine(e));
             return InputError;
         }
+        catch (OutOfMemoryException)
+        {
+            // The documented bounds (apply's output, extraction's clip length) keep valid input far below this; a heap
+            // limit smaller than they need ends here, in one line, not in a stack trace.
+            Console.Error.WriteLine("error: out of memory: the input needs more than this process may allocate (see README, valid input at its limits)");
+            return InputError;
+        }
     }
 
     /// <summary>
