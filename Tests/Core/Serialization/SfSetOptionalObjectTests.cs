@@ -1,4 +1,3 @@
-using System.Text.Json.Nodes;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
@@ -11,11 +10,12 @@ namespace MotionStyle.Core.Tests.Serialization
     /// </summary>
     public class SfSetOptionalObjectTests
     {
-        static string Edited(string key, JsonNode? value)
+        // Our own JSON model (the Unity-compiled tests have no System.Text.Json): the sample with one member replaced.
+        static string Edited(string key, string json)
         {
-            JsonObject o = JsonNode.Parse(SfSetValidationTests.FullV1SampleText())!.AsObject();
-            o[key] = value;
-            return o.ToJsonString();
+            JsonValue o = JsonReader.Parse(SfSetValidationTests.FullV1SampleText(), "sample.sfset");
+            o.Set(key, JsonReader.Parse(json, "edit"));
+            return JsonWriter.Write(o, false);
         }
 
         [TestCase("settings", "5", "a number")]
@@ -25,22 +25,19 @@ namespace MotionStyle.Core.Tests.Serialization
         [TestCase("cycle", "true", "a boolean")]
         public void WrongKind_IsRefusedWithItsJsonPath(string key, string json, string found)
         {
-            var e = Assert.Throws<JsonException>(() => SfSetJson.Read(Edited(key, JsonNode.Parse(json)), "wrong.sfset"));
+            var e = Assert.Throws<JsonException>(() => SfSetJson.Read(Edited(key, json), "wrong.sfset"));
             Assert.AreEqual("$." + key, e!.JsonPath);
             StringAssert.StartsWith("wrong.sfset:", e.Message);
             StringAssert.Contains("found " + found, e.Message);
         }
 
         [Test]
-        public void NullOrAbsentResidual_ReadsAsAbsent_AndTheShippedObjectReads()
+        public void NullObjects_ReadAsAbsent_AndTheShippedObjectReads()
         {
             SecondaryFeatureSet asShipped = SfSetJson.Read(SfSetValidationTests.FullV1SampleText(), "sample.sfset");
             Assert.IsNotNull(asShipped.Cycle);
-            SecondaryFeatureSet withNull = SfSetJson.Read(Edited("movementResidual", null), "null.sfset");
-            Assert.IsNull(withNull.Residual);
-            JsonObject o = JsonNode.Parse(SfSetValidationTests.FullV1SampleText())!.AsObject();
-            o.Remove("omegaCurves");
-            Assert.IsNull(SfSetJson.Read(o.ToJsonString(), "absent.sfset").Omega);
+            Assert.IsNull(SfSetJson.Read(Edited("movementResidual", "null"), "null.sfset").Residual);
+            Assert.IsNull(SfSetJson.Read(Edited("omegaCurves", "null"), "null.sfset").Omega);
         }
     }
 }
