@@ -19,12 +19,11 @@ namespace MotionStyle.Core.Dofs
         /// so its duration is the input's to within half an output frame; frames past the input's end hold its last frame.
         /// A one-frame clip (a pose) stays one frame at the new rate.
         /// </remarks>
-        /// <exception cref="ArgumentOutOfRangeException">The rate is not in (0, 1000] Hz.</exception>
+        /// <exception cref="ArgumentOutOfRangeException">The rate is outside <see cref="MotionClip.MinFrameRate"/>..<see cref="MotionClip.MaxFrameRate"/> Hz.</exception>
         public static MotionClip Resample(MotionClip clip, double frameRate)
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
-            if (!(frameRate > 0) || frameRate > 1000)
-                throw new ArgumentOutOfRangeException(nameof(frameRate), frameRate, "Frame rate must be in (0, 1000] Hz.");
+            MotionClip.CheckFrameRate(frameRate, nameof(frameRate));
             if (Math.Abs(frameRate - clip.FrameRate) < 1e-9) return clip.WithName(clip.Name);
             // A pose has no motion to interpolate: the same frame, at the new rate.
             if (clip.FrameCount <= 1) return new MotionClip(clip.Name, clip.Skeleton, frameRate, clip.FrameCount, (double[])clip.Values.Clone());
