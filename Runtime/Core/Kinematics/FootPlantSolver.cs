@@ -1,3 +1,4 @@
+using System;
 using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Kinematics
@@ -88,41 +89,38 @@ namespace MotionStyle.Core.Kinematics
             // The pole is a direction, not the knee point itself: a point that close to the hip-target line would
             // fall on its far side as soon as the target moves a little forward. So it is placed a leg's length out
             // from the knee, across the hip-ankle line, toward where the knee points (biased toward the toes).
-            Vec3 hipToAnkle = pose.AnklePosition - pose.HipPosition;
-            double length = Vec3.Distance(pose.KneePosition, pose.HipPosition) + Vec3.Distance(pose.AnklePosition, pose.KneePosition);
-            double axisSq = hipToAnkle.LengthSquared;
-            Vec3 pole = pose.KneePosition;
+            // On doubles, each operation in its Vec3 member's order (the same bits; Mono's JIT does not inline the members),
+            // read in place from the pose: a struct copy is a memory copy on Mono.
+            double hx = pose.AnklePosition.X - pose.HipPosition.X, hy = pose.AnklePosition.Y - pose.HipPosition.Y, hz = pose.AnklePosition.Z - pose.HipPosition.Z;
+            double ux = pose.KneePosition.X - pose.HipPosition.X, uy = pose.KneePosition.Y - pose.HipPosition.Y, uz = pose.KneePosition.Z - pose.HipPosition.Z;
+            double lx = pose.AnklePosition.X - pose.KneePosition.X, ly = pose.AnklePosition.Y - pose.KneePosition.Y, lz = pose.AnklePosition.Z - pose.KneePosition.Z;
+            double length = Math.Sqrt(ux * ux + uy * uy + uz * uz) + Math.Sqrt(lx * lx + ly * ly + lz * lz);
+            double axisSq = hx * hx + hy * hy + hz * hz;
+            double poleX = pose.KneePosition.X, poleY = pose.KneePosition.Y, poleZ = pose.KneePosition.Z;
             if (axisSq > 0)
             {
-                Vec3 knee = pose.KneePosition - pose.HipPosition, forward = pose.ToePosition - pose.AnklePosition;
-                Vec3 kneeAcross = knee - hipToAnkle * (Vec3.Dot(knee, hipToAnkle) / axisSq);
-                Vec3 toesAcross = forward - hipToAnkle * (Vec3.Dot(forward, hipToAnkle) / axisSq);
-                double toesLength = toesAcross.Length;
-                Vec3 across = kneeAcross;
-                if (toesLength > 1e-9 * length) across += toesAcross * (settings.KneeForwardBiasFraction * length / toesLength);
-                double acrossLength = across.Length;
-                if (acrossLength > 1e-9 * length) pole += across * (length / acrossLength);
+                double fx = pose.ToePosition.X - pose.AnklePosition.X, fy = pose.ToePosition.Y - pose.AnklePosition.Y, fz = pose.ToePosition.Z - pose.AnklePosition.Z;
+                double kneeT = (ux * hx + uy * hy + uz * hz) / axisSq, toesT = (fx * hx + fy * hy + fz * hz) / axisSq;
+                double ax = ux - hx * kneeT, ay = uy - hy * kneeT, az = uz - hz * kneeT;  // knee across the hip-ankle line
+                double tx = fx - hx * toesT, ty = fy - hy * toesT, tz = fz - hz * toesT;  // toes across it
+                double toesLength = Math.Sqrt(tx * tx + ty * ty + tz * tz);
+                if (toesLength > 1e-9 * length)
+                {
+                    double bias = settings.KneeForwardBiasFraction * length / toesLength;
+                    ax += tx * bias; ay += ty * bias; az += tz * bias;
+                }
+                double acrossLength = Math.Sqrt(ax * ax + ay * ay + az * az);
+                if (acrossLength > 1e-9 * length)
+                {
+                    double reach = length / acrossLength;
+                    poleX += ax * reach; poleY += ay * reach; poleZ += az * reach;
+                }
             }
 
-            var ik = new TwoBoneIkInput
-            {
-                RootPosition = pose.HipPosition,
-                MidPosition = pose.KneePosition,
-                TipPosition = pose.AnklePosition,
-                RootRotation = pose.HipRotation,
-                MidRotation = pose.KneeRotation,
-                Target = goal.AnkleTarget,
-                PoleHint = pole,
-                PoleWeight = 1,
-                Weight = goal.ContactWeight,
-                SoftFraction = settings.SoftFraction,
-            };
-            TwoBoneIk.Solve(ik, out TwoBoneIkResult solved);
-            result.HipRotation = solved.RootRotation;
-            result.KneeRotation = solved.MidRotation;
+            TwoBoneIk.Solve(pose.HipPosition, pose.KneePosition, pose.AnklePosition, pose.HipRotation, pose.KneeRotation, goal.AnkleTarget,
+                poleX, poleY, poleZ, 1, goal.ContactWeight, settings.SoftFraction,
+                out result.HipRotation, out result.KneeRotation, out result.KneePosition, out result.AnklePosition);
             result.AnkleRotation = pose.AnkleRotation;
-            result.KneePosition = solved.MidPosition;
-            result.AnklePosition = solved.TipPosition;
         }
 
         /// <summary>A joint's local rotation from its parent's and its own world rotations.</summary>

@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Kinematics
@@ -20,61 +21,182 @@ namespace MotionStyle.Core.Kinematics
         const double Degenerate = 1e-9;
 
         /// <summary>Solves one chain. See <see cref="TwoBoneIkInput"/> for the parameters.</summary>
-        public static void Solve(in TwoBoneIkInput input, out TwoBoneIkResult result)
+        public static void Solve(in TwoBoneIkInput input, out TwoBoneIkResult result) =>
+            Solve(input.RootPosition, input.MidPosition, input.TipPosition, input.RootRotation, input.MidRotation, input.Target,
+                input.PoleHint.X, input.PoleHint.Y, input.PoleHint.Z, input.PoleWeight, input.Weight, input.SoftFraction,
+                out result.RootRotation, out result.MidRotation, out result.MidPosition, out result.TipPosition);
+
+        /// <summary>
+        /// <see cref="Solve(in TwoBoneIkInput, out TwoBoneIkResult)"/> on the caller's own fields (the foot plant passes
+        /// its leg's), writing the four results where the caller keeps them; the outputs must not alias the inputs.
+        /// </summary>
+        /// <remarks>
+        /// It runs per leg per frame, so the <see cref="Vec3"/>/<see cref="Quat"/> operations of its common path (the
+        /// products, rotations, crosses and normalisations) are written out on doubles, each in the order its member
+        /// computes it: the same bits as composing the members, without the struct calls, copies and zeroed struct
+        /// locals Mono's JIT (Unity's) does not optimise away. The rare branches (straight limb, opposite directions,
+        /// a partial twist) call the members and park their struct in an output not yet written, for the same reason.
+        /// <c>SolverReferenceTests</c> checks it against the member form bit for bit.
+        /// </remarks>
+        internal static void Solve(in Vec3 root, in Vec3 mid, in Vec3 tip, in Quat rootRotation, in Quat midRotation, in Vec3 target,
+            double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction,
+            out Quat newRootRotation, out Quat newMidRotation, out Vec3 newMid, out Vec3 newTip)
         {
-            Vec3 a = input.RootPosition, b = input.MidPosition, c = input.TipPosition;
-            Vec3 ab = b - a, bc = c - b;
-            double l1 = ab.Length, l2 = bc.Length;
-            double weight = Math.Min(1.0, input.Weight);
-            if (!(weight > 0) || !(l1 > 0) || !(l2 > 0) || !input.Target.IsFinite)
+            double ax = root.X, ay = root.Y, az = root.Z;
+            double abx = mid.X - ax, aby = mid.Y - ay, abz = mid.Z - az;
+            double bcx = tip.X - mid.X, bcy = tip.Y - mid.Y, bcz = tip.Z - mid.Z;
+            double l1 = Math.Sqrt(abx * abx + aby * aby + abz * abz), l2 = Math.Sqrt(bcx * bcx + bcy * bcy + bcz * bcz);
+            if (weight > 1.0) weight = 1.0; // Math.Min(1, weight), NaN kept
+            double tx = target.X, ty = target.Y, tz = target.Z;
+            if (!(weight > 0) || !(l1 > 0) || !(l2 > 0) || !(Finite(tx) && Finite(ty) && Finite(tz)))
             {
-                Unchanged(input, out result);
+                newRootRotation = rootRotation; newMidRotation = midRotation; newMid = mid; newTip = tip;
                 return;
             }
             double reach = l1 + l2;
 
-            Vec3 toTarget = input.Target - a;
-            double distance = toTarget.Length;
-            Vec3 dir = distance > Degenerate * reach ? toTarget / distance : Fallback(c - a, ab);
-            double solved = SoftDistance(distance, l1, l2, input.SoftFraction);
+            double ttx = tx - ax, tty = ty - ay, ttz = tz - az;
+            double distance = Math.Sqrt(ttx * ttx + tty * tty + ttz * ttz);
+            double dx, dy, dz;
+            if (distance > Degenerate * reach) { dx = ttx / distance; dy = tty / distance; dz = ttz / distance; }
+            else
+            {
+                newTip = Fallback(tip - root, new Vec3(abx, aby, abz));
+                dx = newTip.X; dy = newTip.Y; dz = newTip.Z;
+            }
+            double solved = SoftDistance(distance, l1, l2, softFraction);
 
             // 1. Bend: turn the mid joint about its hinge from its interior angle to the law-of-cosines angle.
-            double cos0 = Clamp(-Vec3.Dot(ab, bc) / (l1 * l2));
+            double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) / (l1 * l2));
             double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) / (2 * l1 * l2));
-            Vec3 hinge = Vec3.Cross(ab, bc);
-            double hingeLength = hinge.Length;
+            double hx = aby * bcz - abz * bcy, hy = abz * bcx - abx * bcz, hz = abx * bcy - aby * bcx;
+            double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             if (hingeLength <= Degenerate * l1 * l2)
             {
-                hinge = StraightHinge(input, ab, l1);
-                hingeLength = hinge.Length;
+                newMid = StraightHinge(poleWeight, poleX - ax, poleY - ay, poleZ - az, new Vec3(abx, aby, abz), l1);
+                hx = newMid.X; hy = newMid.Y; hz = newMid.Z;
+                hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             }
-            Quat bend = RotationBetweenAngles(hinge / hingeLength, cos0, cos1);
-            Vec3 ac1 = ab + bend.Rotate(bc);
+            // Quat about the unit hinge by (interior angle - solved angle), by half-angle identities: three square
+            // roots are cheaper than four trig calls.
+            double sin0 = Math.Sqrt(NonNegative(1 - cos0 * cos0)), sin1 = Math.Sqrt(NonNegative(1 - cos1 * cos1));
+            double cosPhi = cos0 * cos1 + sin0 * sin1;
+            double sinPhi = sin0 * cos1 - cos0 * sin1;
+            double halfCos = Math.Sqrt(NonNegative(0.5 * (1 + cosPhi)));
+            double halfSin = Math.Sqrt(NonNegative(0.5 * (1 - cosPhi)));
+            if (sinPhi < 0) halfSin = -halfSin;
+            double bw = halfCos, bx = hx / hingeLength * halfSin, by = hy / hingeLength * halfSin, bz = hz / hingeLength * halfSin;
+            // ac1 = ab + bend.Rotate(bc)
+            double rx = 2 * (by * bcz - bz * bcy), ry = 2 * (bz * bcx - bx * bcz), rz = 2 * (bx * bcy - by * bcx);
+            double acx = abx + (bcx + bw * rx + (by * rz - bz * ry));
+            double acy = aby + (bcy + bw * ry + (bz * rx - bx * rz));
+            double acz = abz + (bcz + bw * rz + (bx * ry - by * rx));
 
             // 2. Swing: rotate the whole chain about the root so the tip lies on the line to the target. The bent
             // chain's reach is the solved distance by construction, which saves normalising it.
-            Quat swing = Quat.FromToUnit(solved > 0 ? ac1 / solved : ac1.Normalized(), dir);
+            double fx, fy, fz;
+            if (solved > 0) { fx = acx / solved; fy = acy / solved; fz = acz / solved; }
+            else
+            {
+                newTip = new Vec3(acx, acy, acz).Normalized();
+                fx = newTip.X; fy = newTip.Y; fz = newTip.Z;
+            }
+            double sw, sx, sy, sz;
+            double fd = fx * dx + fy * dy + fz * dz;
+            if (fd < -1 + 1e-12)
+            {
+                newRootRotation = Quat.FromToUnit(new Vec3(fx, fy, fz), new Vec3(dx, dy, dz));
+                sw = newRootRotation.W; sx = newRootRotation.X; sy = newRootRotation.Y; sz = newRootRotation.Z;
+            }
+            else
+            {
+                // Quat.FromToUnit: (1 + d, from x to), normalised.
+                double qw = 1 + fd, qx = fy * dz - fz * dy, qy = fz * dx - fx * dz, qz = fx * dy - fy * dx;
+                double n = Math.Sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+                if (n > 1e-300) { sw = qw / n; sx = qx / n; sy = qy / n; sz = qz / n; }
+                else { sw = 1; sx = 0; sy = 0; sz = 0; }
+            }
 
-            // 3. Twist about the root-target line so the knee points at the pole hint.
-            Quat hipDelta = swing;
-            if (input.PoleWeight > 0)
-                hipDelta = Twist(swing.Rotate(ab), input.PoleHint - a, dir, Math.Min(1.0, input.PoleWeight)) * swing;
-            Quat kneeDelta = hipDelta * bend;
+            // 3. Twist about the root-target line so the knee points at the pole hint: hipDelta = twist * swing, the
+            // twist turning the mid joint's offset (swing.Rotate(ab)) to the pole's side, both seen in the plane
+            // normal to dir; identity when either is (nearly) on the axis, e.g. a fully extended chain.
+            double pw = sw, px = sx, py = sy, pz = sz;
+            if (poleWeight > 0)
+            {
+                rx = 2 * (sy * abz - sz * aby); ry = 2 * (sz * abx - sx * abz); rz = 2 * (sx * aby - sy * abx);
+                double ox = abx + sw * rx + (sy * rz - sz * ry), oy = aby + sw * ry + (sz * rx - sx * rz), oz = abz + sw * rz + (sx * ry - sy * rx);
+                double hintX = poleX - ax, hintY = poleY - ay, hintZ = poleZ - az;
+                double md = ox * dx + oy * dy + oz * dz, hd = hintX * dx + hintY * dy + hintZ * dz;
+                double mx = ox - dx * md, my = oy - dy * md, mz = oz - dz * md;
+                double qx = hintX - dx * hd, qy = hintY - dy * hd, qz = hintZ - dz * hd;
+                double mm = mx * mx + my * my + mz * mz, qq = qx * qx + qy * qy + qz * qz;
+                const double degenerateSq = Degenerate * Degenerate;
+                double tw = 1, twx = 0, twy = 0, twz = 0;
+                if (mm > degenerateSq * (ox * ox + oy * oy + oz * oz) && qq > degenerateSq * (hintX * hintX + hintY * hintY + hintZ * hintZ))
+                {
+                    double inverse = 1 / Math.Sqrt(mm * qq);
+                    double cos = (mx * qx + my * qy + mz * qz) * inverse;
+                    double sin = ((my * qz - mz * qy) * dx + (mz * qx - mx * qz) * dy + (mx * qy - my * qx) * dz) * inverse;
+                    double weightOfPole = poleWeight > 1.0 ? 1.0 : poleWeight;
+                    if (weightOfPole >= 1 && cos > -1 + 1e-12)
+                    {
+                        double w = 1 + cos, x = dx * sin, y = dy * sin, z = dz * sin;
+                        double n = Math.Sqrt(w * w + x * x + y * y + z * z);
+                        if (n > 1e-300) { tw = w / n; twx = x / n; twy = y / n; twz = z / n; }
+                    }
+                    else
+                    {
+                        newMidRotation = Quat.FromAxisAngle(new Vec3(dx, dy, dz), weightOfPole * Math.Atan2(sin, cos));
+                        tw = newMidRotation.W; twx = newMidRotation.X; twy = newMidRotation.Y; twz = newMidRotation.Z;
+                    }
+                }
+                pw = tw * sw - twx * sx - twy * sy - twz * sz;
+                px = tw * sx + twx * sw + twy * sz - twz * sy;
+                py = tw * sy - twx * sz + twy * sw + twz * sx;
+                pz = tw * sz + twx * sy - twy * sx + twz * sw;
+            }
+            // kneeDelta = hipDelta * bend
+            double kw = pw * bw - px * bx - py * by - pz * bz;
+            double kx = pw * bx + px * bw + py * bz - pz * by;
+            double ky = pw * by - px * bz + py * bw + pz * bx;
+            double kz = pw * bz + px * by - py * bx + pz * bw;
             if (weight < 1)
             {
                 // Blending the changes from identity (normalised lerp) keeps weight 0 exact and costs no trig;
                 // the weights come from smooth contact ramps, so nlerp's uneven speed is not visible.
-                hipDelta = Nlerp(hipDelta, weight);
-                kneeDelta = Nlerp(kneeDelta, weight);
+                newRootRotation = Nlerp(pw, px, py, pz, weight);
+                pw = newRootRotation.W; px = newRootRotation.X; py = newRootRotation.Y; pz = newRootRotation.Z;
+                newMidRotation = Nlerp(kw, kx, ky, kz, weight);
+                kw = newMidRotation.W; kx = newMidRotation.X; ky = newMidRotation.Y; kz = newMidRotation.Z;
             }
 
             // Positions follow from the rotation changes applied to the input bone vectors, so lengths are exact.
-            Vec3 mid = a + hipDelta.Rotate(ab);
-            result.RootRotation = hipDelta * input.RootRotation;
-            result.MidRotation = kneeDelta * input.MidRotation;
-            result.MidPosition = mid;
-            result.TipPosition = mid + kneeDelta.Rotate(bc);
-            if (!(mid.IsFinite && result.TipPosition.IsFinite)) Unchanged(input, out result);
+            // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc).
+            rx = 2 * (py * abz - pz * aby); ry = 2 * (pz * abx - px * abz); rz = 2 * (px * aby - py * abx);
+            double jx = ax + (abx + pw * rx + (py * rz - pz * ry));
+            double jy = ay + (aby + pw * ry + (pz * rx - px * rz));
+            double jz = az + (abz + pw * rz + (px * ry - py * rx));
+            rx = 2 * (ky * bcz - kz * bcy); ry = 2 * (kz * bcx - kx * bcz); rz = 2 * (kx * bcy - ky * bcx);
+            double ex = jx + (bcx + kw * rx + (ky * rz - kz * ry));
+            double ey = jy + (bcy + kw * ry + (kz * rx - kx * rz));
+            double ez = jz + (bcz + kw * rz + (kx * ry - ky * rx));
+            if (!(Finite(jx) && Finite(jy) && Finite(jz) && Finite(ex) && Finite(ey) && Finite(ez)))
+            {
+                newRootRotation = rootRotation; newMidRotation = midRotation; newMid = mid; newTip = tip;
+                return;
+            }
+            newRootRotation = new Quat(
+                pw * rootRotation.W - px * rootRotation.X - py * rootRotation.Y - pz * rootRotation.Z,
+                pw * rootRotation.X + px * rootRotation.W + py * rootRotation.Z - pz * rootRotation.Y,
+                pw * rootRotation.Y - px * rootRotation.Z + py * rootRotation.W + pz * rootRotation.X,
+                pw * rootRotation.Z + px * rootRotation.Y - py * rootRotation.X + pz * rootRotation.W);
+            newMidRotation = new Quat(
+                kw * midRotation.W - kx * midRotation.X - ky * midRotation.Y - kz * midRotation.Z,
+                kw * midRotation.X + kx * midRotation.W + ky * midRotation.Z - kz * midRotation.Y,
+                kw * midRotation.Y - kx * midRotation.Z + ky * midRotation.W + kz * midRotation.X,
+                kw * midRotation.Z + kx * midRotation.Y - ky * midRotation.X + kz * midRotation.W);
+            newMid = new Vec3(jx, jy, jz);
+            newTip = new Vec3(ex, ey, ez);
         }
 
         /// <summary>
@@ -95,14 +217,7 @@ namespace MotionStyle.Core.Kinematics
             return d < shortest ? shortest : d;
         }
 
-        static void Unchanged(in TwoBoneIkInput input, out TwoBoneIkResult result)
-        {
-            result.RootRotation = input.RootRotation;
-            result.MidRotation = input.MidRotation;
-            result.MidPosition = input.MidPosition;
-            result.TipPosition = input.TipPosition;
-        }
-
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // over Mono's 20-byte inlining limit
         static double Clamp(double cos) => cos < -1 ? -1 : cos > 1 ? 1 : cos;
 
         static Vec3 Fallback(Vec3 preferred, Vec3 other)
@@ -113,50 +228,29 @@ namespace MotionStyle.Core.Kinematics
 
         // A straight limb has no hinge of its own. Bending about pole x bone moves the mid joint toward the pole
         // once the swing has put the tip back on the target line; without a pole any perpendicular will do.
-        static Vec3 StraightHinge(in TwoBoneIkInput input, Vec3 ab, double l1)
+        static Vec3 StraightHinge(double poleWeight, double poleX, double poleY, double poleZ, Vec3 ab, double l1)
         {
-            if (input.PoleWeight > 0)
+            if (poleWeight > 0)
             {
-                Vec3 h = Vec3.Cross(input.PoleHint - input.RootPosition, ab);
+                Vec3 h = Vec3.Cross(new Vec3(poleX, poleY, poleZ), ab);
                 if (h.Length > Degenerate * l1 * l1) return h;
             }
             Vec3 any = Vec3.Cross(ab, Vec3.Up);
             return any.Length > Degenerate * l1 ? any : Vec3.Cross(ab, Vec3.UnitX);
         }
 
-        // Rotation about unit axis n by (theta0 - theta1), from the two angles' cosines (both in [0, pi]), by
-        // half-angle identities instead of acos/sin/cos: three square roots are cheaper than four trig calls.
-        static Quat RotationBetweenAngles(Vec3 n, double cos0, double cos1)
-        {
-            double sin0 = Math.Sqrt(Math.Max(0, 1 - cos0 * cos0)), sin1 = Math.Sqrt(Math.Max(0, 1 - cos1 * cos1));
-            double cosPhi = cos0 * cos1 + sin0 * sin1;
-            double sinPhi = sin0 * cos1 - cos0 * sin1;
-            double halfCos = Math.Sqrt(Math.Max(0, 0.5 * (1 + cosPhi)));
-            double halfSin = Math.Sqrt(Math.Max(0, 0.5 * (1 - cosPhi)));
-            if (sinPhi < 0) halfSin = -halfSin;
-            return new Quat(halfCos, n.X * halfSin, n.Y * halfSin, n.Z * halfSin);
-        }
+        // Math.Max(0, v) for the square roots' arguments: NaN stays NaN (they are never -0).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double NonNegative(double v) => v < 0 ? 0 : v;
+
+        // Double.IsFinite, which netstandard2.1's Mono profile lacks as an intrinsic: inf - inf and NaN - NaN are NaN.
+        static bool Finite(double v) => v - v == 0;
 
         // Normalised lerp from the identity to q (taken in q's hemisphere), t in [0, 1].
-        static Quat Nlerp(Quat q, double t)
+        static Quat Nlerp(double w, double x, double y, double z, double t)
         {
-            if (q.W < 0) q = q.Negated();
-            return new Quat(1 - t + t * q.W, t * q.X, t * q.Y, t * q.Z).Normalized();
-        }
-
-        // Rotation about unit axis dir taking the mid joint's offset to the pole's side, both seen in the plane
-        // normal to dir; identity when either is (nearly) on the axis, e.g. a fully extended chain.
-        static Quat Twist(Vec3 mid, Vec3 pole, Vec3 dir, double poleWeight)
-        {
-            Vec3 m = mid - dir * Vec3.Dot(mid, dir), p = pole - dir * Vec3.Dot(pole, dir);
-            double mm = m.LengthSquared, pp = p.LengthSquared;
-            const double degenerateSq = Degenerate * Degenerate;
-            if (!(mm > degenerateSq * mid.LengthSquared) || !(pp > degenerateSq * pole.LengthSquared)) return Quat.Identity;
-            double inverse = 1 / Math.Sqrt(mm * pp);
-            double cos = Vec3.Dot(m, p) * inverse, sin = Vec3.Dot(Vec3.Cross(m, p), dir) * inverse;
-            if (poleWeight >= 1 && cos > -1 + 1e-12)
-                return new Quat(1 + cos, dir.X * sin, dir.Y * sin, dir.Z * sin).Normalized();
-            return Quat.FromAxisAngle(dir, poleWeight * Math.Atan2(sin, cos));
+            if (w < 0) { w = -w; x = -x; y = -y; z = -z; }
+            return new Quat(1 - t + t * w, t * x, t * y, t * z).Normalized();
         }
     }
 }
