@@ -9,9 +9,10 @@ namespace MotionStyle.Core.Playback
     /// </summary>
     /// <remarks>
     /// It runs per bone per frame, so the <see cref="Quat"/> members it composes (Conjugate, *, Log, Exp, Dot, Negated)
-    /// are written out here on plain doubles, operation for operation in the same order: the same bits, without the
-    /// struct calls and temporaries Mono's JIT (Unity's) does not inline (5x faster there, the same on CoreCLR).
-    /// <c>RotationOffsetTests</c> checks it against the composition bit for bit.
+    /// are written out here on plain doubles, operation for operation in the same order, without the struct calls and
+    /// temporaries Mono's JIT (Unity's) does not inline (5x faster there, the same on CoreCLR). The arc tangent, sine and
+    /// cosine are <see cref="Trig"/>'s (Mono's x87 ones cost ~3x the rest of a bone; the same bits on every runtime),
+    /// so it differs from the composition by at most a few ulp: <c>RotationOffsetTests</c> bound it.
     /// </remarks>
     public static class RotationOffset
     {
@@ -36,12 +37,13 @@ namespace MotionStyle.Core.Playback
             // v = q.Log(), the shortest rotation's vector: q's vector part times k (2 for a tiny angle, where 2 * x = x * 2).
             if (qw < 0) { qw = -qw; qx = -qx; qy = -qy; qz = -qz; }
             double s = System.Math.Sqrt(qx * qx + qy * qy + qz * qz);
-            double k = s < 1e-12 ? 2 : 2 * System.Math.Atan2(s, qw) / s;
+            double k = s < 1e-12 ? 2 : 2 * Trig.Atan2(s, qw) / s;
             // u = v + offset in radians; e = Quat.Exp(u).
             double ux = qx * k + offsetX * DegToRad, uy = qy * k + offsetY * DegToRad, uz = qz * k + offsetZ * DegToRad;
             double angle = System.Math.Sqrt(ux * ux + uy * uy + uz * uz);
             if (angle < 1e-12) return Styled(reference, local, Quat.Exp(new Vec3(ux, uy, uz)));
-            double sinOver = System.Math.Sin(0.5 * angle) / angle, ew = System.Math.Cos(0.5 * angle);
+            Trig.SinCos(0.5 * angle, out double sinHalf, out double ew);
+            double sinOver = sinHalf / angle;
             double ex = ux * sinOver, ey = uy * sinOver, ez = uz * sinOver;
             // styled = reference * e, kept in the input's hemisphere so interpolation downstream takes the short way.
             double w = rw * ew - rx * ex - ry * ey - rz * ez;

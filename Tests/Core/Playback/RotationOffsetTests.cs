@@ -31,13 +31,19 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.That(Quat.Dot(styled, Local), Is.GreaterThan(0), "same hemisphere as the input");
         }
 
-        // Apply writes the Quat members out on doubles for Mono's JIT; it must stay their composition bit for bit
-        // (the offline apply and the Unity job share it). Seeded rotations and offsets, plus the two small-angle branches.
+        // Apply writes the Quat members out on doubles for Mono's JIT, with Trig's atan2, sin and cos for Math's: it must
+        // stay their composition to a few ulp (the offline apply and the Unity job share it). Seeded rotations and
+        // offsets, plus the two small-angle branches. 1e-15 per component is ~4 ulp of a component near 1: the log's angle
+        // (up to 2 pi, ulp 8.9e-16) may round one ulp apart, and half of it moves the exponential's components;
+        // measured worst: 6.7e-16.
+        const double CompositionTolerance = 1e-15;
+
         [Test]
-        public void Apply_IsTheQuatComposition_BitForBit()
+        public void Apply_IsTheQuatComposition_ToAFewUlp()
         {
             var random = new Random(20261224);
             int checkedCount = 0;
+            double worst = 0;
             for (int i = 0; i < 2000; i++)
             {
                 Quat reference = Quat.FromAxisAngle(RandomUnit(random), 4 * random.NextDouble() - 2);
@@ -48,10 +54,14 @@ namespace MotionStyle.Core.Tests.Playback
                 Quat styled = RotationOffset.Apply(reference, local, offset);
                 Quat composed = reference * Quat.Exp((reference.Conjugate() * local).Log() + offset * (Math.PI / 180));
                 if (Quat.Dot(composed, local) < 0) composed = composed.Negated();
-                Assert.AreEqual(Bits(composed), Bits(styled), $"case {i}");
+                double difference = Math.Max(Math.Max(Math.Abs(composed.W - styled.W), Math.Abs(composed.X - styled.X)),
+                    Math.Max(Math.Abs(composed.Y - styled.Y), Math.Abs(composed.Z - styled.Z)));
+                worst = Math.Max(worst, difference);
+                Assert.That(difference, Is.LessThanOrEqualTo(CompositionTolerance), $"case {i}: {Bits(composed)} vs {Bits(styled)}");
                 checkedCount++;
             }
             Assert.AreEqual(2000, checkedCount);
+            TestContext.WriteLine($"worst component difference {worst:R}");
         }
 
         static Vec3 RandomUnit(Random random) =>
