@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Mathematics
 {
@@ -33,12 +34,12 @@ namespace MotionStyle.Core.Mathematics
             {
                 if (ax < 7.450580596923828e-9) { sin = x; cos = 1; return; } // 2^-27: sin x = x, cos x = 1 to the last bit
                 sin = KernelSin(x, 0, false);
-                cos = KernelCos(x, 0);
+                cos = KernelCos(x * x, 0);
                 return;
             }
             if (!(ax < MediumLimit)) { sin = Math.Sin(x); cos = Math.Cos(x); return; } // also NaN and infinities
             int n = Reduce(x, out double y0, out double y1);
-            double s = KernelSin(y0, y1, true), c = KernelCos(y0, y1);
+            double s = KernelSin(y0, y1, true), c = KernelCos(y0 * y0, y0 * y1);
             switch (n & 3)
             {
                 case 0: sin = s; cos = c; break;
@@ -93,28 +94,43 @@ namespace MotionStyle.Core.Mathematics
 
         static int Exponent(double x) => (int)(BitConverter.DoubleToInt64Bits(x) >> 52) & 0x7ff;
 
-        // fdlibm __kernel_sin on [-pi/4, pi/4], y the tail of x; |error| < 2^-58.78 relative to the polynomial.
+        const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04;
+        const double S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+
+        // fdlibm __kernel_sin (FreeBSD's form) on [-pi/4, pi/4], y the tail of x.
         static double KernelSin(double x, double y, bool hasTail)
         {
-            const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04;
-            const double S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-            double z = x * x, w = z * z;
-            double r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-            double v = z * x;
+            double z = x * x, r = SinTail(z), v = z * x;
             if (!hasTail) return x + v * (S1 + z * r);
             return x - ((z * (0.5 * y - v * r) - y) - v * S1);
         }
 
-        // fdlibm __kernel_cos (FreeBSD's 2008 form) on [-pi/4, pi/4].
-        static double KernelCos(double x, double y)
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double SinTail(double z)
+        {
+            double w = z * z;
+            return S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+        }
+
+        /// <summary>sin(x) / x from z = x^2 &lt;= (pi/4)^2, no square root: __kernel_sin's polynomial (1 at 0).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        internal static double SinOverXOfSquare(double z) => 1 + z * (S1 + z * SinTail(z));
+
+        /// <summary>cos(x) from z = x^2 &lt;= (pi/4)^2, no square root: __kernel_cos without a tail.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        internal static double CosOfSquare(double z) => KernelCos(z, 0);
+
+        // fdlibm __kernel_cos (FreeBSD's 2008 form) on [-pi/4, pi/4], from z = x^2 and x * y (x's tail y).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double KernelCos(double z, double xy)
         {
             const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05;
             const double C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-            double z = x * x, w = z * z;
+            double w = z * z;
             double r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
             double hz = 0.5 * z;
             w = 1 - hz;
-            return w + (((1 - w) - hz) + (z * r - x * y));
+            return w + (((1 - w) - hz) + (z * r - xy));
         }
 
         /// <summary>The angle of (<paramref name="x"/>, <paramref name="y"/>), radians in [-pi, pi], as <see cref="Math.Atan2"/>.</summary>
@@ -138,10 +154,6 @@ namespace MotionStyle.Core.Mathematics
         // fdlibm atan for x >= 0 (finite): reduced to [-7/16, 7/16] about atan(1/2), atan(1), atan(3/2) or pi/2.
         static double Atan(double x)
         {
-            const double A0 = 3.33333333333329318027e-01, A1 = -1.99999999998764832476e-01, A2 = 1.42857142725034663711e-01;
-            const double A3 = -1.11111104054623557880e-01, A4 = 9.09088713343650656196e-02, A5 = -7.69187620504482999495e-02;
-            const double A6 = 6.66107313738753120669e-02, A7 = -5.83357013379057348645e-02, A8 = 4.97687799461593236017e-02;
-            const double A9 = -3.65315727442169155270e-02, A10 = 1.62858201153657823623e-02;
             double hi = 0, lo = 0;
             bool reduced = true;
             if (x < 0.4375)
@@ -154,11 +166,27 @@ namespace MotionStyle.Core.Mathematics
             else if (x < 2.4375) { hi = 9.82793723247329054082e-01; lo = 1.39033110312309984516e-17; x = (x - 1.5) / (1 + 1.5 * x); }
             else if (x < 7.37869762948382064640e19) { hi = 1.57079632679489655800e+00; lo = 6.12323399573676603587e-17; x = -1.0 / x; }
             else return 1.57079632679489655800e+00 + 6.12323399573676603587e-17;
-            double z = x * x, w = z * z;
+            double series = AtanSeries(x * x);
+            if (!reduced) return x - x * series;
+            return hi - ((x * series - lo) - x);
+        }
+
+        /// <summary>atan(x) / x from z = x^2 &lt; 0.4375^2, no square root or division: 1 - fdlibm's atan series.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        internal static double AtanOverXOfSquare(double z) => 1 - AtanSeries(z);
+
+        // fdlibm's sum of aT[i] z^(i+1), i = 0..10, split in odd and even parts.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double AtanSeries(double z)
+        {
+            const double A0 = 3.33333333333329318027e-01, A1 = -1.99999999998764832476e-01, A2 = 1.42857142725034663711e-01;
+            const double A3 = -1.11111104054623557880e-01, A4 = 9.09088713343650656196e-02, A5 = -7.69187620504482999495e-02;
+            const double A6 = 6.66107313738753120669e-02, A7 = -5.83357013379057348645e-02, A8 = 4.97687799461593236017e-02;
+            const double A9 = -3.65315727442169155270e-02, A10 = 1.62858201153657823623e-02;
+            double w = z * z;
             double s1 = z * (A0 + w * (A2 + w * (A4 + w * (A6 + w * (A8 + w * A10)))));
             double s2 = w * (A1 + w * (A3 + w * (A5 + w * (A7 + w * A9))));
-            if (!reduced) return x - x * (s1 + s2);
-            return hi - ((x * (s1 + s2) - lo) - x);
+            return s1 + s2;
         }
     }
 }

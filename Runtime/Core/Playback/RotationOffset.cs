@@ -34,16 +34,32 @@ namespace MotionStyle.Core.Playback
             double qx = rw * lx + cx * lw + cy * lz - cz * ly;
             double qy = rw * ly - cx * lz + cy * lw + cz * lx;
             double qz = rw * lz + cx * ly - cy * lx + cz * lw;
-            // v = q.Log(), the shortest rotation's vector: q's vector part times k (2 for a tiny angle, where 2 * x = x * 2).
+            // v = q.Log(), the shortest rotation's vector: q's vector part times k = angle / s, s = |q.xyz|, angle <= pi
+            // (qw >= 0). Two half-angle steps, tan(x / 2) = tan x / (1 + sqrt(1 + tan^2 x)), bring tan(angle / 8) =
+            // s / d2, d2 = d + sqrt(d^2 + s^2), d = |q| + qw, to at most tan(pi / 8), inside atan's unreduced series, and
+            // k = 8 atan(s / d2) / s = 8 (atan(t) / t) / d2: no arc tangent call, no s, no branch (2 for a tiny angle).
             if (qw < 0) { qw = -qw; qx = -qx; qy = -qy; qz = -qz; }
-            double s = System.Math.Sqrt(qx * qx + qy * qy + qz * qz);
-            double k = s < 1e-12 ? 2 : 2 * Trig.Atan2(s, qw) / s;
-            // u = v + offset in radians; e = Quat.Exp(u).
+            double ss = qx * qx + qy * qy + qz * qz;
+            double d = System.Math.Sqrt(ss + qw * qw) + qw;
+            double d2 = d + System.Math.Sqrt(d * d + ss);
+            double k = d2 > 0 ? 8 * Trig.AtanOverXOfSquare(ss / (d2 * d2)) / d2 : 2;
+            // u = v + offset in radians; e = Quat.Exp(u) = (cos(a / 2), u sin(a / 2) / a), a = |u|. Up to a = pi the
+            // quarter angle g = a / 4 is in the sine and cosine kernels' range: sin(a / 2) / a = (sin g / g) cos g / 2 and
+            // cos(a / 2) = 1 - 2 g^2 (sin g / g)^2, polynomials in g^2 = a^2 / 16 (no square root; exact at a = 0).
             double ux = qx * k + offsetX * DegToRad, uy = qy * k + offsetY * DegToRad, uz = qz * k + offsetZ * DegToRad;
-            double angle = System.Math.Sqrt(ux * ux + uy * uy + uz * uz);
-            if (angle < 1e-12) return Styled(reference, local, Quat.Exp(new Vec3(ux, uy, uz)));
-            Trig.SinCos(0.5 * angle, out double sinHalf, out double ew);
-            double sinOver = sinHalf / angle;
+            double angleSq = ux * ux + uy * uy + uz * uz, sinOver, ew;
+            if (angleSq <= System.Math.PI * System.Math.PI)
+            {
+                double g2 = 0.0625 * angleSq, sinc = Trig.SinOverXOfSquare(g2);
+                sinOver = 0.5 * sinc * Trig.CosOfSquare(g2);
+                ew = 1 - 2 * g2 * sinc * sinc;
+            }
+            else
+            {
+                double angle = System.Math.Sqrt(angleSq);
+                Trig.SinCos(0.5 * angle, out double sinHalf, out ew);
+                sinOver = sinHalf / angle;
+            }
             double ex = ux * sinOver, ey = uy * sinOver, ez = uz * sinOver;
             // styled = reference * e, kept in the input's hemisphere so interpolation downstream takes the short way.
             double w = rw * ew - rx * ex - ry * ey - rz * ez;
@@ -51,13 +67,6 @@ namespace MotionStyle.Core.Playback
             double y = rw * ey - rx * ez + ry * ew + rz * ex;
             double z = rw * ez + rx * ey - ry * ex + rz * ew;
             return w * lw + x * lx + y * ly + z * lz < 0 ? new Quat(-w, -x, -y, -z) : new Quat(w, x, y, z);
-        }
-
-        // The end of Apply on the members, for the rare tiny-angle exponential.
-        static Quat Styled(in Quat reference, in Quat local, Quat e)
-        {
-            Quat styled = reference * e;
-            return Quat.Dot(styled, local) < 0 ? styled.Negated() : styled;
         }
     }
 }

@@ -35,7 +35,7 @@ namespace MotionStyle.Core.Tests.Playback
         // stay their composition to a few ulp (the offline apply and the Unity job share it). Seeded rotations and
         // offsets, plus the two small-angle branches. 1e-15 per component is ~4 ulp of a component near 1: the log's angle
         // (up to 2 pi, ulp 8.9e-16) may round one ulp apart, and half of it moves the exponential's components;
-        // measured worst: 6.7e-16.
+        // measured worst: 6.9e-16.
         const double CompositionTolerance = 1e-15;
 
         [Test]
@@ -61,7 +61,7 @@ namespace MotionStyle.Core.Tests.Playback
                 checkedCount++;
             }
             Assert.AreEqual(2000, checkedCount);
-            TestContext.WriteLine($"worst component difference {worst:R}");
+            TestContext.WriteLine($"worst component difference {worst:R}"); // 6.9e-16 (CoreCLR)
         }
 
         static Vec3 RandomUnit(Random random) =>
