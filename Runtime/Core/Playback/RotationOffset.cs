@@ -35,14 +35,20 @@ namespace MotionStyle.Core.Playback
             double qy = rw * ly - cx * lz + cy * lw + cz * lx;
             double qz = rw * lz + cx * ly - cy * lx + cz * lw;
             // v = q.Log(), the shortest rotation's vector: q's vector part times k = angle / s, s = |q.xyz|, angle <= pi
-            // (qw >= 0). Two half-angle steps, tan(x / 2) = tan x / (1 + sqrt(1 + tan^2 x)), bring tan(angle / 8) =
-            // s / d2, d2 = d + sqrt(d^2 + s^2), d = |q| + qw, to at most tan(pi / 8), inside atan's unreduced series, and
-            // k = 8 atan(s / d2) / s = 8 (atan(t) / t) / d2: no arc tangent call, no s, no branch (2 for a tiny angle).
+            // (qw >= 0). tan(angle / 4) = s / d, d = |q| + qw; up to 94.5 degrees it is inside atan's unreduced series
+            // (t < 0.4375) and k = 4 atan(t) / s = 4 (atan(t) / t) / d, a polynomial in t^2 = s^2 / d^2. Beyond, one more
+            // half-angle step, tan(x / 2) = tan x / (1 + sqrt(1 + tan^2 x)): tan(angle / 8) = s / d2, d2 = d +
+            // sqrt(d^2 + s^2), at most tan(pi / 8), and k = 8 (atan(t) / t) / d2. No arc tangent call, no s (2 at 0).
             if (qw < 0) { qw = -qw; qx = -qx; qy = -qy; qz = -qz; }
             double ss = qx * qx + qy * qy + qz * qz;
             double d = System.Math.Sqrt(ss + qw * qw) + qw;
-            double d2 = d + System.Math.Sqrt(d * d + ss);
-            double k = d2 > 0 ? 8 * Trig.AtanOverXOfSquare(ss / (d2 * d2)) / d2 : 2;
+            double t2 = ss / (d * d), k;
+            if (t2 < 0.19140625) k = 4 * Trig.AtanOverXOfSquare(t2) / d; // 0.4375^2
+            else
+            {
+                double d2 = d + System.Math.Sqrt(d * d + ss);
+                k = d2 > 0 ? 8 * Trig.AtanOverXOfSquare(ss / (d2 * d2)) / d2 : 2; // 0 only for a zero quaternion
+            }
             // u = v + offset in radians; e = Quat.Exp(u) = (cos(a / 2), u sin(a / 2) / a), a = |u|. Up to a = pi the
             // quarter angle g = a / 4 is in the sine and cosine kernels' range: sin(a / 2) / a = (sin g / g) cos g / 2 and
             // cos(a / 2) = 1 - 2 g^2 (sin g / g)^2, polynomials in g^2 = a^2 / 16 (no square root; exact at a = 0).
