@@ -41,7 +41,10 @@ namespace MotionStyle.Core.Playback
             // sqrt(d^2 + s^2), at most tan(pi / 8), and k = 8 (atan(t) / t) / d2. No arc tangent call, no s (2 at 0).
             if (qw < 0) { qw = -qw; qx = -qx; qy = -qy; qz = -qz; }
             double ss = qx * qx + qy * qy + qz * qz;
-            double d = System.Math.Sqrt(ss + qw * qw) + qw;
+            // |q| of a quaternion normalised in float (Unity's) or double: sqrt(1 + e) = 1 + e / 2 - e^2 / 8 to 5e-20
+            // when |e| < 2^-20 (Mono's square root is x87 through memory; a third of a bone's time without this).
+            double e = ss + qw * qw - 1;
+            double d = (e < 9.5367431640625e-7 && e > -9.5367431640625e-7 ? 1 + e * (0.5 - 0.125 * e) : System.Math.Sqrt(ss + qw * qw)) + qw;
             double t2 = ss / (d * d), k;
             if (t2 < 0.19140625) k = 4 * Trig.AtanOverXOfSquare(t2) / d; // 0.4375^2
             else
