@@ -26,14 +26,12 @@ namespace MotionStyle.Core.Playback
         {
             double offsetX = offsetDegrees.X, offsetY = offsetDegrees.Y, offsetZ = offsetDegrees.Z;
             if (offsetX == 0 && offsetY == 0 && offsetZ == 0) return local;
-            double rw = reference.W, rx = reference.X, ry = reference.Y, rz = reference.Z;
-            double lw = local.W, lx = local.X, ly = local.Y, lz = local.Z;
-            // q = reference.Conjugate() * local (Hamilton product, conjugate's vector part negated).
-            double cx = -rx, cy = -ry, cz = -rz;
-            double qw = rw * lw - cx * lx - cy * ly - cz * lz;
-            double qx = rw * lx + cx * lw + cy * lz - cz * ly;
-            double qy = rw * ly - cx * lz + cy * lw + cz * lx;
-            double qz = rw * lz + cx * ly - cy * lx + cz * lw;
+            // q = reference.Conjugate() * local (Hamilton product, the conjugate's negated vector part folded into the
+            // signs: the same bits). The components are read in place: Mono keeps every local in memory anyway.
+            double qw = reference.W * local.W + reference.X * local.X + reference.Y * local.Y + reference.Z * local.Z;
+            double qx = reference.W * local.X - reference.X * local.W - reference.Y * local.Z + reference.Z * local.Y;
+            double qy = reference.W * local.Y + reference.X * local.Z - reference.Y * local.W - reference.Z * local.X;
+            double qz = reference.W * local.Z - reference.X * local.Y + reference.Y * local.X - reference.Z * local.W;
             // v = q.Log(), the shortest rotation's vector: q's vector part times k = angle / s, s = |q.xyz|, angle <= pi
             // (qw >= 0). tan(angle / 4) = s / d, d = |q| + qw; up to 94.5 degrees it is inside atan's unreduced series
             // (t < 0.4375) and k = 4 atan(t) / s = 4 (atan(t) / t) / d, a polynomial in t^2 = s^2 / d^2. Beyond, one more
@@ -71,11 +69,11 @@ namespace MotionStyle.Core.Playback
             }
             double ex = ux * sinOver, ey = uy * sinOver, ez = uz * sinOver;
             // styled = reference * e, kept in the input's hemisphere so interpolation downstream takes the short way.
-            double w = rw * ew - rx * ex - ry * ey - rz * ez;
-            double x = rw * ex + rx * ew + ry * ez - rz * ey;
-            double y = rw * ey - rx * ez + ry * ew + rz * ex;
-            double z = rw * ez + rx * ey - ry * ex + rz * ew;
-            return w * lw + x * lx + y * ly + z * lz < 0 ? new Quat(-w, -x, -y, -z) : new Quat(w, x, y, z);
+            double w = reference.W * ew - reference.X * ex - reference.Y * ey - reference.Z * ez;
+            double x = reference.W * ex + reference.X * ew + reference.Y * ez - reference.Z * ey;
+            double y = reference.W * ey - reference.X * ez + reference.Y * ew + reference.Z * ex;
+            double z = reference.W * ez + reference.X * ey - reference.Y * ex + reference.Z * ew;
+            return w * local.W + x * local.X + y * local.Y + z * local.Z < 0 ? new Quat(-w, -x, -y, -z) : new Quat(w, x, y, z);
         }
     }
 }
