@@ -64,6 +64,35 @@ namespace MotionStyle.Core.Tests.Playback
             TestContext.WriteLine($"worst component difference {worst:R}"); // 6.9e-16 (CoreCLR)
         }
 
+        // Apply's branches: the log's second half-angle step (beyond 94.5 degrees), the exponential past pi, and |q| by its
+        // series (components rounded to float, as Unity's quaternions are: |q| - 1 ~ 1e-7) or by the square root (1e-4 off).
+        [TestCase(0.3, 1e-12, true)]
+        [TestCase(2.0, 1e-12, true)]
+        [TestCase(3.1, 1e-12, true)]
+        [TestCase(3.1, 1e-4, false)]
+        [TestCase(1.0, 1e-4, false)]
+        public void Apply_EveryBranch_IsTheQuatComposition_ToAFewUlp(double maxAngle, double normError, bool asFloat)
+        {
+            var random = new Random(5);
+            for (int i = 0; i < 500; i++)
+            {
+                Quat reference = Quat.FromAxisAngle(RandomUnit(random), 0.5 * random.NextDouble());
+                Quat exact = reference * Quat.FromAxisAngle(RandomUnit(random), maxAngle * (0.5 + 0.5 * random.NextDouble()));
+                double scale = 1 + normError * (2 * random.NextDouble() - 1);
+                Quat local = asFloat
+                    ? new Quat((float)exact.W, (float)exact.X, (float)exact.Y, (float)exact.Z)
+                    : new Quat(exact.W * scale, exact.X * scale, exact.Y * scale, exact.Z * scale);
+                var offset = new Vec3(30 * (random.NextDouble() - 0.5), 30 * (random.NextDouble() - 0.5), 30 * (random.NextDouble() - 0.5));
+                Quat styled = RotationOffset.Apply(reference, local, offset);
+                Quat composed = reference * Quat.Exp((reference.Conjugate() * local).Log() + offset * (Math.PI / 180));
+                if (Quat.Dot(composed, local) < 0) composed = composed.Negated();
+                Assert.AreEqual(composed.W, styled.W, CompositionTolerance, $"case {i}");
+                Assert.AreEqual(composed.X, styled.X, CompositionTolerance, $"case {i}");
+                Assert.AreEqual(composed.Y, styled.Y, CompositionTolerance, $"case {i}");
+                Assert.AreEqual(composed.Z, styled.Z, CompositionTolerance, $"case {i}");
+            }
+        }
+
         static Vec3 RandomUnit(Random random) =>
             new Vec3(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5 + 1e-3).Normalized();
 
