@@ -1,5 +1,4 @@
 using System;
-using System.Security.Cryptography;
 using MotionStyle.Core.Mathematics;
 using NUnit.Framework;
 
@@ -81,24 +80,28 @@ namespace MotionStyle.Core.Tests.Mathematics
             Assert.AreEqual(BitConverter.DoubleToInt64Bits(-0.0), BitConverter.DoubleToInt64Bits(Trig.Atan2(-0.0, 1)), "atan2(-0, 1) = -0");
         }
 
-        // The bits of 30,000 results, pinned from CoreCLR: Mono (the Core tests run on it in CI) must give the same hash.
+        // The bits of 30,000 results (FNV-1a over their 64-bit patterns), pinned: CoreCLR and Mono must both give it.
         [Test]
         public void Results_AreTheSameBitsOnEveryRuntime()
         {
-            var bytes = new byte[30000 * 8];
+            ulong hash = 14695981039346656037;
+            void Add(double value)
+            {
+                hash ^= (ulong)BitConverter.DoubleToInt64Bits(value);
+                hash *= 1099511628211;
+            }
             for (int i = 0; i < 10000; i++)
             {
                 double x = (i - 5000) * 0.00123456789;
                 Trig.SinCos(x, out double sin, out double cos);
-                BitConverter.GetBytes(sin).CopyTo(bytes, 24 * i);
-                BitConverter.GetBytes(cos).CopyTo(bytes, 24 * i + 8);
-                BitConverter.GetBytes(Trig.Atan2(x, 1.5 - x * 0.3)).CopyTo(bytes, 24 * i + 16);
+                Add(sin);
+                Add(cos);
+                Add(Trig.Atan2(x, 1.5 - x * 0.3));
             }
-            using var sha = SHA256.Create();
-            Assert.AreEqual(PinnedHash, BitConverter.ToString(sha.ComputeHash(bytes)).Replace("-", ""));
+            Assert.AreEqual(PinnedHash, hash.ToString("X16"));
         }
 
-        const string PinnedHash = "978EE4178490B042EF7635C4F51B2F27E48B920D5789C39697F7A424379D6058";
+        const string PinnedHash = "FB56BC1AD0713907"; // Mono 6.8 gives the same (a reflection run of Trig there)
 
         static long Ulps(double a, double b)
         {
