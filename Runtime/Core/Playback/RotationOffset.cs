@@ -9,10 +9,11 @@ namespace MotionStyle.Core.Playback
     /// </summary>
     /// <remarks>
     /// It runs per bone per frame, so the <see cref="Quat"/> members it composes (Conjugate, *, Log, Exp, Dot, Negated)
-    /// are written out here on plain doubles, operation for operation in the same order, without the struct calls and
-    /// temporaries Mono's JIT (Unity's) does not inline (5x faster there, the same on CoreCLR). The arc tangent, sine and
-    /// cosine are <see cref="Trig"/>'s (Mono's x87 ones cost ~3x the rest of a bone; the same bits on every runtime),
-    /// so it differs from the composition by at most a few ulp: <c>RotationOffsetTests</c> bound it.
+    /// are written out here on plain doubles, without the struct calls and temporaries Mono's JIT (Unity's) does not
+    /// inline, and the log and exponential are <see cref="Trig"/>'s atan, sine and cosine polynomials evaluated on squares
+    /// (Mono's <c>Math.Atan2</c>, <c>Sin</c>, <c>Cos</c> and <c>Sqrt</c> are x87 code, 2-3x the rest of a bone; the
+    /// polynomials give the same bits on every runtime). It differs from the composition by at most 6.9e-16 per component
+    /// (1.6e-13 degrees): <c>RotationOffsetTests</c> bound it on every branch.
     /// </remarks>
     public static class RotationOffset
     {
