@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Playback;
 using UnityEngine;
 
 namespace MotionStyle
@@ -47,10 +48,13 @@ namespace MotionStyle
             internal StyleFeatureSet m_Set;
             [SerializeField, Tooltip("Frames of the set when aligned (a re-extracted set of another length needs a new bake).")]
             internal int m_SetFrameCount;
-            // Version 1 stored the inverse (m_StyleFrames, the set's frame per clip frame), which cannot carry a held
-            // stretch; it is no longer read: such a binding plays the set stretched over the clip until re-baked.
             [SerializeField, Tooltip("The clip's fractional frame at the set's analysis rate for each frame of the set.")]
             internal double[] m_ClipFrames = Array.Empty<double>();
+            // Version 1 stored the inverse (the set's frame per clip frame), which cannot carry a held stretch. It is
+            // still read, so a binding baked before plays as it did (its map turned forward by the one inverse,
+            // LinearInterpolation.FrameOf, as the version-1 player did) rather than stretched evenly; re-baking is exact.
+            [SerializeField, HideInInspector]
+            internal double[] m_StyleFrames = Array.Empty<double>();
         }
 
         /// <summary>Asset layout version.</summary>
@@ -102,12 +106,31 @@ namespace MotionStyle
             clipFrames = null;
             if (set == null) return false;
             foreach (BakedAlignment a in m_Alignments)
-                if (a != null && a.m_Set == set && a.m_ClipFrames.Length >= 2 && a.m_SetFrameCount == set.FrameCount)
+            {
+                if (a == null || a.m_Set != set || a.m_SetFrameCount != set.FrameCount) continue;
+                if (a.m_ClipFrames.Length >= 2)
                 {
                     clipFrames = (double[])a.m_ClipFrames.Clone();
                     return true;
                 }
+                if (a.m_StyleFrames.Length >= 2)
+                {
+                    clipFrames = BindingMigration.ClipFramesOfVersion1(a.m_StyleFrames, a.m_SetFrameCount);
+                    return true;
+                }
+            }
             return false;
+        }
+
+        /// <summary>True when an alignment is still in the version-1 form (plays as before; a re-bake makes it exact).</summary>
+        public bool NeedsRebake
+        {
+            get
+            {
+                foreach (BakedAlignment a in m_Alignments)
+                    if (a != null && a.m_ClipFrames.Length < 2 && a.m_StyleFrames.Length >= 2) return true;
+                return false;
+            }
         }
 
         /// <summary>

@@ -340,6 +340,11 @@ namespace MotionStyle
                 StyleFeatureSet set = baked.GetAlignedSet(i);
                 if (baked.TryGetAlignment(set, out double[] frames)) m_Binding.SetAlignment(set, frames);
             }
+            if (baked.NeedsRebake && !m_WarnedAboutNeutralBinding)
+            {
+                Debug.LogWarning($"StylePlayer: the neutral binding '{baked.name}' was baked by an older version; it plays as before, re-bake it for the exact alignment.", this);
+                m_WarnedAboutNeutralBinding = true;
+            }
             return true;
         }
 
