@@ -58,28 +58,33 @@ namespace MotionStyle.Authoring.Features
             for (int d = 0; d < dofs; d++) j[d] = new double[g];
             var jSeq = new double[g];
             var buffer = new double[m];
-            var fitters = new CueSplineFitter[g];
+            var fitters = new CueSplineFitter?[g];
             double weightSum = 0;
             foreach (double w in style.Weights) weightSum += w;
             // Where the runtime accelerates Vector<double> (.NET; not Unity's Mono), DOFs are fitted and correlated
             // Vector<double>.Count at a time, the same bits per DOF: the fits' and correlations' dependency chains then
             // overlap instead of running one after another (measured: the grid of a 13.8 s, 64-DOF walk 30 -> 9 ms).
             DofLanes? lanes = Vector.IsHardwareAccelerated ? new DofLanes(style.Signals, warpedNeutral, m) : null;
+            // Only the fitters of grid points that are still some DOF's best (J_seq's, in sequence mode) are kept for the
+            // final fits: the others (about 20 KB each on a 13.8 s clip) die young instead of surviving the whole grid.
+            var kept = new GridFitters(fitters, dofs, options.OmegaMode == OmegaMode.Sequence);
             for (int k = 0; k < g; k++)
             {
-                fitters[k] = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
-                if (lanes != null && fitters[k].FitsLanes) lanes.Correlate(fitters[k], j, k);
+                var fitter = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
+                fitters[k] = fitter;
+                if (lanes != null && fitter.FitsLanes) lanes.Correlate(fitter, j, k);
                 else
                     for (int d = 0; d < dofs; d++)
                     {
                         // Constant DOFs give J = 0 (Pearson's convention) at every omega; their movement is 0 whatever omega.
-                        fitters[k].Fit(style.Signals[d], buffer);
+                        fitter.Fit(style.Signals[d], buffer);
                         j[d][k] = Correlation.Pearson(buffer, warpedNeutral[d]);
                     }
                 double seq = 0;
                 for (int d = 0; d < dofs; d++)
                     if (style.Weights[d] > 0) seq += style.Weights[d] * j[d][k];
                 jSeq[k] = weightSum > 0 ? seq / weightSum : 0;
+                kept.Update(k, j, jSeq);
             }
 
             int seqBest = ArgMax(jSeq);
@@ -92,7 +97,7 @@ namespace MotionStyle.Authoring.Features
                 chosenOmega[d] = omegas[k];
                 cueFrames[d] = CueSpline.CueFrames(counts[k], m);
                 approx[d] = new double[m];
-                fitters[k].Fit(style.Signals[d], approx[d]);
+                fitters[k]!.Fit(style.Signals[d], approx[d]);
             }
             return new Result(chosenOmega, cueFrames, approx, new OmegaCurves { OmegaHz = omegas.ToArray(), J = j, JSeq = jSeq });
         }
@@ -157,6 +162,46 @@ namespace MotionStyle.Authoring.Features
                     Correlation.PearsonLanes(_approx, _neutral[b], _r);
                     for (int l = 0; l < _width && b * _width + l < _dofs; l++) j[b * _width + l][k] = _r[l];
                 }
+            }
+        }
+
+        /// <summary>
+        /// Tracks each DOF's (or J_seq's) best grid point so far exactly as <see cref="ArgMax"/> finds it at the end (the
+        /// first of equal maxima) and drops the fitters no best refers to any more.
+        /// </summary>
+        sealed class GridFitters
+        {
+            readonly CueSplineFitter?[] _fitters;
+            readonly int[] _best, _uses;
+            readonly bool _sequence;
+            int _seqBest;
+
+            public GridFitters(CueSplineFitter?[] fitters, int dofs, bool sequence)
+            {
+                _fitters = fitters;
+                _best = new int[dofs];
+                _uses = new int[fitters.Length];
+                _sequence = sequence;
+            }
+
+            public void Update(int k, double[][] j, double[] jSeq)
+            {
+                if (k == 0) { _uses[0] = _best.Length; return; }
+                for (int d = 0; d < _best.Length; d++)
+                    if (j[d][k] > j[d][_best[d]])
+                    {
+                        int old = _best[d];
+                        _best[d] = k;
+                        _uses[k]++;
+                        if (--_uses[old] == 0) Release(old);
+                    }
+                if (jSeq[k] > jSeq[_seqBest]) { int old = _seqBest; _seqBest = k; Release(old); }
+                Release(k);
+            }
+
+            void Release(int k)
+            {
+                if (_sequence ? k != _seqBest : _uses[k] == 0) _fitters[k] = null;
             }
         }
 

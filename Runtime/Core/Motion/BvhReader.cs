@@ -31,12 +31,28 @@ namespace MotionStyle.Core.Motion
             if (Directory.Exists(path))
                 throw new MotionFormatException(path, 0, "is a folder, not a BVH file");
             string text;
-            try { text = File.ReadAllText(path); }
+            try { text = ReadText(path); }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
             {
                 throw new MotionFormatException(path, 0, "cannot read the file: " + e.Message, e);
             }
             return Parse(text, path, Path.GetFileNameWithoutExtension(path));
+        }
+
+        /// <summary>
+        /// The file's text as <see cref="File.ReadAllText(string)"/> gives it (UTF-8, byte order marks detected), decoded
+        /// from its bytes in one piece: ReadAllText's reader builds the text in chunks and copies it once more (on a
+        /// 0.5 MB clip about 1 MB of a batch clip's garbage).
+        /// </summary>
+        static string ReadText(string path)
+        {
+            byte[] bytes = File.ReadAllBytes(path);
+            bool utf8Bom = bytes.Length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF;
+            bool otherBom = bytes.Length >= 2 && ((bytes[0] == 0xFE && bytes[1] == 0xFF) || (bytes[0] == 0xFF && bytes[1] == 0xFE));
+            if (otherBom || (bytes.Length >= 4 && bytes[0] == 0 && bytes[1] == 0 && bytes[2] == 0xFE && bytes[3] == 0xFF))
+                using (var reader = new StreamReader(new MemoryStream(bytes), System.Text.Encoding.UTF8, true))
+                    return reader.ReadToEnd();
+            return utf8Bom ? System.Text.Encoding.UTF8.GetString(bytes, 3, bytes.Length - 3) : System.Text.Encoding.UTF8.GetString(bytes);
         }
 
         /// <summary>Parses BVH text. <paramref name="sourceName"/> appears in error messages.</summary>

@@ -1,4 +1,6 @@
 using System;
+using System.Numerics;
+using System.Runtime.InteropServices;
 using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Core.Motion
@@ -84,12 +86,44 @@ namespace MotionStyle.Core.Motion
             var frames = new double[count];
             for (int i = 0; i < count; i++) frames[i] = Math.Min(i * fromRate / toRate, Math.Max(0, n - 1));
             var spline = new UniformCubicSpline(Math.Max(1, n));
-            for (int d = 0; d < signals.Length; d++)
+            int d0 = 0;
+            // Where Vector<double> is accelerated (.NET), Count signals at a time: the same bits (see EvaluateLanes), and
+            // resampling is most of encoding a clip to the analysis rate.
+            if (Vector.IsHardwareAccelerated && n >= 3 && signals.Length >= 2) d0 = ResampleLanes(signals, spline, frames, result);
+            for (int d = d0; d < signals.Length; d++)
             {
                 result[d] = new double[count];
                 if (n > 0) spline.Evaluate(signals[d], frames, result[d]);
             }
             return result;
+        }
+
+        /// <summary>Resamples whole blocks of <c>Vector&lt;double&gt;.Count</c> signals into <paramref name="result"/>; returns the first signal left.</summary>
+        static int ResampleLanes(double[][] signals, UniformCubicSpline spline, double[] frames, double[][] result)
+        {
+            int width = Vector<double>.Count, n = signals[0].Length, count = frames.Length, blocks = signals.Length / width;
+            var samples = new Vector<double>[n];
+            var m = new Vector<double>[n];
+            var lanes = new Vector<double>[count];
+            Span<double> samplesFlat = MemoryMarshal.Cast<Vector<double>, double>(samples);
+            ReadOnlySpan<double> lanesFlat = MemoryMarshal.Cast<Vector<double>, double>(lanes);
+            for (int b = 0; b < blocks; b++)
+            {
+                for (int l = 0; l < width; l++)
+                {
+                    double[] signal = signals[b * width + l];
+                    if (signal.Length != n) throw new ArgumentException("Signals must all have the same length.", nameof(signals));
+                    for (int f = 0; f < n; f++) samplesFlat[f * width + l] = signal[f];
+                }
+                spline.EvaluateLanes(samples, frames, m, lanes);
+                for (int l = 0; l < width; l++)
+                {
+                    var r = new double[count];
+                    for (int f = 0; f < count; f++) r[f] = lanesFlat[f * width + l];
+                    result[b * width + l] = r;
+                }
+            }
+            return blocks * width;
         }
 
         /// <summary>A deep copy of the signals.</summary>

@@ -1,4 +1,5 @@
 using System;
+using System.Numerics;
 
 namespace MotionStyle.Core.Signal
 {
@@ -71,6 +72,43 @@ namespace MotionStyle.Core.Signal
             {
                 double next = i == inner - 1 ? 0 : _m[i + 2];
                 _m[i + 1] = (_m[i + 1] - next) / _factor[i];
+            }
+        }
+
+        /// <summary>
+        /// <see cref="Evaluate"/> of <c>Vector&lt;double&gt;.Count</c> signals at once, lane l holding
+        /// <paramref name="samples"/>[f * Count + l] (frame-major): the same operations per lane in the same order, so the
+        /// same bits as one signal at a time, with the solves' division chains of several signals overlapping. The caller
+        /// gives the second-derivative lanes (<paramref name="m"/>, n of them) and the results (frame-major too).
+        /// </summary>
+        /// <remarks>Only where <see cref="Vector.IsHardwareAccelerated"/> pays (not on Unity's Mono); needs n &gt;= 3.</remarks>
+        public void EvaluateLanes(ReadOnlySpan<Vector<double>> samples, ReadOnlySpan<double> frames, Span<Vector<double>> m, Span<Vector<double>> result)
+        {
+            if (_n < 3 || samples.Length != _n || m.Length != _n) throw new ArgumentException($"Expected {_n} >= 3 sample lanes, got {samples.Length}.", nameof(samples));
+            int inner = _n - 2;
+            var six = new Vector<double>(6);
+            var two = new Vector<double>(2);
+            m[0] = Vector<double>.Zero;
+            m[_n - 1] = Vector<double>.Zero;
+            for (int i = 0; i < inner; i++)
+            {
+                Vector<double> rhs = six * (samples[i + 2] - two * samples[i + 1] + samples[i]);
+                m[i + 1] = i == 0 ? rhs : rhs - m[i] / new Vector<double>(_factor[i - 1]);
+            }
+            for (int i = inner - 1; i >= 0; i--)
+            {
+                Vector<double> next = i == inner - 1 ? Vector<double>.Zero : m[i + 2];
+                m[i + 1] = (m[i + 1] - next) / new Vector<double>(_factor[i]);
+            }
+            int last = _n - 1;
+            for (int i = 0; i < frames.Length; i++)
+            {
+                double t = Clamp(frames[i], last);
+                int k = (int)t;
+                if (k >= last) k = last - 1;
+                double u = t - k, v = 1 - u;
+                result[i] = new Vector<double>(v) * samples[k] + new Vector<double>(u) * samples[k + 1]
+                    + (new Vector<double>(v * v * v - v) * m[k] + new Vector<double>(u * u * u - u) * m[k + 1]) / six;
             }
         }
 
