@@ -21,6 +21,46 @@ namespace MotionStyle.Core.Tests.Motion
             Assert.AreEqual(90.0, clip[1, 3], 0.0);
         }
 
+        /// <summary>
+        /// ReadFile decodes the file's bytes itself (one piece, no reader chunks): it must read what File.ReadAllText reads,
+        /// with or without a UTF-8 byte order mark and in UTF-16 / UTF-32 with theirs.
+        /// </summary>
+        [TestCase("utf-8")]
+        [TestCase("utf-8 bom")]
+        [TestCase("utf-16le")]
+        [TestCase("utf-16be")]
+        [TestCase("utf-32le")]
+        public void ReadFile_ReadsWhatReadAllTextReads(string encoding)
+        {
+            System.Text.Encoding e = encoding switch
+            {
+                "utf-8" => new System.Text.UTF8Encoding(false),
+                "utf-8 bom" => new System.Text.UTF8Encoding(true),
+                "utf-16le" => new System.Text.UnicodeEncoding(false, true),
+                "utf-16be" => new System.Text.UnicodeEncoding(true, true),
+                _ => new System.Text.UTF32Encoding(false, true),
+            };
+            string path = System.IO.Path.Combine(System.IO.Path.GetTempPath(), $"motionstyle-bom-{Guid.NewGuid():N}.bvh");
+            try
+            {
+                System.IO.File.WriteAllBytes(path, Concat(e.GetPreamble(), e.GetBytes(TinyBvh.Text)));
+                MotionClip read = BvhReader.ReadFile(path);
+                MotionClip expected = BvhReader.Parse(System.IO.File.ReadAllText(path), path, read.Name);
+                CollectionAssert.AreEqual(expected.Values, read.Values);
+                Assert.AreEqual(90.0, read[1, 3], 0.0);
+                Assert.AreEqual("Child", read.Skeleton.Joints[1].Name);
+            }
+            finally { System.IO.File.Delete(path); }
+        }
+
+        static byte[] Concat(byte[] a, byte[] b)
+        {
+            var all = new byte[a.Length + b.Length];
+            a.CopyTo(all, 0);
+            b.CopyTo(all, a.Length);
+            return all;
+        }
+
         static MotionFormatException ParseError(string text) =>
             Assert.Throws<MotionFormatException>(() => BvhReader.Parse(text, "bad.bvh"))!;
 
