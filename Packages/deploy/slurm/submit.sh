@@ -33,9 +33,9 @@ submit() { # sbatch ARGS...: prints the job id, or fails with sbatch's message
   printf '%s\n' "${id%%;*}"
 }
 shards=$(submit --array="1-$n" --cpus-per-task="$cpus" --output="$work/logs/shard-%a.out" \
-  "$here/shard.sbatch" "$styles" "$neutrals" "$work") || exit 2
+  "$here/shard.sbatch" "$styles" "$neutrals" "$work") || { rm -rf "$work"; exit 2; }
 merge=$(submit --dependency="afterok:$shards" --kill-on-invalid-dep=yes --output="$work/logs/merge.out" \
-  "$here/merge.sbatch" "$work" "$out" "$n") || { scancel "$shards"; exit 2; }
+  "$here/merge.sbatch" "$work" "$out" "$n") || { scancel "$shards"; echo "cancelled shards job $shards; $work kept for its logs" >&2; exit 2; }
 echo "submitted: shards job $shards (array 1-$n, $cpus core(s) each), merge job $merge (afterok:$shards); shards in $work"
 trap 'echo "interrupted: cancelling jobs $shards and $merge" >&2; scancel "$shards" "$merge"; exit 130' INT TERM
 
