@@ -11,7 +11,9 @@ namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Eq. 9's cue rate: for every omega of the grid, the cue spline Y_approx of each DOF and J = rho(Y_approx, N~);
-    /// the per-DOF argmax of J, or the argmax of J_seq = sum u_i rho_i / sum u_i for the sequence.
+    /// per DOF from J, or for the sequence from J_seq = sum u_i rho_i / sum u_i, the omega <see cref="Pick"/> takes: the
+    /// argmax, or (<see cref="ExtractionOptions.OmegaTolerance"/> above 0) the paper's "stop increasing omega as soon as
+    /// the modelled signal resembles the neutral", the lowest omega whose J is within the tolerance of the maximum.
     /// J is computed for every DOF, weight 0 included: the paper's per-DOF J = rho(Y_approx, N~) does not involve the
     /// weights u, which enter only J_seq (and G). A weight-0 DOF (toes, fingers) skipped here would keep an all-zero J
     /// row and the grid's lowest omega, turning nearly all its motion into "movement" added on top of the target's.
@@ -67,7 +69,8 @@ namespace MotionStyle.Authoring.Features
             DofLanes? lanes = Vector.IsHardwareAccelerated ? new DofLanes(style.Signals, warpedNeutral, m) : null;
             // Only the fitters of grid points that are still some DOF's best (J_seq's, in sequence mode) are kept for the
             // final fits: the others (about 20 KB each on a 13.8 s clip) die young instead of surviving the whole grid.
-            var kept = new GridFitters(fitters, dofs, options.OmegaMode == OmegaMode.Sequence);
+            // A tolerance may stop below the maximum, at any grid point: then all are kept.
+            var kept = new GridFitters(fitters, dofs, options.OmegaMode == OmegaMode.Sequence, keepAll: options.OmegaTolerance > 0);
             for (int k = 0; k < g; k++)
             {
                 var fitter = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
@@ -87,13 +90,13 @@ namespace MotionStyle.Authoring.Features
                 kept.Update(k, j, jSeq);
             }
 
-            int seqBest = ArgMax(jSeq);
+            int seqBest = Pick(jSeq, options.OmegaTolerance);
             var chosenOmega = new double[dofs];
             var cueFrames = new int[dofs][];
             var approx = new double[dofs][];
             for (int d = 0; d < dofs; d++)
             {
-                int k = options.OmegaMode == OmegaMode.Sequence ? seqBest : ArgMax(j[d]);
+                int k = options.OmegaMode == OmegaMode.Sequence ? seqBest : Pick(j[d], options.OmegaTolerance);
                 chosenOmega[d] = omegas[k];
                 cueFrames[d] = CueSpline.CueFrames(counts[k], m);
                 approx[d] = new double[m];
@@ -167,17 +170,18 @@ namespace MotionStyle.Authoring.Features
 
         /// <summary>
         /// Tracks each DOF's (or J_seq's) best grid point so far exactly as <see cref="ArgMax"/> finds it at the end (the
-        /// first of equal maxima) and drops the fitters no best refers to any more.
+        /// first of equal maxima) and drops the fitters no best refers to any more (none when <c>keepAll</c>).
         /// </summary>
         sealed class GridFitters
         {
             readonly CueSplineFitter?[] _fitters;
             readonly int[] _best, _uses;
-            readonly bool _sequence;
+            readonly bool _sequence, _keepAll;
             int _seqBest;
 
-            public GridFitters(CueSplineFitter?[] fitters, int dofs, bool sequence)
+            public GridFitters(CueSplineFitter?[] fitters, int dofs, bool sequence, bool keepAll)
             {
+                _keepAll = keepAll;
                 _fitters = fitters;
                 _best = new int[dofs];
                 _uses = new int[fitters.Length];
@@ -201,8 +205,22 @@ namespace MotionStyle.Authoring.Features
 
             void Release(int k)
             {
-                if (_sequence ? k != _seqBest : _uses[k] == 0) _fitters[k] = null;
+                if (!_keepAll && (_sequence ? k != _seqBest : _uses[k] == 0)) _fitters[k] = null;
             }
+        }
+
+        /// <summary>
+        /// The grid index omega stops at: the lowest whose J is within <paramref name="tolerance"/> of J's maximum over the
+        /// grid (J converges to an asymptote as omega grows, so on its plateau the argmax is decided by noise); 0 gives
+        /// the first strict maximum. Where J peaks and falls again this is the peak's rising side, never past it.
+        /// </summary>
+        internal static int Pick(double[] values, double tolerance)
+        {
+            int best = ArgMax(values);
+            if (!(tolerance > 0)) return best;
+            double enough = values[best] - tolerance;
+            for (int i = 0; i < best; i++) if (values[i] >= enough) return i;
+            return best;
         }
 
         static int ArgMax(double[] values)
