@@ -1,5 +1,7 @@
 using System;
 using MotionStyle.Core.Playback;
+using MotionStyle.Internal;
+using UnityEngine;
 using UnityEngine.Playables;
 
 namespace MotionStyle
@@ -11,31 +13,18 @@ namespace MotionStyle
     {
         void BuildModel()
         {
-            bool wasTimeline = m_Model != null && !m_Model.UsesPhase;
-            double length = Math.Max(1e-6, m_NeutralClip.length);
-            if (m_Binder.Timeline)
+            StyleApplication previous = m_Model;
+            // Core decides which path and builds it (PlayerModel); the clock is kept across rebinds on the same path.
+            m_Model = PlayerModel.Build(m_Binder.Timeline, m_Sets.Count > 0 ? m_Binder.Cadence : Array.Empty<double>(), m_Binder.Speed,
+                m_Binder.Timeline ? m_Binding.AlignmentOf(m_Sets[0]) : null, m_Binder.TimelineFrames, m_Binder.TimelineRate,
+                m_NeutralClip.length, m_Binding.PhaseCycles, m_PhaseAtStart, m_CyclesPerPlay);
+            // A change of path must not teleport the character (Core's PathSwitch): into the gait path the clip keeps its time
+            // and the clock is seeded from it; into the timeline path the clip jumps to the style's start and that one
+            // evaluation's root motion is discarded (OnAnimatorMove). The old SetTime(0) twice was streamed anyway (IN-36756).
+            if (previous != null && m_Graph.IsValid())
             {
-                // One non-gait set: the model's timeline path, as `apply --runtime` binds it, from the baked alignment (or a
-                // uniform stretch without one); the clip is then set to the model's target time each frame (Step).
-                double rate = m_Binder.TimelineRate;
-                m_Model = StyleApplication.ForTimelineOfClip(m_Binder.Cadence[0], m_Binding.AlignmentOf(m_Sets[0]), Math.Max(2, m_Binder.TimelineFrames),
-                    Math.Max(2, (int)Math.Round(length * rate) + 1), rate);
-            }
-            else
-            {
-                // The clip playable loops the authored clip itself, so the model wraps it (GaitLoop.Loop); its "frames" are
-                // the bound phase samples over one play. The clock is kept across rebinds: the gait runs on.
-                double[] phase = m_Binding.PhaseCycles ?? new[] { (double)m_PhaseAtStart, m_PhaseAtStart + Math.Max(0.01, m_CyclesPerPlay) };
-                m_Model = StyleApplication.ForGait(m_Sets.Count > 0 ? m_Binder.Cadence : new[] { 1.0 }, m_Sets.Count > 0 ? m_Binder.Speed : new double?[] { null },
-                    GaitLoop.Loop(phase), (phase.Length - 1) / length);
-            }
-            // A change of path restarts the clock (the two paths' clocks mean different things) and the clip with it:
-            // SetTime twice, so the jump is not streamed as root motion (Unity bug IN-36756: it may still be, once).
-            if (wasTimeline != m_Binder.Timeline && m_Graph.IsValid())
-            {
-                m_Clock = default;
-                m_ClipPlayable.SetTime(0);
-                m_ClipPlayable.SetTime(0);
+                m_Clock = PathSwitch.Rebound(!previous.UsesPhase, m_Model, m_Clock, m_ClipPlayable.GetTime(), out bool discard);
+                m_DiscardRootMotion |= discard;
             }
         }
 
@@ -49,11 +38,21 @@ namespace MotionStyle
         // 120) and what Unity bug IN-36756 shows (even SetTime twice still moves the root). Clamped below the clip's end:
         // a looping clip wraps a time equal to its length to 0, which would jump back. Checked in Unity by
         // StylePlayerTimelineTests; see Documentation~/unity-verification.md.
-        void PlayClipAt(double seconds)
+        // With Timeline Clip set to Speed To Target (the fallback, one switch away), the clip is instead given the speed that
+        // brings it to the target over the coming frame, so Unity advances it as any playing clip; a target behind it
+        // (the timeline starting over) is set, and that jump's root motion discarded.
+        void PlayClipAt(double seconds, float deltaSeconds)
         {
             double end = Math.Max(0, m_NeutralClip.length - ClipEndMarginSeconds);
+            double target = seconds < 0 ? 0 : seconds > end ? end : seconds;
+            if (m_TimelineClip == TimelineClipDrive.SpeedToTarget)
+            {
+                if (PathSwitch.TrySpeedTo(m_ClipPlayable.GetTime(), target, deltaSeconds, out double speed)) { m_ClipPlayable.SetSpeed(speed); return; }
+                if (deltaSeconds <= 0) return; // a rebind's Step(0): the clip stays where it is until the next frame
+                m_DiscardRootMotion = true;
+            }
             m_ClipPlayable.SetSpeed(0);
-            m_ClipPlayable.SetTime(seconds < 0 ? 0 : seconds > end ? end : seconds);
+            if (m_ClipPlayable.GetTime() != target) m_ClipPlayable.SetTime(target); // a rebind's Step(0) sets the same time: not twice (Unity may skip the frame's root motion)
         }
 
         // A tenth of a millisecond: below any frame, above the float rounding of a clip length.

@@ -67,6 +67,7 @@ namespace MotionStyle
         Vector3 m_LastPosition;
         bool m_WarnedAboutMovement;
         bool m_WarnedAboutNeutralBinding;
+        bool m_WarnedAboutLegs;
 
         /// <summary>Raised once when a cross-fade has reached its target weights.</summary>
         public event Action<StylePlayer> FadeCompleted;
@@ -146,6 +147,8 @@ namespace MotionStyle
         public FootContactSource ContactSource => m_Binder?.ContactSource ?? FootContactSource.None;
 
         internal AnimationPlayableOutput Output { get; private set; } // the graph's output (tests check source and order)
+        internal bool PlantsFromGoals => m_Binder?.Legs == LegSource.HumanGoals; // an optimized humanoid's feet (tests)
+        internal AnimationClip PlayingClip => m_ClipPlayable.IsValid() ? m_ClipPlayable.GetAnimationClip() : null; // the clip the graph plays (tests)
         /// <summary>Set <paramref name="index"/> of the blend.</summary>
         public StyleFeatureSet GetStyle(int index) => m_Sets[index];
 
@@ -200,24 +203,13 @@ namespace MotionStyle
         void OnEnable()
         {
             m_Animator = GetComponent<Animator>();
+            m_PlayingSetup = CurrentSetup();
             if (m_NeutralClip == null || m_Animator == null)
             {
                 Debug.LogWarning("StylePlayer needs an Animator and a neutral clip; nothing plays.", this);
                 return;
             }
-            // The serialized list is where a player starts; once running (or set up by code before enabling), the
-            // blend it has is kept, so a disable/enable cycle does not reset the mood.
-            if (m_Sets.Count == 0)
-            {
-                foreach (StyleLayer layer in m_Styles)
-                    if (layer != null && layer.Set != null && !m_Sets.Contains(layer.Set) && Usable(layer.Set, true))
-                    {
-                        m_Sets.Add(layer.Set);
-                        m_Fader.Resize(m_Sets.Count);
-                        m_Fader.SetTarget(m_Sets.Count - 1, layer.Weight);
-                    }
-                m_Fader.Begin(0);
-            }
+            StartAuthoredList(); // the serialized Styles list, or the blend kept over a disable/enable (StylePlayer.Inspector.cs)
 
             // The baked binding goes in before the job data is built, so enabling builds the arrays once.
             ApplyNeutralBinding();
@@ -250,8 +242,6 @@ namespace MotionStyle
             m_Binder = null;
         }
 
-        void Update() => Step(Time.deltaTime);
-
         /// <summary>
         /// One frame of main-thread work: advance the fade, write the weights, set the clip's speed, and hand the
         /// job this frame's phase. Allocation-free.
@@ -281,7 +271,7 @@ namespace MotionStyle
                 // the set's warp and the bound CoTW), the value `apply --runtime` poses (StyleFrame.TargetSeconds); speed 0
                 // so the graph does not move it. Root motion: one SetTime per frame streams the clip's root motion between
                 // the previous and the new time (see PlayClipAt).
-                PlayClipAt(frame.TargetSeconds);
+                PlayClipAt(frame.TargetSeconds, deltaSeconds);
             }
 
             StyleJob job = m_Binder.Job;
@@ -291,6 +281,7 @@ namespace MotionStyle
             job.ContactTime = clipTime;
             job.Seconds = frame.Seconds; // the movement residual's clock: the output's own time
             job.RootMotionScale = (float)m_Rates.RootMotionScale;
+            job.ScaleStreamVelocity = m_RootMotion == RootMotionPath.StreamVelocity; // else OnAnimatorMove scales the delta
             job.Intensity = m_Intensity;
             // The IK corrects what the style changes: it fades in and out with the style's influence, so a weight
             // of 0 leaves the neutral pose exactly as the clip has it (the soft IK limit would otherwise nudge it).
@@ -376,6 +367,8 @@ namespace MotionStyle
             // The direction carries over a rebind (the character keeps walking the way it was); a new graph starts at the binding's.
             m_Direction = new DirectionFollower(m_Binder.SetTravel, m_Direction?.Direction ?? m_Binding.Travel);
             foreach (string note in m_Binder.DirectionNotes) Debug.LogWarning($"StylePlayer: {note}.", this);
+            if (m_Binder.LegNote != null && !m_WarnedAboutLegs) Debug.LogWarning($"StylePlayer: {m_Binder.LegNote}.", this);
+            m_WarnedAboutLegs |= m_Binder.LegNote != null; // once per player: an optimized rig stays so
         }
 
         // Speed mismatch between root motion and legs is the commonest cause of foot sliding: warn once.

@@ -44,11 +44,16 @@ namespace MotionStyle.Authoring.Features
             if (style == null) throw new ArgumentNullException(nameof(style));
             if (library == null) throw new ArgumentNullException(nameof(library));
             IReadOnlyList<MotionClip> neutrals = library.Clips;
+            string? unitWarning = BringToNeutralsUnit(ref style, neutrals);
             var watch = Stopwatch.StartNew();
             var stages = new ExtractionStages();
             var all = new List<MotionClip>(neutrals.Count + 1) { style };
             all.AddRange(neutrals);
-            foreach (MotionClip clip in all) CheckDuration(clip.Name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
+            foreach (MotionClip clip in all)
+            {
+                CheckDuration(clip.Name, clip.DurationSeconds, clip.FrameCount, clip.FrameRate);
+                CheckLength(clip.Name, clip.DurationSeconds, options.AnalysisFrameRate);
+            }
             // Each clip's joint rotations are read twice, for the layout's reference (their mean) and for the encoding
             // relative to it: the style's are computed once here, the neutrals' once per library.
             JointRotations? styleRotations = null;
@@ -67,7 +72,27 @@ namespace MotionStyle.Authoring.Features
             // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
             result.Set.Travel = TravelDirections.Classify(style, styleWorld, out _, out _);
             result.Stages.Mark("travel direction");
+            if (unitWarning != null) result.Warnings = new[] { unitWarning };
             return result;
+        }
+
+        /// <summary>
+        /// A style written in another length unit than its neutrals (same skeleton, every bone the same factor longer,
+        /// <see cref="ClipUnits"/>) is scaled to theirs, and the returned warning says so: the set's position features are
+        /// then in the neutrals' unit, as the targets it will style. Neutrals in different units among themselves are refused.
+        /// </summary>
+        /// <exception cref="MotionDataException">Two neutrals are in different units (names both and the factor).</exception>
+        static string? BringToNeutralsUnit(ref MotionClip style, IReadOnlyList<MotionClip> neutrals)
+        {
+            for (int i = 1; i < neutrals.Count; i++)
+                if (ClipUnits.MismatchFactor(neutrals[0].Skeleton, neutrals[i].Skeleton) is double between)
+                    throw new MotionDataException(neutrals[i].Name, $"has the skeleton of neutral '{neutrals[0].Name}' with every bone {ClipUnits.Words(between)} times as long: "
+                        + "the neutrals are in different length units; convert them to one.");
+            if (!(ClipUnits.MismatchFactor(style.Skeleton, neutrals[0].Skeleton) is double factor)) return null;
+            string name = style.Name;
+            style = ClipUnits.Scaled(style, factor);
+            return $"'{name}' is in another length unit than its neutrals ('{neutrals[0].Name}' has the same skeleton with every bone {ClipUnits.Words(factor)} times as long): "
+                + $"the style was scaled by {ClipUnits.Words(factor)} to the neutrals' unit.";
         }
 
         /// <summary>A BVH clip encoded by <paramref name="layout"/> at the analysis rate, its gait phase and walking speed.</summary>
@@ -76,18 +101,20 @@ namespace MotionStyle.Authoring.Features
             EncodedMotion encoded = DofEncoder.Encode(clip, layout, options.WeightOfJoint, rotations);
             DofMatrix dofs = AtAnalysisRate(encoded.Dofs, options);
             double speed = WalkingSpeed.MeanCmPerSecond(encoded.Root, clip.FrameRate, gait?.PeriodSeconds ?? SpeedWindowSeconds);
-            return new ExtractionClip(clip.Name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed);
+            return new ExtractionClip(clip.Name, dofs, ClipPhase.From(gait, clip.FrameRate, dofs), clip.DurationSeconds, speed, RigScale.Of(clip.Skeleton));
         }
 
         /// <summary>
         /// Extracts from DOF matrices (e.g. sampled Unity clips) with the same DOF names. Gait phases, where known, are given
         /// per frame of each matrix (at its own rate); without them the CoTW path is used and no cycle form is made.
         /// Ground speeds, where measured (mean horizontal root speed in cm/s, e.g. from root motion), give the set its
-        /// speed ratio, which sets how fast a translated gait covers ground.
+        /// speed ratio, which sets how fast a translated gait covers ground. The style's body path and facing
+        /// (<paramref name="styleTravel"/>, e.g. Unity's humanoid body position and rotation) give the set its direction of
+        /// travel, measured as the BVH path measures it; without them the set says forward, and a warning says it was not measured.
         /// </summary>
         public static ExtractionResult Extract(DofMatrix style, IReadOnlyList<DofMatrix> neutrals, ExtractionOptions? options, string styleName,
             IReadOnlyList<string> neutralNames, GaitPhase? stylePhase = null, IReadOnlyList<GaitPhase?>? neutralPhases = null,
-            double? styleSpeedCmPerSecond = null, IReadOnlyList<double>? neutralSpeedsCmPerSecond = null)
+            double? styleSpeedCmPerSecond = null, IReadOnlyList<double>? neutralSpeedsCmPerSecond = null, TravelSamples? styleTravel = null)
         {
             if (neutralSpeedsCmPerSecond != null && neutrals != null && neutralSpeedsCmPerSecond.Count != neutrals.Count)
                 throw new ArgumentException($"{neutralSpeedsCmPerSecond.Count} neutral speeds for {neutrals.Count} neutrals.", nameof(neutralSpeedsCmPerSecond));
@@ -105,7 +132,12 @@ namespace MotionStyle.Authoring.Features
                     if (d.Names[k] != style.Names[k]) throw new ArgumentException($"DOF {k} is '{d.Names[k]}' in a neutral and '{style.Names[k]}' in the style.", nameof(neutrals));
             }
             CheckDuration(styleName, style.DurationSeconds, style.FrameCount, style.FrameRate);
-            for (int i = 0; i < neutrals.Count; i++) CheckDuration(neutralNames[i], neutrals[i].DurationSeconds, neutrals[i].FrameCount, neutrals[i].FrameRate);
+            CheckLength(styleName, style.DurationSeconds, options.AnalysisFrameRate);
+            for (int i = 0; i < neutrals.Count; i++)
+            {
+                CheckDuration(neutralNames[i], neutrals[i].DurationSeconds, neutrals[i].FrameCount, neutrals[i].FrameRate);
+                CheckLength(neutralNames[i], neutrals[i].DurationSeconds, options.AnalysisFrameRate);
+            }
             // Speeds count only in pairs: without the neutrals' the style's says nothing.
             bool speeds = styleSpeedCmPerSecond.HasValue && neutralSpeedsCmPerSecond != null;
             var clips = new ExtractionClip[neutrals.Count];
@@ -114,7 +146,15 @@ namespace MotionStyle.Authoring.Features
                     speeds ? neutralSpeedsCmPerSecond![i] : (double?)null, options);
             ExtractionClip styleClip = FromMatrix(style, styleName, stylePhase, speeds ? styleSpeedCmPerSecond : null, options);
             stages.Mark("encode");
-            return Run(styleClip, clips, options, new SkeletonDescription(), watch, stages);
+            ExtractionResult result = Run(styleClip, clips, options, new SkeletonDescription(), watch, stages);
+            // The style's direction of travel, as the BVH overload measures it (a backward walk's set must say so, or its
+            // full cycle form lands on forward targets).
+            if (styleTravel != null)
+                result.Set.Travel = styleTravel.Classify(out _);
+            else
+                result.Warnings = new[] { $"'{styleName}': no body path was given, so the set's direction of travel was not measured (forward assumed)." };
+            result.Stages.Mark("travel direction");
+            return result;
         }
 
         static ExtractionClip FromMatrix(DofMatrix clip, string name, GaitPhase? gait, double? speed, ExtractionOptions options)
@@ -223,7 +263,7 @@ namespace MotionStyle.Authoring.Features
                 TemporalCycle = temporal.CycleRatio,
                 Temporal = temporal.Value,
                 TemporalSource = temporal.UsesCycleRatio ? TemporalRatio.Cycle : TemporalRatio.Length,
-                SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond),
+                SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond, styleClip.RigScale, chosen.RigScale),
                 Dofs = dofFeatures,
                 Movement = Transpose(movement),
                 Posture = Transpose(posture),
@@ -262,7 +302,7 @@ namespace MotionStyle.Authoring.Features
             stages.Mark("cycle form");
             if (set.Cycle != null && options.MovementResidual)
                 set.Residual = ResidualExtraction.Extract(movement, set.Cycle.Movement, stylePhase!.Phase, y.FrameRate,
-                    options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold, y.Names);
+                    options.ResidualCutoffHarmonics / stylePhase.PeriodSeconds, options.ResidualThreshold, y.Names, styleClip.RigScale);
             stages.Mark("residual");
             watch.Stop();
             return new ExtractionResult(set, y, y.WithSignals(omega.Approximation), y.WithSignals(warped), postureSegments, watch.Elapsed.TotalMilliseconds, set.Settings.Alignment, stages);
@@ -278,6 +318,23 @@ namespace MotionStyle.Authoring.Features
             if (durationSeconds < MinimumSeconds)
                 throw new MotionDataException(clip, FormattableString.Invariant(
                     $"lasts {durationSeconds:0.###} s ({frames} frames at {frameRate} Hz): too short to analyse (at least {MinimumSeconds} s)."));
+        }
+
+        /// <summary>
+        /// Most frames a clip may have at the analysis rate: 36,000, ten minutes at 60 Hz. Extraction holds about ten
+        /// copies of a clip's DOFs at once and peaks near 9 KB per analysis frame (a 64-DOF walk: 556 MB at 60,000 frames),
+        /// so this bound keeps one extraction under about 350 MB; longer takes are refused before anything is encoded.
+        /// </summary>
+        public const int MaxAnalysisFrames = 36_000;
+
+        /// <summary>Throws, naming the clip, when it would have more than <see cref="MaxAnalysisFrames"/> frames at <paramref name="analysisRate"/>.</summary>
+        /// <exception cref="MotionDataException">The clip is too long to extract.</exception>
+        public static void CheckLength(string clip, double durationSeconds, double analysisRate)
+        {
+            double frames = Math.Round(durationSeconds * analysisRate) + 1;
+            if (frames > MaxAnalysisFrames)
+                throw new MotionDataException(clip, FormattableString.Invariant(
+                    $"lasts {durationSeconds:0.#} s, {frames:0} frames at the {analysisRate:0.###} Hz analysis rate: extraction takes at most {MaxAnalysisFrames} ({MaxAnalysisFrames / analysisRate:0} s); cut it into takes."));
         }
 
         /// <summary>Averaging window for the walking speed of a take that is not a gait, seconds.</summary>
