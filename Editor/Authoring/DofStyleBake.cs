@@ -36,9 +36,9 @@ namespace MotionStyle.Authoring
     /// <summary>A styled DOF matrix and the retiming that produced it.</summary>
     public sealed class DofBakeResult
     {
-        internal DofBakeResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double cadenceScale, AlignmentMode alignment, string[] unstyled)
+        internal DofBakeResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double periodRatio, AlignmentMode alignment, string[] unstyled)
         {
-            Output = output; TargetFrames = targetFrames; PathFrames = pathFrames; TimeScale = timeScale; CadenceScale = cadenceScale; Alignment = alignment; UnstyledDofs = unstyled;
+            Output = output; TargetFrames = targetFrames; PathFrames = pathFrames; TimeScale = timeScale; PeriodRatio = periodRatio; Alignment = alignment; UnstyledDofs = unstyled;
         }
 
         /// <summary>The styled DOFs at the set's frame rate: the target's DOFs, names and weights, retimed, with the features added.</summary>
@@ -50,7 +50,7 @@ namespace MotionStyle.Authoring
         /// <summary>Output duration over the target's: gaits 1 / speed ratio^w (the cadence's when the set has none), others temporal^w.</summary>
         public double TimeScale { get; }
         /// <summary>Gait-cycle period of the output over the target's: temporal^w.</summary>
-        public double CadenceScale { get; }
+        public double PeriodRatio { get; }
         /// <summary>How the features were mapped: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
         public AlignmentMode Alignment { get; }
         /// <summary>Target DOFs the set has no features for (carried over unchanged, retimed).</summary>
@@ -112,7 +112,7 @@ namespace MotionStyle.Authoring
                 pathFrames[i] = frame.PathFrame;
             }
             var styled = new DofMatrix((string[])style.Target.Names.Clone(), (double[])style.Target.Weights.Clone(), rate, output);
-            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.CadenceScale, model.UsesPhase ? AlignmentMode.Phase : AlignmentMode.Cotw, style.UnstyledDofs)
+            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.PeriodRatio, model.UsesPhase ? AlignmentMode.Phase : AlignmentMode.Cotw, style.UnstyledDofs)
             {
                 Warnings = style.DirectionNotes,
             };

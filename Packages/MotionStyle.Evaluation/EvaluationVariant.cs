@@ -16,10 +16,11 @@ namespace MotionStyle.Evaluation
         /// <summary>The defaults with CoTW alignment instead of gait phase, in extraction and translation.</summary>
         CotwAlignment,
         /// <summary>
-        /// The paper taken literally: unwrapped Euler DOFs, CoTW alignment, interpolating cue splines, the temporal feature by
-        /// Eq. 14 (take-length ratio) and uniform retiming of the target by it.
+        /// The paper's settings: unwrapped Euler DOFs, CoTW alignment, interpolating cue splines and the temporal feature by
+        /// Eq. 14 (take-length ratio). Not the paper's uniform time warp: with CoTW alignment the target is retimed along
+        /// the set's warp composed with the target's CoTW (the timeline path), lasting the length ratio times the target.
         /// </summary>
-        PaperLiteral,
+        PaperSettings,
         /// <summary>The defaults without the movement residual (the cycle form alone, as before issue 12): what the residual changes.</summary>
         NoResidual,
     }
@@ -41,13 +42,13 @@ namespace MotionStyle.Evaluation
                     e.Alignment = AlignmentMode.Cotw;
                     t.Alignment = AlignmentMode.Cotw;
                     break;
-                case EvaluationVariant.PaperLiteral:
+                case EvaluationVariant.PaperSettings:
                     e.RotationMode = RotationMode.Euler;
                     e.Alignment = AlignmentMode.Cotw;
                     t.Alignment = AlignmentMode.Cotw;
                     e.CueFit = CueFit.Interpolating;
                     e.Temporal = TemporalRatio.Length;
-                    t.GaitDuration = GaitDuration.Cadence; // uniform retiming by the set's Temporal, here Eq. 14
+                    t.GaitDuration = GaitDuration.Cadence; // duration by the set's Temporal (here Eq. 14), along the CoTW timeline map
                     break;
                 case EvaluationVariant.NoResidual:
                     e.MovementResidual = false;

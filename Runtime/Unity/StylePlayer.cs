@@ -263,7 +263,7 @@ namespace MotionStyle
             if (m_Model.UsesPhase)
             {
                 // Gaits: the clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
-                m_ClipPlayable.SetSpeed(1 / m_Rates.CadenceScale);
+                m_ClipPlayable.SetSpeed(1 / m_Rates.PeriodRatio);
             }
             else
             {

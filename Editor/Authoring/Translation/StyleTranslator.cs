@@ -301,7 +301,7 @@ namespace MotionStyle.Authoring.Translation
                 }
             }
             bool phase = p.Style.Model.UsesPhase;
-            return new TranslationResult(styled, phase ? AlignmentMode.Phase : AlignmentMode.Cotw, 1 / rates.SpeedRatio, rates.CadenceScale, contacts, before, after)
+            return new TranslationResult(styled, phase ? AlignmentMode.Phase : AlignmentMode.Cotw, 1 / rates.SpeedRatio, rates.PeriodRatio, contacts, before, after)
             {
                 Travel = p.Travel,
                 Warnings = play.Notes.ToArray(),

@@ -8,9 +8,9 @@ namespace MotionStyle.Authoring.Translation
     /// <summary>A translated clip and what happened on the way.</summary>
     public sealed class TranslationResult
     {
-        internal TranslationResult(MotionClip clip, AlignmentMode alignment, double timeScale, double cadenceScale, FootContacts? contacts, SkateReport? before, SkateReport? after)
+        internal TranslationResult(MotionClip clip, AlignmentMode alignment, double timeScale, double periodRatio, FootContacts? contacts, SkateReport? before, SkateReport? after)
         {
-            Clip = clip; Alignment = alignment; TimeScale = timeScale; CadenceScale = cadenceScale; Contacts = contacts; SkateBefore = before; SkateAfter = after;
+            Clip = clip; Alignment = alignment; TimeScale = timeScale; PeriodRatio = periodRatio; Contacts = contacts; SkateBefore = before; SkateAfter = after;
         }
 
         /// <summary>The styled clip.</summary>
@@ -20,7 +20,7 @@ namespace MotionStyle.Authoring.Translation
         /// <summary>Duration of the result over the target's: for gaits (1 / speed ratio)^w, otherwise temporal^w.</summary>
         public double TimeScale { get; }
         /// <summary>Gait-cycle period of the result over the target's: temporal^w.</summary>
-        public double CadenceScale { get; }
+        public double PeriodRatio { get; }
         /// <summary>Foot contacts on the result's timeline (from the target neutral), or null without legs.</summary>
         public FootContacts? Contacts { get; }
         /// <summary>Skate of the result before foot correction.</summary>

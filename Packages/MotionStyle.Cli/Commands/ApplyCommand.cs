@@ -88,7 +88,7 @@ public static class ApplyCommand
         ["frames"] = result.Clip.FrameCount,
         ["fps"] = result.Clip.FrameRate,
         ["timeScale"] = result.TimeScale,
-        ["cadenceScale"] = result.CadenceScale,
+        ["cadenceScale"] = result.PeriodRatio, // the key keeps its 0.1 name (a stable --json schema); the value is the period ratio
         ["alignment"] = OptionChoices.Word(result.Alignment),
         ["skateBeforeCmPerFrame"] = result.SkateBefore?.Overall.MeanSlideCmPerFrame,
         ["skateAfterCmPerFrame"] = result.SkateAfter?.Overall.MeanSlideCmPerFrame,

@@ -74,7 +74,7 @@ public static class EvaluateCommand
                     if (r.GetResult(single) is { Implicit: false })
                         throw new ArgumentException($"--variant sets the whole method; drop {single.Name} or --variant.");
                 EvaluationVariants.Configure(options, OptionChoices.Parse(named, "--variant",
-                    ("default", EvaluationVariant.Default), ("cotw", EvaluationVariant.CotwAlignment), ("paper", EvaluationVariant.PaperLiteral), ("no-residual", EvaluationVariant.NoResidual)));
+                    ("default", EvaluationVariant.Default), ("cotw", EvaluationVariant.CotwAlignment), ("paper", EvaluationVariant.PaperSettings), ("no-residual", EvaluationVariant.NoResidual)));
             }
             if (!r.GetValue(quiet))
             {

@@ -142,7 +142,7 @@ namespace MotionStyle.Core.Playback
         {
             double dt = deltaSeconds > 0 && !double.IsInfinity(deltaSeconds) ? deltaSeconds : 0;
             clock.Seconds += dt;
-            clock.PoseFrame += dt * FrameRate / rates.CadenceScale;
+            clock.PoseFrame += dt * FrameRate / rates.PeriodRatio;
             clock.PathFrame += dt * FrameRate * rates.SpeedRatio;
             clock.Progress = clock.PathFrame / (TargetFrames - 1);
         }

@@ -13,14 +13,14 @@ namespace MotionStyle.Core.Playback
     public readonly struct StyleRates
     {
         /// <summary>Creates rates.</summary>
-        public StyleRates(double cadenceScale, double speedRatio) { CadenceScale = cadenceScale; SpeedRatio = speedRatio; }
+        public StyleRates(double periodRatio, double speedRatio) { PeriodRatio = periodRatio; SpeedRatio = speedRatio; }
 
         /// <summary>The style's gait-cycle period over the target's (the cycle ratio; above 1 steps slower). The target's pose plays at 1 / this.</summary>
-        public double CadenceScale { get; }
+        public double PeriodRatio { get; }
         /// <summary>The style's ground speed over the target's (the speed ratio; below 1 is slower). The result lasts 1 / this over the same path.</summary>
         public double SpeedRatio { get; }
         /// <summary>Ground covered per second of the target's pose time, over the target's (stride ratio): root motion streamed at the pose's rate is scaled by this.</summary>
-        public double RootMotionScale => SpeedRatio * CadenceScale;
+        public double RootMotionScale => SpeedRatio * PeriodRatio;
         /// <summary>The neutral's rates: 1 and 1.</summary>
         public static StyleRates Neutral => new StyleRates(1, 1);
     }

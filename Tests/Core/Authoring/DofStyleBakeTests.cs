@@ -141,7 +141,7 @@ namespace MotionStyle.Core.Tests.Authoring
             TranslationResult applied = StyleTranslator.Apply(set, target, new TranslationOptions { FootCorrection = false, OutputFrameRate = set.FrameRate });
             Assert.AreEqual(1 / set.SpeedRatio!.Value, baked.TimeScale, 1e-12);
             Assert.AreEqual(applied.TimeScale, baked.TimeScale, 1e-12);
-            Assert.AreEqual(set.Temporal, baked.CadenceScale, 1e-12);
+            Assert.AreEqual(set.Temporal, baked.PeriodRatio, 1e-12);
             Assert.AreEqual(applied.Clip.FrameCount, baked.Output.FrameCount, "same frames at the analysis rate");
             // The translator's DOFs are the bake's, decoded into a clip: encoding that clip again gives them back.
             DofMatrix again = DofEncoder.Encode(applied.Clip, SkeletonDescriptions.LayoutFor(set, target.Skeleton)).Dofs;

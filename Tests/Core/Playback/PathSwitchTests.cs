@@ -51,7 +51,7 @@ namespace MotionStyle.Core.Tests.Playback
                 double before = ClipTime;
                 if (_resetClip) { ClipTime = 0; _resetClip = false; }
                 StylePlayback.Step(Model, _fader, ref Clock, Dt, 1, new ArrayBuffer<float>(_weights), out StyleRates rates, out StyleFrame frame);
-                if (Model.UsesPhase) ClipTime += Dt / rates.CadenceScale;
+                if (Model.UsesPhase) ClipTime += Dt / rates.PeriodRatio;
                 else if (UseSpeedToTarget && PathSwitch.TrySpeedTo(ClipTime, frame.TargetSeconds, Dt, out double speed)) ClipTime += speed * Dt;
                 else { if (UseSpeedToTarget) Discard = true; ClipTime = Math.Min(frame.TargetSeconds, ClipSeconds - 1e-4); }
                 double moved = RootMetresPerSecond * (ClipTime - before);

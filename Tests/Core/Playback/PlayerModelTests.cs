@@ -30,7 +30,7 @@ namespace MotionStyle.Core.Tests.Playback
                 expected.Sample(new StyleClock { PoseFrame = poseFrame }, rates, out StyleFrame want);
                 Assert.That(frame.Pose.PhaseCycles, Is.EqualTo(want.Pose.PhaseCycles), $"pose frame {poseFrame}");
             }
-            Assert.That(rates.CadenceScale, Is.EqualTo(0.9).Within(1e-12), "the set's own cadence, not the neutral's");
+            Assert.That(rates.PeriodRatio, Is.EqualTo(0.9).Within(1e-12), "the set's own cadence, not the neutral's");
         }
 
         [Test]

@@ -11,14 +11,14 @@ namespace MotionStyle.Core.Tests.Playback
         {
             var log = new double[temporal.Length];
             for (int i = 0; i < log.Length; i++) log[i] = StyleTiming.LogRatio(temporal[i]);
-            return 1 / StyleTiming.Blend(weights, log, log, intensity).CadenceScale;
+            return 1 / StyleTiming.Blend(weights, log, log, intensity).PeriodRatio;
         }
 
         static double PoseSpeed(ArrayBuffer<float> weights, double[] temporal, double intensity)
         {
             var log = new double[temporal.Length];
             for (int i = 0; i < log.Length; i++) log[i] = StyleTiming.LogRatio(temporal[i]);
-            return 1 / StyleTiming.Blend(weights, log, log, temporal.Length, intensity).CadenceScale;
+            return 1 / StyleTiming.Blend(weights, log, log, temporal.Length, intensity).PeriodRatio;
         }
 
         [Test]
@@ -27,11 +27,11 @@ namespace MotionStyle.Core.Tests.Playback
             // Elderly (cycle ratio 0.9504, speed ratio 0.6641, the shipped sample) half and half with a set at 1.2 / 1.1.
             double[] logC = { Math.Log(0.9504), Math.Log(1.2) }, logS = { Math.Log(0.6641), Math.Log(1.1) };
             StyleRates r = StyleTiming.Blend(new[] { 0.5, 0.5 }, logC, logS, 1);
-            Assert.AreEqual(Math.Sqrt(0.9504 * 1.2), r.CadenceScale, 1e-12);
+            Assert.AreEqual(Math.Sqrt(0.9504 * 1.2), r.PeriodRatio, 1e-12);
             Assert.AreEqual(Math.Sqrt(0.6641 * 1.1), r.SpeedRatio, 1e-12);
-            Assert.AreEqual(r.SpeedRatio * r.CadenceScale, r.RootMotionScale, 1e-12);
+            Assert.AreEqual(r.SpeedRatio * r.PeriodRatio, r.RootMotionScale, 1e-12);
             StyleRates neutral = StyleTiming.Blend(new[] { 1.0, 1.0 }, logC, logS, 0);
-            Assert.AreEqual(1.0, neutral.CadenceScale, 0.0);
+            Assert.AreEqual(1.0, neutral.PeriodRatio, 0.0);
             Assert.AreEqual(1.0, neutral.SpeedRatio, 0.0);
         }
         const double Tolerance = 1e-12;
@@ -73,7 +73,7 @@ namespace MotionStyle.Core.Tests.Playback
             double[] log = { StyleTiming.LogRatio(0.25) };
             StyleRates r = StyleTiming.Blend(new[] { 1.0 }, log, log, intensity);
             Assert.AreEqual(expected, r.SpeedRatio, 1e-12);
-            Assert.AreEqual(expected, r.CadenceScale, 1e-12);
+            Assert.AreEqual(expected, r.PeriodRatio, 1e-12);
             Assert.IsFalse(StyleTiming.IsInRange(new[] { 1.0 }, log, log, intensity, out double cadence, out _));
             Assert.AreEqual(Math.Pow(0.25, intensity), cadence, 1e-9 * cadence, "the unclamped value, for the refusal's message");
             Assert.IsTrue(StyleTiming.IsInRange(new[] { 1.0 }, log, log, 2, out _, out _), "0.25^2 = 1/16 is inside");
@@ -87,7 +87,7 @@ namespace MotionStyle.Core.Tests.Playback
             StyleRates nanWeight = StyleTiming.Blend(new ArrayBuffer<float>(new[] { float.NaN }), log, log, 1, 1);
             StyleRates infIntensity = StyleTiming.Blend(new[] { 1.0 }, log, log, double.PositiveInfinity);
             Assert.AreEqual(1.0, nanWeight.SpeedRatio, 0.0);
-            Assert.AreEqual(1.0, nanWeight.CadenceScale, 0.0);
+            Assert.AreEqual(1.0, nanWeight.PeriodRatio, 0.0);
             Assert.AreEqual(0.05, infIntensity.SpeedRatio, 1e-12, "infinite intensity: the bound, not 0");
         }
 

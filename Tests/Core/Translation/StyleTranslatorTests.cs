@@ -38,8 +38,8 @@ namespace MotionStyle.Core.Tests.Translation
             Assert.AreEqual(neutralShare, styledShare, 0.15, "feet plant in about the neutral's share of frames");
 
             SecondaryFeatureSet again = FeatureExtractor.Extract(r.Clip, new[] { target }).Set;
-            TestContext.WriteLine($"cadence: applied {r.CadenceScale:F4}, re-extracted {again.TemporalCycle:F4}; duration: applied {r.TimeScale:F4}, re-extracted {again.TemporalLength:F4}, speed ratio {again.SpeedRatio:F4}");
-            Assert.AreEqual(r.CadenceScale, again.Temporal, 0.03 * r.CadenceScale, "the temporal feature (cycle ratio) is recovered within 3 %");
+            TestContext.WriteLine($"cadence: applied {r.PeriodRatio:F4}, re-extracted {again.TemporalCycle:F4}; duration: applied {r.TimeScale:F4}, re-extracted {again.TemporalLength:F4}, speed ratio {again.SpeedRatio:F4}");
+            Assert.AreEqual(r.PeriodRatio, again.Temporal, 0.03 * r.PeriodRatio, "the temporal feature (cycle ratio) is recovered within 3 %");
             Assert.AreEqual(r.TimeScale, again.TemporalLength, 0.03 * r.TimeScale, "so is the duration");
         }
 
@@ -51,7 +51,7 @@ namespace MotionStyle.Core.Tests.Translation
             MotionClip target = Clip("normal_003");
             TranslationResult r = StyleTranslator.Apply(Elderly.Value, target, new TranslationOptions { FootCorrection = false });
             Assert.Greater(r.TimeScale, 1.3);
-            Assert.Less(r.CadenceScale, 1.1);
+            Assert.Less(r.PeriodRatio, 1.1);
             Vec3[] p = ForwardKinematics.WorldPositions(r.Clip), q = ForwardKinematics.WorldPositions(target);
             int joints = target.Skeleton.JointCount, hips = target.Skeleton.IndexOf("Hips");
             double worstStyled = 0, worstTarget = 0;
@@ -92,7 +92,7 @@ namespace MotionStyle.Core.Tests.Translation
 
             TranslationResult mix = StyleTranslator.Apply(new[] { new WeightedFeatureSet(Elderly.Value, 0.5), new WeightedFeatureSet(active, 0.5) }, target, noIk);
             double expected = Math.Sqrt(Elderly.Value.Temporal * active.Temporal);
-            Assert.AreEqual(expected, mix.CadenceScale, 1e-12);
+            Assert.AreEqual(expected, mix.PeriodRatio, 1e-12);
             Assert.AreEqual(Math.Sqrt(1 / (Elderly.Value.SpeedRatio!.Value * active.SpeedRatio!.Value)), mix.TimeScale, 1e-12);
         }
 
