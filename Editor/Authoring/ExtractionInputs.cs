@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring
@@ -18,7 +19,7 @@ namespace MotionStyle.Authoring
         }
 
         /// <summary>Range below which a DOF counts as constant, in its units (degrees, muscle units or height units).</summary>
-        public const double ConstantRange = 1e-6;
+        public const double ConstantRange = DofLayout.ConstantRange; // one threshold for what counts as constant
 
         /// <summary>Shortest clip the extraction analyses, seconds (<see cref="FeatureExtractor.MinimumSeconds"/>).</summary>
         public const double MinimumSeconds = FeatureExtractor.MinimumSeconds;

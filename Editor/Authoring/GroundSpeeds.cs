@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Core.Kinematics;
 
 namespace MotionStyle.Authoring
 {
@@ -16,7 +17,7 @@ namespace MotionStyle.Authoring
         public const double InPlaceBelow = 1e-3;
 
         /// <summary>Centimetres per unit the speeds are reported in (extraction documents its speeds in cm/s).</summary>
-        public const double CentimetresPerUnit = 100;
+        public const double CentimetresPerUnit = RigScale.CentimetresPerUnityUnit;
 
         /// <summary>
         /// The style's and the neutrals' speeds in cm/s from their mean root-motion velocities (x, z in units per second),

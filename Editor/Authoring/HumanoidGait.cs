@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Core.Kinematics;
 
 namespace MotionStyle.Authoring
 {
@@ -8,7 +9,7 @@ namespace MotionStyle.Authoring
     public static class HumanoidGait
     {
         /// <summary>Centimetres per humanoid unit: goal heights are in the humanoid's normalised units, about metres for an adult.</summary>
-        public const double CentimetresPerUnit = 100;
+        public const double CentimetresPerUnit = RigScale.CentimetresPerUnityUnit;
 
         /// <summary>
         /// The phase from the two goal-height signals (humanoid units, one sample per frame at <paramref name="frameRate"/>),

@@ -15,6 +15,9 @@ namespace MotionStyle.Core.Kinematics
         /// <summary>The leg length, cm, every threshold is given for (an adult's thigh plus shin).</summary>
         public const double ReferenceLegLengthCm = 90;
 
+        /// <summary>Centimetres per Unity world unit (a metre): the humanoid's normalised units and the player's root velocity are in these.</summary>
+        public const double CentimetresPerUnityUnit = 100;
+
         /// <summary>
         /// A rig's leg length over the reference, in whatever units <paramref name="legLength"/> is given; 1 when it is not
         /// a positive finite length (thresholds then hold as given, as for a rig without legs).
