@@ -1,8 +1,6 @@
 using System;
 using System.CommandLine;
 using System.Linq;
-using System.Text.Json;
-using System.Text.Json.Nodes;
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
@@ -54,15 +52,15 @@ public static class ApplyCommand
                 ? StyleTranslator.ApplyRuntime(blend, target, options, r.GetValue(fps), r.GetValue(jitter), r.GetValue(seed))
                 : StyleTranslator.Apply(blend, target, options));
             BvhWriter.WriteFile(result.Clip, r.GetValue(output)!, 6);
-            JsonObject summary = Summary(result, set);
+            JsonValue summary = Summary(result, set);
             LegRig? legs = LegDetection.TryDetect(target.Skeleton);
             // Lengths are in the target file's unit; which one is said (additive keys; the skate keys keep their names).
-            summary["lengthUnit"] = LengthUnits.Word(legs);
-            summary["legLength"] = legs?.MeanLengthCm;
+            summary.Set("lengthUnit", LengthUnits.Word(legs));
+            summary.Set("legLength", CliJson.NumberOrNull(legs?.MeanLengthCm));
             string unit = LengthUnits.Word(legs), note = LengthUnits.Note(legs) is string n ? $" ({n})" : "";
             // Said on stderr too, so a plain run does not pass over what was left out.
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
-            Console.WriteLine(r.GetValue(json) ? summary.ToJsonString(new JsonSerializerOptions { WriteIndented = true })
+            Console.WriteLine(r.GetValue(json) ? CliJson.Text(summary)
                 : $"{set.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {OptionChoices.Word(result.Alignment)}); skate {Skate(result.SkateBefore, unit)} -> {Skate(result.SkateAfter ?? result.SkateBefore, unit)}{note} -> {r.GetValue(output)}");
             return 0;
         }));
@@ -70,32 +68,26 @@ public static class ApplyCommand
     }
 
     /// <summary>The JSON summary of a translation; where the played frames changed direction, when and to what ("directionChanges").</summary>
-    public static JsonObject Summary(TranslationResult result, SecondaryFeatureSet set)
+    public static JsonValue Summary(TranslationResult result, SecondaryFeatureSet set)
     {
-        JsonObject summary = Fields(result, set);
+        JsonValue summary = JsonValue.NewObject()
+            .Set("style", set.StyleClip)
+            .Set("frames", result.Clip.FrameCount)
+            .Set("fps", result.Clip.FrameRate)
+            .Set("timeScale", result.TimeScale)
+            .Set("cadenceScale", result.PeriodRatio) // the key keeps its 0.1 name (a stable --json schema); the value is the period ratio
+            .Set("alignment", OptionChoices.Word(result.Alignment))
+            .Set("skateBeforeCmPerFrame", CliJson.NumberOrNull(result.SkateBefore?.Overall.MeanSlideCmPerFrame))
+            .Set("skateAfterCmPerFrame", CliJson.NumberOrNull(result.SkateAfter?.Overall.MeanSlideCmPerFrame))
+            .Set("contactShare", CliJson.NumberOrNull(result.SkateBefore?.Overall.ContactShare))
+            .Set("travel", TravelDirections.Name(result.Travel))
+            .Set("warnings", CliJson.Strings(result.Warnings));
         if (result.DirectionChanges.Length > 0)
-            summary["directionChanges"] = new JsonArray(result.DirectionChanges.Select((d, i) => (JsonNode?)new JsonObject
-            {
-                ["seconds"] = result.DirectionChangeSeconds[i],
-                ["travel"] = TravelDirections.Name(d),
-            }).ToArray());
+            summary.Set("directionChanges", JsonValue.Array(result.DirectionChanges.Select((d, i) => JsonValue.NewObject()
+                .Set("seconds", result.DirectionChangeSeconds[i])
+                .Set("travel", TravelDirections.Name(d)))));
         return summary;
     }
-
-    static JsonObject Fields(TranslationResult result, SecondaryFeatureSet set) => new()
-    {
-        ["style"] = set.StyleClip,
-        ["frames"] = result.Clip.FrameCount,
-        ["fps"] = result.Clip.FrameRate,
-        ["timeScale"] = result.TimeScale,
-        ["cadenceScale"] = result.PeriodRatio, // the key keeps its 0.1 name (a stable --json schema); the value is the period ratio
-        ["alignment"] = OptionChoices.Word(result.Alignment),
-        ["skateBeforeCmPerFrame"] = result.SkateBefore?.Overall.MeanSlideCmPerFrame,
-        ["skateAfterCmPerFrame"] = result.SkateAfter?.Overall.MeanSlideCmPerFrame,
-        ["contactShare"] = result.SkateBefore?.Overall.ContactShare,
-        ["travel"] = TravelDirections.Name(result.Travel),
-        ["warnings"] = new JsonArray(result.Warnings.Select(w => (JsonNode?)System.Text.Json.Nodes.JsonValue.Create(w)).ToArray()),
-    };
 
     // Three decimals of a cm; three significant digits of another unit (metres: 0.00704, not 0.007).
     static string Skate(SkateReport? r, string unit) => r == null ? "n/a"

@@ -3,8 +3,6 @@ using System.Collections.Generic;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
-using System.Text.Json;
-using System.Text.Json.Nodes;
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
@@ -76,32 +74,32 @@ public static class ExtractCommand
             SfSetJson.WriteFile(result.Set, r.GetValue(output)!, shared.WriteOptions(r));
             // Said on stderr too (as apply does), so a plain run does not pass over a style brought to its neutrals' unit.
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
-            Console.WriteLine(r.GetValue(json) ? Summary(result).ToJsonString(new JsonSerializerOptions { WriteIndented = true }) : Text(result, r.GetValue(output)!));
+            Console.WriteLine(r.GetValue(json) ? CliJson.Text(Summary(result)) : Text(result, r.GetValue(output)!));
             return 0;
         }));
         return command;
     }
 
     /// <summary>The JSON summary of an extraction.</summary>
-    public static JsonObject Summary(ExtractionResult result)
+    public static JsonValue Summary(ExtractionResult result)
     {
         SecondaryFeatureSet set = result.Set;
-        return new JsonObject
-        {
-            ["style"] = set.StyleClip,
-            ["neutral"] = set.Neutral,
-            ["scores"] = new JsonArray(set.Similarity.Select(x => (JsonNode)new JsonObject { ["neutral"] = x.Neutral, ["score"] = Math.Round(x.Score, 6) }).ToArray()),
-            ["temporal"] = set.Temporal,
-            ["temporalLength"] = set.TemporalLength,
-            ["temporalCycle"] = set.TemporalCycle,
-            ["temporalUsed"] = OptionChoices.Word(set.TemporalSource),
-            ["alignment"] = OptionChoices.Word(set.Settings.Alignment),
-            ["dofs"] = set.DofCount,
-            ["omegas"] = new JsonObject(set.Dofs.Select(d => new KeyValuePair<string, JsonNode?>(d.Name, Math.Round(d.Omega, 4)))),
-            ["cotw"] = new JsonObject { ["segmentFrames"] = set.Settings.CotwSegmentFrames, ["slackFrames"] = set.Settings.CotwSlackFrames },
-            ["elapsedMs"] = Math.Round(result.ElapsedMs, 2),
-            ["warnings"] = new JsonArray(result.Warnings.Select(w => (JsonNode?)System.Text.Json.Nodes.JsonValue.Create(w)).ToArray()),
-        };
+        JsonValue omegas = JsonValue.NewObject();
+        foreach (var d in set.Dofs) omegas.Set(d.Name, Math.Round(d.Omega, 4));
+        return JsonValue.NewObject()
+            .Set("style", set.StyleClip)
+            .Set("neutral", set.Neutral)
+            .Set("scores", JsonValue.Array(set.Similarity.Select(x => JsonValue.NewObject().Set("neutral", x.Neutral).Set("score", Math.Round(x.Score, 6)))))
+            .Set("temporal", set.Temporal)
+            .Set("temporalLength", CliJson.NumberOrNull(set.TemporalLength))
+            .Set("temporalCycle", CliJson.NumberOrNull(set.TemporalCycle))
+            .Set("temporalUsed", OptionChoices.Word(set.TemporalSource))
+            .Set("alignment", OptionChoices.Word(set.Settings.Alignment))
+            .Set("dofs", set.DofCount)
+            .Set("omegas", omegas)
+            .Set("cotw", JsonValue.NewObject().Set("segmentFrames", set.Settings.CotwSegmentFrames).Set("slackFrames", set.Settings.CotwSlackFrames))
+            .Set("elapsedMs", Math.Round(result.ElapsedMs, 2))
+            .Set("warnings", CliJson.Strings(result.Warnings));
     }
 
     static string Text(ExtractionResult result, string path)

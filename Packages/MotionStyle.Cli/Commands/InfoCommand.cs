@@ -2,10 +2,9 @@ using System;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
-using System.Text.Json;
-using System.Text.Json.Nodes;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Cli.Commands;
 
@@ -30,28 +29,24 @@ public static class InfoCommand
         Skeleton s = clip.Skeleton;
         if (asJson)
         {
-            var joints = new JsonArray(s.Joints.Select(j => (JsonNode)new JsonObject
-            {
-                ["name"] = j.Name,
-                ["parent"] = j.Parent >= 0 ? s.Joints[j.Parent].Name : null,
-                ["channels"] = new JsonArray(j.Channels.Select(c => (JsonNode)JsonValue.Create(c.ToString())!).ToArray()),
-            }).ToArray());
-            var o = new JsonObject
-            {
-                ["file"] = Path.GetFileName(path),
-                ["joints"] = s.JointCount,
-                ["channels"] = s.ChannelCount,
-                ["frames"] = clip.FrameCount,
-                ["fps"] = clip.FrameRate,
-                ["durationSeconds"] = clip.DurationSeconds,
-                ["motionRoot"] = s.Joints[layout.MotionRoot].Name,
-                ["dofsKept"] = layout.DofCount,
-                ["dofsDropped"] = layout.DroppedChannels.Length,
-                ["kept"] = new JsonArray(layout.Names.Select(n => (JsonNode)JsonValue.Create(n)!).ToArray()),
-                ["dropped"] = new JsonArray(layout.DroppedChannels.Select(n => (JsonNode)JsonValue.Create(n)!).ToArray()),
-                ["skeleton"] = joints,
-            };
-            output.WriteLine(o.ToJsonString(new JsonSerializerOptions { WriteIndented = true }));
+            JsonValue joints = JsonValue.Array(s.Joints.Select(j => JsonValue.NewObject()
+                .Set("name", j.Name)
+                .Set("parent", CliJson.StringOrNull(j.Parent >= 0 ? s.Joints[j.Parent].Name : null))
+                .Set("channels", CliJson.Strings(j.Channels.Select(c => c.ToString())))));
+            JsonValue o = JsonValue.NewObject()
+                .Set("file", Path.GetFileName(path))
+                .Set("joints", s.JointCount)
+                .Set("channels", s.ChannelCount)
+                .Set("frames", clip.FrameCount)
+                .Set("fps", clip.FrameRate)
+                .Set("durationSeconds", clip.DurationSeconds)
+                .Set("motionRoot", s.Joints[layout.MotionRoot].Name)
+                .Set("dofsKept", layout.DofCount)
+                .Set("dofsDropped", layout.DroppedChannels.Length)
+                .Set("kept", CliJson.Strings(layout.Names))
+                .Set("dropped", CliJson.Strings(layout.DroppedChannels))
+                .Set("skeleton", joints);
+            output.WriteLine(CliJson.Text(o));
             return 0;
         }
         output.WriteLine($"{Path.GetFileName(path)}");
