@@ -14,8 +14,9 @@ namespace MotionStyle.Authoring
     /// The headless batch conversion's command line, e.g.
     /// <c>Unity -batchmode -quit -projectPath P -executeMethod MotionStyle.Editor.BatchConverter.RunFromCommandLine
     /// -styleFolder Assets/Mocap/Styled -neutralFolder Assets/Mocap/Neutral -outputFolder Assets/Styles</c>.
-    /// Unity's own arguments (and the executable path first) are skipped; any other unknown argument is an error, so a
-    /// misspelt option never silently falls back to a default. Options are case-insensitive.
+    /// Only this tool's own options are read; every other argument (Unity's, another tool's, their values, the executable
+    /// path) is skipped, so no table of Unity's flags has to follow Unity's releases. An unknown option within a typo of
+    /// one of ours is an error, so a misspelt option never silently falls back to a default. Options are case-insensitive.
     /// </summary>
     public sealed class BatchArguments
     {
@@ -67,34 +68,6 @@ namespace MotionStyle.Authoring
             return options.ToArray();
         }
 
-        // Unity's own command-line arguments (Editor command line reference): these are skipped, with their value when they take one.
-        static readonly string[] UnityFlags =
-        {
-            "-batchmode", "-quit", "-nographics", "-silent-crashes", "-accept-apiupdate", "-disable-assembly-updater", "-noUpm",
-            "-ignorecompilererrors", "-timestamps", "-runTests", "-returnlicense", "-createManualActivationFile", "-releaseCodeOptimization",
-            "-debugCodeOptimization", "-enableCodeCoverage", "-deepprofiling", "-profiler-enable", "-disableManagedDebugger",
-            "-upmNoDefaultPackages", "-EnableCacheServer", "-cacheServerWaitForUploadCompletion", "-adb2", "-forgetProjectPath",
-            "-noGraphics", "-nolog", "-skipMissingProjectID", "-skipMissingUPID", "-automated", "-no-stereo-rendering",
-        };
-
-        static readonly string[] UnityValued =
-        {
-            "-projectPath", "-executeMethod", "-buildTarget", "-username", "-password", "-serial", "-cacheServerEndpoint",
-            "-cacheServerNamespacePrefix", "-cacheServerEnableDownload", "-cacheServerEnableUpload", "-cacheServerWaitForConnection",
-            "-stackTraceLogType", "-testPlatform", "-testResults", "-testFilter", "-testCategory", "-editorTestsResultFile",
-            "-buildLinux64Player", "-buildOSXUniversalPlayer", "-buildWindowsPlayer", "-buildWindows64Player", "-importPackage",
-            "-createProject", "-setDefaultPlatformTextureFormat", "-upmLogFile", "-manualLicenseFile", "-coverageResultsPath",
-            "-coverageOptions", "-job-worker-count", "-gc-helper-count", "-openfile", "-cloudEnvironment", "-profiler-log-file",
-            "-profiler-capture-frame-count", "-profiler-maxusedmemory", "-vcsMode", "-licensingIpc", "-hubIPC", "-hubSessionId",
-            "-cloudOrganization", "-assetServerUpdate", "-buildTargetGroup", "-activeBuildProfile", "-executeMethodArgs",
-        };
-
-        // Unity arguments whose value is optional ("-logFile" alone logs to the default file, "-logFile -" to stdout).
-        static readonly string[] UnityOptionalValue = { "-logFile", "-logfile" };
-
-        // Families of Unity flags without values.
-        static readonly string[] UnityFlagPrefixes = { "-force-", "-disable-", "-enable-", "-screen-", "-monitor" };
-
         /// <summary>The options with one line of help each.</summary>
         public static string Usage
         {
@@ -136,21 +109,17 @@ namespace MotionStyle.Authoring
                     values[option.Name] = commandLine[++i];
                     continue;
                 }
-                if (Contains(UnityFlags, arg) || StartsWithAny(arg, UnityFlagPrefixes)) continue;
-                if (Contains(UnityValued, arg)) { if (i + 1 < commandLine.Count && !IsOption(commandLine[i + 1])) i++; continue; }
-                if (Contains(UnityOptionalValue, arg))
-                {
-                    if (i + 1 < commandLine.Count && (commandLine[i + 1] == "-" || !IsOption(commandLine[i + 1]))) i++;
-                    continue;
-                }
+                // Everything else belongs to Unity or another tool (Unity's own list grows with each release): skipped,
+                // values included, unless it is an option within a typo of one of ours, which must not fall back to a default.
+                if (!IsOption(arg) || Nearest(arg) == null) continue;
                 if (allowUnknown) continue;
                 unknown.Add(arg);
             }
             if (unknown.Count > 0)
             {
                 string first = unknown[0];
-                string? near = IsOption(first) ? Nearest(first) : null;
-                string what = IsOption(first) ? $"Unknown argument '{first}'" : $"Unexpected value '{first}' (values follow the option they belong to)";
+                string? near = Nearest(first);
+                string what = $"Unknown argument '{first}'";
                 throw new BatchArgumentException(
                     what + (near != null ? $"; did you mean {near}?" : ".") +
                     (unknown.Count > 1 ? $" Also not understood: {string.Join(" ", unknown.GetRange(1, unknown.Count - 1))}." : "") +
@@ -236,6 +205,8 @@ namespace MotionStyle.Authoring
             return null;
         }
 
+        // The option of ours that arg is a typo of: within one edit per four characters of its name (at least one), so
+        // "-outputFoler" is caught while Unity's "-quit" or "-nographics" are not ours to judge.
         static string? Nearest(string arg)
         {
             string? best = null;
@@ -243,9 +214,9 @@ namespace MotionStyle.Authoring
             foreach (Option o in Options)
             {
                 int d = Distance(arg.ToLowerInvariant(), o.Name.ToLowerInvariant());
-                if (d < bestDistance) { bestDistance = d; best = o.Name; }
+                if (d <= Math.Max(1, o.Name.Length / 4) && d < bestDistance) { bestDistance = d; best = o.Name; }
             }
-            return bestDistance <= 3 ? best : null;
+            return best;
         }
 
         // Levenshtein distance, for "did you mean".
@@ -270,20 +241,6 @@ namespace MotionStyle.Authoring
         static string Words(string[] words) => string.Join(" | ", words);
 
         static bool IsOption(string? s) => s != null && s.Length > 1 && s[0] == '-' && !char.IsDigit(s[1]) && s[1] != '.';
-
-        static bool Contains(string[] list, string arg)
-        {
-            foreach (string s in list)
-                if (string.Equals(s, arg, StringComparison.OrdinalIgnoreCase)) return true;
-            return false;
-        }
-
-        static bool StartsWithAny(string arg, string[] prefixes)
-        {
-            foreach (string p in prefixes)
-                if (arg.StartsWith(p, StringComparison.OrdinalIgnoreCase)) return true;
-            return false;
-        }
 
         static string FirstLine(string message)
         {

@@ -73,10 +73,38 @@ namespace MotionStyle.Core.Tests.Authoring
         }
 
         [Test]
-        public void StrayValue_IsAnError()
+        public void ArgumentsOfUnityAndOtherTools_AreSkipped_ValuesIncluded_WithoutATableOfThem()
         {
-            var e = Assert.Throws<BatchArgumentException>(() => BatchArguments.Parse(new[] { "-batchmode", "-styleFolder", "A", "B" }));
-            StringAssert.Contains("Unexpected value 'B'", e!.Message);
+            // Unity's documented editor arguments (2021.3-6000 command line reference, the table this parser used to keep)
+            // and one it may add later: none is within a typo of an option of ours, so all are skipped with their values.
+            string[] unity =
+            {
+                "-batchmode", "-quit", "-nographics", "-silent-crashes", "-accept-apiupdate", "-disable-assembly-updater", "-noUpm",
+                "-ignorecompilererrors", "-timestamps", "-runTests", "-returnlicense", "-createManualActivationFile", "-releaseCodeOptimization",
+                "-debugCodeOptimization", "-enableCodeCoverage", "-deepprofiling", "-profiler-enable", "-disableManagedDebugger",
+                "-upmNoDefaultPackages", "-EnableCacheServer", "-cacheServerWaitForUploadCompletion", "-adb2", "-forgetProjectPath",
+                "-nolog", "-skipMissingProjectID", "-skipMissingUPID", "-automated", "-no-stereo-rendering", "-force-gles",
+                "-projectPath", "P", "-executeMethod", "M", "-buildTarget", "Linux64", "-username", "u", "-password", "p", "-serial", "s",
+                "-cacheServerEndpoint", "e", "-stackTraceLogType", "Full", "-testPlatform", "EditMode", "-testResults", "r.xml",
+                "-testFilter", "f", "-testCategory", "c", "-importPackage", "x.unitypackage", "-upmLogFile", "l", "-coverageResultsPath", "c",
+                "-job-worker-count", "2", "-gc-helper-count", "2", "-openfile", "o", "-vcsMode", "v", "-hubIPC", "-hubSessionId", "h",
+                "-buildTargetGroup", "g", "-activeBuildProfile", "b", "-executeMethodArgs", "a", "-logFile", "-",
+                "-someFutureUnityFlag", "value", "-screen-width", "800",
+            };
+            BatchArguments a = BatchArguments.Parse(With(unity));
+            Assert.AreEqual("Assets/Styles", a.OutputFolder);
+            Assert.AreEqual("Assets/Mocap/Styled", BatchArguments.Parse(new[] { "-batchmode", "-styleFolder", "Assets/Mocap/Styled", "B",
+                "-neutralFolder", "Assets/N", "-outputFolder", "Assets/S" }).StyleFolder, "a stray value is another tool's and skipped");
+        }
+
+        [TestCase("-rigs")]
+        [TestCase("-sumary")]
+        [TestCase("-styleFolders")]
+        public void AnOptionWithinATypoOfOurs_IsAnError(string typo)
+        {
+            var e = Assert.Throws<BatchArgumentException>(() => BatchArguments.Parse(With(typo, "x")));
+            StringAssert.Contains($"Unknown argument '{typo}'", e!.Message);
+            StringAssert.Contains("did you mean", e.Message);
         }
 
         [Test]
