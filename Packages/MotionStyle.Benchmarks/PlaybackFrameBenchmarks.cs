@@ -18,6 +18,8 @@ namespace MotionStyle.Benchmarks
     {
         const int Dofs = 60, Samples = 64, Bones = Dofs / 3;
         const double Dt = 1.0 / 60;
+        // A 90 cm leg: the plant's distances are fractions of it (its toe-down height 1 cm).
+        const double LegLengthCm = 90;
 
         StyleMixer _mixer = null!;
         WeightFader _fader = null!;
@@ -163,7 +165,7 @@ namespace MotionStyle.Benchmarks
                 pose.AnklePosition += drift;
                 pose.ToePosition += drift;
                 double contact = TableSampling.Sample(_contactSlot, buffer, ContactTable.Channels, leg, phase);
-                FootPlantGoal goal = FootLock.Step(ref _feet[leg], contact, _neutralAnkle[leg], _legs[leg].ToePosition, pose.AnklePosition, pose.ToePosition, 1, 1, out double yaw);
+                FootPlantGoal goal = FootLock.Step(ref _feet[leg], _feet[1 - leg], contact, _neutralAnkle[leg], _legs[leg].ToePosition, pose.AnklePosition, pose.ToePosition, LegLengthCm, Dt, 1, out double yaw);
                 if (yaw != 0) pose.AnkleRotation = Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * pose.AnkleRotation;
                 FootPlantSolver.Solve(pose, goal, _settings, out LegCorrection corrected);
                 sum += corrected.KneePosition.Z;

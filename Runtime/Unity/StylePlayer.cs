@@ -297,6 +297,7 @@ namespace MotionStyle
             double influence = 0;
             for (int i = 0; i < m_Fader.Count; i++) influence += Math.Abs(m_Fader[i]);
             job.FootIkWeight = m_FootIkWeight * (float)Math.Min(1.0, influence * m_Intensity);
+            job.DeltaSeconds = deltaSeconds;
             m_Binder.Job = job;
             m_ScriptPlayable.SetJobData(job);
 

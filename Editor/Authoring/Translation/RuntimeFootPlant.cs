@@ -7,7 +7,7 @@ using MotionStyle.Core.Playback;
 namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
-    /// The runtime's foot plant on BVH frames, frame by frame in play order, as the Unity style job does on a generic rig
+    /// The one foot plant of <c>apply</c> and <c>apply --runtime</c> on BVH frames, frame by frame in play order, as the Unity style job does on a generic rig
     /// (<c>StyleJob.PlantGenericLeg</c>): the neutral and styled ankle and toe at the same instant go through
     /// <see cref="FootLock.Step"/> with the neutral's contact weight, and the leg is solved by <see cref="FootPlantSolver"/>, the foot keeping its
     /// world orientation turned by the plant's yaw. No look-ahead in the stance: each frame sees only the past.
@@ -20,7 +20,8 @@ namespace MotionStyle.Authoring.Translation
         /// <param name="legs">The legs.</param>
         /// <param name="contactWeight">Per frame and foot (0 left, 1 right), the neutral's contact weight 0..1.</param>
         /// <param name="ikWeight">Per frame, the IK's overall weight 0..1 (the player's, faded with the style's influence).</param>
-        public static void Apply(MotionClip styled, MotionClip neutral, LegRig legs, double[][] contactWeight, double[] ikWeight)
+        /// <param name="seconds">Per frame, the time it is shown at, s (increasing): the plant's releases decay over time.</param>
+        public static void Apply(MotionClip styled, MotionClip neutral, LegRig legs, double[][] contactWeight, double[] ikWeight, double[] seconds)
         {
             Skeleton skeleton = styled.Skeleton;
             int joints = skeleton.JointCount;
@@ -29,7 +30,7 @@ namespace MotionStyle.Authoring.Translation
             var np = new Vec3[joints];
             var nq = new Quat[joints];
             var feet = new FootLockState[legs.Count];
-            double toeDown = FootTrajectories.ToeDownCmFor(legs);
+            double legLength = legs.MeanLengthCm;
             FootPlantSettings settings = FootPlantSettings.Default;
             for (int f = 0; f < styled.FrameCount; f++)
             {
@@ -39,8 +40,8 @@ namespace MotionStyle.Authoring.Translation
                 {
                     LegJoints j = legs[leg];
                     int toe = j.HasToe ? j.Toe : j.Ankle;
-                    FootPlantGoal goal = FootLock.Step(ref feet[leg], contactWeight[f][leg], np[j.Ankle], np[toe], p[j.Ankle], p[toe], toeDown, ikWeight[f], out double yaw);
-                    if (!(goal.ContactWeight > 0)) continue;
+                    FootPlantGoal goal = FootLock.Step(ref feet[leg], feet[1 - leg], contactWeight[f][leg], np[j.Ankle], np[toe], p[j.Ankle], p[toe], legLength,
+                        f > 0 ? seconds[f] - seconds[f - 1] : 0, ikWeight[f], out double yaw);
                     FootPlantCorrection.SolveLegFrame(styled.Values, styled, f, j, goal, settings, p, q, yaw);
                 }
             }

@@ -43,7 +43,9 @@ namespace MotionStyle.Authoring.Translation
         {
             Prepared p = Prepare(sets, target, options);
             double rate = p.Style.Target.FrameRate;
-            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
+            LegRig? legs = LegDetection.TryDetect(target.Skeleton);
+            bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
+            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
             // The same per-frame step as the runtime (StylePlayback), at the analysis rate with even steps.
             var play = new Playback(p);
             int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(play.Rates) * rate) + 1);
@@ -52,8 +54,31 @@ namespace MotionStyle.Authoring.Translation
                 if (i > 0) play.Step(1.0 / rate);
                 recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, play.Rates, p.Options.OutputFrameRate ?? target.FrameRate, null, play);
+            double outRate = p.Options.OutputFrameRate ?? target.FrameRate;
+            MotionClip styled = AtRate(recorder.Styled(rate), outRate, target);
+            MotionClip? planted = null;
+            if (plant)
+            {
+                // The runtime's plant (RuntimeFootPlant, FootLock), stepped over the output frames with the inputs the player
+                // gives it: the neutral under the same root, its baked contact weights at the pose shown, the IK's weight.
+                int frames = styled.FrameCount;
+                double[] recorded = recorder.PoseFrames, at = new double[frames], seconds = new double[frames], ik = new double[frames];
+                double influence = 0;
+                foreach (float share in p.Style.Shares) influence += Math.Abs(share);
+                for (int k = 0; k < frames; k++)
+                {
+                    at[k] = Math.Min(k * rate / outRate, recorded.Length - 1);
+                    seconds[k] = k / outRate;
+                    ik[k] = Math.Min(1.0, influence * p.Options.Weight);
+                }
+                planted = styled.WithName(styled.Name);
+                RuntimeFootPlant.Apply(planted, AtRate(recorder.Neutral(rate), outRate, target), legs!, ContactWeights(p, legs!, Uniform(recorded, at)), ik, seconds);
+            }
+            return Finish(p, styled, recorder.PoseFrames, rate, play.Rates, outRate, planted, play);
         }
+
+        static MotionClip AtRate(MotionClip clip, double rate, MotionClip target) =>
+            Math.Abs(clip.FrameRate - rate) > 1e-9 ? ClipResampling.Resample(clip, rate).WithName(target.Name + "_styled") : clip;
 
         // The playback's state, stepped as the player steps it (StylePlayback): the sets' weights held at their shares,
         // the direction followed from the velocity of the frame just shown, and what the direction did (the notes of
@@ -159,7 +184,7 @@ namespace MotionStyle.Authoring.Translation
             {
                 // The job's foot plant, frame by frame at the played (jittered) instants, then captured on the uniform grid.
                 MotionClip feet = played.WithName(played.Name);
-                RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
+                RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray(), times.ToArray());
                 planted = ResampleByTime(p, feet, captured, fps);
             }
             return Finish(p, ResampleByTime(p, played, captured, fps), poseFrames, fps, play.Rates, fps, planted, play);
@@ -249,7 +274,7 @@ namespace MotionStyle.Authoring.Translation
             return result;
         }
 
-        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime,
+        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? planted,
             Playback play)
         {
             MotionClip target = p.Target;
@@ -263,14 +288,9 @@ namespace MotionStyle.Authoring.Translation
                 FootContacts targetContacts = FootContactDetector.Detect(target, legs);
                 contacts = MapContacts(targetContacts, poseFrames, poseFramesRate, target.FrameRate / analysis, styled.FrameCount, outRate);
                 before = SkateMetric.Measure(styled, legs, contacts);
-                if (plantedAtRuntime != null)
+                if (planted != null)
                 {
-                    styled = plantedAtRuntime;
-                    after = SkateMetric.Measure(styled, legs, contacts);
-                }
-                else if (p.Options.FootCorrection && p.Options.Weight > 0)
-                {
-                    styled = FootPlantCorrection.Apply(styled, legs, contacts, new CorrectionOptions());
+                    styled = planted;
                     after = SkateMetric.Measure(styled, legs, contacts);
                 }
             }

@@ -23,8 +23,6 @@ namespace MotionStyle.Core.Kinematics
         public double SoftFraction { get; set; } = 0.01;
         /// <summary>Knee pole bias toward the toes as a fraction of leg length (<see cref="FootPlantSettings.KneeForwardBiasFraction"/>).</summary>
         public double KneeForwardBiasFraction { get; set; } = 0.01;
-        /// <summary>Raise a planted foot whose lower point is below its floor level back onto the floor.</summary>
-        public bool LiftOutOfFloor { get; set; } = true;
 
         /// <summary>The defaults above.</summary>
         public static CorrectionOptions Default => new CorrectionOptions();

@@ -2,21 +2,22 @@
 using System;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Core.Kinematics
 {
     /// <summary>
     /// Foot-plant cleanup of a whole clip: (1) the stance feet's skate is removed from the root's path (Etemad and
-    /// Arya's correction), (2) each leg is solved by two-bone IK so the planted foot stays where it touched down,
-    /// (3) the IK fades in before and out after each contact. The result is written back to the BVH channels.
+    /// Arya's correction), (2) each leg is planted by the runtime's own plant, <see cref="FootLock"/>, stepped frame by
+    /// frame over the clip (one implementation offline and at run time), and solved by two-bone IK. The result is written
+    /// back to the BVH channels.
     /// </summary>
     /// <remarks>
-    /// <para>The root is the first joint whose position channels vary (<see cref="MotionRoot.Find"/>). The planted
-    /// position is where the foot was when the contact started, held per point in contact: the ankle target is the
-    /// animated ankle minus the horizontal distance the point in contact (heel at touch-down, toe at push-off; see
-    /// <see cref="SkateMetric"/>) has slid since the contact began, raised out of the floor if it sank below. So the
-    /// foot still rolls from heel to toe, and neither point slides while it carries the foot. After a contact the
-    /// last offset is held while the IK fades out, so the lifted foot eases back onto its animation.</para>
+    /// <para>The root is the first joint whose position channels vary (<see cref="MotionRoot.Find"/>). The contacts'
+    /// flags become weights eased over the blend times (as the player's contact table is baked), and their floor levels
+    /// stand in for the neutral's feet in <see cref="FootLock"/>: while a contact holds, the point in contact (heel, then
+    /// toe) stays where the foot touched down, raised out of the floor if it sank below; at the contact's end the lock's
+    /// offset is released from rest and decays onto the animation (inertialised), so neither a lock nor a release pops.</para>
     /// <para>Only the root joint's position channels and the hip, knee and ankle rotation channels change, so every bone
     /// keeps its length. Rotations are decoded to Euler angles in each joint's channel order, each frame nearest to
     /// the previous output frame: those channels come out unwrapped (no 360 degree jumps), even where the input
@@ -58,33 +59,53 @@ namespace MotionStyle.Core.Kinematics
                     options.RootCorrectionWeight, options.RootOffsetDecaySeconds);
             var rooted = new MotionClip(clip.Name, skeleton, clip.FrameRate, clip.FrameCount, values);
 
-            FootTrajectories paths = FootTrajectories.Compute(rooted, legs);
             int blendIn = (int)Math.Round(options.BlendInSeconds * clip.FrameRate);
             int blendOut = (int)Math.Round(options.BlendOutSeconds * clip.FrameRate);
-            var schedules = new PlantSchedule[legs.Count];
-            for (int leg = 0; leg < legs.Count; leg++)
-                schedules[leg] = PlantSchedule.Build(paths, contacts, leg, blendIn, blendOut, options.LiftOutOfFloor);
+            var weights = new double[legs.Count][];
+            for (int leg = 0; leg < legs.Count; leg++) weights[leg] = EasedWeights(contacts[leg].InContact, blendIn, blendOut);
 
+            // The runtime's plant (FootLock), stepped over the clip: the contacts' floors stand in for the neutral's feet.
             var settings = new FootPlantSettings { SoftFraction = options.SoftFraction, KneeForwardBiasFraction = options.KneeForwardBiasFraction };
             var positions = new Vec3[skeleton.JointCount];
             var rotations = new Quat[skeleton.JointCount];
+            var feet = new FootLockState[legs.Count];
+            double dt = 1.0 / clip.FrameRate, legLength = legs.MeanLengthCm;
             for (int f = 0; f < clip.FrameCount; f++)
             {
                 // This frame is still the root-corrected input here; only earlier frames hold output yet.
                 ForwardKinematics.World(skeleton, rooted.Frame(f), positions, rotations);
                 for (int leg = 0; leg < legs.Count; leg++)
-                    SolveLeg(values, clip, f, legs[leg], schedules[leg], settings, positions, rotations);
+                {
+                    LegJoints j = legs[leg];
+                    Vec3 ankle = positions[j.Ankle], toe = j.HasToe ? positions[j.Toe] : ankle;
+                    FootPlantGoal goal = FootLock.Step(ref feet[leg], feet[1 - leg], weights[leg][f], new Vec3(ankle.X, contacts.AnkleFloorCm, ankle.Z), new Vec3(toe.X, contacts.ToeFloorCm, toe.Z),
+                        ankle, toe, legLength, f > 0 ? dt : 0, 1, out double yaw);
+                    // Every frame is decoded (a free foot's solve is its animation), so the channels come out unwrapped throughout.
+                    SolveLegFrame(values, clip, f, j, goal, settings, positions, rotations, yaw);
+                }
             }
             return new MotionClip(clip.Name, skeleton, clip.FrameRate, clip.FrameCount, values);
         }
 
-        static void SolveLeg(double[] values, MotionClip clip, int f, LegJoints leg, PlantSchedule schedule, in FootPlantSettings settings,
-            Vec3[] positions, Quat[] rotations)
+        /// <summary>
+        /// Contact weights per frame: 1 in contact, eased to 0 over <paramref name="blendIn"/> frames before each contact and
+        /// <paramref name="blendOut"/> after it (smoothstep, as <see cref="Playback.ContactTable"/> bakes them for the player).
+        /// </summary>
+        internal static double[] EasedWeights(bool[] inContact, int blendIn, int blendOut)
         {
-            var goal = new FootPlantGoal { AnkleTarget = positions[leg.Ankle] + schedule.Offset[f], ContactWeight = schedule.Weight[f] };
-            // The schedule's turn of the foot about the vertical (heel held while the toe carries), scaled like the IK by
-            // the contact weight.
-            SolveLegFrame(values, clip, f, leg, goal, settings, positions, rotations, schedule.FootYaw[f] * schedule.Weight[f]);
+            int frames = inContact.Length;
+            var weight = new double[frames];
+            for (int f = 0; f < frames; f++)
+            {
+                if (inContact[f]) { weight[f] = 1; continue; }
+                double w = 0;
+                for (int k = 1; k <= blendOut && f - k >= 0; k++)
+                    if (inContact[f - k]) { w = StanceStep.Ease(1.0 - (double)k / (blendOut + 1)); break; }
+                for (int k = 1; k <= blendIn && f + k < frames; k++)
+                    if (inContact[f + k]) { w = Math.Max(w, StanceStep.Ease(1.0 - (double)k / (blendIn + 1))); break; }
+                weight[f] = w;
+            }
+            return weight;
         }
 
         /// <summary>

@@ -19,9 +19,8 @@ namespace MotionStyle.Core.Kinematics
     }
 
     /// <summary>
-    /// The stance rule of the foot plant, one frame at a time and causal (it sees this frame and the one before), so the
-    /// offline schedule (<see cref="PlantSchedule"/>, over a whole clip) and the runtime plant (<c>FootLock</c>, frame
-    /// by frame in a job) run the same code: each point in contact (heel, later toe) is held where it was while it
+    /// The stance rule of the foot plant (<c>FootLock</c>, stepped by the runtime's job and over a clip by
+    /// <see cref="FootPlantCorrection"/>), one frame at a time and causal (it sees this frame and the one before): each point in contact (heel, later toe) is held where it was while it
     /// carries the foot, and once the toe carries the foot with the heel down too, the foot is turned about the pinned
     /// toe so the heel keeps where it came down.
     /// </summary>

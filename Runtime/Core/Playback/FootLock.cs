@@ -6,96 +6,247 @@ namespace MotionStyle.Core.Playback
     /// <summary>One foot's plant between frames. Plain, blittable fields, so a Unity job can keep it in a native array.</summary>
     public struct FootLockState
     {
-        /// <summary>Planted minus animated ankle, world units, held while a released foot's weight fades out.</summary>
+        /// <summary>Planted minus animated ankle applied this frame, world units.</summary>
         public Vec3 Anchor;
-        /// <summary>1 while the foot is locked (from full contact until its weight has faded to 0), else 0.</summary>
+        /// <summary>1 while the foot is locked (the neutral's contact full and the lock within its unlock radius), else 0.</summary>
         public int Locked;
-        // The stance in progress (the rule the offline schedule steps too), the animated points of the frame before,
-        // and the foot's turn when the stance ended.
+        // The stance in progress (the rule the offline plant steps too), the animated points of the frame before, whether
+        // this contact was let go by the unlock radius, and where the lock began (the foot's place then, less its animation).
         internal StanceState Stance;
         internal Vec3 PreviousAnkle, PreviousToe;
-        internal int HasPrevious, InStance;
-        internal double HeldYaw;
-        // Floor levels of the ankle and toe joints, learned from the neutral (HasFloor 1 once they hold one).
-        internal double AnkleFloor, ToeFloor;
-        internal int HasFloor;
+        internal int HasPrevious, Unlocked;
+        internal Vec3 Base;
+        internal double BaseYaw;
+        // The offset and turn left over from the last release, decaying (Inertialization), with their velocities; the
+        // applied offset and turn of the frame before and their velocities (what a release starts from); .
+        internal Vec3 Residual, ResidualVelocity, PreviousOffset, OffsetVelocity;
+        internal double ResidualYaw, ResidualYawVelocity, PreviousYaw, YawVelocity;
+        // Floor levels of the ankle and toe: the neutral's lowest in its last full contact, and in the one under way.
+        internal double LastAnkleFloor, LastToeFloor, StanceAnkleFloor, StanceToeFloor;
+        internal int HasLastFloor, InFloorStance;
     }
 
     /// <summary>
-    /// Where a styled foot is planted, frame by frame, by the offline plant's rules stepped causally: while the
-    /// neutral's contact weight is full, the point in contact (heel, then the toe once it carries the foot) is held
-    /// where it was in world space, the foot turned about the pinned toe so a lowered heel keeps its place
-    /// (<see cref="StanceStep"/>, the same code as the offline <c>PlantSchedule</c>); after the stance the last offset is
-    /// held while the weight eases out; before it only the weight eases in; and a foot below its floor (learned from the
-    /// neutral's stance) is lifted onto it at full weight. Held in world space rather than following the neutral's foot because the style changes the
-    /// stride (elderly: 0.63 of the neutral's). The contact weights are the neutral's, known ahead for the whole clip
-    /// (<see cref="ContactTable"/>), so the fades are scheduled as offline. What differs from offline is only what needs
-    /// look-ahead: a fade-in that overlaps an earlier stance's fade-out keeps the held offset instead of blending toward
-    /// zero, and there is no root skate removal. Feed the goal to <see cref="FootPlantSolver"/> (turning the foot by
-    /// <c>footYaw</c> about the vertical first) or to a humanoid IK goal. Allocation-free.
+    /// Where a styled foot is planted, frame by frame and causally: the one plant of the runtime's job and of the offline
+    /// <c>apply</c> (<see cref="FootPlantCorrection"/> steps it over a clip). While the neutral's contact weight is full the
+    /// foot is locked: the point in contact (heel, then the toe once it carries the foot) is held where the foot was when
+    /// the lock began, the foot turned about the pinned toe so a lowered heel keeps its place (<see cref="StanceStep"/>).
+    /// The lock lets go when the contact ends or when the animation has moved further than the unlock radius from it; the
+    /// released offset is then inertialised (it keeps its position and velocity, so the foot leaves the lock from rest, and
+    /// decays by a critically damped spring), and a new lock begins where the foot is. This is the contact lock of
+    /// Holden's Motion-Matching demo (orangeduck, <c>controller.cpp</c> <c>contact_update</c>: a lock with an unlock radius,
+    /// the foot's offset inertialised on every lock and release), on the neutral's contacts. A foot below its floor (the
+    /// neutral's own level in its last stance, so the floor follows the ground up and down) is lifted onto it. The IK's
+    /// weight is full while anything is corrected and then eases out. Feed the goal to <see cref="FootPlantSolver"/>
+    /// (turning the foot by <c>footYaw</c> about the vertical first) or to a humanoid IK goal. Allocation-free.
     /// </summary>
     public static class FootLock
     {
         /// <summary>Contact weight at or above which a foot counts as fully planted and locks.</summary>
         public const double LockWeight = 0.999;
+        /// <summary>Half-life of a released offset, seconds (the demo's IK blending half-life is 0.1 s).</summary>
+        public const double ReleaseHalflifeSeconds = 0.1;
+        /// <summary>Distance from the lock at which the animation pulls the foot free, as a fraction of the leg's length.</summary>
+        public const double UnlockRadiusFraction = 0.25;
+        /// <summary>Floors of the two feet closer than this fraction of the leg's length are one ground (the higher holds).</summary>
+        public const double SameGroundFraction = 0.01;
+        /// <summary>
+        /// Speed below which a foot that is down locks before the neutral's contact is full, in leg lengths per second:
+        /// the contact detector's entry speed (20 cm/s for a 90 cm leg, <see cref="ContactOptions.EnterSpeedCmPerSecond"/>).
+        /// </summary>
+        public const double LandingSpeedFraction = 20.0 / 90;
+        /// <summary>Speed above which such a foot is let go again (the detector's exit speed, 30 cm/s for a 90 cm leg).</summary>
+        public const double LiftSpeedFraction = 30.0 / 90;
+        // A residual below this fraction of the leg counts as decayed.
+        const double SettledFraction = 1e-4;
+
+        /// <summary>Forgets the foot's plant (a rebind to another clip): the next frame starts free, with no floor yet.</summary>
+        public static void Reset(ref FootLockState state) => state = default;
 
         /// <summary>Advances one foot by one frame and returns its plant goal.</summary>
         /// <param name="state">The foot's plant, updated.</param>
+        /// <param name="otherFoot">The other foot's plant (read only: the two feet share a floor where they stood at one level).</param>
         /// <param name="contactWeight">The neutral's contact weight now, 0..1 (<see cref="ContactTable"/>).</param>
         /// <param name="neutralAnkle">The ankle's world position in the neutral pose now.</param>
         /// <param name="neutralToe">The toe's world position in the neutral pose now (the ankle's when the rig has no toe).</param>
         /// <param name="ankle">The ankle's world position in the styled pose now.</param>
         /// <param name="toe">The toe's world position in the styled pose now.</param>
-        /// <param name="toeDown">Toe height above its floor below which the toe carries the foot, world units: 1/90 of the leg's length.</param>
+        /// <param name="legLength">Hip to knee to ankle, world units: the plant's distances are fractions of it.</param>
+        /// <param name="dt">Seconds since the frame before (0 on the first).</param>
         /// <param name="ikWeight">Overall weight of the correction, 0..1.</param>
         /// <param name="footYaw">Turn of the foot about the world vertical, radians, already scaled by the returned weight.</param>
-        public static FootPlantGoal Step(ref FootLockState state, double contactWeight, Vec3 neutralAnkle, Vec3 neutralToe, Vec3 ankle, Vec3 toe,
-            double toeDown, double ikWeight, out double footYaw)
+        public static FootPlantGoal Step(ref FootLockState state, in FootLockState otherFoot, double contactWeight, Vec3 neutralAnkle, Vec3 neutralToe, Vec3 ankle, Vec3 toe,
+            double legLength, double dt, double ikWeight, out double footYaw)
         {
             double w = contactWeight > 0 ? (contactWeight < 1 ? contactWeight : 1) : 0;
-            bool hasPrevious = state.HasPrevious != 0;
-            Vec3 offset = Vec3.Zero;
-            double yaw = 0;
-            if (w >= LockWeight) LearnFloor(ref state, neutralAnkle, neutralToe);
-            double lift = state.HasFloor != 0 ? StanceStep.Penetration(ankle, toe, state.AnkleFloor, state.ToeFloor) : 0;
-            if (w >= LockWeight)
+            double step = dt > 0 ? dt : 0;
+            bool full = w >= LockWeight;
+            if (!(w > 0)) state.Unlocked = 0;
+            bool hasFloor = Floors(ref state, full, neutralAnkle, neutralToe, out double ankleFloor, out double toeFloor);
+            if (hasFloor && otherFoot.HasLastFloor != 0)
             {
-                if (state.InStance == 0) state.Stance = new StanceState();
-                StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, hasPrevious,
-                    state.AnkleFloor, state.ToeFloor, toeDown, lift, out offset, out yaw);
-                state.Anchor = offset;
-                state.HeldYaw = yaw;
-                state.Locked = 1;
-                state.InStance = 1;
-                w = 1;
+                // One ground for both feet where they stood within a hundredth of the leg of each other (a rig's feet differ
+                // by a millimetre or two: the contact detector's floor is one level over both feet); further apart they
+                // stand at two levels (a stair) and each keeps its own.
+                double sameGround = SameGroundFraction * legLength;
+                if (System.Math.Abs(otherFoot.LastAnkleFloor - ankleFloor) < sameGround && otherFoot.LastAnkleFloor > ankleFloor) ankleFloor = otherFoot.LastAnkleFloor;
+                if (System.Math.Abs(otherFoot.LastToeFloor - toeFloor) < sameGround && otherFoot.LastToeFloor > toeFloor) toeFloor = otherFoot.LastToeFloor;
+            }
+            double lift = hasFloor ? StanceStep.Penetration(ankle, toe, ankleFloor, toeFloor) : 0;
+            double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
+            // Locked while the neutral stands, and around its stance (its weight easing in or out) while the styled foot
+            // is down too: a style that lands earlier or lifts later than the neutral is held from its own touch-down.
+            bool held = state.Locked != 0;
+            bool down = hasFloor && w > 0 && Height(ankle, toe, ankleFloor, toeFloor) < (held ? 2 : 1) * toeDown
+                && SlowerThan(state, ankle, toe, ankleFloor, toeFloor, toeDown, (held ? LiftSpeedFraction : LandingSpeedFraction) * legLength * step);
+            bool lockNow = (full || down) && state.Unlocked == 0;
+            if (state.Locked != 0 && !lockNow) Release(ref state, state.PreviousOffset, state.PreviousYaw, state.OffsetVelocity, state.YawVelocity);
+            if (state.Locked == 0 && Moving(state, 0))
+            {
+                double rate = Inertialization.Rate(ReleaseHalflifeSeconds);
+                Inertialization.Decay(ref state.Residual, ref state.ResidualVelocity, rate, step);
+                Inertialization.Decay(ref state.ResidualYaw, ref state.ResidualYawVelocity, rate, step);
+            }
+            Vec3 offset;
+            double yaw;
+            if (lockNow)
+            {
+                if (state.Locked == 0)
+                {
+                    // A new lock holds the foot where it is now, what is left of the last release included: the foot stops
+                    // where it touches down (no velocity is carried into a lock).
+                    state.Stance = new StanceState();
+                    state.Base = new Vec3(state.Residual.X, 0, state.Residual.Z);
+                    state.BaseYaw = state.ResidualYaw;
+                    state.Residual = Vec3.Zero;
+                    state.ResidualVelocity = Vec3.Zero;
+                    state.ResidualYaw = 0;
+                    state.ResidualYawVelocity = 0;
+                    state.Locked = 1;
+                }
+                StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
+                    ankleFloor, toeFloor, toeDown, lift, out offset, out yaw);
+                offset += state.Base;
+                yaw += state.BaseYaw;
+                double radius = UnlockRadiusFraction * legLength;
+                if (offset.X * offset.X + offset.Z * offset.Z > radius * radius)
+                {
+                    // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end.
+                    state.Unlocked = 1;
+                    Velocities(state, offset, yaw, step, out Vec3 v, out double yawRate);
+                    Release(ref state, offset, yaw, v, yawRate);
+                }
             }
             else
             {
-                state.InStance = 0;
-                if (w <= 0) state.Locked = 0;
-                if (state.Locked != 0) { offset = state.Anchor; yaw = state.HeldYaw; }
-                // A fading or free foot in the floor: solved at full weight toward where its fade was heading plus the
-                // lift (PlantSchedule.LiftFreeFrames says why: the IK blends rotations, so a lift divided by a low weight
-                // leaves the foot in the floor).
-                Vec3 fading = offset * w;
-                if (lift > 0 && fading.Y < lift) { offset = new Vec3(fading.X, lift, fading.Z); w = 1; }
+                offset = new Vec3(state.Residual.X, lift, state.Residual.Z);
+                yaw = state.ResidualYaw;
             }
+            if (state.Locked == 0 && !Moving(state, SettledFraction * legLength))
+            {
+                // Decayed below a ten-thousandth of the leg: done (an exponential never reaches zero by itself).
+                state.Residual = Vec3.Zero;
+                state.ResidualVelocity = Vec3.Zero;
+                state.ResidualYaw = 0;
+                state.ResidualYawVelocity = 0;
+                offset = new Vec3(0, lift, 0);
+                yaw = 0;
+            }
+            Vec3 target = offset;
+            double weight = 1;
+            if (state.Locked == 0 && !(lift > 0))
+            {
+                // A decaying residual: the IK blends rotations, so a small offset is reached by a weight that shrinks with
+                // it toward a target at most the toe's down height away (where that blend is nearly linear), and the
+                // correction fades out with the residual instead of switching off.
+                double reach = System.Math.Sqrt(offset.X * offset.X + offset.Z * offset.Z) / toeDown;
+                weight = System.Math.Max(w, reach < 1 ? reach : 1);
+                target = weight > 0 ? offset * (1 / weight) : Vec3.Zero;
+            }
+            Velocities(state, offset, yaw, step, out state.OffsetVelocity, out state.YawVelocity);
             state.PreviousAnkle = ankle;
             state.PreviousToe = toe;
             state.HasPrevious = 1;
+            state.PreviousOffset = offset;
+            state.PreviousYaw = yaw;
+            state.Anchor = offset;
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
-            footYaw = yaw * w * k;
-            return new FootPlantGoal { AnkleTarget = ankle + offset, ContactWeight = w * k };
+            footYaw = yaw * k;
+            return new FootPlantGoal { AnkleTarget = ankle + target, ContactWeight = weight * k };
         }
 
-        // Each point's floor is the lowest the neutral's point has stood while its contact was full: the job's world
-        // heights carry the character's placement and the rig's units, so the floors the binding baked (cm, in the
-        // neutral clip's own space) are not comparable; the neutral's own stance is, in any units.
-        static void LearnFloor(ref FootLockState state, Vec3 neutralAnkle, Vec3 neutralToe)
+        // The applied offset's horizontal velocity and the turn's rate since the frame before (0 on the first frame).
+        static void Velocities(in FootLockState state, Vec3 offset, double yaw, double step, out Vec3 velocity, out double yawRate)
         {
-            if (state.HasFloor == 0 || neutralAnkle.Y < state.AnkleFloor) state.AnkleFloor = neutralAnkle.Y;
-            if (state.HasFloor == 0 || neutralToe.Y < state.ToeFloor) state.ToeFloor = neutralToe.Y;
-            state.HasFloor = 1;
+            if (state.HasPrevious == 0 || !(step > 0)) { velocity = Vec3.Zero; yawRate = 0; return; }
+            velocity = new Vec3((offset.X - state.PreviousOffset.X) / step, 0, (offset.Z - state.PreviousOffset.Z) / step);
+            yawRate = (yaw - state.PreviousYaw) / step;
+        }
+
+        // The lock's offset and turn become the residual, with the lock's own velocities: the foot leaves from where, and
+        // as fast as (at rest, bar the roll), the lock held it, and the residual's decay carries it onto its animation.
+        static void Release(ref FootLockState state, Vec3 offset, double yaw, Vec3 velocity, double yawRate)
+        {
+            state.Residual = new Vec3(offset.X, 0, offset.Z);
+            state.ResidualVelocity = velocity;
+            state.ResidualYaw = yaw;
+            state.ResidualYawVelocity = yawRate;
+            state.Locked = 0;
+        }
+
+        // The lower point's horizontal step since the frame before is shorter than `distance` (which point, as StanceStep picks it).
+        static bool SlowerThan(in FootLockState state, Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor, double toeDown, double distance)
+        {
+            if (state.HasPrevious == 0) return false;
+            bool toeCarries = StanceStep.ToeIsLower(ankle, toe, state.PreviousToe, true, ankleFloor, toeFloor, toeDown);
+            Vec3 d = toeCarries ? toe - state.PreviousToe : ankle - state.PreviousAnkle;
+            return d.X * d.X + d.Z * d.Z < distance * distance;
+        }
+
+        // Height of the foot's lower point above its floor.
+        static double Height(Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor) =>
+            System.Math.Min(ankle.Y - ankleFloor, toe.Y - toeFloor);
+
+        static bool Moving(in FootLockState state, double settled) =>
+            state.Residual.X * state.Residual.X + state.Residual.Z * state.Residual.Z > settled * settled
+            || System.Math.Abs(state.ResidualYaw) > (settled > 0 ? 1e-4 : 0);
+
+        // Each point's floor is the neutral point's lowest while its contact was full, in its last full contact, so it
+        // follows the ground up as well as down; during a contact, the lower of that and this contact's lowest so far.
+        // The job's world heights carry the character's placement and the rig's units; the neutral's own stance is
+        // comparable in any units, so no threshold is needed here.
+        static bool Floors(ref FootLockState state, bool full, Vec3 neutralAnkle, Vec3 neutralToe, out double ankleFloor, out double toeFloor)
+        {
+            if (full)
+            {
+                if (state.InFloorStance == 0)
+                {
+                    state.StanceAnkleFloor = neutralAnkle.Y;
+                    state.StanceToeFloor = neutralToe.Y;
+                    state.InFloorStance = 1;
+                }
+                else
+                {
+                    if (neutralAnkle.Y < state.StanceAnkleFloor) state.StanceAnkleFloor = neutralAnkle.Y;
+                    if (neutralToe.Y < state.StanceToeFloor) state.StanceToeFloor = neutralToe.Y;
+                }
+            }
+            else if (state.InFloorStance != 0)
+            {
+                state.LastAnkleFloor = state.StanceAnkleFloor;
+                state.LastToeFloor = state.StanceToeFloor;
+                state.HasLastFloor = 1;
+                state.InFloorStance = 0;
+            }
+            ankleFloor = state.LastAnkleFloor;
+            toeFloor = state.LastToeFloor;
+            if (state.InFloorStance != 0)
+            {
+                bool last = state.HasLastFloor != 0;
+                ankleFloor = last && state.LastAnkleFloor < state.StanceAnkleFloor ? state.LastAnkleFloor : state.StanceAnkleFloor;
+                toeFloor = last && state.LastToeFloor < state.StanceToeFloor ? state.LastToeFloor : state.StanceToeFloor;
+            }
+            return state.HasLastFloor != 0 || state.InFloorStance != 0;
         }
     }
 }

@@ -29,8 +29,8 @@ namespace MotionStyle.Internal
         public Vec3 Toe;
         /// <summary>Toe minus foot goal, in the foot goal's frame.</summary>
         public Vec3 ToeInFoot;
-        /// <summary>The toe's "down" height for this leg, world units.</summary>
-        public double ToeDown;
+        /// <summary>Hip to knee to ankle, world units (the foot plant's distances are fractions of it).</summary>
+        public double LegLength;
 
         /// <summary>The neutral foot; <paramref name="legs"/> holds upper leg, lower leg, foot, toe per leg.</summary>
         public static HumanFoot Neutral(AnimationStream stream, AnimationHumanStream human, AvatarIKGoal goal, Unity.Collections.NativeArray<TransformStreamHandle> legs, int leg)
@@ -44,14 +44,13 @@ namespace MotionStyle.Internal
                 Ankle = ankle,
                 Toe = toe,
                 ToeInFoot = rotation.Conjugate().Rotate(toe - ankle),
-                ToeDown = ToeDownFor(UnityConversions.ToCore(legs[at].GetPosition(stream)), UnityConversions.ToCore(legs[at + 1].GetPosition(stream)),
+                LegLength = LegLength(UnityConversions.ToCore(legs[at].GetPosition(stream)), UnityConversions.ToCore(legs[at + 1].GetPosition(stream)),
                     UnityConversions.ToCore(legs[at + 2].GetPosition(stream))),
             };
         }
 
-        /// <summary>The toe's "down" height in the rig's units, by Core's one rule for a leg of this length.</summary>
-        public static double ToeDownFor(Vec3 hip, Vec3 knee, Vec3 ankle) =>
-            FootTrajectories.ToeDownForLegLength(Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle));
+        /// <summary>The leg's length in the rig's units, from its joints' positions.</summary>
+        public static double LegLength(Vec3 hip, Vec3 knee, Vec3 ankle) => Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle);
 
         /// <summary>A foot rotation turned by <paramref name="yaw"/> radians about the world vertical.</summary>
         public static Quat Turned(Quat foot, double yaw) => yaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * foot : foot;

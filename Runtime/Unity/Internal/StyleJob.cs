@@ -59,6 +59,7 @@ namespace MotionStyle.Internal
         public double Seconds;
         public float Intensity;
         public float FootIkWeight;
+        public double DeltaSeconds;  // since the frame before: the foot plant's releases decay over time
 
         public const int JointsPerLeg = 4;
 
@@ -128,8 +129,8 @@ namespace MotionStyle.Internal
             Quat styledRotation = UnityConversions.ToCore(human.GetGoalRotationFromPose(goal));
             Vec3 styledToe = styled + styledRotation.Rotate(neutral.ToeInFoot);
             FootLockState state = Feet[foot];
-            FootPlantGoal plant = FootLock.Step(ref state, ContactWeight(foot), neutral.Ankle, neutral.Toe, styled, styledToe,
-                neutral.ToeDown, FootIkWeight, out double yaw);
+            FootPlantGoal plant = FootLock.Step(ref state, Feet[1 - foot], ContactWeight(foot), neutral.Ankle, neutral.Toe, styled, styledToe,
+                neutral.LegLength, DeltaSeconds, FootIkWeight, out double yaw);
             Feet[foot] = state;
             float w = (float)plant.ContactWeight;
             human.SetGoalPosition(goal, UnityConversions.ToUnity(plant.AnkleTarget));
@@ -196,9 +197,9 @@ namespace MotionStyle.Internal
                 AnkleRotation = UnityConversions.ToCore(ankleRotation),
             };
             FootLockState state = Feet[leg];
-            double toeDown = HumanFoot.ToeDownFor(pose.HipPosition, pose.KneePosition, pose.AnklePosition);
-            FootPlantGoal goal = FootLock.Step(ref state, ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), UnityConversions.ToCore(neutralToe),
-                pose.AnklePosition, pose.ToePosition, toeDown, FootIkWeight, out double yaw);
+            double legLength = HumanFoot.LegLength(pose.HipPosition, pose.KneePosition, pose.AnklePosition);
+            FootPlantGoal goal = FootLock.Step(ref state, Feet[1 - leg], ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), UnityConversions.ToCore(neutralToe),
+                pose.AnklePosition, pose.ToePosition, legLength, DeltaSeconds, FootIkWeight, out double yaw);
             Feet[leg] = state;
             if (!(goal.ContactWeight > 0)) return;
             pose.AnkleRotation = HumanFoot.Turned(pose.AnkleRotation, yaw);

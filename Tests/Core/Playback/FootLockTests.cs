@@ -11,13 +11,14 @@ namespace MotionStyle.Core.Tests.Playback
     {
         const double StanceToleranceCm = 0.01; // the IK lands within 1e-9 cm when the target is reachable; 0.1 mm is the bar
         const double Tolerance = 1e-12;
-        const double ToeDownCm = 1; // a 90 cm leg's
+        const double LegLengthCm = 90; // its toe is down within 1 cm of its floor
+        const double Dt = 1.0 / 30;
 
         // Neutral foot standing flat: ankle 8 cm up, toe 3 cm up (the floors the lock learns).
         static readonly Vec3 NeutralAnkle = new Vec3(0, 8, 0), NeutralToe = new Vec3(0, 3, 15);
 
         static FootPlantGoal Step(ref FootLockState state, double weight, Vec3 ankle, Vec3 toe, double ik = 1) =>
-            FootLock.Step(ref state, weight, NeutralAnkle, NeutralToe, ankle, toe, ToeDownCm, ik, out _);
+            FootLock.Step(ref state, default, weight, NeutralAnkle, NeutralToe, ankle, toe, LegLengthCm, Dt, ik, out _);
 
         [Test]
         public void HeelStance_HoldsTheHeelWhereItLanded_WhileTheStyledFootDrifts()
@@ -47,7 +48,7 @@ namespace MotionStyle.Core.Tests.Playback
             for (int f = 0; f < 15; f++)
             {
                 var ankle = new Vec3(0.5 * f, 11 - 0.01 * f, 0.2 * f);
-                FootPlantGoal goal = FootLock.Step(ref state, 1, NeutralAnkle, NeutralToe, ankle, ankle + toeOffset, ToeDownCm, 1, out double yaw);
+                FootPlantGoal goal = FootLock.Step(ref state, default, 1, NeutralAnkle, NeutralToe, ankle, ankle + toeOffset, LegLengthCm, Dt, 1, out double yaw);
                 Assert.AreEqual(0.0, yaw, 0.0, "the heel is 3 cm up, beyond twice the toe's down height: no turn");
                 Vec3 toe = goal.AnkleTarget + toeOffset;
                 if (f == 0) pinnedToe = toe;
@@ -108,44 +109,6 @@ namespace MotionStyle.Core.Tests.Playback
                 Assert.That(Vec3.Distance(corrected.AnklePosition, planted), Is.LessThan(StanceToleranceCm), $"frame {f}");
                 Assert.AreEqual(Vec3.Distance(hip, knee), Vec3.Distance(hip, corrected.KneePosition), 1e-9, "the thigh keeps its length");
             }
-        }
-
-        // One stance rule for both plants: stepped frame by frame over a real shuffling walk (its own contacts, the
-        // neutral points standing at the detected floors so the lock learns those floors), the runtime plant's offsets
-        // and foot turns on contact frames are the offline schedule's, to rounding.
-        [Test]
-        public void StanceFrames_MatchTheOfflineSchedule_OnARealShufflingWalk()
-        {
-            MotionClip clip = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_elderly_001.bvh"));
-            LegRig legs = LegDetection.Detect(clip.Skeleton);
-            FootContacts contacts = FootContactDetector.Detect(clip, legs);
-            FootTrajectories paths = FootTrajectories.Compute(clip, legs);
-            int checkedFrames = 0, turnedFrames = 0;
-            for (int leg = 0; leg < legs.Count; leg++)
-            {
-                PlantSchedule schedule = PlantSchedule.Build(paths, contacts, leg, 3, 3, true);
-                var state = new FootLockState();
-                var neutralAnkle = new Vec3(0, contacts.AnkleFloorCm, 0);
-                var neutralToe = new Vec3(0, contacts.ToeFloorCm, 0);
-                for (int f = 0; f < clip.FrameCount; f++)
-                {
-                    bool stance = contacts[leg].InContact[f];
-                    Vec3 ankle = paths.Ankle[leg][f];
-                    FootPlantGoal goal = FootLock.Step(ref state, stance ? 1 : 0, neutralAnkle, neutralToe, ankle, paths.Toe[leg][f], paths.ToeDownCm, 1,
-                        out double yaw);
-                    if (!stance) continue;
-                    Vec3 offset = goal.AnkleTarget - ankle;
-                    Assert.AreEqual(schedule.Offset[f].X, offset.X, 1e-9, $"leg {leg} frame {f}");
-                    Assert.AreEqual(schedule.Offset[f].Y, offset.Y, 1e-9, $"leg {leg} frame {f}");
-                    Assert.AreEqual(schedule.Offset[f].Z, offset.Z, 1e-9, $"leg {leg} frame {f}");
-                    Assert.AreEqual(schedule.FootYaw[f], yaw, 1e-12, $"leg {leg} frame {f}");
-                    checkedFrames++;
-                    if (yaw != 0) turnedFrames++;
-                }
-            }
-            TestContext.WriteLine($"{checkedFrames} stance frames compared, {turnedFrames} with the foot turned about the toe");
-            Assert.That(checkedFrames, Is.GreaterThan(clip.FrameCount / 2), "a slow walk stands most of the time");
-            Assert.That(turnedFrames, Is.GreaterThan(0), "the heel-keeping turn is exercised");
         }
     }
 }
