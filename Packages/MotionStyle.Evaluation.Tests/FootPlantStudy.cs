@@ -17,7 +17,7 @@ namespace MotionStyle.Evaluation.Tests
     /// The foot plant measured as a viewer meets it (issue 21): per pair and frame rate, the offline (<c>apply</c>) and
     /// runtime (<c>apply --runtime</c>) results' planted-foot slide, mean and largest step, against the output's own
     /// contacts (<c>evaluate --skate</c>) and the neutral's mapped onto it (what <c>apply</c> reports), the deepest
-    /// contact frame below the floor, and the mean body-frame distance between the two results.
+    /// of those contact frames below the neutral's floor, and the mean body-frame distance between the two results.
     /// </summary>
     static class FootPlantStudy
     {
@@ -42,7 +42,7 @@ namespace MotionStyle.Evaluation.Tests
                 {
                     OwnMean = own.Overall.MeanSlideCmPerFrame, OwnMax = own.Overall.MaxSlideCmPerFrame,
                     NeutralMean = mapped.Overall.MeanSlideCmPerFrame, NeutralMax = mapped.Overall.MaxSlideCmPerFrame,
-                    DeepestCm = Math.Max(own.Overall.MaxPenetrationCm, mapped.Overall.MaxPenetrationCm),
+                    DeepestCm = mapped.Overall.MaxPenetrationCm,
                 };
             }
         }
