@@ -20,7 +20,7 @@ namespace MotionStyle.Core.Playback
         // The offset and turn left over from the last release, decaying (Inertialization), with their velocities; the
         // applied offset and turn of the frame before and their velocities (what a release starts from); .
         internal Vec3 Residual, ResidualVelocity, PreviousOffset, OffsetVelocity;
-        internal double ResidualYaw, ResidualYawVelocity, PreviousYaw, YawVelocity, PreviousWeight;
+        internal double ResidualYaw, ResidualYawVelocity, PreviousYaw, YawVelocity;
         // Floor levels of the ankle and toe: the neutral's lowest in its last full contact, and in the one under way.
         internal double LastAnkleFloor, LastToeFloor, StanceAnkleFloor, StanceToeFloor;
         internal int HasLastFloor, InFloorStance;
@@ -50,6 +50,13 @@ namespace MotionStyle.Core.Playback
         public const double UnlockRadiusFraction = 0.25;
         /// <summary>Floors of the two feet closer than this fraction of the leg's length are one ground (the higher holds).</summary>
         public const double SameGroundFraction = 0.01;
+        /// <summary>
+        /// Speed below which a foot that is down locks before the neutral's contact is full, in leg lengths per second:
+        /// the contact detector's entry speed (20 cm/s for a 90 cm leg, <see cref="ContactOptions.EnterSpeedCmPerSecond"/>).
+        /// </summary>
+        public const double LandingSpeedFraction = 20.0 / 90;
+        /// <summary>Speed above which such a foot is let go again (the detector's exit speed, 30 cm/s for a 90 cm leg).</summary>
+        public const double LiftSpeedFraction = 30.0 / 90;
         // A residual below this fraction of the leg counts as decayed.
         const double SettledFraction = 1e-4;
 
@@ -87,24 +94,14 @@ namespace MotionStyle.Core.Playback
             }
             double lift = hasFloor ? StanceStep.Penetration(ankle, toe, ankleFloor, toeFloor) : 0;
             double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
-            bool lockNow = full && state.Unlocked == 0;
+            // Locked while the neutral stands, and around its stance (its weight easing in or out) while the styled foot
+            // is down too: a style that lands earlier or lifts later than the neutral is held from its own touch-down.
+            bool held = state.Locked != 0;
+            bool down = hasFloor && w > 0 && Height(ankle, toe, ankleFloor, toeFloor) < (held ? 2 : 1) * toeDown
+                && SlowerThan(state, ankle, toe, ankleFloor, toeFloor, toeDown, (held ? LiftSpeedFraction : LandingSpeedFraction) * legLength * step);
+            bool lockNow = (full || down) && state.Unlocked == 0;
             if (state.Locked != 0 && !lockNow) Release(ref state, state.PreviousOffset, state.PreviousYaw, state.OffsetVelocity, state.YawVelocity);
-            // Landing: while the neutral's weight eases in and the styled foot is already down, the foot's horizontal motion
-            // is damped by that weight (the lock comes in gradually: a style that lands early or moving stops over the ease,
-            // not in one frame). What it holds back is the residual, which the lock then starts from.
-            // Before the first stance has shown a floor, the neutral's feet easing into it stand in for one.
-            bool landing = state.Locked == 0 && w > state.PreviousWeight && state.HasPrevious != 0
-                && (hasFloor ? Height(ankle, toe, ankleFloor, toeFloor) : Height(ankle, toe, neutralAnkle.Y, neutralToe.Y)) < toeDown;
-            if (landing)
-            {
-                bool toeCarries = hasFloor ? StanceStep.ToeIsLower(ankle, toe, state.PreviousToe, true, ankleFloor, toeFloor, toeDown)
-                    : StanceStep.ToeIsLower(ankle, toe, state.PreviousToe, true, neutralAnkle.Y, neutralToe.Y, toeDown);
-                Vec3 d = toeCarries ? toe - state.PreviousToe : ankle - state.PreviousAnkle;
-                var held = new Vec3(-d.X * w, 0, -d.Z * w);
-                state.Residual += held;
-                state.ResidualVelocity = step > 0 ? held * (1 / step) : Vec3.Zero;
-            }
-            else if (state.Locked == 0 && Moving(state, 0))
+            if (state.Locked == 0 && Moving(state, 0))
             {
                 double rate = Inertialization.Rate(ReleaseHalflifeSeconds);
                 Inertialization.Decay(ref state.Residual, ref state.ResidualVelocity, rate, step);
@@ -172,7 +169,6 @@ namespace MotionStyle.Core.Playback
             state.HasPrevious = 1;
             state.PreviousOffset = offset;
             state.PreviousYaw = yaw;
-            state.PreviousWeight = w;
             state.Anchor = offset;
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
             footYaw = yaw * k;
@@ -196,6 +192,15 @@ namespace MotionStyle.Core.Playback
             state.ResidualYaw = yaw;
             state.ResidualYawVelocity = yawRate;
             state.Locked = 0;
+        }
+
+        // The lower point's horizontal step since the frame before is shorter than `distance` (which point, as StanceStep picks it).
+        static bool SlowerThan(in FootLockState state, Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor, double toeDown, double distance)
+        {
+            if (state.HasPrevious == 0) return false;
+            bool toeCarries = StanceStep.ToeIsLower(ankle, toe, state.PreviousToe, true, ankleFloor, toeFloor, toeDown);
+            Vec3 d = toeCarries ? toe - state.PreviousToe : ankle - state.PreviousAnkle;
+            return d.X * d.X + d.Z * d.Z < distance * distance;
         }
 
         // Height of the foot's lower point above its floor.

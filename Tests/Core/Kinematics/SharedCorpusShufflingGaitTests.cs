@@ -63,10 +63,11 @@ namespace MotionStyle.Core.Tests.Kinematics
         // 5.28, deepest 0.28 / 0.22 / 0.82; after: heel 3.90 / 3.12 / 3.52, deepest 0.00.
         const double RealToeSlideCmPerSecond = 1.6;
         const double RealElderlyHeelSlideCmPerSecond = 4.8;
-        const double MaxPenetrationCm = 0.1;
-        // At run time before (FootLock holding the ankle only): toe 6.46-7.59 cm/s, deepest 1.12-1.53 cm at both rates;
-        // after: toe 0.00, heel 3.28-4.34, deepest 0.12-0.16 cm (the floors are learned from the played neutral's stance,
-        // whose lowest foot stands up to 0.15 cm below the detector's 5th-percentile floor). 0.3 cm is twice that.
-        const double MaxRuntimePenetrationCm = 0.3;
+        // One plant offline and at run time (FootLock): its floors are the neutral's own level in its last stance, shared by
+        // both feet within a hundredth of the leg. At run time before: toe 6.46-7.59 cm/s, deepest 1.12-1.53 cm (ankle-only
+        // lock); then deepest 0.12-0.16 (the lowest either foot ever stood); now 0.03-0.10 at 30 and 60 fps and offline
+        // (before offline: 0.00 on the detector's floor). 0.15 holds both paths to one bound that the old runtime failed.
+        const double MaxPenetrationCm = 0.15;
+        const double MaxRuntimePenetrationCm = MaxPenetrationCm;
     }
 }

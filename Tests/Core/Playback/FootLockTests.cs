@@ -57,21 +57,117 @@ namespace MotionStyle.Core.Tests.Playback
             }
         }
 
+        // A foot locked while its animation slides on at 30 cm/s (1 cm a frame at 30 fps), then let go 10 cm behind it: the
+        // lock's offset is inertialised (Inertialization, orangeduck's decay_spring_damper_exact), so the released foot
+        // leaves from the lock's place with the lock's speed (zero) and catches up by a critically damped decay. Worked
+        // out for this case: the old rule (offset held, weight eased 0.84, 0.5, 0.16 over 3 frames) stepped 2.6, 4.4, 4.4
+        // and 2.6 cm; the decay with a 0.1 s half-life steps 1.16 cm first and 2.71 cm at most.
         [Test]
-        public void Release_HoldsWhileFading_ThenTracksTheStyledFootAgain()
+        public void Release_LeavesFromRest_AndDecaysOntoTheAnimation()
         {
             var state = new FootLockState();
             var up = new Vec3(0, 1, 15);
-            Step(ref state, 1, new Vec3(2, 9, 1), new Vec3(2, 9, 1) + up);
-            Step(ref state, 1, new Vec3(3, 9, 1), new Vec3(3, 9, 1) + up); // the heel slid 1 cm: held at x = 2
-            FootPlantGoal fading = Step(ref state, 0.5, new Vec3(5, 9, 1), new Vec3(5, 9, 1) + up, 0.8);
-            Assert.AreEqual(new Vec3(4, 9, 1), fading.AnkleTarget, "the stance's last offset (-1 cm in x), held");
-            Assert.AreEqual(0.4, fading.ContactWeight, Tolerance);
-            Step(ref state, 0, new Vec3(5, 9, 1), new Vec3(5, 9, 1) + up);
+            Vec3 Ankle(int f) => new Vec3(2 + f, 9, 1);
+            Vec3 lockedAt = default, previous = default;
+            for (int f = 0; f <= 10; f++)
+            {
+                FootPlantGoal g = Step(ref state, 1, Ankle(f), Ankle(f) + up);
+                if (f == 0) lockedAt = g.AnkleTarget;
+                previous = g.AnkleTarget;
+            }
+            Assert.AreEqual(lockedAt, previous, "held for the whole stance");
+            double firstStep = 0, largest = 0;
+            for (int f = 11; f <= 40; f++)
+            {
+                FootPlantGoal g = Step(ref state, 0, Ankle(f), Ankle(f) + up);
+                Vec3 ankle = Ankle(f), target = ankle + (g.AnkleTarget - ankle) * g.ContactWeight; // what the IK's blend reaches
+                double stepLength = Vec3.Distance(target, previous);
+                if (f == 11) firstStep = stepLength;
+                largest = Math.Max(largest, stepLength);
+                previous = target;
+            }
+            TestContext.WriteLine($"first released step {firstStep:F3} cm, largest {largest:F3} cm; animation 1 cm/frame");
+            Assert.That(firstStep, Is.LessThan(1.3), "half the old first step (2.6 cm)");
+            Assert.That(largest, Is.LessThan(3.0), "the old largest step was 4.4 cm");
             Assert.AreEqual(0, state.Locked);
-            FootPlantGoal easingIn = Step(ref state, 0.3, new Vec3(7, 9, 3), new Vec3(7, 9, 3) + up);
-            Assert.AreEqual(new Vec3(7, 9, 3), easingIn.AnkleTarget, "before the lock the goal is the styled foot");
-            Assert.AreEqual(0.3, easingIn.ContactWeight, Tolerance);
+            Assert.AreEqual(Ankle(40).X, previous.X, 0.01, "back on the animation after a second (10 half-lives)");
+        }
+
+        // The same release at 30 and 60 fps: the closed-form decay follows one curve in time, whatever the frame rate.
+        [Test]
+        public void Release_FollowsOneCurveInTime_At30And60Fps()
+        {
+            double At(double fps, double seconds)
+            {
+                var state = new FootLockState();
+                var up = new Vec3(0, 1, 15);
+                int stance = (int)Math.Round(0.5 * fps), frames = (int)Math.Round((0.5 + seconds) * fps);
+                FootPlantGoal g = default;
+                for (int f = 0; f <= frames; f++)
+                {
+                    var ankle = new Vec3(30 * f / fps, 9, 0); // 30 cm/s
+                    g = FootLock.Step(ref state, default, f <= stance ? 1 : 0, NeutralAnkle, NeutralToe, ankle, ankle + up, LegLengthCm, 1 / fps, 1, out _);
+                }
+                return g.AnkleTarget.X - 30 * frames / fps;
+            }
+            foreach (double t in new[] { 0.1, 0.2, 0.4 })
+                Assert.AreEqual(At(30, t), At(60, t), 0.05 * Math.Abs(At(30, t)) + 1e-3, $"offset left {t} s after the release, cm");
+        }
+
+        // orangeduck's unlock radius: an animation that drags the foot further than a quarter of the leg from its lock
+        // lets go (inertialised, as at a contact's end) and stays free until the contact ends; the next contact locks anew.
+        [Test]
+        public void UnlockRadius_LetsGoOfAFootTheAnimationDragsAway_AndTheNextContactLocksAgain()
+        {
+            var state = new FootLockState();
+            var up = new Vec3(0, 1, 15);
+            int unlockedAt = -1;
+            for (int f = 0; f < 40; f++)
+            {
+                var ankle = new Vec3(2 * f, 9, 0); // 2 cm a frame: 22.5 cm (0.25 x 90) is passed after 12 frames
+                Step(ref state, 1, ankle, ankle + up);
+                if (state.Locked == 0 && unlockedAt < 0) unlockedAt = f;
+            }
+            Assert.AreEqual(12, unlockedAt, "let go on the first frame beyond the radius");
+            Assert.AreEqual(0, state.Locked, "stays free while the same contact lasts");
+            Step(ref state, 0, new Vec3(80, 9, 0), new Vec3(80, 9, 0) + up);
+            Step(ref state, 1, new Vec3(81, 9, 0), new Vec3(81, 9, 0) + up);
+            Assert.AreEqual(1, state.Locked, "a new contact locks");
+        }
+
+        // The floor follows the ground: after a stance on a 10 cm step up, a foot below the new level is lifted onto it
+        // (the old rule kept the lowest level ever seen, so it stayed 10 cm lower); Reset forgets the floor (a rebind).
+        [Test]
+        public void Floor_FollowsTheGroundUp_AndResetForgetsIt()
+        {
+            var state = new FootLockState();
+            var step = new Vec3(0, 10, 0);
+            for (int f = 0; f < 3; f++) FootLock.Step(ref state, default, 1, NeutralAnkle, NeutralToe, new Vec3(0, 9, 0), new Vec3(0, 4, 15), LegLengthCm, Dt, 1, out _);
+            FootLock.Step(ref state, default, 0, NeutralAnkle, NeutralToe, new Vec3(0, 20, 0), new Vec3(0, 20, 15), LegLengthCm, Dt, 1, out _);
+            for (int f = 0; f < 3; f++)
+                FootLock.Step(ref state, default, 1, NeutralAnkle + step, NeutralToe + step, new Vec3(50, 19, 0), new Vec3(50, 14, 15), LegLengthCm, Dt, 1, out _);
+            FootPlantGoal sunk = FootLock.Step(ref state, default, 0, NeutralAnkle + step, NeutralToe + step, new Vec3(90, 19, 0), new Vec3(90, 12.5, 15), LegLengthCm, Dt, 1, out _);
+            Assert.AreEqual(19.5, sunk.AnkleTarget.Y, 1e-9, "the toe 0.5 cm below the upper floor (13 cm) is lifted onto it");
+            FootLock.Reset(ref state);
+            FootPlantGoal fresh = FootLock.Step(ref state, default, 0, NeutralAnkle, NeutralToe, new Vec3(0, 1, 0), new Vec3(0, -4, 15), LegLengthCm, Dt, 1, out _);
+            Assert.AreEqual(new Vec3(0, 1, 0), fresh.AnkleTarget, "no floor after a reset: nothing to lift onto");
+            Assert.AreEqual(0.0, fresh.ContactWeight, 0.0);
+        }
+
+        // One ground for both feet: a foot whose neutral stood 0.15 cm lower than the other's (one rig's feet) is lifted
+        // to the other's level; a foot a stair lower (15 cm, beyond a hundredth of the leg) keeps its own.
+        [TestCase(0.15, 0.15)]
+        [TestCase(15.0, 0.0)]
+        public void Floors_WithinAHundredthOfTheLeg_AreOneGround(double otherHigherBy, double expectedLift)
+        {
+            var other = new FootLockState();
+            var up = new Vec3(0, otherHigherBy, 0);
+            FootLock.Step(ref other, default, 1, NeutralAnkle + up, NeutralToe + up, new Vec3(0, 20, 0), new Vec3(0, 20, 15), LegLengthCm, Dt, 1, out _);
+            FootLock.Step(ref other, default, 0, NeutralAnkle + up, NeutralToe + up, new Vec3(0, 30, 0), new Vec3(0, 30, 15), LegLengthCm, Dt, 1, out _);
+            var state = new FootLockState();
+            FootLock.Step(ref state, other, 1, NeutralAnkle, NeutralToe, new Vec3(0, 9, 0), new Vec3(0, 4, 15), LegLengthCm, Dt, 1, out _);
+            FootPlantGoal g = FootLock.Step(ref state, other, 0, NeutralAnkle, NeutralToe, new Vec3(40, 8, 0), new Vec3(40, 3, 15), LegLengthCm, Dt, 1, out _);
+            Assert.AreEqual(8 + expectedLift, g.AnkleTarget.Y, 1e-9);
         }
 
         // A free foot 0.6 cm into the floor (its floors learned from the neutral's stance) is lifted onto it at full weight.
