@@ -44,13 +44,13 @@ namespace MotionStyle.Internal
                 Ankle = ankle,
                 Toe = toe,
                 ToeInFoot = rotation.Conjugate().Rotate(toe - ankle),
-                LegLength = LegLength(UnityConversions.ToCore(legs[at].GetPosition(stream)), UnityConversions.ToCore(legs[at + 1].GetPosition(stream)),
+                LegLength = LengthOf(UnityConversions.ToCore(legs[at].GetPosition(stream)), UnityConversions.ToCore(legs[at + 1].GetPosition(stream)),
                     UnityConversions.ToCore(legs[at + 2].GetPosition(stream))),
             };
         }
 
         /// <summary>The leg's length in the rig's units, from its joints' positions.</summary>
-        public static double LegLength(Vec3 hip, Vec3 knee, Vec3 ankle) => Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle);
+        public static double LengthOf(Vec3 hip, Vec3 knee, Vec3 ankle) => Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle);
 
         /// <summary>A foot rotation turned by <paramref name="yaw"/> radians about the world vertical.</summary>
         public static Quat Turned(Quat foot, double yaw) => yaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * foot : foot;

@@ -197,7 +197,7 @@ namespace MotionStyle.Internal
                 AnkleRotation = UnityConversions.ToCore(ankleRotation),
             };
             FootLockState state = Feet[leg];
-            double legLength = HumanFoot.LegLength(pose.HipPosition, pose.KneePosition, pose.AnklePosition);
+            double legLength = HumanFoot.LengthOf(pose.HipPosition, pose.KneePosition, pose.AnklePosition);
             FootPlantGoal goal = FootLock.Step(ref state, Feet[1 - leg], ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), UnityConversions.ToCore(neutralToe),
                 pose.AnklePosition, pose.ToePosition, legLength, DeltaSeconds, FootIkWeight, out double yaw);
             Feet[leg] = state;

@@ -29,6 +29,7 @@ namespace MotionStyle.Internal
         NativeArray<int> m_BoneChannels;
         NativeArray<Quaternion> m_BoneReferences;
         NativeArray<FootLockState> m_Feet;
+        string m_FeetClip; // the neutral clip the feet's plants were stepped on
         // One BindStreamTransform per transform per enable: the Animator keeps every stream binding until it is
         // rebound, so binding again on each rebuild would pile them up.
         readonly Dictionary<Transform, TransformStreamHandle> m_StreamHandles = new Dictionary<Transform, TransformStreamHandle>();
@@ -175,6 +176,18 @@ namespace MotionStyle.Internal
             m_BoneChannels = Persistent(rig.BoneChannels);
             m_BoneReferences = Persistent(rig.BoneReferences);
             if (!m_Feet.IsCreated) m_Feet = Persistent(new FootLockState[2]);
+            else if (clipName != m_FeetClip)
+            {
+                // Another neutral clip: its feet stand elsewhere, so the plants (locks, residuals, floors) start afresh.
+                // A change of sets on the same clip keeps them, so a planted foot does not pop.
+                for (int foot = 0; foot < m_Feet.Length; foot++)
+                {
+                    FootLockState state = m_Feet[foot];
+                    FootLock.Reset(ref state);
+                    m_Feet[foot] = state;
+                }
+            }
+            m_FeetClip = clipName;
 
             StyleSlot contactSlot = BuildContacts(binding.Contacts(), referenceContacts, referenceRate, anyCyclic, looped, out bool hasContacts);
             bool legs = humanoid ? BuildHumanLegs(animator) : BuildLegs(animator, left, right);
