@@ -26,7 +26,7 @@ namespace MotionStyle.Evaluation.Tests
             public string Pair = "";
             public double Fps;
             public Figures Offline = null!, Runtime = null!;
-            public double RuntimeToOfflineCm, RuntimeToOfflineMaxCm;
+            public double RuntimeToOfflineCm, RuntimeToOfflineMaxCm, PlantOnlyToRuntimeCm;
         }
 
         internal sealed class Figures
@@ -53,11 +53,15 @@ namespace MotionStyle.Evaluation.Tests
             var options = new TranslationOptions { OutputFrameRate = fps };
             TranslationResult offline = StyleTranslator.Apply(sets, target, options);
             TranslationResult runtime = StyleTranslator.ApplyRuntime(sets, target, options, fps, 0.3, seed: 5);
-            BodyFrameErrorResult e = BodyFrameError.Measure(runtime.Clip, offline.Clip, new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false });
+            var frames = new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false };
+            BodyFrameErrorResult e = BodyFrameError.Measure(runtime.Clip, offline.Clip, frames);
+            // The plant alone: offline without the root skate removal (the one thing apply does that the player cannot).
+            TranslationResult plantOnly = StyleTranslator.Apply(sets, target, new TranslationOptions { OutputFrameRate = fps, RemoveRootSkate = false });
             return new Row
             {
                 Pair = pair, Fps = fps, Offline = Figures.Of(offline), Runtime = Figures.Of(runtime),
                 RuntimeToOfflineCm = e.MeanCm, RuntimeToOfflineMaxCm = Max(e.PerFrameCm),
+                PlantOnlyToRuntimeCm = BodyFrameError.Measure(runtime.Clip, plantOnly.Clip, frames).MeanCm,
             };
         }
 
@@ -87,17 +91,36 @@ namespace MotionStyle.Evaluation.Tests
             }
         }
 
+        /// <summary>The real takes' own planted-foot slide (<c>evaluate --skate</c>), at their 30 fps and resampled to 60.</summary>
+        internal static string RealTakes()
+        {
+            var s = new StringBuilder();
+            s.AppendLine("| real take | 30 fps mean/max | 60 fps mean/max |");
+            s.AppendLine("| --- | ---: | ---: |");
+            foreach (string name in new[] { "normal_004", "normal_005", "active_002", "feminine_002" })
+            {
+                MotionClip clip = Shared(name);
+                LegRig legs = LegDetection.Detect(clip.Skeleton);
+                FootSkate at30 = SkateMetric.Measure(clip, legs, FootContactDetector.Detect(clip, legs)).Overall;
+                MotionClip sixty = MotionStyle.Core.Dofs.ClipResampling.Resample(clip, 60);
+                FootSkate at60 = SkateMetric.Measure(sixty, legs, FootContactDetector.Detect(sixty, legs)).Overall;
+                s.AppendLine(string.Format(CultureInfo.InvariantCulture, "| {0} | {1:F3} / {2:F2} | {3:F3} / {4:F2} |", name,
+                    at30.MeanSlideCmPerFrame, at30.MaxSlideCmPerFrame, at60.MeanSlideCmPerFrame, at60.MaxSlideCmPerFrame));
+            }
+            return s.ToString();
+        }
+
         internal static string Table(IEnumerable<Row> rows)
         {
             var s = new StringBuilder();
-            s.AppendLine("| pair | fps | apply own mean/max | apply neutral's mean/max | apply deepest | runtime own mean/max | runtime neutral's mean/max | runtime deepest | runtime-offline mean/max cm |");
-            s.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+            s.AppendLine("| pair | fps | apply own mean/max | apply neutral's mean/max | apply deepest | runtime own mean/max | runtime neutral's mean/max | runtime deepest | runtime-offline mean/max cm | runtime-offline without root skate removal cm |");
+            s.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
             foreach (Row r in rows)
                 s.AppendLine(string.Format(CultureInfo.InvariantCulture,
-                    "| {0} | {1} | {2:F3} / {3:F2} | {4:F3} / {5:F2} | {6:F2} | {7:F3} / {8:F2} | {9:F3} / {10:F2} | {11:F2} | {12:F3} / {13:F2} |",
+                    "| {0} | {1} | {2:F3} / {3:F2} | {4:F3} / {5:F2} | {6:F2} | {7:F3} / {8:F2} | {9:F3} / {10:F2} | {11:F2} | {12:F3} / {13:F2} | {14:F3} |",
                     r.Pair, r.Fps, r.Offline.OwnMean, r.Offline.OwnMax, r.Offline.NeutralMean, r.Offline.NeutralMax, r.Offline.DeepestCm,
                     r.Runtime.OwnMean, r.Runtime.OwnMax, r.Runtime.NeutralMean, r.Runtime.NeutralMax, r.Runtime.DeepestCm,
-                    r.RuntimeToOfflineCm, r.RuntimeToOfflineMaxCm));
+                    r.RuntimeToOfflineCm, r.RuntimeToOfflineMaxCm, r.PlantOnlyToRuntimeCm));
             return s.ToString();
         }
     }

@@ -3,17 +3,33 @@ using NUnit.Framework;
 
 namespace MotionStyle.Evaluation.Tests
 {
-    /// <summary>The foot plant on held-out walks (<see cref="FootPlantStudy"/>): smooth plants, one plant offline and at run time.</summary>
+    /// <summary>The foot plant on held-out walks (<see cref="FootPlantStudy"/>): one plant offline and at run time, out of the floor.</summary>
     public class FootPlantStudyTests
     {
+        // The bound for runtime against offline, mean body-frame distance, for the plant: the runtime against apply
+        // without its root skate removal (the paper's whole-clip correction, which the player has not). Before (offline: a
+        // whole-clip schedule after the root removal; run time: FootLock): 0.48-0.82 cm with the removal; now one plant,
+        // 0.06-0.21 cm without it (what is left is where the 30 % jittered frames fall), 0.5-0.9 cm with it.
+        const double MaxRuntimeToOfflineCm = 0.3;
+        // Deepest contact frame below the neutral's floor. Before: 0.18-0.74 cm (offline) and 0.18-0.71 (run time);
+        // now 0.01-0.30 at run time (before its first stance a foot has no floor yet) and 0.01-0.07 offline. Real takes 0.00-0.07.
+        const double MaxDeepestCm = 0.35;
+
         [Test]
-        public void HeldOutWalks_PrintTheFootPlantTable()
+        public void HeldOutWalks_OnePlant_OfflineAndAtRunTime()
         {
             var rows = new List<FootPlantStudy.Row>();
             foreach (var (pair, sets, target) in FootPlantStudy.HeldOutPairs())
                 foreach (double fps in new[] { 30.0, 60.0 })
                     rows.Add(FootPlantStudy.Measure(pair, sets, target, fps));
             TestContext.WriteLine(FootPlantStudy.Table(rows));
+            TestContext.WriteLine(FootPlantStudy.RealTakes());
+            foreach (FootPlantStudy.Row r in rows)
+            {
+                Assert.Less(r.PlantOnlyToRuntimeCm, MaxRuntimeToOfflineCm, $"{r.Pair} at {r.Fps} fps: runtime against the offline plant, cm");
+                Assert.LessOrEqual(r.Offline.DeepestCm, MaxDeepestCm, $"{r.Pair} at {r.Fps} fps: offline depth, cm");
+                Assert.LessOrEqual(r.Runtime.DeepestCm, MaxDeepestCm, $"{r.Pair} at {r.Fps} fps: runtime depth, cm");
+            }
         }
     }
 }

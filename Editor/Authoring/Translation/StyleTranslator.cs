@@ -71,7 +71,10 @@ namespace MotionStyle.Authoring.Translation
                     seconds[k] = k / outRate;
                     ik[k] = Math.Min(1.0, influence * p.Options.Weight);
                 }
-                planted = styled.WithName(styled.Name);
+                // Offline only: the paper's root skate removal first, on the neutral's contacts (a run's stride can slide
+                // further in a stance than a lock holds); the player has no whole clip to take it from.
+                FootContacts mapped = MapContacts(FootContactDetector.Detect(target, legs!), recorded, rate, target.FrameRate / rate, frames, outRate);
+                planted = (p.Options.RemoveRootSkate ? FootPlantCorrection.RootCorrected(styled, legs!, mapped, new CorrectionOptions()) : styled).WithName(styled.Name);
                 RuntimeFootPlant.Apply(planted, AtRate(recorder.Neutral(rate), outRate, target), legs!, ContactWeights(p, legs!, Uniform(recorded, at)), ik, seconds);
             }
             return Finish(p, styled, recorder.PoseFrames, rate, play.Rates, outRate, planted, play);
@@ -131,8 +134,8 @@ namespace MotionStyle.Authoring.Translation
         /// at <paramref name="frameRate"/> with time steps jittered by up to <paramref name="dtJitter"/> of a frame
         /// (uniform, seeded), the weights held by a <see cref="WeightFader"/> at the sets' shares, until the style has
         /// covered the target. With foot correction the feet are planted frame by frame as the player's job does
-        /// (<see cref="FootLock"/> and two-bone IK at the played instants, no look-ahead) instead of the whole-clip
-        /// correction. The played frames are resampled linearly onto a uniform grid at <paramref name="frameRate"/>, as a
+        /// (<see cref="FootLock"/> and two-bone IK at the played instants, no look-ahead), the plant <c>Apply</c> steps over
+        /// its output frames too. The played frames are resampled linearly onto a uniform grid at <paramref name="frameRate"/>, as a
         /// capture of the game would be.
         /// </summary>
         /// <param name="sets">The sets and shares.</param>

@@ -28,6 +28,11 @@ namespace MotionStyle.Authoring.Translation
         public GaitDuration GaitDuration { get; set; } = GaitDuration.Speed;
         /// <summary>Correct foot skate after translation (contacts from the target neutral).</summary>
         public bool FootCorrection { get; set; } = true;
+        /// <summary>
+        /// Offline (<c>Apply</c>) only: with foot correction, first take the stance feet's skate out of the root's path (the
+        /// paper's correction) before the runtime's plant. False plants the feet exactly as the player does.
+        /// </summary>
+        public bool RemoveRootSkate { get; set; } = true;
         /// <summary>Frame rate of the result, Hz; null keeps the target's rate.</summary>
         public double? OutputFrameRate { get; set; }
         /// <summary>Scale of the movement feature relative to posture (1 = as extracted).</summary>

@@ -52,12 +52,8 @@ namespace MotionStyle.Core.Kinematics
                 RequireEuler(skeleton, legs[leg].Ankle);
             }
 
-            var values = (double[])clip.Values.Clone();
-            int root = options.CorrectRoot ? MotionRoot.Find(clip) : -1;
-            if (root >= 0)
-                RootSkateCorrection.Apply(values, clip, root, FootTrajectories.Compute(clip, legs, root), contacts,
-                    options.RootCorrectionWeight, options.RootOffsetDecaySeconds);
-            var rooted = new MotionClip(clip.Name, skeleton, clip.FrameRate, clip.FrameCount, values);
+            MotionClip rooted = options.CorrectRoot ? RootCorrected(clip, legs, contacts, options) : clip;
+            var values = (double[])rooted.Values.Clone();
 
             int blendIn = (int)Math.Round(options.BlendInSeconds * clip.FrameRate);
             int blendOut = (int)Math.Round(options.BlendOutSeconds * clip.FrameRate);
@@ -85,6 +81,22 @@ namespace MotionStyle.Core.Kinematics
                 }
             }
             return new MotionClip(clip.Name, skeleton, clip.FrameRate, clip.FrameCount, values);
+        }
+
+        /// <summary>
+        /// Step (1) alone: a copy of <paramref name="clip"/> with the stance feet's skate taken out of the root's path
+        /// (<see cref="RootSkateCorrection"/>), or the clip itself when it has no moving root. <c>apply</c> does this before
+        /// stepping the runtime's plant: a style whose stride does not match its speed (runs: up to 5 cm a frame) slides
+        /// further in a stance than a lock can hold.
+        /// </summary>
+        internal static MotionClip RootCorrected(MotionClip clip, LegRig legs, FootContacts contacts, CorrectionOptions options)
+        {
+            int root = MotionRoot.Find(clip);
+            if (root < 0) return clip;
+            var values = (double[])clip.Values.Clone();
+            RootSkateCorrection.Apply(values, clip, root, FootTrajectories.Compute(clip, legs, root), contacts,
+                options.RootCorrectionWeight, options.RootOffsetDecaySeconds);
+            return new MotionClip(clip.Name, clip.Skeleton, clip.FrameRate, clip.FrameCount, values);
         }
 
         /// <summary>

@@ -12,24 +12,22 @@ namespace MotionStyle.Core.Kinematics
     internal static class Inertialization
     {
         /// <summary>Decay rate of a critically damped spring whose offset halves (from rest) in about <paramref name="halflife"/> s.</summary>
-        public static double Rate(double halflife) => 2 * Math.Log(2) / halflife;
+        public static double Rate(double halflife) => 2 * Ln2 / halflife;
 
-        /// <summary>Advances an offset <paramref name="x"/> with velocity <paramref name="v"/> by <paramref name="dt"/> seconds at decay rate <paramref name="y"/>.</summary>
-        public static void Decay(ref Vec3 x, ref Vec3 v, double y, double dt)
+        const double Ln2 = 0.69314718055994531;
+
+        /// <summary>
+        /// Advances an offset <paramref name="x"/> with velocity <paramref name="v"/>, and a turn <paramref name="a"/> with
+        /// rate <paramref name="w"/>, by <paramref name="dt"/> seconds at decay rate <paramref name="y"/> (one exponential for both).
+        /// </summary>
+        public static void Decay(ref Vec3 x, ref Vec3 v, ref double a, ref double w, double y, double dt)
         {
-            double e = Math.Exp(-y * dt);
-            double jx = v.X + x.X * y, jy = v.Y + x.Y * y, jz = v.Z + x.Z * y;
+            double e = Math.Exp(-y * dt), k = y * dt;
+            double jx = v.X + x.X * y, jy = v.Y + x.Y * y, jz = v.Z + x.Z * y, ja = w + a * y;
             x = new Vec3(e * (x.X + jx * dt), e * (x.Y + jy * dt), e * (x.Z + jz * dt));
-            double k = y * dt;
             v = new Vec3(e * (v.X - jx * k), e * (v.Y - jy * k), e * (v.Z - jz * k));
-        }
-
-        /// <summary>The same for one number.</summary>
-        public static void Decay(ref double x, ref double v, double y, double dt)
-        {
-            double e = Math.Exp(-y * dt), j = v + x * y;
-            x = e * (x + j * dt);
-            v = e * (v - j * y * dt);
+            a = e * (a + ja * dt);
+            w = e * (w - ja * k);
         }
     }
 }

@@ -28,23 +28,36 @@ namespace MotionStyle.Core.Playback
 
     /// <summary>
     /// Where a styled foot is planted, frame by frame and causally: the one plant of the runtime's job and of the offline
-    /// <c>apply</c> (<see cref="FootPlantCorrection"/> steps it over a clip). While the neutral's contact weight is full the
-    /// foot is locked: the point in contact (heel, then the toe once it carries the foot) is held where the foot was when
-    /// the lock began, the foot turned about the pinned toe so a lowered heel keeps its place (<see cref="StanceStep"/>).
-    /// The lock lets go when the contact ends or when the animation has moved further than the unlock radius from it; the
-    /// released offset is then inertialised (it keeps its position and velocity, so the foot leaves the lock from rest, and
-    /// decays by a critically damped spring), and a new lock begins where the foot is. This is the contact lock of
-    /// Holden's Motion-Matching demo (orangeduck, <c>controller.cpp</c> <c>contact_update</c>: a lock with an unlock radius,
-    /// the foot's offset inertialised on every lock and release), on the neutral's contacts. A foot below its floor (the
-    /// neutral's own level in its last stance, so the floor follows the ground up and down) is lifted onto it. The IK's
-    /// weight is full while anything is corrected and then eases out. Feed the goal to <see cref="FootPlantSolver"/>
-    /// (turning the foot by <c>footYaw</c> about the vertical first) or to a humanoid IK goal. Allocation-free.
+    /// <c>apply</c> (<see cref="FootPlantCorrection"/> steps it over a clip). The approach is the contact lock of Holden's
+    /// Motion-Matching demo (orangeduck, <c>controller.cpp</c> <c>contact_update</c>): a lock that lets go beyond an unlock
+    /// radius, and the foot's offset inertialised when it does; here on the neutral's contact weights.
+    /// <list type="bullet">
+    /// <item>Lock: while the neutral's contact weight is full (and, while it eases in or out, while the styled foot is down
+    /// and slow, as the contact detector's entry and exit rules), the point in contact (heel, then the toe once it carries
+    /// the foot) is held where the foot was when the lock began, the foot turned about the pinned toe so a lowered heel
+    /// keeps its place (<see cref="StanceStep"/>). A lock begins where the foot is, what is left of the last release
+    /// included, and stops it there.</item>
+    /// <item>Release: at the contact's end, or when the animation has moved beyond the unlock radius, the lock's offset is
+    /// inertialised: it keeps its position and its velocity (the foot leaves from the lock's rest) and decays by a
+    /// critically damped spring (<see cref="Inertialization"/>), the same curve in time at any frame rate.</item>
+    /// <item>Floors: each point's floor is the neutral's own lowest in its last stance (so it follows the ground up and
+    /// down), one ground for both feet where they stood within a hundredth of the leg; a foot below it is lifted onto it.</item>
+    /// <item>Weight: 1 while locked or lifting; while a residual decays, the IK's weight shrinks with it below the toe's
+    /// down height (the IK blends rotations, so the target stays within that height), and the correction fades out.</item>
+    /// </list>
+    /// Feed the goal to <see cref="FootPlantSolver"/> (turning the foot by <c>footYaw</c> about the vertical first) or to
+    /// a humanoid IK goal. Allocation-free.
     /// </summary>
     public static class FootLock
     {
-        /// <summary>Contact weight at or above which a foot counts as fully planted and locks.</summary>
-        public const double LockWeight = 0.999;
-        /// <summary>Half-life of a released offset, seconds (the demo's IK blending half-life is 0.1 s).</summary>
+        /// <summary>
+        /// Contact weight at or above which a foot counts as planted and locks: the neutral's contact weights are sampled
+        /// between frames, and the first eased sample beside a stance (0.1 s at 30 fps) is 0.84, so a pose shown within about
+        /// half a frame of the stance counts as in it (the nearest-frame rule the offline contacts map by). At 0.999 a run's
+        /// short stances, sampled between frames, were hardly locked (skate after 2.7 cm/frame instead of 0.0).
+        /// </summary>
+        public const double LockWeight = 0.9;
+        /// <summary>Half-life of a released offset, seconds: a tenth of a second, of the order of the demo's IK blending.</summary>
         public const double ReleaseHalflifeSeconds = 0.1;
         /// <summary>Distance from the lock at which the animation pulls the foot free, as a fraction of the leg's length.</summary>
         public const double UnlockRadiusFraction = 0.25;
@@ -57,6 +70,7 @@ namespace MotionStyle.Core.Playback
         public const double LandingSpeedFraction = 20.0 / 90;
         /// <summary>Speed above which such a foot is let go again (the detector's exit speed, 30 cm/s for a 90 cm leg).</summary>
         public const double LiftSpeedFraction = 30.0 / 90;
+        static readonly double ReleaseRate = Inertialization.Rate(ReleaseHalflifeSeconds);
         // A residual below this fraction of the leg counts as decayed.
         const double SettledFraction = 1e-4;
 
@@ -74,7 +88,7 @@ namespace MotionStyle.Core.Playback
         /// <param name="legLength">Hip to knee to ankle, world units: the plant's distances are fractions of it.</param>
         /// <param name="dt">Seconds since the frame before (0 on the first).</param>
         /// <param name="ikWeight">Overall weight of the correction, 0..1.</param>
-        /// <param name="footYaw">Turn of the foot about the world vertical, radians, already scaled by the returned weight.</param>
+        /// <param name="footYaw">Turn of the foot about the world vertical, radians, scaled by <paramref name="ikWeight"/>.</param>
         public static FootPlantGoal Step(ref FootLockState state, in FootLockState otherFoot, double contactWeight, Vec3 neutralAnkle, Vec3 neutralToe, Vec3 ankle, Vec3 toe,
             double legLength, double dt, double ikWeight, out double footYaw)
         {
@@ -103,9 +117,7 @@ namespace MotionStyle.Core.Playback
             if (state.Locked != 0 && !lockNow) Release(ref state, state.PreviousOffset, state.PreviousYaw, state.OffsetVelocity, state.YawVelocity);
             if (state.Locked == 0 && Moving(state, 0))
             {
-                double rate = Inertialization.Rate(ReleaseHalflifeSeconds);
-                Inertialization.Decay(ref state.Residual, ref state.ResidualVelocity, rate, step);
-                Inertialization.Decay(ref state.ResidualYaw, ref state.ResidualYawVelocity, rate, step);
+                Inertialization.Decay(ref state.Residual, ref state.ResidualVelocity, ref state.ResidualYaw, ref state.ResidualYawVelocity, ReleaseRate, step);
             }
             Vec3 offset;
             double yaw;
