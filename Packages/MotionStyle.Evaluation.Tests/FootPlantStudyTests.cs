@@ -11,9 +11,10 @@ namespace MotionStyle.Evaluation.Tests
         // whole-clip schedule after the root removal; run time: FootLock): 0.48-0.82 cm with the removal; now one plant,
         // 0.06-0.21 cm without it (what is left is where the 30 % jittered frames fall), 0.5-0.9 cm with it.
         const double MaxRuntimeToOfflineCm = 0.3;
-        // Deepest contact frame below the neutral's floor. Before: 0.18-0.74 cm (offline) and 0.18-0.71 (run time);
-        // now 0.01-0.30 at run time (before its first stance a foot has no floor yet) and 0.01-0.07 offline. Real takes 0.00-0.07.
-        const double MaxDeepestCm = 0.35;
+        // Deepest contact frame below the neutral's floor (the neutral's contacts mapped onto the output). Before: run time
+        // 0.04-0.32 cm (the lowest either foot ever stood), offline 0.00 (the detector's floor); now one plant whose floors
+        // are the neutral's last stance, one ground for both feet: run time 0.05-0.21, offline 0.01-0.09.
+        const double MaxDeepestCm = 0.25;
 
         [Test]
         public void HeldOutWalks_OnePlant_OfflineAndAtRunTime()

@@ -71,8 +71,9 @@ namespace MotionStyle.Core.Playback
         /// <summary>Speed above which such a foot is let go again (the detector's exit speed, 30 cm/s for a 90 cm leg).</summary>
         public const double LiftSpeedFraction = 30.0 / 90;
         static readonly double ReleaseRate = Inertialization.Rate(ReleaseHalflifeSeconds);
-        // A residual below this fraction of the leg counts as decayed.
-        const double SettledFraction = 1e-4;
+        // A residual below this fraction of the leg (0.05 cm for a 90 cm leg, a twentieth of the toe's down height, where the
+        // IK's weight has shrunk to 0.05) counts as decayed: the solve stops there instead of following the exponential's tail.
+        const double SettledFraction = 1.0 / 1800;
 
         /// <summary>Forgets the foot's plant (a rebind to another clip): the next frame starts free, with no floor yet.</summary>
         public static void Reset(ref FootLockState state) => state = default;
@@ -156,7 +157,7 @@ namespace MotionStyle.Core.Playback
             }
             if (state.Locked == 0 && !Moving(state, SettledFraction * legLength))
             {
-                // Decayed below a ten-thousandth of the leg: done (an exponential never reaches zero by itself).
+                // Decayed below SettledFraction of the leg: done (an exponential never reaches zero by itself).
                 state.Residual = Vec3.Zero;
                 state.ResidualVelocity = Vec3.Zero;
                 state.ResidualYaw = 0;
