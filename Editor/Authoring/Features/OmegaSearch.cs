@@ -11,7 +11,9 @@ namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Eq. 9's cue rate: for every omega of the grid, the cue spline Y_approx of each DOF and J = rho(Y_approx, N~);
-    /// the per-DOF argmax of J, or the argmax of J_seq = sum u_i rho_i / sum u_i for the sequence.
+    /// per DOF from J, or for the sequence from J_seq = sum u_i rho_i / sum u_i, the omega <see cref="Pick"/> takes: the
+    /// argmax, or (<see cref="ExtractionOptions.OmegaTolerance"/> above 0) the paper's "stop increasing omega as soon as
+    /// the modelled signal resembles the neutral", the lowest omega whose J is within the tolerance of the maximum.
     /// J is computed for every DOF, weight 0 included: the paper's per-DOF J = rho(Y_approx, N~) does not involve the
     /// weights u, which enter only J_seq (and G). A weight-0 DOF (toes, fingers) skipped here would keep an all-zero J
     /// row and the grid's lowest omega, turning nearly all its motion into "movement" added on top of the target's.
@@ -58,7 +60,6 @@ namespace MotionStyle.Authoring.Features
             for (int d = 0; d < dofs; d++) j[d] = new double[g];
             var jSeq = new double[g];
             var buffer = new double[m];
-            var fitters = new CueSplineFitter[g];
             double weightSum = 0;
             foreach (double w in style.Weights) weightSum += w;
             // Where the runtime accelerates Vector<double> (.NET; not Unity's Mono), DOFs are fitted and correlated
@@ -67,13 +68,15 @@ namespace MotionStyle.Authoring.Features
             DofLanes? lanes = Vector.IsHardwareAccelerated ? new DofLanes(style.Signals, warpedNeutral, m) : null;
             for (int k = 0; k < g; k++)
             {
-                fitters[k] = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
-                if (lanes != null && fitters[k].FitsLanes) lanes.Correlate(fitters[k], j, k);
+                // One fitter at a time: each holds 36 bytes per frame, and keeping all 59 cost 2 KB per analysis frame
+                // (the largest share of a long clip's memory); the chosen ones are built again below.
+                var fitter = new CueSplineFitter(m, CueSpline.CueFrames(counts[k], m), options.CueFit);
+                if (lanes != null && fitter.FitsLanes) lanes.Correlate(fitter, j, k);
                 else
                     for (int d = 0; d < dofs; d++)
                     {
                         // Constant DOFs give J = 0 (Pearson's convention) at every omega; their movement is 0 whatever omega.
-                        fitters[k].Fit(style.Signals[d], buffer);
+                        fitter.Fit(style.Signals[d], buffer);
                         j[d][k] = Correlation.Pearson(buffer, warpedNeutral[d]);
                     }
                 double seq = 0;
@@ -82,17 +85,28 @@ namespace MotionStyle.Authoring.Features
                 jSeq[k] = weightSum > 0 ? seq / weightSum : 0;
             }
 
-            int seqBest = ArgMax(jSeq);
+            int seqBest = Pick(jSeq, options.OmegaTolerance);
             var chosenOmega = new double[dofs];
             var cueFrames = new int[dofs][];
             var approx = new double[dofs][];
+            var chosen = new int[dofs];
             for (int d = 0; d < dofs; d++)
             {
-                int k = options.OmegaMode == OmegaMode.Sequence ? seqBest : ArgMax(j[d]);
+                int k = chosen[d] = options.OmegaMode == OmegaMode.Sequence ? seqBest : Pick(j[d], options.OmegaTolerance);
                 chosenOmega[d] = omegas[k];
                 cueFrames[d] = CueSpline.CueFrames(counts[k], m);
-                approx[d] = new double[m];
-                fitters[k].Fit(style.Signals[d], approx[d]);
+            }
+            // Each chosen omega's fitter built once more (the same construction, so the same bits) for the DOFs that chose it.
+            for (int k = 0; k < g; k++)
+            {
+                CueSplineFitter? fitter = null;
+                for (int d = 0; d < dofs; d++)
+                {
+                    if (chosen[d] != k) continue;
+                    fitter ??= new CueSplineFitter(m, cueFrames[d], options.CueFit);
+                    approx[d] = new double[m];
+                    fitter.Fit(style.Signals[d], approx[d]);
+                }
             }
             return new Result(chosenOmega, cueFrames, approx, new OmegaCurves { OmegaHz = omegas.ToArray(), J = j, JSeq = jSeq });
         }
@@ -158,6 +172,20 @@ namespace MotionStyle.Authoring.Features
                     for (int l = 0; l < _width && b * _width + l < _dofs; l++) j[b * _width + l][k] = _r[l];
                 }
             }
+        }
+
+        /// <summary>
+        /// The grid index omega stops at: the lowest whose J is within <paramref name="tolerance"/> of J's maximum over the
+        /// grid (J converges to an asymptote as omega grows, so on its plateau the argmax is decided by noise); 0 gives
+        /// the first strict maximum. Where J peaks and falls again this is the peak's rising side, never past it.
+        /// </summary>
+        internal static int Pick(double[] values, double tolerance)
+        {
+            int best = ArgMax(values);
+            if (!(tolerance > 0)) return best;
+            double enough = values[best] - tolerance;
+            for (int i = 0; i < best; i++) if (values[i] >= enough) return i;
+            return best;
         }
 
         static int ArgMax(double[] values)

@@ -42,19 +42,21 @@ namespace MotionStyle.Authoring.Translation
         public static TranslationResult Apply(IReadOnlyList<WeightedFeatureSet> sets, MotionClip target, TranslationOptions? options = null)
         {
             Prepared p = Prepare(sets, target, options);
-            double rate = p.Style.Target.FrameRate;
+            double outRate = p.Options.OutputFrameRate ?? target.FrameRate;
+            // The analysis rate, unless the set's is far above the output's (a 1000 Hz set): the cost follows the output.
+            double rate = OutputLimits.StepRate(p.Style.Target.FrameRate, outRate);
+            // The same per-frame step as the runtime (StylePlayback), with even steps; the output's length checked before anything is recorded.
             LegRig? legs = LegDetection.TryDetect(target.Skeleton);
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
-            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
-            // The same per-frame step as the runtime (StylePlayback), at the analysis rate with even steps.
             var play = new Playback(p);
+            OutputLimits.Frames(p.Style.Model, p.Style.Shares, p.Options.Weight, outRate, target.Name);
             int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(play.Rates) * rate) + 1);
+            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
             for (int i = 0; i < m; i++)
             {
                 if (i > 0) play.Step(1.0 / rate);
                 recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
             }
-            double outRate = p.Options.OutputFrameRate ?? target.FrameRate;
             MotionClip styled = AtRate(recorder.Styled(rate), outRate, target);
             MotionClip? planted = null;
             if (plant)
@@ -73,7 +75,7 @@ namespace MotionStyle.Authoring.Translation
                 }
                 // Offline only: the paper's root skate removal first, on the neutral's contacts (a run's stride can slide
                 // further in a stance than a lock holds); the player has no whole clip to take it from.
-                FootContacts mapped = MapContacts(FootContactDetector.Detect(target, legs!), recorded, rate, target.FrameRate / rate, frames, outRate);
+                FootContacts mapped = MapContacts(FootContactDetector.Detect(target, legs!), recorded, rate, target.FrameRate / p.Style.Target.FrameRate, frames, outRate);
                 planted = (p.Options.RemoveRootSkate ? FootPlantCorrection.RootCorrected(styled, legs!, mapped, new CorrectionOptions()) : styled).WithName(styled.Name);
                 RuntimeFootPlant.Apply(planted, AtRate(recorder.Neutral(rate), outRate, target), legs!, ContactWeights(p, legs!, Uniform(recorded, at)), ik, seconds);
             }
@@ -150,7 +152,7 @@ namespace MotionStyle.Authoring.Translation
             double? frameRate = null, double dtJitter = 0, int seed = 1, Action<double, WeightFader>? beforeStep = null)
         {
             double fps = frameRate ?? target?.FrameRate ?? 0;
-            if (!(fps > 0 && fps <= 1000)) throw new ArgumentOutOfRangeException(nameof(frameRate), fps, "The frame rate must be in (0, 1000] Hz.");
+            MotionClip.CheckFrameRate(fps, nameof(frameRate));
             if (!(dtJitter >= 0 && dtJitter <= 0.9)) throw new ArgumentOutOfRangeException(nameof(dtJitter), dtJitter, "The time-step jitter must be in [0, 0.9].");
             Prepared p = Prepare(sets, target!, options);
             var random = new Random(seed);
@@ -161,6 +163,7 @@ namespace MotionStyle.Authoring.Translation
             bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
             var play = new Playback(p);
+            OutputLimits.Frames(p.Style.Model, p.Style.Shares, p.Options.Weight, fps, target.Name);
             float[] weights = play.Weights;
             double end = p.Style.Model.DurationSeconds(play.Rates);
             for (int k = 0; ; k++)
@@ -243,6 +246,7 @@ namespace MotionStyle.Authoring.Translation
             if (target == null) throw new ArgumentNullException(nameof(target));
             if (target.FrameCount < 2) throw new ArgumentException($"Target '{target.Name}' has {target.FrameCount} frame(s); at least 2 are needed.", nameof(target));
             DofLayout layout = SkeletonDescriptions.LayoutFor(set, target.Skeleton);
+            foreach (WeightedFeatureSet w in sets) if (w.Set != null) RefuseOtherUnit(w.Set, target);
             EncodedMotion encoded = DofEncoder.Encode(target, layout);
             // One forward kinematics of the target serves its gait phase, its direction and its per-frame velocities.
             Vec3[]? world = null;
@@ -254,9 +258,30 @@ namespace MotionStyle.Authoring.Translation
             TravelDirections.TryHeadingVelocities(target, world, out double[] forward, out double[] left);
             BoundStyle style = BoundStyle.Bind(sets, encoded.Dofs, phase?.Phase, options.Alignment, options.GaitDuration, options.MovementScale, travel,
                 forward.Length > 0 ? forward : null, left.Length > 0 ? left : null);
+            style.TargetRigScale = RigScale.Of(target.Skeleton);
             // The path is split over one gait cycle (gaits); other actions keep the track whole.
             double cycleFrames = style.Model.UsesPhase && phase != null ? phase.PeriodSeconds * target.FrameRate : 1;
             return new Prepared { Target = target, Options = options, Layout = layout, Encoded = encoded, Style = style, Root = new RootPath(encoded.Root, cycleFrames), Travel = travel };
+        }
+
+        // A set's position features (root height, path) are in its clips' length unit: added to a target in another unit they
+        // put the hips at a hundredth of their height or 94 m up. Refused rather than rescaled: the set's tables are derived
+        // data, and re-extracting against neutrals in the target's unit gives the set that unit exactly.
+        static void RefuseOtherUnit(SecondaryFeatureSet set, MotionClip target)
+        {
+            double[][] offsets = set.Skeleton.Offsets;
+            if (offsets.Length != target.Skeleton.JointCount) return;
+            var recorded = new Vec3[offsets.Length];
+            var own = new Vec3[offsets.Length];
+            for (int j = 0; j < offsets.Length; j++)
+            {
+                if (offsets[j] == null || offsets[j].Length != 3) return;
+                recorded[j] = new Vec3(offsets[j][0], offsets[j][1], offsets[j][2]);
+                own[j] = target.Skeleton.Joints[j].Offset;
+            }
+            if (ClipUnits.MismatchFactor(recorded, own) is double factor)
+                throw new MotionDataException(target.Name, $"is in another length unit than the SF set of '{set.StyleClip}': every bone is {ClipUnits.Words(factor)} times "
+                    + "as long as the set's skeleton, so its position features would be off by that factor. Re-extract the set against neutrals in this clip's unit, or convert the clip.");
         }
 
         // Where each output frame k / fps falls among the instants the player stepped to (increasing times): a fractional

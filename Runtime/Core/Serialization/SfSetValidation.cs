@@ -24,7 +24,7 @@ namespace MotionStyle.Core.Serialization
     public static class SfSetValidation
     {
         /// <summary>Analysis frame rates outside this range (Hz) are refused: below, a set of a few frames would stretch to gigabytes; above, nothing samples motion that fast.</summary>
-        public const double MinFrameRate = 1, MaxFrameRate = 1000;
+        public const double MinFrameRate = MotionClip.MinFrameRate, MaxFrameRate = MotionClip.MaxFrameRate;
         /// <summary>Temporal and speed ratios outside [1 / this, this]: no style plays twenty times slower or faster than its neutral.</summary>
         public const double MaxSpeedRatio = 20;
         /// <summary>Length ratios (Eq. 14, informative only) outside [1 / this, this]: clip lengths, not styles, decide it.</summary>
@@ -248,6 +248,8 @@ namespace MotionStyle.Core.Serialization
                     throw Fail($"cotwSlackFrames is {st.CotwSlackFrames}; it must be 0..{BvhReader.MaxFrames}", "settings", "cotwSlackFrames");
                 if (!(st.PostureSmoothing > 0 && st.PostureSmoothing <= 1))
                     throw Fail($"postureSmoothing is {N(st.PostureSmoothing)}; Eq. 13's r lies in (0, 1]", "settings", "postureSmoothing");
+                if (!(st.OmegaTolerance >= 0 && st.OmegaTolerance <= 1))
+                    throw Fail($"omegaTolerance is {N(st.OmegaTolerance)}; a correlation difference lies in [0, 1]", "settings", "omegaTolerance");
             }
 
             void CheckOmegaCurves(OmegaCurves w)

@@ -49,6 +49,22 @@ namespace MotionStyle.Internal
             };
         }
 
+        /// <summary>
+        /// The neutral foot from its IK goal alone (a humanoid without bone Transforms, Core's <c>LegSource.HumanGoals</c>):
+        /// the toe is taken at the ankle (no toe pivot) and the leg as long as the human scale gives.
+        /// </summary>
+        public static HumanFoot FromGoal(AnimationHumanStream human, AvatarIKGoal goal)
+        {
+            Vec3 ankle = UnityConversions.ToCore(human.GetGoalPositionFromPose(goal));
+            return new HumanFoot
+            {
+                Ankle = ankle,
+                Toe = ankle,
+                ToeInFoot = default,
+                LegLength = MotionStyle.Core.Playback.FootPlantRig.GoalsLegLength(human.humanScale),
+            };
+        }
+
         /// <summary>The leg's length in the rig's units, from its joints' positions.</summary>
         public static double LengthOf(Vec3 hip, Vec3 knee, Vec3 ankle) => Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle);
 
