@@ -34,7 +34,8 @@ namespace MotionStyle.Evaluation.Tests
         const double MeanMethodCm = 11.37, MeanNeutralCm = 14.10;
         // The same outputs scored on every frame (no whole-cycle matching): the outputs last 0.6-1.3 s, and matching
         // scored `old` on 18 of its 31 frames (4.51 cm; 9.37 on all of them). Measured 2026-12-24, in sample too.
-        const double MeanMethodAllFramesCm = 11.77;
+        // After the one foot plant (issue 21): 11.72.
+        const double MeanMethodAllFramesCm = 11.72;
         // The means are printed to two decimals in the docs; half a unit of the last place.
         const double MeanTolerance = 0.005;
         // Skate after correction: every run holds its feet to under this (cm/frame); before MotionRootTravel angry slid 10.1.

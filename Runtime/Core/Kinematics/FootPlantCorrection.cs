@@ -76,7 +76,8 @@ namespace MotionStyle.Core.Kinematics
                     Vec3 ankle = positions[j.Ankle], toe = j.HasToe ? positions[j.Toe] : ankle;
                     FootPlantGoal goal = FootLock.Step(ref feet[leg], feet[1 - leg], weights[leg][f], new Vec3(ankle.X, contacts.AnkleFloorCm, ankle.Z), new Vec3(toe.X, contacts.ToeFloorCm, toe.Z),
                         ankle, toe, legLength, f > 0 ? dt : 0, 1, out double yaw);
-                    // Every frame is decoded (a free foot's solve is its animation), so the channels come out unwrapped throughout.
+                    // Every frame is decoded (a free foot's solve is its animation), so the channels come out unwrapped
+                    // throughout and a foot's weight reaching 0 on one frame and not another changes nothing discretely.
                     SolveLegFrame(values, clip, f, j, goal, settings, positions, rotations, yaw);
                 }
             }

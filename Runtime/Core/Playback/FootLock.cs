@@ -32,8 +32,7 @@ namespace MotionStyle.Core.Playback
     /// Motion-Matching demo (orangeduck, <c>controller.cpp</c> <c>contact_update</c>): a lock that lets go beyond an unlock
     /// radius, and the foot's offset inertialised when it does; here on the neutral's contact weights.
     /// <list type="bullet">
-    /// <item>Lock: while the neutral's contact weight is full (and, while it eases in or out, while the styled foot is down
-    /// and slow, as the contact detector's entry and exit rules), the point in contact (heel, then the toe once it carries
+    /// <item>Lock: while the neutral's contact weight is full, the point in contact (heel, then the toe once it carries
     /// the foot) is held where the foot was when the lock began, the foot turned about the pinned toe so a lowered heel
     /// keeps its place (<see cref="StanceStep"/>). A lock begins where the foot is, what is left of the last release
     /// included, and stops it there.</item>
@@ -58,25 +57,18 @@ namespace MotionStyle.Core.Playback
         /// </summary>
         public const double LockWeight = 0.9;
         /// <summary>Half-life of a released offset, seconds: a tenth of a second, of the order of the demo's IK blending.</summary>
-        public const double ReleaseHalflifeSeconds = 0.1;
+        internal const double ReleaseHalflifeSeconds = 0.1;
         /// <summary>Distance from the lock at which the animation pulls the foot free, as a fraction of the leg's length.</summary>
-        public const double UnlockRadiusFraction = 0.25;
+        internal const double UnlockRadiusFraction = 0.25;
         /// <summary>Floors of the two feet closer than this fraction of the leg's length are one ground (the higher holds).</summary>
-        public const double SameGroundFraction = 0.01;
-        /// <summary>
-        /// Speed below which a foot that is down locks before the neutral's contact is full, in leg lengths per second:
-        /// the contact detector's entry speed (20 cm/s for a 90 cm leg, <see cref="ContactOptions.EnterSpeedCmPerSecond"/>).
-        /// </summary>
-        public const double LandingSpeedFraction = 20.0 / 90;
-        /// <summary>Speed above which such a foot is let go again (the detector's exit speed, 30 cm/s for a 90 cm leg).</summary>
-        public const double LiftSpeedFraction = 30.0 / 90;
+        internal const double SameGroundFraction = 0.01;
         static readonly double ReleaseRate = Inertialization.Rate(ReleaseHalflifeSeconds);
         // A residual below this fraction of the leg (0.05 cm for a 90 cm leg, a twentieth of the toe's down height, where the
         // IK's weight has shrunk to 0.05) counts as decayed: the solve stops there instead of following the exponential's tail.
         const double SettledFraction = 1.0 / 1800;
 
         /// <summary>Forgets the foot's plant (a rebind to another clip): the next frame starts free, with no floor yet.</summary>
-        public static void Reset(ref FootLockState state) => state = default;
+        internal static void Reset(ref FootLockState state) => state = default;
 
         /// <summary>Advances one foot by one frame and returns its plant goal.</summary>
         /// <param name="state">The foot's plant, updated.</param>
@@ -109,12 +101,7 @@ namespace MotionStyle.Core.Playback
             }
             double lift = hasFloor ? StanceStep.Penetration(ankle, toe, ankleFloor, toeFloor) : 0;
             double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
-            // Locked while the neutral stands, and around its stance (its weight easing in or out) while the styled foot
-            // is down too: a style that lands earlier or lifts later than the neutral is held from its own touch-down.
-            bool held = state.Locked != 0;
-            bool down = hasFloor && w > 0 && Height(ankle, toe, ankleFloor, toeFloor) < (held ? 2 : 1) * toeDown
-                && SlowerThan(state, ankle, toe, ankleFloor, toeFloor, toeDown, (held ? LiftSpeedFraction : LandingSpeedFraction) * legLength * step);
-            bool lockNow = (full || down) && state.Unlocked == 0;
+            bool lockNow = full && state.Unlocked == 0;
             if (state.Locked != 0 && !lockNow) Release(ref state, state.PreviousOffset, state.PreviousYaw, state.OffsetVelocity, state.YawVelocity);
             if (state.Locked == 0 && Moving(state, 0))
             {
@@ -206,19 +193,6 @@ namespace MotionStyle.Core.Playback
             state.ResidualYawVelocity = yawRate;
             state.Locked = 0;
         }
-
-        // The lower point's horizontal step since the frame before is shorter than `distance` (which point, as StanceStep picks it).
-        static bool SlowerThan(in FootLockState state, Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor, double toeDown, double distance)
-        {
-            if (state.HasPrevious == 0) return false;
-            bool toeCarries = StanceStep.ToeIsLower(ankle, toe, state.PreviousToe, true, ankleFloor, toeFloor, toeDown);
-            Vec3 d = toeCarries ? toe - state.PreviousToe : ankle - state.PreviousAnkle;
-            return d.X * d.X + d.Z * d.Z < distance * distance;
-        }
-
-        // Height of the foot's lower point above its floor.
-        static double Height(Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor) =>
-            System.Math.Min(ankle.Y - ankleFloor, toe.Y - toeFloor);
 
         static bool Moving(in FootLockState state, double settled) =>
             state.Residual.X * state.Residual.X + state.Residual.Z * state.Residual.Z > settled * settled
