@@ -9,12 +9,12 @@ namespace MotionStyle.Evaluation.Tests
         // The bound for runtime against offline, mean body-frame distance, for the plant: the runtime against apply
         // without its root skate removal (the paper's whole-clip correction, which the player has not). Before (offline: a
         // whole-clip schedule after the root removal; run time: FootLock): 0.48-0.82 cm with the removal; now one plant,
-        // 0.06-0.21 cm without it (what is left is where the 30 % jittered frames fall), 0.5-0.9 cm with it.
+        // 0.05-0.19 cm without it (what is left is where the 30 % jittered frames fall), 0.62-0.69 cm with it.
         const double MaxRuntimeToOfflineCm = 0.3;
         // Deepest contact frame below the neutral's floor (the neutral's contacts mapped onto the output). Before: run time
         // 0.04-0.32 cm (the lowest either foot ever stood), offline 0.00 (the detector's floor); now one plant whose floors
-        // are the neutral's last stance, one ground for both feet: run time 0.05-0.21, offline 0.01-0.09.
-        const double MaxDeepestCm = 0.25;
+        // are the neutral's last stance, one ground for both feet: run time 0.05-0.16, offline 0.01-0.08.
+        const double MaxDeepestCm = 0.2;
 
         [Test]
         public void HeldOutWalks_OnePlant_OfflineAndAtRunTime()
