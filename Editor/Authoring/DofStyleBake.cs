@@ -36,9 +36,9 @@ namespace MotionStyle.Authoring
     /// <summary>A styled DOF matrix and the retiming that produced it.</summary>
     public sealed class DofBakeResult
     {
-        internal DofBakeResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double cadenceScale, AlignmentMode alignment, string[] unstyled)
+        internal DofBakeResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double periodRatio, AlignmentMode alignment, string[] unstyled)
         {
-            Output = output; TargetFrames = targetFrames; PathFrames = pathFrames; TimeScale = timeScale; CadenceScale = cadenceScale; Alignment = alignment; UnstyledDofs = unstyled;
+            Output = output; TargetFrames = targetFrames; PathFrames = pathFrames; TimeScale = timeScale; PeriodRatio = periodRatio; Alignment = alignment; UnstyledDofs = unstyled;
         }
 
         /// <summary>The styled DOFs at the set's frame rate: the target's DOFs, names and weights, retimed, with the features added.</summary>
@@ -50,7 +50,7 @@ namespace MotionStyle.Authoring
         /// <summary>Output duration over the target's: gaits 1 / speed ratio^w (the cadence's when the set has none), others temporal^w.</summary>
         public double TimeScale { get; }
         /// <summary>Gait-cycle period of the output over the target's: temporal^w.</summary>
-        public double CadenceScale { get; }
+        public double PeriodRatio { get; }
         /// <summary>How the features were mapped: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
         public AlignmentMode Alignment { get; }
         /// <summary>Target DOFs the set has no features for (carried over unchanged, retimed).</summary>
@@ -84,7 +84,13 @@ namespace MotionStyle.Authoring
             StyleApplication model = style.Model;
             double rate = style.Target.FrameRate;
             float intensity = (float)options.Weight;
-            StyleRates rates = model.Rates(new ArrayBuffer<float>(style.Shares), intensity);
+            // The weights held at the sets' shares (a fade of 0 s), stepped as the player and the CLI step them (StylePlayback).
+            var fader = new WeightFader(style.Shares.Length);
+            for (int i = 0; i < style.Shares.Length; i++) fader.SetTarget(i, style.Shares[i]);
+            fader.Begin(0);
+            var weights = new float[style.Shares.Length];
+            fader.CopyTo(new ArrayBuffer<float>(weights));
+            StyleRates rates = model.Rates(new ArrayBuffer<float>(weights), intensity);
             OutputLimits.Frames(model, style.Shares, intensity, rate, "target of " + set.StyleClip);
             int m = Math.Max(2, (int)Math.Round(model.DurationSeconds(rates) * rate) + 1);
             int dofs = style.Target.DofCount;
@@ -99,15 +105,14 @@ namespace MotionStyle.Authoring
             style.NewFollower().Split(new ArrayBuffer<float>(style.Shares), new ArrayBuffer<float>(slots));
             for (int i = 0; i < m; i++)
             {
-                if (i > 0) model.Advance(ref clock, 1.0 / rate, rates);
-                model.Sample(clock, rates, out StyleFrame frame);
+                StylePlayback.Step(model, fader, ref clock, i > 0 ? 1.0 / rate : 0, intensity, new ArrayBuffer<float>(weights), out rates, out StyleFrame frame);
                 style.Pose(frame, slots, intensity, pose);
                 for (int d = 0; d < dofs; d++) output[d][i] = pose[d];
                 poseFrames[i] = frame.Pose.BlendB < 0.5 ? frame.Pose.FrameA : frame.Pose.FrameB;
                 pathFrames[i] = frame.PathFrame;
             }
             var styled = new DofMatrix((string[])style.Target.Names.Clone(), (double[])style.Target.Weights.Clone(), rate, output);
-            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.CadenceScale, model.UsesPhase ? AlignmentMode.Phase : AlignmentMode.Cotw, style.UnstyledDofs)
+            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.PeriodRatio, model.UsesPhase ? AlignmentMode.Phase : AlignmentMode.Cotw, style.UnstyledDofs)
             {
                 Warnings = style.DirectionNotes,
             };

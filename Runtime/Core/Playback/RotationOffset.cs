@@ -9,9 +9,11 @@ namespace MotionStyle.Core.Playback
     /// </summary>
     /// <remarks>
     /// It runs per bone per frame, so the <see cref="Quat"/> members it composes (Conjugate, *, Log, Exp, Dot, Negated)
-    /// are written out here on plain doubles, operation for operation in the same order: the same bits, without the
-    /// struct calls and temporaries Mono's JIT (Unity's) does not inline (5x faster there, the same on CoreCLR).
-    /// <c>RotationOffsetTests</c> checks it against the composition bit for bit.
+    /// are written out here on plain doubles, without the struct calls and temporaries Mono's JIT (Unity's) does not
+    /// inline, and the log and exponential are <see cref="Trig"/>'s atan, sine and cosine polynomials evaluated on squares
+    /// (Mono's <c>Math.Atan2</c>, <c>Sin</c>, <c>Cos</c> and <c>Sqrt</c> are x87 code, 2-3x the rest of a bone; the
+    /// polynomials give the same bits on every runtime). It differs from the composition by at most 6.9e-16 per component
+    /// (1.6e-13 degrees): <c>RotationOffsetTests</c> bound it on every branch.
     /// </remarks>
     public static class RotationOffset
     {
@@ -25,37 +27,54 @@ namespace MotionStyle.Core.Playback
         {
             double offsetX = offsetDegrees.X, offsetY = offsetDegrees.Y, offsetZ = offsetDegrees.Z;
             if (offsetX == 0 && offsetY == 0 && offsetZ == 0) return local;
-            double rw = reference.W, rx = reference.X, ry = reference.Y, rz = reference.Z;
-            double lw = local.W, lx = local.X, ly = local.Y, lz = local.Z;
-            // q = reference.Conjugate() * local (Hamilton product, conjugate's vector part negated).
-            double cx = -rx, cy = -ry, cz = -rz;
-            double qw = rw * lw - cx * lx - cy * ly - cz * lz;
-            double qx = rw * lx + cx * lw + cy * lz - cz * ly;
-            double qy = rw * ly - cx * lz + cy * lw + cz * lx;
-            double qz = rw * lz + cx * ly - cy * lx + cz * lw;
-            // v = q.Log(), the shortest rotation's vector: q's vector part times k (2 for a tiny angle, where 2 * x = x * 2).
+            // q = reference.Conjugate() * local (Hamilton product, the conjugate's negated vector part folded into the
+            // signs: the same bits). The components are read in place: Mono keeps every local in memory anyway.
+            double qw = reference.W * local.W + reference.X * local.X + reference.Y * local.Y + reference.Z * local.Z;
+            double qx = reference.W * local.X - reference.X * local.W - reference.Y * local.Z + reference.Z * local.Y;
+            double qy = reference.W * local.Y + reference.X * local.Z - reference.Y * local.W - reference.Z * local.X;
+            double qz = reference.W * local.Z - reference.X * local.Y + reference.Y * local.X - reference.Z * local.W;
+            // v = q.Log(), the shortest rotation's vector: q's vector part times k = angle / s, s = |q.xyz|, angle <= pi
+            // (qw >= 0). tan(angle / 4) = s / d, d = |q| + qw; up to 94.5 degrees it is inside atan's unreduced series
+            // (t < 0.4375) and k = 4 atan(t) / s = 4 (atan(t) / t) / d, a polynomial in t^2 = s^2 / d^2. Beyond, one more
+            // half-angle step, tan(x / 2) = tan x / (1 + sqrt(1 + tan^2 x)): tan(angle / 8) = s / d2, d2 = d +
+            // sqrt(d^2 + s^2), at most tan(pi / 8), and k = 8 (atan(t) / t) / d2. No arc tangent call, no s (2 at 0).
             if (qw < 0) { qw = -qw; qx = -qx; qy = -qy; qz = -qz; }
-            double s = System.Math.Sqrt(qx * qx + qy * qy + qz * qz);
-            double k = s < 1e-12 ? 2 : 2 * System.Math.Atan2(s, qw) / s;
-            // u = v + offset in radians; e = Quat.Exp(u).
+            double ss = qx * qx + qy * qy + qz * qz;
+            // |q| of a quaternion normalised in float (Unity's) or double: sqrt(1 + e) = 1 + e / 2 - e^2 / 8 to 5e-20
+            // when |e| < 2^-20 (Mono's square root is x87 through memory; a third of a bone's time without this).
+            double e = ss + qw * qw - 1;
+            double d = (e < 9.5367431640625e-7 && e > -9.5367431640625e-7 ? 1 + e * (0.5 - 0.125 * e) : System.Math.Sqrt(ss + qw * qw)) + qw;
+            double inverse = 1 / d, t2 = ss * inverse * inverse, k;
+            if (t2 < 0.19140625) k = 4 * inverse * Trig.AtanOverXOfSquare(t2); // 0.4375^2
+            else
+            {
+                double d2 = d + System.Math.Sqrt(d * d + ss);
+                k = d2 > 0 ? 8 * Trig.AtanOverXOfSquare(ss / (d2 * d2)) / d2 : 2; // 0 only for a zero quaternion
+            }
+            // u = v + offset in radians; e = Quat.Exp(u) = (cos(a / 2), u sin(a / 2) / a), a = |u|. Up to a = pi the
+            // quarter angle g = a / 4 is in the sine and cosine kernels' range: sin(a / 2) / a = (sin g / g) cos g / 2 and
+            // cos(a / 2) = 1 - 2 g^2 (sin g / g)^2, polynomials in g^2 = a^2 / 16 (no square root; exact at a = 0).
             double ux = qx * k + offsetX * DegToRad, uy = qy * k + offsetY * DegToRad, uz = qz * k + offsetZ * DegToRad;
-            double angle = System.Math.Sqrt(ux * ux + uy * uy + uz * uz);
-            if (angle < 1e-12) return Styled(reference, local, Quat.Exp(new Vec3(ux, uy, uz)));
-            double sinOver = System.Math.Sin(0.5 * angle) / angle, ew = System.Math.Cos(0.5 * angle);
+            double angleSq = ux * ux + uy * uy + uz * uz, sinOver, ew;
+            if (angleSq <= System.Math.PI * System.Math.PI)
+            {
+                double g2 = 0.0625 * angleSq, sinc = Trig.SinOverXOfSquare(g2);
+                sinOver = 0.5 * sinc * Trig.CosOfSquare(g2);
+                ew = 1 - 2 * g2 * sinc * sinc;
+            }
+            else
+            {
+                double angle = System.Math.Sqrt(angleSq);
+                Trig.SinCos(0.5 * angle, out double sinHalf, out ew);
+                sinOver = sinHalf / angle;
+            }
             double ex = ux * sinOver, ey = uy * sinOver, ez = uz * sinOver;
             // styled = reference * e, kept in the input's hemisphere so interpolation downstream takes the short way.
-            double w = rw * ew - rx * ex - ry * ey - rz * ez;
-            double x = rw * ex + rx * ew + ry * ez - rz * ey;
-            double y = rw * ey - rx * ez + ry * ew + rz * ex;
-            double z = rw * ez + rx * ey - ry * ex + rz * ew;
-            return w * lw + x * lx + y * ly + z * lz < 0 ? new Quat(-w, -x, -y, -z) : new Quat(w, x, y, z);
-        }
-
-        // The end of Apply on the members, for the rare tiny-angle exponential.
-        static Quat Styled(in Quat reference, in Quat local, Quat e)
-        {
-            Quat styled = reference * e;
-            return Quat.Dot(styled, local) < 0 ? styled.Negated() : styled;
+            double w = reference.W * ew - reference.X * ex - reference.Y * ey - reference.Z * ez;
+            double x = reference.W * ex + reference.X * ew + reference.Y * ez - reference.Z * ey;
+            double y = reference.W * ey - reference.X * ez + reference.Y * ew + reference.Z * ex;
+            double z = reference.W * ez + reference.X * ey - reference.Y * ex + reference.Z * ew;
+            return w * local.W + x * local.X + y * local.Y + z * local.Z < 0 ? new Quat(-w, -x, -y, -z) : new Quat(w, x, y, z);
         }
     }
 }

@@ -141,7 +141,7 @@ namespace MotionStyle.Core.Tests.Authoring
             TranslationResult applied = StyleTranslator.Apply(set, target, new TranslationOptions { FootCorrection = false, OutputFrameRate = set.FrameRate });
             Assert.AreEqual(1 / set.SpeedRatio!.Value, baked.TimeScale, 1e-12);
             Assert.AreEqual(applied.TimeScale, baked.TimeScale, 1e-12);
-            Assert.AreEqual(set.Temporal, baked.CadenceScale, 1e-12);
+            Assert.AreEqual(set.Temporal, baked.PeriodRatio, 1e-12);
             Assert.AreEqual(applied.Clip.FrameCount, baked.Output.FrameCount, "same frames at the analysis rate");
             // The translator's DOFs are the bake's, decoded into a clip: encoding that clip again gives them back.
             DofMatrix again = DofEncoder.Encode(applied.Clip, SkeletonDescriptions.LayoutFor(set, target.Skeleton)).Dofs;
@@ -151,6 +151,40 @@ namespace MotionStyle.Core.Tests.Authoring
             TestContext.WriteLine($"largest DOF difference, bake vs apply: {worst:E2} (degrees or cm)");
             // Measured 0.008: what decoding to Euler channels and encoding again costs (a different frame would differ by degrees).
             Assert.Less(worst, 0.05, "degrees/cm: the same frames up to the BVH decode/encode round trip");
+        }
+
+        // The bake steps the model through StylePlayback.Step (the player's and the CLI's step); on the shipped elderly
+        // set it gives, bit for bit, what the model advanced and sampled by hand at even steps gives (the loop the bake
+        // had before): the same weights, rates, clock and poses.
+        [Test]
+        public void Bake_SteppedByStylePlayback_IsTheModelAdvancedByHand_BitForBit()
+        {
+            string stem = System.IO.Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly");
+            SecondaryFeatureSet set = SfSetJson.ReadFile(System.IO.File.Exists(stem + ".sfset") ? stem + ".sfset" : stem + ".sfset.json");
+            MotionClip target = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
+            EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
+            var phase = GaitAnalysis.TryPhase(target);
+            const double weight = 0.8;
+            DofBakeResult baked = DofStyleBake.Apply(set, encoded.Dofs, phase, new DofBakeOptions { Weight = weight });
+
+            BoundStyle style = BoundStyle.Bind(new[] { new WeightedFeatureSet(set, 1) }, encoded.Dofs, phase?.Phase, AlignmentMode.Auto, GaitDuration.Speed, 1, TravelDirection.Forward);
+            StyleRates rates = style.Model.Rates(new ArrayBuffer<float>(style.Shares), (float)weight);
+            double rate = style.Target.FrameRate;
+            int m = Math.Max(2, (int)Math.Round(style.Model.DurationSeconds(rates) * rate) + 1);
+            Assert.AreEqual(m, baked.Output.FrameCount);
+            var slots = new float[DirectionFollower.SlotCount(style.Shares.Length)];
+            style.NewFollower().Split(new ArrayBuffer<float>(style.Shares), new ArrayBuffer<float>(slots));
+            var pose = new double[style.Target.DofCount];
+            var clock = new StyleClock();
+            for (int i = 0; i < m; i++)
+            {
+                if (i > 0) style.Model.Advance(ref clock, 1.0 / rate, rates);
+                style.Model.Sample(clock, rates, out StyleFrame frame);
+                style.Pose(frame, slots, (float)weight, pose);
+                for (int d = 0; d < pose.Length; d++)
+                    if (pose[d] != baked.Output.Signals[d][i]) Assert.Fail($"frame {i}, DOF {d}: {baked.Output.Signals[d][i]:R} instead of {pose[d]:R}");
+                Assert.AreEqual(frame.PathFrame, baked.PathFrames[i], 0, $"path frame {i}");
+            }
         }
     }
 }

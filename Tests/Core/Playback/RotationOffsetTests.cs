@@ -31,13 +31,19 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.That(Quat.Dot(styled, Local), Is.GreaterThan(0), "same hemisphere as the input");
         }
 
-        // Apply writes the Quat members out on doubles for Mono's JIT; it must stay their composition bit for bit
-        // (the offline apply and the Unity job share it). Seeded rotations and offsets, plus the two small-angle branches.
+        // Apply writes the Quat members out on doubles for Mono's JIT, with Trig's atan2, sin and cos for Math's: it must
+        // stay their composition to a few ulp (the offline apply and the Unity job share it). Seeded rotations and
+        // offsets, plus the two small-angle branches. 1e-15 per component is ~4 ulp of a component near 1: the log's angle
+        // (up to 2 pi, ulp 8.9e-16) may round one ulp apart, and half of it moves the exponential's components;
+        // measured worst: 6.9e-16.
+        const double CompositionTolerance = 1e-15;
+
         [Test]
-        public void Apply_IsTheQuatComposition_BitForBit()
+        public void Apply_IsTheQuatComposition_ToAFewUlp()
         {
             var random = new Random(20261224);
             int checkedCount = 0;
+            double worst = 0;
             for (int i = 0; i < 2000; i++)
             {
                 Quat reference = Quat.FromAxisAngle(RandomUnit(random), 4 * random.NextDouble() - 2);
@@ -48,10 +54,43 @@ namespace MotionStyle.Core.Tests.Playback
                 Quat styled = RotationOffset.Apply(reference, local, offset);
                 Quat composed = reference * Quat.Exp((reference.Conjugate() * local).Log() + offset * (Math.PI / 180));
                 if (Quat.Dot(composed, local) < 0) composed = composed.Negated();
-                Assert.AreEqual(Bits(composed), Bits(styled), $"case {i}");
+                double difference = Math.Max(Math.Max(Math.Abs(composed.W - styled.W), Math.Abs(composed.X - styled.X)),
+                    Math.Max(Math.Abs(composed.Y - styled.Y), Math.Abs(composed.Z - styled.Z)));
+                worst = Math.Max(worst, difference);
+                Assert.That(difference, Is.LessThanOrEqualTo(CompositionTolerance), $"case {i}: {Bits(composed)} vs {Bits(styled)}");
                 checkedCount++;
             }
             Assert.AreEqual(2000, checkedCount);
+            TestContext.WriteLine($"worst component difference {worst:R}"); // 6.9e-16 (CoreCLR)
+        }
+
+        // Apply's branches: the log's second half-angle step (beyond 94.5 degrees), the exponential past pi, and |q| by its
+        // series (components rounded to float, as Unity's quaternions are: |q| - 1 ~ 1e-7) or by the square root (1e-4 off).
+        [TestCase(0.3, 1e-12, true)]
+        [TestCase(2.0, 1e-12, true)]
+        [TestCase(3.1, 1e-12, true)]
+        [TestCase(3.1, 1e-4, false)]
+        [TestCase(1.0, 1e-4, false)]
+        public void Apply_EveryBranch_IsTheQuatComposition_ToAFewUlp(double maxAngle, double normError, bool asFloat)
+        {
+            var random = new Random(5);
+            for (int i = 0; i < 500; i++)
+            {
+                Quat reference = Quat.FromAxisAngle(RandomUnit(random), 0.5 * random.NextDouble());
+                Quat exact = reference * Quat.FromAxisAngle(RandomUnit(random), maxAngle * (0.5 + 0.5 * random.NextDouble()));
+                double scale = 1 + normError * (2 * random.NextDouble() - 1);
+                Quat local = asFloat
+                    ? new Quat((float)exact.W, (float)exact.X, (float)exact.Y, (float)exact.Z)
+                    : new Quat(exact.W * scale, exact.X * scale, exact.Y * scale, exact.Z * scale);
+                var offset = new Vec3(30 * (random.NextDouble() - 0.5), 30 * (random.NextDouble() - 0.5), 30 * (random.NextDouble() - 0.5));
+                Quat styled = RotationOffset.Apply(reference, local, offset);
+                Quat composed = reference * Quat.Exp((reference.Conjugate() * local).Log() + offset * (Math.PI / 180));
+                if (Quat.Dot(composed, local) < 0) composed = composed.Negated();
+                Assert.AreEqual(composed.W, styled.W, CompositionTolerance, $"case {i}");
+                Assert.AreEqual(composed.X, styled.X, CompositionTolerance, $"case {i}");
+                Assert.AreEqual(composed.Y, styled.Y, CompositionTolerance, $"case {i}");
+                Assert.AreEqual(composed.Z, styled.Z, CompositionTolerance, $"case {i}");
+            }
         }
 
         static Vec3 RandomUnit(Random random) =>
