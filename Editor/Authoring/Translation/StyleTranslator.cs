@@ -46,17 +46,44 @@ namespace MotionStyle.Authoring.Translation
             // The analysis rate, unless the set's is far above the output's (a 1000 Hz set): the cost follows the output.
             double rate = OutputLimits.StepRate(p.Style.Target.FrameRate, outRate);
             // The same per-frame step as the runtime (StylePlayback), with even steps; the output's length checked before anything is recorded.
+            LegRig? legs = LegDetection.TryDetect(target.Skeleton);
+            bool plant = legs != null && p.Options.FootCorrection && p.Options.Weight > 0;
             var play = new Playback(p);
             OutputLimits.Frames(p.Style.Model, p.Style.Shares, p.Options.Weight, outRate, target.Name);
             int m = Math.Max(2, (int)Math.Round(p.Style.Model.DurationSeconds(play.Rates) * rate) + 1);
-            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: false);
+            var recorder = new PlayRecorder(p.Style, p.Root, p.Layout, target, keepNeutral: plant);
             for (int i = 0; i < m; i++)
             {
                 if (i > 0) play.Step(1.0 / rate);
                 recorder.Record(play.Frame, play.Slots, (float)p.Options.Weight);
             }
-            return Finish(p, recorder.Styled(rate), recorder.PoseFrames, rate, play.Rates, outRate, null, play);
+            MotionClip styled = AtRate(recorder.Styled(rate), outRate, target);
+            MotionClip? planted = null;
+            if (plant)
+            {
+                // The runtime's plant (RuntimeFootPlant, FootLock), stepped over the output frames with the inputs the player
+                // gives it: the neutral under the same root, its baked contact weights at the pose shown, the IK's weight.
+                int frames = styled.FrameCount;
+                double[] recorded = recorder.PoseFrames, at = new double[frames], seconds = new double[frames], ik = new double[frames];
+                double influence = 0;
+                foreach (float share in p.Style.Shares) influence += Math.Abs(share);
+                for (int k = 0; k < frames; k++)
+                {
+                    at[k] = Math.Min(k * rate / outRate, recorded.Length - 1);
+                    seconds[k] = k / outRate;
+                    ik[k] = Math.Min(1.0, influence * p.Options.Weight);
+                }
+                // Offline only: the paper's root skate removal first, on the neutral's contacts (a run's stride can slide
+                // further in a stance than a lock holds); the player has no whole clip to take it from.
+                FootContacts mapped = MapContacts(FootContactDetector.Detect(target, legs!), recorded, rate, target.FrameRate / p.Style.Target.FrameRate, frames, outRate);
+                planted = (p.Options.RemoveRootSkate ? FootPlantCorrection.RootCorrected(styled, legs!, mapped, new CorrectionOptions()) : styled).WithName(styled.Name);
+                RuntimeFootPlant.Apply(planted, AtRate(recorder.Neutral(rate), outRate, target), legs!, ContactWeights(p, legs!, Uniform(recorded, at)), ik, seconds);
+            }
+            return Finish(p, styled, recorder.PoseFrames, rate, play.Rates, outRate, planted, play);
         }
+
+        static MotionClip AtRate(MotionClip clip, double rate, MotionClip target) =>
+            Math.Abs(clip.FrameRate - rate) > 1e-9 ? ClipResampling.Resample(clip, rate).WithName(target.Name + "_styled") : clip;
 
         // The playback's state, stepped as the player steps it (StylePlayback): the sets' weights held at their shares,
         // the direction followed from the velocity of the frame just shown, and what the direction did (the notes of
@@ -109,8 +136,8 @@ namespace MotionStyle.Authoring.Translation
         /// at <paramref name="frameRate"/> with time steps jittered by up to <paramref name="dtJitter"/> of a frame
         /// (uniform, seeded), the weights held by a <see cref="WeightFader"/> at the sets' shares, until the style has
         /// covered the target. With foot correction the feet are planted frame by frame as the player's job does
-        /// (<see cref="FootLock"/> and two-bone IK at the played instants, no look-ahead) instead of the whole-clip
-        /// correction. The played frames are resampled linearly onto a uniform grid at <paramref name="frameRate"/>, as a
+        /// (<see cref="FootLock"/> and two-bone IK at the played instants, no look-ahead), the plant <c>Apply</c> steps over
+        /// its output frames too. The played frames are resampled linearly onto a uniform grid at <paramref name="frameRate"/>, as a
         /// capture of the game would be.
         /// </summary>
         /// <param name="sets">The sets and shares.</param>
@@ -163,7 +190,7 @@ namespace MotionStyle.Authoring.Translation
             {
                 // The job's foot plant, frame by frame at the played (jittered) instants, then captured on the uniform grid.
                 MotionClip feet = played.WithName(played.Name);
-                RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray());
+                RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray(), times.ToArray());
                 planted = ResampleByTime(p, feet, captured, fps);
             }
             return Finish(p, ResampleByTime(p, played, captured, fps), poseFrames, fps, play.Rates, fps, planted, play);
@@ -275,7 +302,7 @@ namespace MotionStyle.Authoring.Translation
             return result;
         }
 
-        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? plantedAtRuntime,
+        static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? planted,
             Playback play)
         {
             MotionClip target = p.Target;
@@ -289,14 +316,9 @@ namespace MotionStyle.Authoring.Translation
                 FootContacts targetContacts = FootContactDetector.Detect(target, legs);
                 contacts = MapContacts(targetContacts, poseFrames, poseFramesRate, target.FrameRate / analysis, styled.FrameCount, outRate);
                 before = SkateMetric.Measure(styled, legs, contacts);
-                if (plantedAtRuntime != null)
+                if (planted != null)
                 {
-                    styled = plantedAtRuntime;
-                    after = SkateMetric.Measure(styled, legs, contacts);
-                }
-                else if (p.Options.FootCorrection && p.Options.Weight > 0)
-                {
-                    styled = FootPlantCorrection.Apply(styled, legs, contacts, new CorrectionOptions());
+                    styled = planted;
                     after = SkateMetric.Measure(styled, legs, contacts);
                 }
             }
