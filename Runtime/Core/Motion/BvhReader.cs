@@ -241,50 +241,16 @@ namespace MotionStyle.Core.Motion
             {
                 if (token.Length == 0)
                     throw new MotionFormatException(_source, line, $"file ends where {what} was expected");
-                if (TryParsePlainDecimal(token, out double plain)) return plain;
-                if (!double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out double value))
-                    throw new MotionFormatException(_source, line, $"{what}: '{ErrorText.Cut(token.ToString())}' is not a number");
-                if (double.IsNaN(value) || double.IsInfinity(value))
+                if (!NumberText.TryParse(token, out double value))
+                {
+                    // Only to word the error as before: the runtime's parser reads "NaN" and "Infinity", which are not finite.
+                    bool named = double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out double other);
+                    throw new MotionFormatException(_source, line, $"{what}: '{ErrorText.Cut(token.ToString())}' is not "
+                        + (named && (double.IsNaN(other) || double.IsInfinity(other)) ? "finite" : "a number"));
+                }
+                if (double.IsInfinity(value))
                     throw new MotionFormatException(_source, line, $"{what}: '{ErrorText.Cut(token.ToString())}' is not finite");
                 return value;
-            }
-
-            // 10^0 .. 10^22: every one exactly a double.
-            static readonly double[] PowersOfTen =
-            {
-                1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
-            };
-
-            /// <summary>
-            /// The numbers BVH exporters write ("-12.345678": a sign, digits, a point, digits), parsed without the general
-            /// parser, which cost a 64-DOF batch clip more than any stage of its extraction but two. Exact: the digits as an
-            /// integer of at most 2^53 and 10^(fraction digits) up to 10^22 are both doubles, so their one IEEE division is
-            /// the correctly rounded value double.Parse returns (Clinger's fast path). Anything else (exponents, more
-            /// digits) is left to double.Parse.
-            /// </summary>
-            static bool TryParsePlainDecimal(ReadOnlySpan<char> token, out double value)
-            {
-                value = 0;
-                int i = 0, digits = 0, fraction = -1;
-                bool negative = token[0] == '-';
-                if (negative) i = 1;
-                ulong mantissa = 0;
-                for (; i < token.Length; i++)
-                {
-                    char c = token[i];
-                    if (c >= '0' && c <= '9')
-                    {
-                        if (++digits > 19) return false;
-                        mantissa = mantissa * 10 + (ulong)(c - '0');
-                        if (fraction >= 0) fraction++;
-                    }
-                    else if (c == '.' && fraction < 0) fraction = 0;
-                    else return false;
-                }
-                if (digits == 0 || mantissa > 1UL << 53 || fraction > 22) return false;
-                double v = fraction > 0 ? mantissa / PowersOfTen[fraction] : mantissa;
-                value = negative ? -v : v;
-                return true;
             }
 
             /// <summary>
@@ -332,7 +298,7 @@ namespace MotionStyle.Core.Motion
                             ReadOnlySpan<char> token = line.Slice(s, i - s);
                             // The message names the frame and channel; formatting it only for a bad value, not for each
                             // one, halves the time a batch spends reading a clip.
-                            values[offset + count] = TryParsePlainDecimal(token, out double plain) ? plain : ParseNumber(token, $"frame {frame}, channel {count}", Line);
+                            values[offset + count] = NumberText.TryParse(token, out double v) && !double.IsInfinity(v) ? v : ParseNumber(token, $"frame {frame}, channel {count}", Line);
                         }
                         count++;
                     }

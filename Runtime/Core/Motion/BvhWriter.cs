@@ -33,8 +33,8 @@ namespace MotionStyle.Core.Motion
                 if (skeleton.Joints[j].Parent < 0) WriteJoint(sb, skeleton, j, 0);
             sb.Append("MOTION\n");
             sb.Append("Frames:\t").Append(clip.FrameCount.ToString(CultureInfo.InvariantCulture)).Append('\n');
-            sb.Append("Frame Time:\t").Append(Format(1.0 / clip.FrameRate, null)).Append('\n');
-            string format = decimals.HasValue ? "F" + decimals.Value.ToString(CultureInfo.InvariantCulture) : "R";
+            sb.Append("Frame Time:\t").Append(Format(1.0 / clip.FrameRate)).Append('\n');
+            string? format = decimals.HasValue ? "F" + decimals.Value.ToString(CultureInfo.InvariantCulture) : null;
             int channels = clip.ChannelCount;
             for (int f = 0; f < clip.FrameCount; f++)
             {
@@ -44,7 +44,8 @@ namespace MotionStyle.Core.Motion
                     if (c > 0) sb.Append(' ');
                     double v = clip.Values[offset + c];
                     if (v == 0) v = 0; // no "-0"
-                    sb.Append(v.ToString(format, CultureInfo.InvariantCulture));
+                    if (format == null) NumberText.Append(sb, v);
+                    else sb.Append(v.ToString(format, CultureInfo.InvariantCulture));
                 }
                 sb.Append('\n');
             }
@@ -79,8 +80,9 @@ namespace MotionStyle.Core.Motion
             sb.Append(indent).Append("}\n");
         }
 
-        static string FormatVec(Vec3 v) => Format(v.X, null) + " " + Format(v.Y, null) + " " + Format(v.Z, null);
+        static string FormatVec(Vec3 v) => Format(v.X) + " " + Format(v.Y) + " " + Format(v.Z);
 
-        static string Format(double v, string? format) => (v == 0 ? 0 : v).ToString(format ?? "R", CultureInfo.InvariantCulture);
+        /// <summary>The shortest text that reads back to the same double, the same on every runtime (no "-0").</summary>
+        static string Format(double v) => NumberText.Format(v == 0 ? 0 : v);
     }
 }

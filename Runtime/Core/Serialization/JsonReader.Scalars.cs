@@ -111,9 +111,7 @@ namespace MotionStyle.Core.Serialization
                 }
                 _pos = i;
                 var span = text.AsSpan(start, i - start);
-                double value;
-                try { value = double.Parse(span, NumberStyles.Float, CultureInfo.InvariantCulture); }
-                catch (OverflowException) { value = double.PositiveInfinity; } // older runtimes throw instead of returning ±∞
+                NumberText.TryParse(span, out double value); // the grammar was checked above
                 if (double.IsInfinity(value))
                     throw Error(start, $"number {ErrorText.Cut(span.ToString())} is too large for a double");
                 return value;

@@ -182,7 +182,7 @@ namespace MotionStyle.Core.Serialization
             {
                 case JsonKind.Null: return "null";
                 case JsonKind.Bool: return _number != 0 ? "true" : "false";
-                case JsonKind.Number: return "the number " + _number.ToString("R", CultureInfo.InvariantCulture);
+                case JsonKind.Number: return "the number " + NumberText.Format(_number);
                 case JsonKind.String:
                     string s = (string)_payload!;
                     var sb = new StringBuilder("a string ");

@@ -7,7 +7,7 @@ namespace MotionStyle.Core.Serialization
 {
     /// <summary>
     /// Writes a <see cref="JsonValue"/> as JSON text that <see cref="JsonReader"/> reads back to the same values:
-    /// every double round-trips exactly (shortest "R" form, invariant culture; -0 is written as 0), strings are
+    /// every double round-trips exactly (the shortest form, <see cref="NumberText"/>; -0 is written as 0), strings are
     /// escaped (control characters as <c>\u00XX</c>), object members keep their order.
     /// </summary>
     public static class JsonWriter
@@ -126,39 +126,20 @@ namespace MotionStyle.Core.Serialization
         static void Indent(StringBuilder sb, int depth) => sb.Append(' ', 2 * depth);
 
         /// <summary>
-        /// .NET Core 3.0 and later format "R" as the shortest text that round-trips (IEEE-correct), so the check by
-        /// parsing, which was half the time of writing a 3 MB SF set, is needed only on other runtimes (Mono, Unity).
-        /// </summary>
-        static readonly bool RoundTripIsExact = IsCoreClr(System.Runtime.InteropServices.RuntimeInformation.FrameworkDescription);
-
-        static bool IsCoreClr(string description) =>
-            description.StartsWith(".NET ", StringComparison.Ordinal) && !description.StartsWith(".NET Framework", StringComparison.Ordinal)
-            && !description.StartsWith(".NET Native", StringComparison.Ordinal) && !description.StartsWith(".NET Core 1", StringComparison.Ordinal)
-            && !description.StartsWith(".NET Core 2", StringComparison.Ordinal);
-
-        /// <summary>
-        /// Appends the shortest text that parses back to exactly <paramref name="d"/> ("R", invariant culture; -0 as 0).
-        /// The result is verified where <see cref="RoundTripIsExact"/> does not hold, falling back to 17 significant digits, so it round-trips even on runtimes whose
-        /// "R" is not exact.
+        /// Appends the shortest text that parses back to exactly <paramref name="d"/> (<see cref="NumberText"/>: the same
+        /// text on every runtime, CoreCLR's "R" layout; -0 as 0).
         /// </summary>
         internal static void AppendNumber(StringBuilder sb, double d)
         {
             if (d == 0) { sb.Append('0'); return; }
             if (double.IsNaN(d) || double.IsInfinity(d))
                 throw new InvalidOperationException("JSON has no NaN or Infinity."); // unreachable: JsonValue.From rejects them
-            Span<char> buffer = stackalloc char[32];
-            if (!d.TryFormat(buffer, out int length, "R", CultureInfo.InvariantCulture)
-                || (!RoundTripIsExact && double.Parse(buffer.Slice(0, length), NumberStyles.Float, CultureInfo.InvariantCulture) != d))
-            {
-                sb.Append(d.ToString("G17", CultureInfo.InvariantCulture));
-                return;
-            }
-            sb.Append(buffer.Slice(0, length));
+            NumberText.Append(sb, d);
         }
 
         /// <summary>
-        /// Appends the shortest text that parses back to the float nearest <paramref name="d"/> ("R" of <c>(float)d</c> where
-        /// that is exact, else "G9", which always round-trips a float). A double beyond float range is written as a double.
+        /// Appends the shortest text that parses back to the float nearest <paramref name="d"/> (<see cref="NumberText"/>
+        /// of <c>(float)d</c>). A double beyond float range is written as a double.
         /// Read back as a double, the text casts to the same float: the precision the player's float tables carry.
         /// </summary>
         internal static void AppendSingle(StringBuilder sb, double d)
@@ -166,13 +147,7 @@ namespace MotionStyle.Core.Serialization
             float f = (float)d;
             if (float.IsInfinity(f)) { AppendNumber(sb, d); return; }
             if (f == 0) { sb.Append('0'); return; }
-            Span<char> buffer = stackalloc char[32];
-            if (!f.TryFormat(buffer, out int length, RoundTripIsExact ? "R" : "G9", CultureInfo.InvariantCulture))
-            {
-                sb.Append(f.ToString("G9", CultureInfo.InvariantCulture));
-                return;
-            }
-            sb.Append(buffer.Slice(0, length));
+            NumberText.Append(sb, f);
         }
 
         /// <summary>Appends <paramref name="s"/> as a quoted JSON string literal.</summary>

@@ -69,7 +69,7 @@ namespace MotionStyle.Core.Serialization
 
         static bool IsEulerName(string name) => name.EndsWith("rotation", StringComparison.OrdinalIgnoreCase);
 
-        static string N(double v) => v.ToString("R", CultureInfo.InvariantCulture);
+        static string N(double v) => NumberText.Format(v);
 
         sealed class Checker
         {

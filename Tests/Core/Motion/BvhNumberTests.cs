@@ -3,13 +3,17 @@ using System.Globalization;
 using System.Linq;
 using System.Text;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Serialization;
+using MotionStyle.Core.Tests.Serialization;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Motion
 {
     /// <summary>
-    /// The reader parses plain decimals ("-12.345678") itself and leaves the rest to double.Parse: every value must be
-    /// double.Parse's, bit for bit, on both sides of the fast path's limits (2^53 as the digits' integer, 22 fraction digits).
+    /// The reader parses numbers with NumberText, not the runtime's double.Parse: every value must be the correctly
+    /// rounded double, bit for bit, on both sides of the fast path's limits (2^53 as the digits' integer, 22 fraction
+    /// digits): the exact BigInteger route's on every runtime, and CoreCLR's double.Parse where it runs (Mono's is not
+    /// correctly rounded and reads "-0" as +0).
     /// </summary>
     public class BvhNumberTests
     {
@@ -21,8 +25,10 @@ namespace MotionStyle.Core.Tests.Motion
             "1.7976931348623157", "4.9406564584124654", "1e3", "-2.5E-3", "+7", "123.456000", "0.0333333",
         };
 
+        static bool OnCoreClr => NumberTextTests.OnCoreClr;
+
         [Test]
-        public void EveryValue_IsDoubleParsesBits()
+        public void EveryValue_IsTheCorrectlyRoundedDouble()
         {
             var random = new Random(20261217);
             // The exporters' form (6 decimals, as the shipped clips) and longer ones up to 17 significant digits.
@@ -38,8 +44,10 @@ namespace MotionStyle.Core.Tests.Motion
             MotionClip clip = BvhReader.Parse(sb.ToString(), "numbers.bvh");
             for (int i = 0; i < frames * 9; i++)
             {
-                double expected = double.Parse(tokens[i % tokens.Length], NumberStyles.Float, CultureInfo.InvariantCulture);
-                Assert.AreEqual(BitConverter.DoubleToInt64Bits(expected), BitConverter.DoubleToInt64Bits(clip.Values[i]), $"'{tokens[i % tokens.Length]}'");
+                string token = tokens[i % tokens.Length];
+                Assert.AreEqual(BitConverter.DoubleToInt64Bits(DecimalToDouble.Exact(token)), BitConverter.DoubleToInt64Bits(clip.Values[i]), $"'{token}'");
+                if (OnCoreClr)
+                    Assert.AreEqual(BitConverter.DoubleToInt64Bits(double.Parse(token, NumberStyles.Float, CultureInfo.InvariantCulture)), BitConverter.DoubleToInt64Bits(clip.Values[i]), $"'{token}', CoreCLR");
             }
         }
     }
