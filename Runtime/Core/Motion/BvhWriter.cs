@@ -34,7 +34,6 @@ namespace MotionStyle.Core.Motion
             sb.Append("MOTION\n");
             sb.Append("Frames:\t").Append(clip.FrameCount.ToString(CultureInfo.InvariantCulture)).Append('\n');
             sb.Append("Frame Time:\t").Append(Format(1.0 / clip.FrameRate)).Append('\n');
-            string? format = decimals.HasValue ? "F" + decimals.Value.ToString(CultureInfo.InvariantCulture) : null;
             int channels = clip.ChannelCount;
             for (int f = 0; f < clip.FrameCount; f++)
             {
@@ -44,8 +43,8 @@ namespace MotionStyle.Core.Motion
                     if (c > 0) sb.Append(' ');
                     double v = clip.Values[offset + c];
                     if (v == 0) v = 0; // no "-0"
-                    if (format == null) NumberText.Append(sb, v);
-                    else sb.Append(v.ToString(format, CultureInfo.InvariantCulture));
+                    if (decimals.HasValue) NumberText.AppendFixed(sb, v, decimals.Value);
+                    else NumberText.Append(sb, v);
                 }
                 sb.Append('\n');
             }

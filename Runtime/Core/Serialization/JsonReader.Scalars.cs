@@ -1,6 +1,5 @@
 #nullable enable
 using System;
-using System.Globalization;
 using System.Text;
 
 namespace MotionStyle.Core.Serialization

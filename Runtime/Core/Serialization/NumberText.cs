@@ -1,5 +1,7 @@
 #nullable enable
 using System;
+using System.Globalization;
+using System.Numerics;
 using System.Text;
 
 namespace MotionStyle.Core.Serialization
@@ -93,6 +95,58 @@ namespace MotionStyle.Core.Serialization
                 return;
             }
             sb.Append(digits.Slice(0, scale)).Append('.').Append(digits.Slice(scale));
+        }
+
+        static readonly ulong[] PowersOfTen = { 1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000, 10000000000,
+            100000000000, 1000000000000, 10000000000000, 100000000000000, 1000000000000000 };
+
+        /// <summary>
+        /// Appends <paramref name="d"/> with exactly <paramref name="decimals"/> (0 to 15) digits after the point, as
+        /// CoreCLR's "F" writes it: the exact binary value rounded once, ties to the even digit, the sign kept when the
+        /// digits are all zero ("-0.000000"). Mono's "F" rounds a 17-digit approximation and drops that sign.
+        /// </summary>
+        public static void AppendFixed(StringBuilder sb, double d, int decimals)
+        {
+            if (decimals < 0 || decimals >= PowersOfTen.Length) throw new ArgumentOutOfRangeException(nameof(decimals));
+            long bits = BitConverter.DoubleToInt64Bits(d);
+            int exponent = (int)((bits >> 52) & 0x7FF);
+            ulong mantissa = (ulong)bits & 0xFFFFFFFFFFFFFUL;
+            if (exponent == 0x7FF)
+            {
+                sb.Append(mantissa != 0 ? "NaN" : bits < 0 ? "-Infinity" : "Infinity");
+                return;
+            }
+            if (bits < 0) sb.Append('-');
+            ulong m = exponent == 0 ? mantissa : mantissa | (1UL << 52);
+            int shift = exponent == 0 ? 1074 : 1075 - exponent; // |d| = m / 2^shift
+            // m·10^decimals < 2^103; its quotient by 2^shift, rounded, is the digits when it fits 64 bits.
+            ulong high = WideMath.MultiplyHigh(m, PowersOfTen[decimals], out ulong low);
+            string digits;
+            if (shift > 0 && shift < 128 && (shift >= 64 ? true : high >> shift == 0))
+            {
+                ulong n = shift >= 64 ? high >> (shift - 64) : (high << (64 - shift)) | (low >> shift);
+                int k = shift - 1; // the round bit, and below it the sticky bits
+                ulong roundBit = k >= 64 ? (high >> (k - 64)) & 1 : (low >> k) & 1;
+                bool sticky = k >= 64 ? low != 0 || (high & ((1UL << (k - 64)) - 1)) != 0 : (low & ((1UL << k) - 1)) != 0;
+                if (roundBit != 0 && (sticky || (n & 1) != 0)) n++;
+                digits = n.ToString(CultureInfo.InvariantCulture);
+            }
+            else if (shift >= 128) digits = "0"; // under half a unit of the last place: 2^-128 and less, times 10^15
+            else digits = FixedDigitsExactly(m, shift, decimals);
+            if (decimals == 0) { sb.Append(digits); return; }
+            if (digits.Length <= decimals) digits = new string('0', decimals + 1 - digits.Length) + digits;
+            sb.Append(digits, 0, digits.Length - decimals).Append('.').Append(digits, digits.Length - decimals, decimals);
+        }
+
+        // The rare case of |d|·10^decimals at 2^64 or more: the same rounding in BigInteger.
+        static string FixedDigitsExactly(ulong m, int shift, int decimals)
+        {
+            BigInteger p = new BigInteger(m) * new BigInteger(PowersOfTen[decimals]);
+            if (shift <= 0) return (p << -shift).ToString(CultureInfo.InvariantCulture);
+            BigInteger n = p >> shift, remainder = p - (n << shift), half = BigInteger.One << (shift - 1);
+            int c = remainder.CompareTo(half);
+            if (c > 0 || c == 0 && !n.IsEven) n += 1;
+            return n.ToString(CultureInfo.InvariantCulture);
         }
 
         /// <summary>

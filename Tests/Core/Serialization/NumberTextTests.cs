@@ -138,11 +138,12 @@ namespace MotionStyle.Core.Tests.Serialization
         [Test]
         public void RandomDoublesAndFloats_AreShortest_AndReadBackBitForBit()
         {
-            // 100,000 of each (random bits, scaled uniforms, rounded decimals); scratch runs of 10^7 agreed too.
+            // 100,000 of each on CoreCLR (random bits, scaled uniforms, rounded decimals; scratch runs of 10^7 agreed
+            // too), 25,000 on other runtimes, where there is no "R" to compare with and the tests run 3-4 times slower.
             var rng = new Random(20261224);
             var bytes = new byte[8];
-            int checkedAgainstCoreClr = 0;
-            for (int k = 0; k < 100_000; k++)
+            int checkedAgainstCoreClr = 0, count = OnCoreClr ? 100_000 : 25_000;
+            for (int k = 0; k < count; k++)
             {
                 double d;
                 switch (k % 3)
@@ -216,6 +217,49 @@ namespace MotionStyle.Core.Tests.Serialization
                 Assert.AreEqual(BitConverter.DoubleToInt64Bits(DecimalToDouble.Exact(text)), BitConverter.DoubleToInt64Bits(value), text);
                 if (OnCoreClr)
                     Assert.AreEqual(BitConverter.DoubleToInt64Bits(double.Parse(text, NumberStyles.Float, CultureInfo.InvariantCulture)), BitConverter.DoubleToInt64Bits(value), text);
+            }
+        }
+
+        // CoreCLR's "F" texts (BvhWriter's fixed decimals, the CLI's 6-decimal apply output): exact, ties to even, sign kept.
+        [TestCase(0.125, 2, "0.12")]
+        [TestCase(0.375, 2, "0.38")]
+        [TestCase(2.5, 0, "2")]
+        [TestCase(3.5, 0, "4")]
+        [TestCase(-2.5, 0, "-2")]
+        [TestCase(-1e-7, 6, "-0.000000")]   // Mono writes 0.000000
+        [TestCase(-0.0, 6, "-0.000000")]
+        [TestCase(5e-7, 6, "0.000000")]     // the double is just under 5e-7
+        [TestCase(1.0000005, 6, "1.000001")]
+        [TestCase(123.4567895, 6, "123.456789")]
+        [TestCase(9.9999995, 6, "9.999999")]
+        [TestCase(1e20, 6, "100000000000000000000.000000")]
+        [TestCase(12345678.9, 15, "12345678.900000000372529")]
+        [TestCase(1.0 / 3, 15, "0.333333333333333")]
+        [TestCase(5e-324, 15, "0.000000000000000")]
+        public void FixedDecimals_AreCoreClrsExactRounding(double d, int decimals, string expected)
+        {
+            var sb = new StringBuilder();
+            NumberText.AppendFixed(sb, d, decimals);
+            Assert.AreEqual(expected, sb.ToString());
+            if (OnCoreClr) Assert.AreEqual(d.ToString("F" + decimals, CultureInfo.InvariantCulture), expected, "CoreCLR's own F");
+        }
+
+        [Test]
+        public void FixedDecimals_OfRandomDoubles_AreCoreClrsAndReadBackToTheRoundedValue()
+        {
+            var rng = new Random(20261226);
+            var sb = new StringBuilder();
+            for (int k = 0; k < 50_000; k++)
+            {
+                double d = k % 2 == 0 ? (rng.NextDouble() - 0.5) * Math.Pow(10, rng.Next(-12, 16)) : rng.Next(-1 << 30, 1 << 30) / Math.Pow(2, rng.Next(0, 40));
+                int decimals = rng.Next(0, 16);
+                sb.Clear();
+                NumberText.AppendFixed(sb, d, decimals);
+                string text = sb.ToString();
+                if (OnCoreClr) Assert.AreEqual(d.ToString("F" + decimals, CultureInfo.InvariantCulture), text);
+                // Off CoreCLR: the text is within half a unit of its last place of d (ties aside, the nearest such text).
+                Assert.IsTrue(NumberText.TryParse(text, out double back), text);
+                Assert.LessOrEqual(Math.Abs(back - d), 0.5 * Math.Pow(10, -decimals) * (1 + 1e-9) + Math.Abs(d) * 1e-15, text);
             }
         }
 
