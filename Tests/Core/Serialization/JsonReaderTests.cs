@@ -1,5 +1,4 @@
 using System;
-using System.Globalization;
 using System.Text;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
@@ -84,7 +83,7 @@ namespace MotionStyle.Core.Tests.Serialization
             {
                 expected[i] = (rng.NextDouble() - 0.5) * Math.Pow(10, rng.Next(-30, 30));
                 if (i > 0) sb.Append(',');
-                sb.Append(expected[i].ToString("R", CultureInfo.InvariantCulture));
+                NumberText.Append(sb, expected[i]); // not the runtime's "R": Mono's does not always round-trip
             }
             sb.Append(']');
             CollectionAssert.AreEqual(expected, Parse(sb.ToString()).AsDoubleArray());
