@@ -161,32 +161,46 @@ namespace MotionStyle.Core.Serialization
             bool negative = false;
             if (i < n && (text[i] == '+' || text[i] == '-')) { negative = text[i] == '-'; i++; }
             int start = i;
-            ulong w = 0;
-            int significant = 0, exponent10 = 0, digitCount = 0;
-            bool truncated = false, point = false;
+            ulong w = 0; // the first 19 significant digits
+            int significant = 0, exponent10 = 0;
+            bool truncated = false;
+            // Two loops, the integer digits and the fraction's, so that the common case costs what BVH's "-12.345678" needs.
             for (; i < n; i++)
             {
-                char c = text[i];
-                if (c >= '0' && c <= '9')
+                uint c = (uint)(text[i] - '0');
+                if (c > 9) break;
+                if (significant < 19)
                 {
-                    digitCount++;
-                    if (significant == 0 && c == '0') { if (point) exponent10--; continue; }
+                    if (w == 0 && c == 0) continue; // a leading zero
+                    w = w * 10 + c;
+                    significant++;
+                }
+                else
+                {
+                    truncated |= c != 0;
+                    exponent10++;
+                }
+            }
+            int digits = i - start;
+            if (i < n && text[i] == '.')
+            {
+                int fraction = ++i;
+                for (; i < n; i++)
+                {
+                    uint c = (uint)(text[i] - '0');
+                    if (c > 9) break;
                     if (significant < 19)
                     {
-                        w = w * 10 + (ulong)(c - '0');
+                        exponent10--;
+                        if (w == 0 && c == 0) continue; // a leading zero: only moves the point
+                        w = w * 10 + c;
                         significant++;
-                        if (point) exponent10--;
                     }
-                    else
-                    {
-                        truncated |= c != '0';
-                        if (!point) exponent10++;
-                    }
+                    else truncated |= c != 0;
                 }
-                else if (c == '.' && !point) point = true;
-                else break;
+                digits += i - fraction;
             }
-            if (digitCount == 0) return false;
+            if (digits == 0) return false;
             if (i < n)
             {
                 if (text[i] != 'e' && text[i] != 'E') return false;
@@ -202,6 +216,12 @@ namespace MotionStyle.Core.Serialization
                     e = Math.Min(e * 10 + (c - '0'), 100000); // beyond this only ±∞ or 0
                 }
                 exponent10 += sign * e;
+            }
+            if (!truncated && w <= 1UL << 53 && exponent10 >= -22 && exponent10 <= 0)
+            {
+                double v = w / DecimalToDouble.ExactPowers[-exponent10]; // Clinger's fast path, inline for BVH's numbers
+                value = negative ? -v : v;
+                return true;
             }
             value = DecimalToDouble.Convert(w, exponent10, negative, truncated, text.Slice(start));
             return true;
