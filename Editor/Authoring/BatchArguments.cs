@@ -7,6 +7,7 @@ using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Authoring
 {
@@ -221,7 +222,8 @@ namespace MotionStyle.Authoring
 
         static double Number(string value, string name, string what)
         {
-            if (double.TryParse(value, NumberStyles.Float, CultureInfo.InvariantCulture, out double d) && !double.IsNaN(d) && !double.IsInfinity(d)) return d;
+            // NumberText, not double.Parse: the Editor's Mono reads some numbers 1 ulp off the CLI's.
+            if (NumberText.TryParse(value.Trim().AsSpan(), out double d) && !double.IsInfinity(d)) return d;
             throw new BatchArgumentException($"{name} needs {what} (e.g. 60), got '{value}'.", name);
         }
 
