@@ -22,6 +22,7 @@ static class Runner
         public int Passed, Failed, Skipped, Other;
         public readonly List<string> Lines = new List<string>();
         public readonly List<KeyValuePair<double, string>> Durations = new List<KeyValuePair<double, string>>();
+        public readonly List<string[]> NotPassed = new List<string[]>(); // name, trx outcome, message
         public void TestStarted(ITest test) { }
         public void TestOutput(TestOutput output) { }
         public void SendMessage(TestMessage message) { }
@@ -41,9 +42,10 @@ static class Runner
                 case TestStatus.Passed: Passed++; break;
                 case TestStatus.Failed:
                     Failed++;
+                    NotPassed.Add(new[] { r.FullName, "Failed", r.Message ?? "" });
                     Lines.Add("FAIL\t" + r.FullName + "\t" + r.ResultState + "\t" + OneLine(r.Message) + "\n    at " + FirstFrames(r.StackTrace));
                     break;
-                case TestStatus.Skipped: Skipped++; Lines.Add("SKIP\t" + r.FullName + "\t" + OneLine(r.Message)); break;
+                case TestStatus.Skipped: Skipped++; NotPassed.Add(new[] { r.FullName, "NotExecuted", r.Message ?? "" }); Lines.Add("SKIP\t" + r.FullName + "\t" + OneLine(r.Message)); break;
                 default: Other++; Lines.Add(r.ResultState.Status.ToString().ToUpperInvariant() + "\t" + r.FullName + "\t" + OneLine(r.Message)); break;
             }
         }
@@ -88,7 +90,10 @@ static class Runner
         return listener.Failed == 0 && listener.Other == 0 ? 0 : 1;
     }
 
-    /// <summary>The part of a Visual Studio .trx the CI summary reads: the counters (skipped = total − executed).</summary>
+    /// <summary>
+    /// The part of a Visual Studio .trx the CI summary reads: the counters (skipped = total − executed) and the results
+    /// that did not pass, with their messages (the summary groups skip reasons).
+    /// </summary>
     static void WriteTrx(string file, string runtime, Listener l)
     {
         int failed = l.Failed + l.Other, executed = l.Passed + failed, total = executed + l.Skipped;
@@ -96,6 +101,8 @@ static class Runner
         File.WriteAllText(file,
             "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
             + "<TestRun name=\"" + SecurityElement.Escape("Core tests on " + runtime) + "\" xmlns=\"http://microsoft.com/schemas/VisualStudio/TeamTest/2010\">\n"
+            + "  <Results>\n" + string.Concat(l.NotPassed.Select(t => "    <UnitTestResult testName=\"" + SecurityElement.Escape(t[0]) + "\" outcome=\"" + t[1]
+                + "\"><Output><ErrorInfo><Message>" + SecurityElement.Escape(t[2]) + "</Message></ErrorInfo></Output></UnitTestResult>\n")) + "  </Results>\n"
             + "  <ResultSummary outcome=\"" + (failed == 0 ? "Completed" : "Failed") + "\">\n"
             + $"    <Counters total=\"{total}\" executed=\"{executed}\" passed=\"{l.Passed}\" failed=\"{failed}\" error=\"0\" timeout=\"0\" aborted=\"0\" />\n"
             + "  </ResultSummary>\n</TestRun>\n");

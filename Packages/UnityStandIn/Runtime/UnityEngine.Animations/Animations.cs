@@ -24,6 +24,7 @@ namespace UnityEngine.Animations
 
     public partial struct AnimationHumanStream
     {
+        public float humanScale => throw null;
         public float GetMuscle(MuscleHandle muscle) => throw null;
         public void SetMuscle(MuscleHandle muscle, float value) => throw null;
         public Vector3 GetGoalPositionFromPose(AvatarIKGoal index) => throw null;
@@ -72,6 +73,7 @@ namespace UnityEngine.Animations
         public static AnimationClipPlayable Create(PlayableGraph graph, AnimationClip clip) => throw null;
         public PlayableHandle GetHandle() => throw null;
         public void SetApplyFootIK(bool value) => throw null;
+        public AnimationClip GetAnimationClip() => throw null;
     }
 
     public partial struct AnimationPlayableOutput : IPlayableOutput
