@@ -65,22 +65,15 @@ namespace MotionStyle.Benchmarks
         }
 
         [Benchmark]
-        public double ParseNumberTextShortest()
-        {
-            double sum = 0;
-            foreach (string s in _shortest)
-            {
-                NumberText.TryParse(s.AsSpan(), out double v);
-                sum += v;
-            }
-            return sum;
-        }
+        public double ParseNumberTextShortest() => ParseAll(_shortest);
 
         [Benchmark]
-        public double ParseNumberTextSixDecimals()
+        public double ParseNumberTextSixDecimals() => ParseAll(_sixDecimals);
+
+        static double ParseAll(string[] texts)
         {
             double sum = 0;
-            foreach (string s in _sixDecimals)
+            foreach (string s in texts)
             {
                 NumberText.TryParse(s.AsSpan(), out double v);
                 sum += v;
