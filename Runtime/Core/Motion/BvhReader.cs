@@ -20,8 +20,15 @@ namespace MotionStyle.Core.Motion
     {
         /// <summary>Limits that keep hostile or broken files from exhausting memory or the stack.</summary>
         public const int MaxJoints = 4096, MaxDepth = 256, MaxFrames = 10_000_000;
-        /// <summary>Frame times outside this range (seconds) are rejected as absurd.</summary>
-        public const double MinFrameTime = 1e-4, MaxFrameTime = 10.0;
+        /// <summary>Frame times outside this range (seconds) are rejected: the one frame-rate range, <see cref="MotionClip.MinFrameRate"/>..<see cref="MotionClip.MaxFrameRate"/> Hz.</summary>
+        public const double MinFrameTime = 1 / MotionClip.MaxFrameRate, MaxFrameTime = 1 / MotionClip.MinFrameRate;
+        /// <summary>
+        /// Largest magnitude of a channel value or an offset: 1e20 (1e14 km in millimetres, or 3e17 turns in degrees).
+        /// No motion has more, and below it every sum, product and interpolation of values stays finite (1e20 to the
+        /// fifteenth power is still a double), where from about 3e307 resampling wrote Infinity and NaN. Far enough above
+        /// any real value that the number parser's edge cases (2^53, 20-digit integers) still read.
+        /// </summary>
+        public const double MaxMagnitude = 1e20;
         /// <summary>Frames the buffer holds before it first grows: small clips never resize.</summary>
         const int InitialFrameCapacity = 1024;
 
@@ -43,6 +50,7 @@ namespace MotionStyle.Core.Motion
         public static MotionClip Parse(string text, string sourceName, string? clipName = null)
         {
             if (text == null) throw new ArgumentNullException(nameof(text));
+            text = WithLineFeeds(text);
             var lexer = new Lexer(text, sourceName);
             lexer.Expect("HIERARCHY");
             var joints = new List<Joint>();
@@ -60,6 +68,7 @@ namespace MotionStyle.Core.Motion
             if (token != "MOTION")
                 throw lexer.Error($"expected MOTION or ROOT after the hierarchy, found '{ErrorText.Cut(token)}'");
 
+            CheckOffsets(lexer, joints);
             Skeleton skeleton;
             try { skeleton = new Skeleton(joints); }
             catch (ArgumentException e) { throw lexer.Error(e.Message); }
@@ -76,8 +85,9 @@ namespace MotionStyle.Core.Motion
             lexer.Expect("Frame");
             lexer.Expect("Time:");
             double frameTime = lexer.NextNumber("Frame Time");
-            if (!(frameTime >= MinFrameTime && frameTime <= MaxFrameTime))
-                throw lexer.Error($"Frame Time {frameTime.ToString(CultureInfo.InvariantCulture)} s is outside {MinFrameTime}..{MaxFrameTime} s");
+            int timeLine = lexer.Line;
+            if (!(frameTime > 0))
+                throw lexer.Error($"Frame Time {frameTime.ToString(CultureInfo.InvariantCulture)} s is outside {MinFrameTime}..{MaxFrameTime} s ({MotionClip.MinFrameRate}..{MotionClip.MaxFrameRate} Hz)");
 
             int channels = skeleton.ChannelCount;
             long total = (long)frames * channels;
@@ -89,7 +99,23 @@ namespace MotionStyle.Core.Motion
             double rate = 1.0 / frameTime;
             double rounded = Math.Round(rate);
             if (Math.Abs(rate - rounded) < 1e-4 * rounded) rate = rounded;
+            // The range on the rate as stored (after rounding), so what the writer writes for 1000 Hz reads back.
+            if (!(rate >= MotionClip.MinFrameRate && rate <= MotionClip.MaxFrameRate))
+                throw new MotionFormatException(sourceName, timeLine, $"Frame Time {frameTime.ToString(CultureInfo.InvariantCulture)} s is {rate.ToString("0.###", CultureInfo.InvariantCulture)} Hz, outside {MotionClip.MinFrameRate}..{MotionClip.MaxFrameRate} Hz");
             return new MotionClip(clipName ?? sourceName, skeleton, rate, frames, values);
+        }
+
+        // After the numbers are parsed (whichever parser read them): a value no motion can have is refused where it is read.
+        static void CheckOffsets(Lexer lexer, List<Joint> joints)
+        {
+            foreach (Joint j in joints)
+            {
+                Vec3 o = j.Offset, e = j.EndSite ?? default;
+                if (!(Math.Abs(o.X) <= MaxMagnitude && Math.Abs(o.Y) <= MaxMagnitude && Math.Abs(o.Z) <= MaxMagnitude))
+                    throw lexer.Error($"joint '{ErrorText.Cut(j.Name)}': OFFSET {NumberText.Format(o.X)} {NumberText.Format(o.Y)} {NumberText.Format(o.Z)} is outside +-1e20");
+                if (!(Math.Abs(e.X) <= MaxMagnitude && Math.Abs(e.Y) <= MaxMagnitude && Math.Abs(e.Z) <= MaxMagnitude))
+                    throw lexer.Error($"joint '{ErrorText.Cut(j.Name)}': End Site offset is outside +-1e20");
+            }
         }
 
         static void ParseJoint(Lexer lexer, List<Joint> joints, HashSet<string> names, int parent, int depth)
@@ -136,7 +162,10 @@ namespace MotionStyle.Core.Motion
                 else if (token == "End")
                 {
                     lexer.Expect("Site");
-                    lexer.Expect("{");
+                    // Some exporters name the end site ("End Site Head_end"); Blender's importer ignores the name, as here.
+                    if (!lexer.RestOfLine().EndsWith("{", StringComparison.Ordinal)) lexer.Expect("{");
+                    if (endSite.HasValue)
+                        throw lexer.Error($"joint '{ErrorText.Cut(name)}' has a second End Site: a joint holds one end offset (make the second a JOINT without channels)");
                     lexer.Expect("OFFSET");
                     endSite = new Vec3(lexer.NextNumber("End Site x"), lexer.NextNumber("End Site y"), lexer.NextNumber("End Site z"));
                     lexer.Expect("}");
@@ -149,6 +178,18 @@ namespace MotionStyle.Core.Motion
             }
             if (endSite.HasValue)
                 joints[index] = new Joint(name, parent, offset, channels, endSite);
+        }
+
+        /// <summary>
+        /// <paramref name="text"/> with its line breaks as '\n': classic Mac exporters end lines with a lone '\r', which
+        /// Blender's importer and three.js read; without this the whole file was one line ("file ends after 0 frames").
+        /// Text with '\n' line ends (or '\r\n', whose '\r' the tokenizer skips as white space) comes back as it is.
+        /// </summary>
+        static string WithLineFeeds(string text)
+        {
+            int cr = text.IndexOf('\r');
+            if (cr < 0 || (cr + 1 < text.Length && text[cr + 1] == '\n')) return text;
+            return text.Replace("\r\n", "\n").Replace('\r', '\n');
         }
 
         /// <summary>
@@ -258,6 +299,17 @@ namespace MotionStyle.Core.Motion
             /// as frames are actually read, never past what the rest of the text can hold (every value needs a character
             /// and a separator), so a header claiming more frames than the file has costs only what the file holds.
             /// </summary>
+            // One frame's values, once parsed: none past MaxMagnitude (the frame and channel named).
+            void CheckMagnitudes(double[] values, int offset, int channels, int frame)
+            {
+                for (int c = 0; c < channels; c++)
+                {
+                    double v = values[offset + c];
+                    if (!(Math.Abs(v) <= MaxMagnitude))
+                        throw Error($"frame {frame}, channel {c}: {NumberText.Format(v)} is outside +-1e20, which no motion reaches");
+                }
+            }
+
             public double[] ReadFrames(int frames, int channels, int frameLine)
             {
                 // Move past the end of the Frame Time line.
@@ -304,6 +356,7 @@ namespace MotionStyle.Core.Motion
                     }
                     if (count != channels || !store)
                         throw Error($"frame {frame} has {count} values, expected {channels}");
+                    CheckMagnitudes(values, offset, channels, frame);
                     frame++;
                 }
                 // Anything after the last frame must be blank.
