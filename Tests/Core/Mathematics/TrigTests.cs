@@ -17,6 +17,7 @@ namespace MotionStyle.Core.Tests.Mathematics
         [Test]
         public void SinCos_AreWithinAnUlpOfMath_OverPlusMinusFourPi()
         {
+            if (!TestRuntime.IsCoreClr) Assert.Ignore("Math.Sin/Cos are no reference off CoreCLR (Mono's are the x87 fsin/fcos); the pinned bits cover Mono");
             var random = new Random(20261224);
             long worstSin = 0, worstCos = 0;
             for (int i = 0; i < 200000; i++)
@@ -41,6 +42,7 @@ namespace MotionStyle.Core.Tests.Mathematics
         [TestCase(1e5)]
         public void SinCos_NearReductionEdgesAndMultiplesOfHalfPi_MatchMath(double x)
         {
+            if (!TestRuntime.IsCoreClr) Assert.Ignore("Math.Sin/Cos are no reference off CoreCLR (Mono's are the x87 fsin/fcos); the pinned bits cover Mono");
             for (int k = -64; k <= 64; k++)
             {
                 double v = x + k * Math.Abs(x) * 1.1102230246251565e-16;

@@ -1,7 +1,6 @@
 using System;
 using System.Globalization;
 using System.IO;
-using System.Runtime.InteropServices;
 using System.Text;
 using System.Text.RegularExpressions;
 using MotionStyle.Core.Serialization;
@@ -18,15 +17,7 @@ namespace MotionStyle.Core.Tests.Serialization
     public class NumberTextTests
     {
         /// <summary>CoreCLR 3.0 and later: its "R" and double.Parse are the references there.</summary>
-        internal static bool OnCoreClr
-        {
-            get
-            {
-                string d = RuntimeInformation.FrameworkDescription;
-                return d.StartsWith(".NET ", StringComparison.Ordinal) && !d.StartsWith(".NET Framework", StringComparison.Ordinal)
-                    && !d.StartsWith(".NET Core 2", StringComparison.Ordinal) && !d.StartsWith(".NET Native", StringComparison.Ordinal);
-            }
-        }
+        internal static bool OnCoreClr => TestRuntime.IsCoreClr;
 
         [TestCase(0x8000000000000000UL, "-0")]
         [TestCase(0x0000000000000001UL, "5E-324")]                    // the smallest subnormal
