@@ -263,7 +263,7 @@ namespace MotionStyle
             if (m_Model.UsesPhase)
             {
                 // Gaits: the clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
-                m_ClipPlayable.SetSpeed(1 / m_Rates.CadenceScale);
+                m_ClipPlayable.SetSpeed(1 / m_Rates.PeriodRatio);
             }
             else
             {
@@ -339,6 +339,11 @@ namespace MotionStyle
             {
                 StyleFeatureSet set = baked.GetAlignedSet(i);
                 if (baked.TryGetAlignment(set, out double[] frames)) m_Binding.SetAlignment(set, frames);
+            }
+            if (baked.NeedsRebake && !m_WarnedAboutNeutralBinding)
+            {
+                Debug.LogWarning($"StylePlayer: the neutral binding '{baked.name}' was baked by an older version; it plays as before, re-bake it for the exact alignment.", this);
+                m_WarnedAboutNeutralBinding = true;
             }
             return true;
         }
