@@ -6,6 +6,7 @@ using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Authoring
 {
@@ -177,7 +178,7 @@ namespace MotionStyle.Authoring
             Find(key) ?? throw new ArgumentException($"'{key}' is not an extraction option.", nameof(key));
 
         static bool TryNumber(string s, out double value) =>
-            double.TryParse(s, NumberStyles.Float, CultureInfo.InvariantCulture, out value) && !double.IsNaN(value) && !double.IsInfinity(value);
+            NumberText.TryParse(s.Trim().AsSpan(), out value) && !double.IsInfinity(value); // not double.Parse: Mono's is 1 ulp off at times
 
         static double Rate(string s, string option) =>
             TryNumber(s, out double v) ? v : throw new ArgumentException($"{option} needs a rate in Hz (e.g. 60), got '{s}'.");

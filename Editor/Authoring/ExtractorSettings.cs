@@ -4,6 +4,7 @@ using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Authoring
 {
@@ -49,8 +50,8 @@ namespace MotionStyle.Authoring
         /// <summary>Analysis rate, Hz (<c>fps</c>).</summary>
         public double AnalysisRateHz
         {
-            get => Choices["fps"] is string w && double.TryParse(w, NumberStyles.Float, CultureInfo.InvariantCulture, out double v) ? v : Defaults.AnalysisFrameRate;
-            set => Choices["fps"] = value.ToString("R", CultureInfo.InvariantCulture);
+            get => Choices["fps"] is string w && NumberText.TryParse(w.Trim().AsSpan(), out double v) ? v : Defaults.AnalysisFrameRate;
+            set => Choices["fps"] = NumberText.Format(value);
         }
         /// <summary>Per-DOF omega (J) or one for the sequence (J_seq) (<c>omega-mode</c>).</summary>
         public OmegaMode OmegaMode
@@ -109,15 +110,15 @@ namespace MotionStyle.Authoring
             if (Choices["omega-grid"] is string g)
             {
                 string[] p = g.Split(':');
-                if (p.Length == 3 && double.TryParse(p[0], NumberStyles.Float, CultureInfo.InvariantCulture, out double lo)
-                    && double.TryParse(p[1], NumberStyles.Float, CultureInfo.InvariantCulture, out double step)
-                    && double.TryParse(p[2], NumberStyles.Float, CultureInfo.InvariantCulture, out double hi)) return new[] { lo, step, hi };
+                if (p.Length == 3 && NumberText.TryParse(p[0].Trim().AsSpan(), out double lo)
+                    && NumberText.TryParse(p[1].Trim().AsSpan(), out double step)
+                    && NumberText.TryParse(p[2].Trim().AsSpan(), out double hi)) return new[] { lo, step, hi };
             }
             return new[] { Defaults.OmegaMinHz, Defaults.OmegaStepHz, Defaults.OmegaMaxHz };
         }
 
         void SetGrid(double lo, double step, double hi) =>
-            Choices["omega-grid"] = string.Join(":", lo.ToString("R", CultureInfo.InvariantCulture), step.ToString("R", CultureInfo.InvariantCulture), hi.ToString("R", CultureInfo.InvariantCulture));
+            Choices["omega-grid"] = string.Join(":", NumberText.Format(lo), NumberText.Format(step), NumberText.Format(hi));
 
         int? Frames(string key) => Choices[key] is string w && int.TryParse(w, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n) ? n : (int?)null;
 

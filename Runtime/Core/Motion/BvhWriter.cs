@@ -30,13 +30,13 @@ namespace MotionStyle.Core.Motion
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
             if (!(clip.FrameRate >= MotionClip.MinFrameRate && clip.FrameRate <= MotionClip.MaxFrameRate))
-                throw new MotionFormatException(path, 0, $"not written: {clip.FrameRate.ToString("R", CultureInfo.InvariantCulture)} Hz is outside the {MotionClip.MinFrameRate}..{MotionClip.MaxFrameRate} Hz the reader takes");
+                throw new MotionFormatException(path, 0, $"not written: {NumberText.Format(clip.FrameRate)} Hz is outside the {MotionClip.MinFrameRate}..{MotionClip.MaxFrameRate} Hz the reader takes");
             double[] values = clip.Values;
             int channels = Math.Max(1, clip.ChannelCount);
             for (int i = 0; i < values.Length; i++)
                 if (!(Math.Abs(values[i]) <= BvhReader.MaxMagnitude))
                     throw new MotionFormatException(path, 0,
-                        $"not written: frame {i / channels}, channel {i % channels} would be {values[i].ToString("R", CultureInfo.InvariantCulture)}, past the +-1e20 the reader takes");
+                        $"not written: frame {i / channels}, channel {i % channels} would be {NumberText.Format(values[i])}, past the +-1e20 the reader takes");
         }
 
         /// <summary>BVH text for <paramref name="clip"/>.</summary>
@@ -52,8 +52,7 @@ namespace MotionStyle.Core.Motion
                 if (skeleton.Joints[j].Parent < 0) WriteJoint(sb, skeleton, j, 0);
             sb.Append("MOTION\n");
             sb.Append("Frames:\t").Append(clip.FrameCount.ToString(CultureInfo.InvariantCulture)).Append('\n');
-            sb.Append("Frame Time:\t").Append(Format(1.0 / clip.FrameRate, null)).Append('\n');
-            string format = decimals.HasValue ? "F" + decimals.Value.ToString(CultureInfo.InvariantCulture) : "R";
+            sb.Append("Frame Time:\t").Append(Format(1.0 / clip.FrameRate)).Append('\n');
             int channels = clip.ChannelCount;
             for (int f = 0; f < clip.FrameCount; f++)
             {
@@ -63,7 +62,8 @@ namespace MotionStyle.Core.Motion
                     if (c > 0) sb.Append(' ');
                     double v = clip.Values[offset + c];
                     if (v == 0) v = 0; // no "-0"
-                    sb.Append(v.ToString(format, CultureInfo.InvariantCulture));
+                    if (decimals.HasValue) NumberText.AppendFixed(sb, v, decimals.Value);
+                    else NumberText.Append(sb, v);
                 }
                 sb.Append('\n');
             }
@@ -98,8 +98,9 @@ namespace MotionStyle.Core.Motion
             sb.Append(indent).Append("}\n");
         }
 
-        static string FormatVec(Vec3 v) => Format(v.X, null) + " " + Format(v.Y, null) + " " + Format(v.Z, null);
+        static string FormatVec(Vec3 v) => Format(v.X) + " " + Format(v.Y) + " " + Format(v.Z);
 
-        static string Format(double v, string? format) => (v == 0 ? 0 : v).ToString(format ?? "R", CultureInfo.InvariantCulture);
+        /// <summary>The shortest text that reads back to the same double, the same on every runtime (no "-0").</summary>
+        static string Format(double v) => NumberText.Format(v == 0 ? 0 : v);
     }
 }

@@ -1,4 +1,5 @@
 using System;
+using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Core.Motion
 {
@@ -21,7 +22,7 @@ namespace MotionStyle.Core.Motion
         public static void CheckFrameRate(double hz, string what)
         {
             if (!(hz >= MinFrameRate && hz <= MaxFrameRate))
-                throw new ArgumentOutOfRangeException(what, hz, $"{what} is {hz.ToString("R", System.Globalization.CultureInfo.InvariantCulture)} Hz; frame rates must be {MinFrameRate}..{MaxFrameRate} Hz.");
+                throw new ArgumentOutOfRangeException(what, hz, $"{what} is {NumberText.Format(hz)} Hz; frame rates must be {MinFrameRate}..{MaxFrameRate} Hz.");
         }
 
         /// <summary>Creates a clip over existing channel data (not copied).</summary>
