@@ -32,11 +32,12 @@ namespace MotionStyle.Core.Kinematics
         /// </summary>
         /// <remarks>
         /// It runs per leg per frame, so the <see cref="Vec3"/>/<see cref="Quat"/> operations of its common path (the
-        /// products, rotations, crosses and normalisations) are written out on doubles, each in the order its member
-        /// computes it: the same bits as composing the members, without the struct calls, copies and zeroed struct
-        /// locals Mono's JIT (Unity's) does not optimise away. The rare branches (straight limb, opposite directions,
-        /// a partial twist) call the members and park their struct in an output not yet written, for the same reason.
-        /// <c>SolverReferenceTests</c> checks it against the member form bit for bit.
+        /// products, rotations, crosses and normalisations) are written out on doubles, without the struct calls, copies
+        /// and zeroed struct locals Mono's JIT (Unity's) does not optimise away, and with eight square roots instead of
+        /// the member form's eleven (the bend's sine from the hinge's length, the bend by one half-angle normalisation,
+        /// swing and twist normalised once as their product). The rare branches (straight limb, opposite directions, a
+        /// partial twist) call the members and park their struct in an output not yet written, for the same reason.
+        /// <c>SolverReferenceTests</c> checks it against the member form (to 1e-7: the member form's sqrt(1 - cos^2) near a straight knee).
         /// </remarks>
         internal static void Solve(in Vec3 root, in Vec3 mid, in Vec3 tip, in Quat rootRotation, in Quat midRotation, in Vec3 target,
             double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction,
@@ -58,7 +59,7 @@ namespace MotionStyle.Core.Kinematics
             double ttx = tx - ax, tty = ty - ay, ttz = tz - az;
             double distance = Math.Sqrt(ttx * ttx + tty * tty + ttz * ttz);
             double dx, dy, dz;
-            if (distance > Degenerate * reach) { dx = ttx / distance; dy = tty / distance; dz = ttz / distance; }
+            if (distance > Degenerate * reach) { double inverse = 1 / distance; dx = ttx * inverse; dy = tty * inverse; dz = ttz * inverse; }
             else
             {
                 newTip = Fallback(tip - root, new Vec3(abx, aby, abz));
@@ -67,25 +68,35 @@ namespace MotionStyle.Core.Kinematics
             double solved = SoftDistance(distance, l1, l2, softFraction);
 
             // 1. Bend: turn the mid joint about its hinge from its interior angle to the law-of-cosines angle.
-            double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) / (l1 * l2));
-            double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) / (2 * l1 * l2));
+            double l1l2 = l1 * l2;
+            double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) / l1l2);
+            double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) / (2 * l1l2));
             double hx = aby * bcz - abz * bcy, hy = abz * bcx - abx * bcz, hz = abx * bcy - aby * bcx;
             double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
-            if (hingeLength <= Degenerate * l1 * l2)
+            // |ab x bc| = l1 l2 sin(interior angle): the sine without a square root of its own.
+            double sin0 = hingeLength / l1l2;
+            if (sin0 > 1) sin0 = 1;
+            if (hingeLength <= Degenerate * l1l2)
             {
                 newMid = StraightHinge(poleWeight, poleX - ax, poleY - ay, poleZ - az, new Vec3(abx, aby, abz), l1);
                 hx = newMid.X; hy = newMid.Y; hz = newMid.Z;
                 hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
+                // A cross product of rounding-sized length says nothing of the angle: the member form's sine, which
+                // agrees with the cosine, so a straight limb folding onto its root still turns the half circle.
+                sin0 = Math.Sqrt(NonNegative(1 - cos0 * cos0));
             }
-            // Quat about the unit hinge by (interior angle - solved angle), by half-angle identities: three square
-            // roots are cheaper than four trig calls.
-            double sin0 = Math.Sqrt(NonNegative(1 - cos0 * cos0)), sin1 = Math.Sqrt(NonNegative(1 - cos1 * cos1));
+            // Quat about the unit hinge by phi = interior angle - solved angle: (1 + cos phi, sin phi * axis) normalised,
+            // which is (cos phi/2, sin phi/2 * axis) with one square root and no trig (Mono's square root goes through
+            // x87 and memory, so each one counts); its norm is 0 only at phi = pi exactly, a half turn.
+            double sin1 = Math.Sqrt(NonNegative(1 - cos1 * cos1));
             double cosPhi = cos0 * cos1 + sin0 * sin1;
             double sinPhi = sin0 * cos1 - cos0 * sin1;
-            double halfCos = Math.Sqrt(NonNegative(0.5 * (1 + cosPhi)));
-            double halfSin = Math.Sqrt(NonNegative(0.5 * (1 - cosPhi)));
-            if (sinPhi < 0) halfSin = -halfSin;
-            double bw = halfCos, bx = hx / hingeLength * halfSin, by = hy / hingeLength * halfSin, bz = hz / hingeLength * halfSin;
+            double cw = 1 + cosPhi;
+            double bn = Math.Sqrt(cw * cw + sinPhi * sinPhi);
+            double bw, bs;
+            if (bn > 1e-300) { double inverse = 1 / bn; bw = cw * inverse; bs = sinPhi * inverse / hingeLength; }
+            else { bw = 0; bs = 1 / hingeLength; }
+            double bx = hx * bs, by = hy * bs, bz = hz * bs;
             // ac1 = ab + bend.Rotate(bc)
             double rx = 2 * (by * bcz - bz * bcy), ry = 2 * (bz * bcx - bx * bcz), rz = 2 * (bx * bcy - by * bcx);
             double acx = abx + (bcx + bw * rx + (by * rz - bz * ry));
@@ -93,9 +104,10 @@ namespace MotionStyle.Core.Kinematics
             double acz = abz + (bcz + bw * rz + (bx * ry - by * rx));
 
             // 2. Swing: rotate the whole chain about the root so the tip lies on the line to the target. The bent
-            // chain's reach is the solved distance by construction, which saves normalising it.
+            // chain's reach is the solved distance by construction, which saves normalising it. The swing stays
+            // unnormalised, (1 + f.d, f x d): the twist below only needs directions, and hipDelta is normalised once.
             double fx, fy, fz;
-            if (solved > 0) { fx = acx / solved; fy = acy / solved; fz = acz / solved; }
+            if (solved > 0) { double inverse = 1 / solved; fx = acx * inverse; fy = acy * inverse; fz = acz * inverse; }
             else
             {
                 newTip = new Vec3(acx, acy, acz).Normalized();
@@ -108,14 +120,7 @@ namespace MotionStyle.Core.Kinematics
                 newRootRotation = Quat.FromToUnit(new Vec3(fx, fy, fz), new Vec3(dx, dy, dz));
                 sw = newRootRotation.W; sx = newRootRotation.X; sy = newRootRotation.Y; sz = newRootRotation.Z;
             }
-            else
-            {
-                // Quat.FromToUnit: (1 + d, from x to), normalised.
-                double qw = 1 + fd, qx = fy * dz - fz * dy, qy = fz * dx - fx * dz, qz = fx * dy - fy * dx;
-                double n = Math.Sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
-                if (n > 1e-300) { sw = qw / n; sx = qx / n; sy = qy / n; sz = qz / n; }
-                else { sw = 1; sx = 0; sy = 0; sz = 0; }
-            }
+            else { sw = 1 + fd; sx = fy * dz - fz * dy; sy = fz * dx - fx * dz; sz = fx * dy - fy * dx; }
 
             // 3. Twist about the root-target line so the knee points at the pole hint: hipDelta = twist * swing, the
             // twist turning the mid joint's offset (swing.Rotate(ab)) to the pole's side, both seen in the plane
@@ -123,8 +128,11 @@ namespace MotionStyle.Core.Kinematics
             double pw = sw, px = sx, py = sy, pz = sz;
             if (poleWeight > 0)
             {
-                rx = 2 * (sy * abz - sz * aby); ry = 2 * (sz * abx - sx * abz); rz = 2 * (sx * aby - sy * abx);
-                double ox = abx + sw * rx + (sy * rz - sz * ry), oy = aby + sw * ry + (sz * rx - sx * rz), oz = abz + sw * rz + (sx * ry - sy * rx);
+                // o = s ab s*, |s|^2 times the swung ab (the sandwich product: s is not unit).
+                double su = sx * abx + sy * aby + sz * abz, ss = sw * sw - (sx * sx + sy * sy + sz * sz);
+                double ox = ss * abx + 2 * (su * sx + sw * (sy * abz - sz * aby));
+                double oy = ss * aby + 2 * (su * sy + sw * (sz * abx - sx * abz));
+                double oz = ss * abz + 2 * (su * sz + sw * (sx * aby - sy * abx));
                 double hintX = poleX - ax, hintY = poleY - ay, hintZ = poleZ - az;
                 double md = ox * dx + oy * dy + oz * dz, hd = hintX * dx + hintY * dy + hintZ * dz;
                 double mx = ox - dx * md, my = oy - dy * md, mz = oz - dz * md;
@@ -134,16 +142,12 @@ namespace MotionStyle.Core.Kinematics
                 double tw = 1, twx = 0, twy = 0, twz = 0;
                 if (mm > degenerateSq * (ox * ox + oy * oy + oz * oz) && qq > degenerateSq * (hintX * hintX + hintY * hintY + hintZ * hintZ))
                 {
-                    double inverse = 1 / Math.Sqrt(mm * qq);
-                    double cos = (mx * qx + my * qy + mz * qz) * inverse;
-                    double sin = ((my * qz - mz * qy) * dx + (mz * qx - mx * qz) * dy + (mx * qy - my * qx) * dz) * inverse;
+                    // |m||q| cos and |m||q| sin of the twist angle; the twist is (|m||q| + cos, dir * sin), unnormalised.
+                    double scale = Math.Sqrt(mm * qq);
+                    double cos = mx * qx + my * qy + mz * qz;
+                    double sin = (my * qz - mz * qy) * dx + (mz * qx - mx * qz) * dy + (mx * qy - my * qx) * dz;
                     double weightOfPole = poleWeight > 1.0 ? 1.0 : poleWeight;
-                    if (weightOfPole >= 1 && cos > -1 + 1e-12)
-                    {
-                        double w = 1 + cos, x = dx * sin, y = dy * sin, z = dz * sin;
-                        double n = Math.Sqrt(w * w + x * x + y * y + z * z);
-                        if (n > 1e-300) { tw = w / n; twx = x / n; twy = y / n; twz = z / n; }
-                    }
+                    if (weightOfPole >= 1 && cos > (-1 + 1e-12) * scale) { tw = scale + cos; twx = dx * sin; twy = dy * sin; twz = dz * sin; }
                     else
                     {
                         newMidRotation = Quat.FromAxisAngle(new Vec3(dx, dy, dz), weightOfPole * Math.Atan2(sin, cos));
@@ -155,6 +159,9 @@ namespace MotionStyle.Core.Kinematics
                 py = tw * sy - twx * sz + twy * sw + twz * sx;
                 pz = tw * sz + twx * sy - twy * sx + twz * sw;
             }
+            double pn = Math.Sqrt(pw * pw + px * px + py * py + pz * pz);
+            if (pn > 1e-300) { double inverse = 1 / pn; pw *= inverse; px *= inverse; py *= inverse; pz *= inverse; }
+            else { pw = 1; px = 0; py = 0; pz = 0; }
             // kneeDelta = hipDelta * bend
             double kw = pw * bw - px * bx - py * by - pz * bz;
             double kx = pw * bx + px * bw + py * bz - pz * by;

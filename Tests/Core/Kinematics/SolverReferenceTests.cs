@@ -7,19 +7,27 @@ using NUnit.Framework;
 namespace MotionStyle.Core.Tests.Kinematics
 {
     /// <summary>
-    /// The IK and the foot plant's pole are written out on doubles for Mono's JIT; they must give the bits of their
-    /// Vec3/Quat form (<see cref="ReferenceTwoBoneIk"/>) on every path: bent, straight and folded legs, targets out of
-    /// reach, on the hip and non-finite, partial and excess weights, pole weights 0 to 2, a toe on the ankle.
+    /// The IK and the foot plant's pole are written out on doubles for Mono's JIT, with fewer square roots than their
+    /// Vec3/Quat form (<see cref="ReferenceTwoBoneIk"/>); they must agree with it to rounding on every path: bent,
+    /// straight and folded legs, targets out of reach, on the hip and non-finite, partial and excess weights, pole
+    /// weights 0 to 2, a toe on the ankle (tolerances below).
     /// </summary>
     public class SolverReferenceTests
     {
         const int Cases = 4000;
+        // The member form takes each sine as sqrt(1 - cos^2): near a straight knee one rounding of the cosine moves that
+        // angle by sqrt(2 eps), about 2e-8 rad, which this form (the sine from the hinge's length) does not share. Measured
+        // (2026-12-24): 1.1e-8 in a rotation component, 8.2e-7 cm in a position of the 80 cm leg; a wrong sign or half
+        // angle is off by 1e-3 or more. Five times sqrt(2 eps), and that of the leg.
+        const double RotationTolerance = 1e-7, PositionTolerance = 80 * 1e-7;
 
         [Test]
-        public void TwoBoneIk_MatchesTheMemberForm_BitForBit()
+        public void TwoBoneIk_MatchesTheMemberForm_ToRounding()
         {
             var random = new Random(20261224);
             int compared = 0;
+            double rotation = 0, position = 0, tip = 0;
+            int illConditioned = 0;
             for (int i = 0; i < Cases; i++)
             {
                 LegPose leg = RandomLeg(random, i);
@@ -32,27 +40,44 @@ namespace MotionStyle.Core.Tests.Kinematics
                 };
                 TwoBoneIk.Solve(input, out TwoBoneIkResult solved);
                 ReferenceTwoBoneIk.Solve(input, out TwoBoneIkResult expected);
-                Assert.AreEqual(Bits(expected.RootRotation) + Bits(expected.MidRotation) + Bits(expected.MidPosition) + Bits(expected.TipPosition),
-                    Bits(solved.RootRotation) + Bits(solved.MidRotation) + Bits(solved.MidPosition) + Bits(solved.TipPosition), $"case {i}");
+                tip = Math.Max(tip, Difference(expected.TipPosition, solved.TipPosition));
                 compared++;
+                if (IllConditioned(input.RootPosition, expected.MidPosition, expected.TipPosition)) { illConditioned++; continue; }
+                rotation = Math.Max(rotation, Math.Max(Difference(expected.RootRotation, solved.RootRotation), Difference(expected.MidRotation, solved.MidRotation)));
+                position = Math.Max(position, Math.Max(Difference(expected.MidPosition, solved.MidPosition), Difference(expected.TipPosition, solved.TipPosition)));
             }
             Assert.AreEqual(Cases, compared);
+            TestContext.WriteLine($"max difference: rotation {rotation:E2}, position {position:E2} cm; tip {tip:E2} cm over all, {illConditioned} ill-conditioned");
+            Assert.That(tip, Is.LessThanOrEqualTo(PositionTolerance), "tip, every case");
+            Assert.That(illConditioned, Is.LessThan(Cases / 2), "ill-conditioned cases"); // ~40 %: targets out of reach end straight
+            Assert.That(rotation, Is.LessThanOrEqualTo(RotationTolerance), "rotation");
+            Assert.That(position, Is.LessThanOrEqualTo(PositionTolerance), "position");
         }
 
         [Test]
-        public void FootPlantSolver_MatchesTheMemberForm_BitForBit()
+        public void FootPlantSolver_MatchesTheMemberForm_ToRounding()
         {
             var random = new Random(7);
             var settings = FootPlantSettings.Default;
+            double rotation = 0, position = 0, tip = 0;
+            int illConditioned = 0;
             for (int i = 0; i < Cases; i++)
             {
                 LegPose leg = RandomLeg(random, i);
                 var goal = new FootPlantGoal { AnkleTarget = RandomTarget(random, leg, i), ContactWeight = Weight(i) };
                 FootPlantSolver.Solve(leg, goal, settings, out LegCorrection solved);
                 ReferenceTwoBoneIk.Solve(leg, goal, settings, out LegCorrection expected);
-                Assert.AreEqual(Bits(expected.HipRotation) + Bits(expected.KneeRotation) + Bits(expected.AnkleRotation) + Bits(expected.KneePosition) + Bits(expected.AnklePosition),
-                    Bits(solved.HipRotation) + Bits(solved.KneeRotation) + Bits(solved.AnkleRotation) + Bits(solved.KneePosition) + Bits(solved.AnklePosition), $"case {i}");
+                tip = Math.Max(tip, Difference(expected.AnklePosition, solved.AnklePosition));
+                if (IllConditioned(leg.HipPosition, expected.KneePosition, expected.AnklePosition)) { illConditioned++; continue; }
+                rotation = Math.Max(rotation, Math.Max(Difference(expected.HipRotation, solved.HipRotation),
+                    Math.Max(Difference(expected.KneeRotation, solved.KneeRotation), Difference(expected.AnkleRotation, solved.AnkleRotation))));
+                position = Math.Max(position, Math.Max(Difference(expected.KneePosition, solved.KneePosition), Difference(expected.AnklePosition, solved.AnklePosition)));
             }
+            TestContext.WriteLine($"max difference: rotation {rotation:E2}, position {position:E2} cm; tip {tip:E2} cm over all, {illConditioned} ill-conditioned");
+            Assert.That(tip, Is.LessThanOrEqualTo(PositionTolerance), "ankle, every case");
+            Assert.That(illConditioned, Is.LessThan(Cases / 2), "ill-conditioned cases"); // ~40 %: targets out of reach end straight
+            Assert.That(rotation, Is.LessThanOrEqualTo(RotationTolerance), "rotation");
+            Assert.That(position, Is.LessThanOrEqualTo(PositionTolerance), "position");
         }
 
         [Test]
@@ -113,7 +138,20 @@ namespace MotionStyle.Core.Tests.Kinematics
         static Vec3 RandomVector(Random random, double scale) =>
             new Vec3(scale * (2 * random.NextDouble() - 1), scale * (2 * random.NextDouble() - 1), scale * (2 * random.NextDouble() - 1));
 
-        static string Bits(Vec3 v) => $"{BitConverter.DoubleToInt64Bits(v.X):X} {BitConverter.DoubleToInt64Bits(v.Y):X} {BitConverter.DoubleToInt64Bits(v.Z):X} ";
-        static string Bits(Quat q) => $"{BitConverter.DoubleToInt64Bits(q.W):X} {BitConverter.DoubleToInt64Bits(q.X):X} {BitConverter.DoubleToInt64Bits(q.Y):X} {BitConverter.DoubleToInt64Bits(q.Z):X} ";
+        // A solved leg (nearly) straight or folded onto its root: the twist about the root-tip line is then decided by
+        // rounding (the knee lies on that line), so either form's roll of the bones is as right as the other's and only
+        // the tip is compared. Within 1e-4 of the leg's reach of the line.
+        static bool IllConditioned(Vec3 root, Vec3 mid, Vec3 tip)
+        {
+            Vec3 line = tip - root, knee = mid - root;
+            double reach = knee.Length + (tip - mid).Length;
+            if (!(line.Length > 1e-4 * reach)) return true;
+            return Vec3.Cross(knee, line).Length / line.Length < 1e-4 * reach;
+        }
+
+        // The largest component difference; NaN on one side only (or a different NaN pattern) counts as infinite.
+        static double Difference(Vec3 a, Vec3 b) => Math.Max(Difference(a.X, b.X), Math.Max(Difference(a.Y, b.Y), Difference(a.Z, b.Z)));
+        static double Difference(Quat a, Quat b) => Math.Max(Math.Max(Difference(a.W, b.W), Difference(a.X, b.X)), Math.Max(Difference(a.Y, b.Y), Difference(a.Z, b.Z)));
+        static double Difference(double a, double b) => double.IsNaN(a) || double.IsNaN(b) ? (double.IsNaN(a) && double.IsNaN(b) ? 0 : double.PositiveInfinity) : Math.Abs(a - b);
     }
 }
