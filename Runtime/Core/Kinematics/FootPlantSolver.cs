@@ -94,7 +94,8 @@ namespace MotionStyle.Core.Kinematics
             double hx = pose.AnklePosition.X - pose.HipPosition.X, hy = pose.AnklePosition.Y - pose.HipPosition.Y, hz = pose.AnklePosition.Z - pose.HipPosition.Z;
             double ux = pose.KneePosition.X - pose.HipPosition.X, uy = pose.KneePosition.Y - pose.HipPosition.Y, uz = pose.KneePosition.Z - pose.HipPosition.Z;
             double lx = pose.AnklePosition.X - pose.KneePosition.X, ly = pose.AnklePosition.Y - pose.KneePosition.Y, lz = pose.AnklePosition.Z - pose.KneePosition.Z;
-            double length = Math.Sqrt(ux * ux + uy * uy + uz * uz) + Math.Sqrt(lx * lx + ly * ly + lz * lz);
+            double upper = Math.Sqrt(ux * ux + uy * uy + uz * uz), lower = Math.Sqrt(lx * lx + ly * ly + lz * lz);
+            double length = upper + lower;
             double axisSq = hx * hx + hy * hy + hz * hz;
             double poleX = pose.KneePosition.X, poleY = pose.KneePosition.Y, poleZ = pose.KneePosition.Z;
             if (axisSq > 0)
@@ -118,7 +119,7 @@ namespace MotionStyle.Core.Kinematics
             }
 
             TwoBoneIk.Solve(pose.HipPosition, pose.KneePosition, pose.AnklePosition, pose.HipRotation, pose.KneeRotation, goal.AnkleTarget,
-                poleX, poleY, poleZ, 1, goal.ContactWeight, settings.SoftFraction,
+                poleX, poleY, poleZ, 1, goal.ContactWeight, settings.SoftFraction, upper, lower,
                 out result.HipRotation, out result.KneeRotation, out result.KneePosition, out result.AnklePosition);
             result.AnkleRotation = pose.AnkleRotation;
         }

@@ -21,14 +21,22 @@ namespace MotionStyle.Core.Kinematics
         const double Degenerate = 1e-9;
 
         /// <summary>Solves one chain. See <see cref="TwoBoneIkInput"/> for the parameters.</summary>
-        public static void Solve(in TwoBoneIkInput input, out TwoBoneIkResult result) =>
+        public static void Solve(in TwoBoneIkInput input, out TwoBoneIkResult result)
+        {
+            Vec3 root = input.RootPosition, mid = input.MidPosition, tip = input.TipPosition;
+            double abx = mid.X - root.X, aby = mid.Y - root.Y, abz = mid.Z - root.Z;
+            double bcx = tip.X - mid.X, bcy = tip.Y - mid.Y, bcz = tip.Z - mid.Z;
             Solve(input.RootPosition, input.MidPosition, input.TipPosition, input.RootRotation, input.MidRotation, input.Target,
                 input.PoleHint.X, input.PoleHint.Y, input.PoleHint.Z, input.PoleWeight, input.Weight, input.SoftFraction,
+                Math.Sqrt(abx * abx + aby * aby + abz * abz), Math.Sqrt(bcx * bcx + bcy * bcy + bcz * bcz),
                 out result.RootRotation, out result.MidRotation, out result.MidPosition, out result.TipPosition);
+        }
 
         /// <summary>
         /// <see cref="Solve(in TwoBoneIkInput, out TwoBoneIkResult)"/> on the caller's own fields (the foot plant passes
         /// its leg's), writing the four results where the caller keeps them; the outputs must not alias the inputs.
+        /// <paramref name="l1"/> and <paramref name="l2"/> are |mid - root| and |tip - mid| as the caller has them already
+        /// (the foot plant needs the leg's length for its pole), two square roots fewer per leg.
         /// </summary>
         /// <remarks>
         /// It runs per leg per frame, so the <see cref="Vec3"/>/<see cref="Quat"/> operations of its common path (the
@@ -40,13 +48,12 @@ namespace MotionStyle.Core.Kinematics
         /// <c>SolverReferenceTests</c> checks it against the member form (to 1e-7: the member form's sqrt(1 - cos^2) near a straight knee).
         /// </remarks>
         internal static void Solve(in Vec3 root, in Vec3 mid, in Vec3 tip, in Quat rootRotation, in Quat midRotation, in Vec3 target,
-            double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction,
+            double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction, double l1, double l2,
             out Quat newRootRotation, out Quat newMidRotation, out Vec3 newMid, out Vec3 newTip)
         {
             double ax = root.X, ay = root.Y, az = root.Z;
             double abx = mid.X - ax, aby = mid.Y - ay, abz = mid.Z - az;
             double bcx = tip.X - mid.X, bcy = tip.Y - mid.Y, bcz = tip.Z - mid.Z;
-            double l1 = Math.Sqrt(abx * abx + aby * aby + abz * abz), l2 = Math.Sqrt(bcx * bcx + bcy * bcy + bcz * bcz);
             if (weight > 1.0) weight = 1.0; // Math.Min(1, weight), NaN kept
             double tx = target.X, ty = target.Y, tz = target.Z;
             if (!(weight > 0) || !(l1 > 0) || !(l2 > 0) || !(Finite(tx) && Finite(ty) && Finite(tz)))
