@@ -22,7 +22,7 @@ namespace MotionStyle.Core.Playback
         /// <param name="fraction">Position between the two, 0..1.</param>
         public static void Locate(double coordinate, int samples, bool periodic, out int k0, out int k1, out double fraction)
         {
-            if (samples <= 1 || double.IsNaN(coordinate) || double.IsInfinity(coordinate))
+            if (samples <= 1 || !(coordinate - coordinate == 0)) // NaN or infinite: x - x is NaN (one compare, no calls on Mono)
             {
                 k0 = 0; k1 = 0; fraction = 0;
                 return;
@@ -88,12 +88,22 @@ namespace MotionStyle.Core.Playback
             int a = slotA.Start + a0 * channels, a2 = slotA.Start + a1 * channels;
             int b = slotB.Start + b0 * channels, b2 = slotB.Start + b1 * channels;
             float fa = (float)ta, fb = (float)tb;
-            for (int c = 0; c < channels; c++)
-            {
-                float xa = table[a + c], xb = table[b + c];
-                float o = (first ? 0f : output[c]) + weightA * (xa + (table[a2 + c] - xa) * fa);
-                output[c] = o + weightB * (xb + (table[b2 + c] - xb) * fb);
-            }
+            // Two loops rather than a test per element (Mono's JIT does not unswitch); 0f + x keeps the bits of
+            // adding onto zeros (-0 becomes +0). The four read positions step with the channel.
+            if (first)
+                for (int c = 0; c < channels; c++, a++, a2++, b++, b2++)
+                {
+                    float xa = table[a], xb = table[b];
+                    float o = 0f + weightA * (xa + (table[a2] - xa) * fa);
+                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
+                }
+            else
+                for (int c = 0; c < channels; c++, a++, a2++, b++, b2++)
+                {
+                    float xa = table[a], xb = table[b];
+                    float o = output[c] + weightA * (xa + (table[a2] - xa) * fa);
+                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
+                }
         }
 
         /// <summary>Channel <paramref name="channel"/> of the table of <paramref name="slot"/> at <paramref name="coordinate"/>.</summary>
