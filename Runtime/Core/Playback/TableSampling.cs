@@ -91,19 +91,44 @@ namespace MotionStyle.Core.Playback
             // Two loops rather than a test per element (Mono's JIT does not unswitch); 0f + x keeps the bits of
             // adding onto zeros (-0 becomes +0). The four read positions step with the channel.
             if (first)
-                for (int c = 0; c < channels; c++, a++, a2++, b++, b2++)
+            {
+                int c = 0;
+                for (; c + 1 < channels; c += 2, a += 2, a2 += 2, b += 2, b2 += 2)
+                {
+                    float xa = table[a], xb = table[b];
+                    float o = 0f + weightA * (xa + (table[a2] - xa) * fa);
+                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
+                    xa = table[a + 1]; xb = table[b + 1];
+                    o = 0f + weightA * (xa + (table[a2 + 1] - xa) * fa);
+                    output[c + 1] = o + weightB * (xb + (table[b2 + 1] - xb) * fb);
+                }
+                if (c < channels)
                 {
                     float xa = table[a], xb = table[b];
                     float o = 0f + weightA * (xa + (table[a2] - xa) * fa);
                     output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
                 }
+            }
             else
-                for (int c = 0; c < channels; c++, a++, a2++, b++, b2++)
+            {
+                // Two channels a step: half the loop's bookkeeping and GC poll, which Mono's JIT pays per iteration.
+                int c = 0;
+                for (; c + 1 < channels; c += 2, a += 2, a2 += 2, b += 2, b2 += 2)
+                {
+                    float xa = table[a], xb = table[b];
+                    float o = output[c] + weightA * (xa + (table[a2] - xa) * fa);
+                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
+                    xa = table[a + 1]; xb = table[b + 1];
+                    o = output[c + 1] + weightA * (xa + (table[a2 + 1] - xa) * fa);
+                    output[c + 1] = o + weightB * (xb + (table[b2 + 1] - xb) * fb);
+                }
+                if (c < channels)
                 {
                     float xa = table[a], xb = table[b];
                     float o = output[c] + weightA * (xa + (table[a2] - xa) * fa);
                     output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
                 }
+            }
         }
 
         /// <summary>Channel <paramref name="channel"/> of the table of <paramref name="slot"/> at <paramref name="coordinate"/>.</summary>
