@@ -263,7 +263,7 @@ namespace MotionStyle
             if (m_Model.UsesPhase)
             {
                 // Gaits: the clip's pose clock runs at the style's cadence; the graph advances it by dt x speed, as the model's clock.
-                m_ClipPlayable.SetSpeed(1 / m_Rates.CadenceScale);
+                m_ClipPlayable.SetSpeed(1 / m_Rates.PeriodRatio);
             }
             else
             {
@@ -288,6 +288,7 @@ namespace MotionStyle
             double influence = 0;
             for (int i = 0; i < m_Fader.Count; i++) influence += Math.Abs(m_Fader[i]);
             job.FootIkWeight = m_FootIkWeight * (float)Math.Min(1.0, influence * m_Intensity);
+            job.DeltaSeconds = deltaSeconds;
             m_Binder.Job = job;
             m_ScriptPlayable.SetJobData(job);
 

@@ -1,0 +1,36 @@
+using System.Collections.Generic;
+using NUnit.Framework;
+
+namespace MotionStyle.Evaluation.Tests
+{
+    /// <summary>The foot plant on held-out walks (<see cref="FootPlantStudy"/>): one plant offline and at run time, out of the floor.</summary>
+    public class FootPlantStudyTests
+    {
+        // The bound for runtime against offline, mean body-frame distance, for the plant: the runtime against apply
+        // without its root skate removal (the paper's whole-clip correction, which the player has not). Before (offline: a
+        // whole-clip schedule after the root removal; run time: FootLock): 0.48-0.82 cm with the removal; now one plant,
+        // 0.05-0.19 cm without it (what is left is where the 30 % jittered frames fall), 0.62-0.69 cm with it.
+        const double MaxRuntimeToOfflineCm = 0.3;
+        // Deepest contact frame below the neutral's floor (the neutral's contacts mapped onto the output). Before: run time
+        // 0.04-0.32 cm (the lowest either foot ever stood), offline 0.00 (the detector's floor); now one plant whose floors
+        // are the neutral's last stance, one ground for both feet: run time 0.05-0.16, offline 0.01-0.08.
+        const double MaxDeepestCm = 0.2;
+
+        [Test]
+        public void HeldOutWalks_OnePlant_OfflineAndAtRunTime()
+        {
+            var rows = new List<FootPlantStudy.Row>();
+            foreach (var (pair, sets, target) in FootPlantStudy.HeldOutPairs())
+                foreach (double fps in new[] { 30.0, 60.0 })
+                    rows.Add(FootPlantStudy.Measure(pair, sets, target, fps));
+            TestContext.WriteLine(FootPlantStudy.Table(rows));
+            TestContext.WriteLine(FootPlantStudy.RealTakes());
+            foreach (FootPlantStudy.Row r in rows)
+            {
+                Assert.Less(r.PlantOnlyToRuntimeCm, MaxRuntimeToOfflineCm, $"{r.Pair} at {r.Fps} fps: runtime against the offline plant, cm");
+                Assert.LessOrEqual(r.Offline.DeepestCm, MaxDeepestCm, $"{r.Pair} at {r.Fps} fps: offline depth, cm");
+                Assert.LessOrEqual(r.Runtime.DeepestCm, MaxDeepestCm, $"{r.Pair} at {r.Fps} fps: runtime depth, cm");
+            }
+        }
+    }
+}
