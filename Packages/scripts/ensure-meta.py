@@ -100,6 +100,7 @@ def main():
     for sample in sorted(os.listdir(samples)) if os.path.isdir(samples) else []:
         base = os.path.join(samples, sample)
         if not os.path.isdir(base) or not visible(sample): continue
+        assets.append(os.path.relpath(base, ROOT))  # the sample's own folder: Unity copies it with its .meta
         for dirpath, dirnames, filenames in os.walk(base):
             rel_dir = os.path.relpath(dirpath, ROOT)
             dirnames[:] = sorted(d for d in dirnames if visible(d))

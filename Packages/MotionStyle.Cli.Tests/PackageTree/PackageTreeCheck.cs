@@ -64,7 +64,12 @@ public static class PackageTreeCheck
         string samples = Path.Combine(root, "Samples~");
         if (Directory.Exists(samples))
             foreach (string sample in Directory.EnumerateDirectories(samples).OrderBy(d => d, StringComparer.Ordinal))
-                if (Visible(Path.GetFileName(sample))) CollectVisible(root, sample, ignored, assets, problems);
+                if (Visible(Path.GetFileName(sample)))
+                {
+                    // The sample's own folder too: Unity copies it into Assets/Samples with its .meta.
+                    assets.Add(Path.GetRelativePath(root, sample).Replace('\\', '/'));
+                    CollectVisible(root, sample, ignored, assets, problems);
+                }
 
         var guids = new Dictionary<string, string>();
         foreach (string rel in assets)
