@@ -5,3 +5,5 @@ using System.Runtime.CompilerServices;
 [assembly: InternalsVisibleTo("MotionStyle.Core.Tests")]
 // The CLI tests write the shipped clips in other length units with the one scaler (ClipUnits).
 [assembly: InternalsVisibleTo("MotionStyle.Cli.Tests")]
+// The CLI (assembly motionstyle) builds its --json with the same optional-value helpers as the batch summary (JsonValues).
+[assembly: InternalsVisibleTo("motionstyle")]

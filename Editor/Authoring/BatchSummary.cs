@@ -207,16 +207,16 @@ namespace MotionStyle.Authoring
                 applied.Add(JsonValue.NewObject()
                     .Set("target", a.Target)
                     .Set("path", a.Path)
-                    .Set("skateBefore", NumberOrNull(a.SkateBefore))
-                    .Set("skateAfter", NumberOrNull(a.SkateAfter)));
+                    .Set("skateBefore", JsonValues.NumberOrNull(a.SkateBefore))
+                    .Set("skateAfter", JsonValues.NumberOrNull(a.SkateAfter)));
             return JsonValue.NewObject()
                 .Set("style", e.Clip)
-                .Set("neutral", StringOrNull(e.Neutral))
-                .Set("score", NumberOrNull(e.Score))
-                .Set("temporal", NumberOrNull(e.Temporal))
+                .Set("neutral", JsonValues.StringOrNull(e.Neutral))
+                .Set("score", JsonValues.NumberOrNull(e.Score))
+                .Set("temporal", JsonValues.NumberOrNull(e.Temporal))
                 .Set("temporalSource", e.TemporalSource.HasValue ? JsonValue.From(OptionChoices.Word(e.TemporalSource.Value)) : JsonValue.Null)
-                .Set("output", StringOrNull(e.Output))
-                .Set("error", StringOrNull(e.Error))
+                .Set("output", JsonValues.StringOrNull(e.Output))
+                .Set("error", JsonValues.StringOrNull(e.Error))
                 .Set("applied", applied);
         }
 
@@ -250,8 +250,6 @@ namespace MotionStyle.Authoring
 
         static double Round(double ms) => Math.Round(ms, 1);
 
-        static JsonValue StringOrNull(string? s) => s == null ? JsonValue.Null : JsonValue.From(s);
 
-        static JsonValue NumberOrNull(double? d) => d.HasValue && !double.IsNaN(d.Value) && !double.IsInfinity(d.Value) ? JsonValue.From(d.Value) : JsonValue.Null;
     }
 }

@@ -56,7 +56,7 @@ public static class ApplyCommand
             LegRig? legs = LegDetection.TryDetect(target.Skeleton);
             // Lengths are in the target file's unit; which one is said (additive keys; the skate keys keep their names).
             summary.Set("lengthUnit", LengthUnits.Word(legs));
-            summary.Set("legLength", CliJson.NumberOrNull(legs?.MeanLengthCm));
+            summary.Set("legLength", JsonValues.NumberOrNull(legs?.MeanLengthCm));
             string unit = LengthUnits.Word(legs), note = LengthUnits.Note(legs) is string n ? $" ({n})" : "";
             // Said on stderr too, so a plain run does not pass over what was left out.
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
@@ -77,9 +77,9 @@ public static class ApplyCommand
             .Set("timeScale", result.TimeScale)
             .Set("cadenceScale", result.PeriodRatio) // the key keeps its 0.1 name (a stable --json schema); the value is the period ratio
             .Set("alignment", OptionChoices.Word(result.Alignment))
-            .Set("skateBeforeCmPerFrame", CliJson.NumberOrNull(result.SkateBefore?.Overall.MeanSlideCmPerFrame))
-            .Set("skateAfterCmPerFrame", CliJson.NumberOrNull(result.SkateAfter?.Overall.MeanSlideCmPerFrame))
-            .Set("contactShare", CliJson.NumberOrNull(result.SkateBefore?.Overall.ContactShare))
+            .Set("skateBeforeCmPerFrame", JsonValues.NumberOrNull(result.SkateBefore?.Overall.MeanSlideCmPerFrame))
+            .Set("skateAfterCmPerFrame", JsonValues.NumberOrNull(result.SkateAfter?.Overall.MeanSlideCmPerFrame))
+            .Set("contactShare", JsonValues.NumberOrNull(result.SkateBefore?.Overall.ContactShare))
             .Set("travel", TravelDirections.Name(result.Travel))
             .Set("warnings", CliJson.Strings(result.Warnings));
         if (result.DirectionChanges.Length > 0)

@@ -2,6 +2,7 @@ using System;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
@@ -31,7 +32,7 @@ public static class InfoCommand
         {
             JsonValue joints = JsonValue.Array(s.Joints.Select(j => JsonValue.NewObject()
                 .Set("name", j.Name)
-                .Set("parent", CliJson.StringOrNull(j.Parent >= 0 ? s.Joints[j.Parent].Name : null))
+                .Set("parent", JsonValues.StringOrNull(j.Parent >= 0 ? s.Joints[j.Parent].Name : null))
                 .Set("channels", CliJson.Strings(j.Channels.Select(c => c.ToString())))));
             JsonValue o = JsonValue.NewObject()
                 .Set("file", Path.GetFileName(path))

@@ -1,0 +1,16 @@
+#nullable enable
+using MotionStyle.Core.Serialization;
+
+namespace MotionStyle.Authoring
+{
+    /// <summary>The optional values of a report in Core's JSON DOM (the batch summary's and the CLI's --json alike).</summary>
+    internal static class JsonValues
+    {
+        /// <summary>A number, or null where there is none or it is not finite (JSON has no NaN).</summary>
+        public static JsonValue NumberOrNull(double? d) =>
+            d.HasValue && !double.IsNaN(d.Value) && !double.IsInfinity(d.Value) ? JsonValue.From(d.Value) : JsonValue.Null;
+
+        /// <summary>A string, or null.</summary>
+        public static JsonValue StringOrNull(string? s) => s == null ? JsonValue.Null : JsonValue.From(s);
+    }
+}
