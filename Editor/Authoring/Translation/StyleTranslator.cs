@@ -59,6 +59,10 @@ namespace MotionStyle.Authoring.Translation
             }
             MotionClip styled = AtRate(recorder.Styled(rate), outRate, target);
             MotionClip? planted = null;
+            // The target's contacts on the output frames: the plant's root correction and the skate figures (Finish) both read them.
+            FootContacts? mapped = legs != null
+                ? MapContacts(FootContactDetector.Detect(target, legs), recorder.PoseFrames, rate, target.FrameRate / p.Style.Target.FrameRate, styled.FrameCount, outRate)
+                : null;
             if (plant)
             {
                 // The runtime's plant (RuntimeFootPlant, FootLock), stepped over the output frames with the inputs the player
@@ -75,11 +79,10 @@ namespace MotionStyle.Authoring.Translation
                 }
                 // Offline only: the paper's root skate removal first, on the neutral's contacts (a run's stride can slide
                 // further in a stance than a lock holds); the player has no whole clip to take it from.
-                FootContacts mapped = MapContacts(FootContactDetector.Detect(target, legs!), recorded, rate, target.FrameRate / p.Style.Target.FrameRate, frames, outRate);
-                planted = (p.Options.RemoveRootSkate ? FootPlantCorrection.RootCorrected(styled, legs!, mapped, new CorrectionOptions()) : styled).WithName(styled.Name);
+                planted = (p.Options.RemoveRootSkate ? FootPlantCorrection.RootCorrected(styled, legs!, mapped!, new CorrectionOptions()) : styled).WithName(styled.Name);
                 RuntimeFootPlant.Apply(planted, AtRate(recorder.Neutral(rate), outRate, target), legs!, ContactWeights(p, legs!, Uniform(recorded, at)), ik, seconds);
             }
-            return Finish(p, styled, recorder.PoseFrames, rate, play.Rates, outRate, planted, play);
+            return Finish(p, styled, recorder.PoseFrames, rate, play.Rates, outRate, planted, play, mapped);
         }
 
         static MotionClip AtRate(MotionClip clip, double rate, MotionClip target) =>
@@ -302,8 +305,9 @@ namespace MotionStyle.Authoring.Translation
             return result;
         }
 
+        // contactsOnOutput: the target's contacts already mapped onto the output frames (Apply has them), else found here.
         static TranslationResult Finish(Prepared p, MotionClip styled, double[] poseFrames, double poseFramesRate, StyleRates rates, double outRate, MotionClip? planted,
-            Playback play)
+            Playback play, FootContacts? contactsOnOutput = null)
         {
             MotionClip target = p.Target;
             if (Math.Abs(styled.FrameRate - outRate) > 1e-9) styled = ClipResampling.Resample(styled, outRate).WithName(target.Name + "_styled");
@@ -313,8 +317,8 @@ namespace MotionStyle.Authoring.Translation
             double analysis = p.Style.Target.FrameRate;
             if (legs != null)
             {
-                FootContacts targetContacts = FootContactDetector.Detect(target, legs);
-                contacts = MapContacts(targetContacts, poseFrames, poseFramesRate, target.FrameRate / analysis, styled.FrameCount, outRate);
+                contacts = contactsOnOutput
+                    ?? MapContacts(FootContactDetector.Detect(target, legs), poseFrames, poseFramesRate, target.FrameRate / analysis, styled.FrameCount, outRate);
                 before = SkateMetric.Measure(styled, legs, contacts);
                 if (planted != null)
                 {
