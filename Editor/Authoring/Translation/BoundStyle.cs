@@ -21,7 +21,7 @@ namespace MotionStyle.Authoring.Translation
     /// </summary>
     public sealed class BoundStyle
     {
-        readonly CubicFrames _target;
+        readonly CubicSignals _target;
         readonly float[] _offsets;
         readonly TravelDirection[] _setTravel;
         readonly TravelDirection _targetTravel;
@@ -39,7 +39,7 @@ namespace MotionStyle.Authoring.Translation
             Target = target;
             Shares = shares;
             UnstyledDofs = unstyled;
-            _target = new CubicFrames(target.Signals);
+            _target = new CubicSignals(target.Signals);
             _offsets = new float[target.DofCount];
         }
 
@@ -235,7 +235,7 @@ namespace MotionStyle.Authoring.Translation
         static double[] PhaseAtRate(double[] phase, double targetRate, double rate, int frames)
         {
             var result = new double[frames];
-            var spline = new CubicFrames(new[] { phase });
+            var spline = new CubicSignals(new[] { phase });
             for (int i = 0; i < frames; i++) result[i] = spline.At(0, i * targetRate / rate);
             return result;
         }

@@ -1,11 +1,15 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Signal
 {
     /// <summary>
     /// The natural cubic spline through samples at frames 0, 1, ..., n - 1, evaluated at fractional frames; the same curve
-    /// as MathNet's <c>CubicSpline.InterpolateNaturalSorted</c> on those knots.
+    /// as MathNet's <c>CubicSpline.InterpolateNaturalSorted</c> on those knots. The one implementation: resampling
+    /// (<see cref="Evaluate"/>, <see cref="EvaluateLanes"/>) and signals read one instant at a time
+    /// (<see cref="CubicSignals"/>: <see cref="SecondDerivatives"/> once, then <see cref="At"/>) run the same solve and
+    /// the same evaluation, so they give the same bits.
     /// </summary>
     /// <remarks>Hand-written because resampling every DOF of every clip to the analysis rate was a measured hot path:
     /// MathNet builds a general spline per signal (about 1 ms for a 64-DOF, 273-frame clip); on uniform knots one
@@ -31,48 +35,57 @@ namespace MotionStyle.Core.Signal
             }
         }
 
+        /// <summary>Number of samples each signal has.</summary>
+        public int SampleCount => _n;
+
         /// <summary>Evaluates the spline through <paramref name="samples"/> at each of <paramref name="frames"/> (clamped to [0, n - 1]). Not thread-safe.</summary>
         public void Evaluate(ReadOnlySpan<double> samples, ReadOnlySpan<double> frames, Span<double> result)
         {
-            if (samples.Length != _n) throw new ArgumentException($"Expected {_n} samples, got {samples.Length}.", nameof(samples));
-            if (_n == 1) { for (int i = 0; i < frames.Length; i++) result[i] = samples[0]; return; }
-            if (_n == 2)
-            {
-                for (int i = 0; i < frames.Length; i++)
-                {
-                    double t = Clamp(frames[i], 1);
-                    result[i] = samples[0] + (samples[1] - samples[0]) * t;
-                }
-                return;
-            }
-            SolveSecondDerivatives(samples);
-            int last = _n - 1;
-            for (int i = 0; i < frames.Length; i++)
-            {
-                double t = Clamp(frames[i], last);
-                int k = (int)t;
-                if (k >= last) k = last - 1;
-                double u = t - k, v = 1 - u;
-                result[i] = v * samples[k] + u * samples[k + 1] + ((v * v * v - v) * _m[k] + (u * u * u - u) * _m[k + 1]) / 6.0;
-            }
+            SecondDerivatives(samples, _m);
+            for (int i = 0; i < frames.Length; i++) result[i] = At(samples, _m, frames[i]);
         }
 
-        void SolveSecondDerivatives(ReadOnlySpan<double> y)
+        /// <summary>
+        /// The spline's second derivatives at the samples into <paramref name="m"/> (n of them; 0 at both ends, the
+        /// natural end conditions): the Thomas sweep for M[i-1] + 4 M[i] + M[i+1] = 6 (y[i+1] - 2 y[i] + y[i-1]).
+        /// </summary>
+        public void SecondDerivatives(ReadOnlySpan<double> y, Span<double> m)
         {
+            if (y.Length != _n) throw new ArgumentException($"Expected {_n} samples, got {y.Length}.", nameof(y));
+            if (m.Length != _n) throw new ArgumentException($"Expected {_n} second derivatives, got {m.Length}.", nameof(m));
+            m[0] = 0;
+            m[_n - 1] = 0;
             int inner = _n - 2;
-            _m[0] = 0;
-            _m[_n - 1] = 0;
-            // Forward sweep over the interior unknowns M[1..n-2].
+            // Forward sweep over the interior unknowns M[1..n-2]: m holds the eliminated right-hand sides, not yet divided
+            // by the modified diagonal (EvaluateLanes runs the same operations, lane by lane).
             for (int i = 0; i < inner; i++)
             {
                 double rhs = 6 * (y[i + 2] - 2 * y[i + 1] + y[i]);
-                _m[i + 1] = i == 0 ? rhs : rhs - _m[i] / _factor[i - 1];
+                m[i + 1] = i == 0 ? rhs : rhs - m[i] / _factor[i - 1];
             }
             for (int i = inner - 1; i >= 0; i--)
             {
-                double next = i == inner - 1 ? 0 : _m[i + 2];
-                _m[i + 1] = (_m[i + 1] - next) / _factor[i];
+                double next = i == inner - 1 ? 0 : m[i + 2];
+                m[i + 1] = (m[i + 1] - next) / _factor[i];
             }
+        }
+
+        /// <summary>
+        /// The spline through <paramref name="y"/>, whose second derivatives are <paramref name="m"/>
+        /// (<see cref="SecondDerivatives"/>), at fractional <paramref name="frame"/>, clamped to [0, n - 1] (NaN reads
+        /// frame 0). One sample is a constant, two a line.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static double At(ReadOnlySpan<double> y, ReadOnlySpan<double> m, double frame)
+        {
+            int last = y.Length - 1;
+            if (last == 0) return y[0];
+            double t = Clamp(frame, last);
+            if (last == 1) return y[0] + (y[1] - y[0]) * t;
+            int k = (int)t;
+            if (k >= last) k = last - 1;
+            double u = t - k, v = 1 - u;
+            return v * y[k] + u * y[k + 1] + ((v * v * v - v) * m[k] + (u * u * u - u) * m[k + 1]) / 6.0;
         }
 
         /// <summary>
@@ -112,6 +125,6 @@ namespace MotionStyle.Core.Signal
             }
         }
 
-        static double Clamp(double t, double hi) => t < 0 ? 0 : t > hi ? hi : t;
+        static double Clamp(double t, double hi) => t < 0 || double.IsNaN(t) ? 0 : t > hi ? hi : t;
     }
 }
