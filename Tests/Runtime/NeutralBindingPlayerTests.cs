@@ -1,5 +1,6 @@
 using System.Collections;
 using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Playback;
 using NUnit.Framework;
 using UnityEngine;
 using UnityEngine.TestTools;

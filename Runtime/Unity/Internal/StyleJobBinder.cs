@@ -16,8 +16,6 @@ namespace MotionStyle.Internal
     /// </summary>
     sealed class StyleJobBinder : IDisposable
     {
-        const double ContactBlendSeconds = 0.1; // as the offline correction's default blend
-
         NativeArray<StyleSlot> m_Slots;
         NativeArray<ResidualSlot> m_ResidualSlots;
         NativeArray<float> m_ResidualValues;
@@ -122,8 +120,7 @@ namespace MotionStyle.Internal
             var setTravel = new TravelDirection[n];
             bool anyCyclic = false;
             Timeline = false;
-            FootContacts referenceContacts = null;
-            double referenceRate = 0;
+            var contactOffers = new (string, bool, double)[n];
             for (int i = 0; i < sets.Count; i++)
             {
                 SecondaryFeatureSet core = sets[i].ToFeatureSet();
@@ -148,11 +145,7 @@ namespace MotionStyle.Internal
                 Cadence[i] = core.Temporal;
                 Speed[i] = core.SpeedRatio;
                 anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
-                if (referenceContacts == null && sets[i].HasNeutralContacts && sets[i].NeutralName == clipName)
-                {
-                    referenceContacts = sets[i].GetNeutralContacts();
-                    referenceRate = sets[i].FrameRate;
-                }
+                contactOffers[i] = (sets[i].NeutralName, sets[i].HasNeutralContacts, sets[i].FrameRate);
             }
 
             DirectionNotes = notes.ToArray();
@@ -193,7 +186,12 @@ namespace MotionStyle.Internal
             }
             m_FeetClip = clipName;
 
-            StyleSlot contactSlot = BuildContacts(binding.Contacts(), referenceContacts, referenceRate, anyCyclic, looped, out bool hasContacts);
+            // Core's FootContactChoice decides where the contacts come from and builds their table; copied as it is.
+            int reference = FootContactChoice.ReferenceSet(contactOffers, clipName);
+            ContactSource = FootContactChoice.Choose(binding.Contacts(), reference >= 0 ? sets[reference].GetNeutralContacts() : null,
+                anyCyclic, looped, out float[] contactTable, out StyleSlot contactSlot);
+            m_Contacts = Persistent(contactTable ?? new float[ContactTable.Channels]);
+            bool hasContacts = ContactSource != FootContactSource.None;
             bool legs = humanoid ? BuildHumanLegs(animator) : BuildLegs(animator, left, right);
             if (!m_Legs.IsCreated) m_Legs = Persistent(new TransformStreamHandle[2 * StyleJob.JointsPerLeg]);
             Legs = FootPlantRig.Choose(humanoid, legs, hasContacts, out string legNote);
@@ -227,31 +225,6 @@ namespace MotionStyle.Internal
                 HeightBone = rig.HeightBone != null ? BindOnce(animator, rig.HeightBone) : default, // once per enable, as every bone
                 RootMotionScale = 1f,
             };
-        }
-
-        StyleSlot BuildContacts(FootContacts bound, FootContacts reference, double referenceRate, bool anyCyclic, bool looped, out bool hasContacts)
-        {
-            float[] table = null;
-            StyleSlot slot = default;
-            if (bound != null)
-            {
-                table = ContactTable.FromContacts(bound, ContactBlendSeconds, looped, out slot);
-                ContactSource = FootContactSource.BoundNeutral;
-            }
-            else if (reference != null && referenceRate > 0)
-            {
-                table = ContactTable.FromContacts(reference, ContactBlendSeconds, looped, out slot);
-                ContactSource = FootContactSource.ReferenceNeutral;
-            }
-            else if (anyCyclic)
-            {
-                table = ContactTable.FromGaitPhase(CycleForm.DefaultSamples, ContactTable.DefaultStanceFraction, ContactTable.DefaultBlendCycles, out slot);
-                ContactSource = FootContactSource.AssumedFromGaitPhase;
-            }
-            else ContactSource = FootContactSource.None;
-            hasContacts = table != null;
-            m_Contacts = Persistent(table ?? new float[ContactTable.Channels]);
-            return slot;
         }
 
         bool BuildLegs(Animator animator, LegBones left, LegBones right)

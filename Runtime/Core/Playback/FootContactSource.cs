@@ -1,11 +1,11 @@
-namespace MotionStyle
+namespace MotionStyle.Core.Playback
 {
-    /// <summary>Where <see cref="StylePlayer"/>'s foot contacts come from (<see cref="StylePlayer.ContactSource"/>).</summary>
+    /// <summary>Where a player's foot contacts come from (<c>StylePlayer.ContactSource</c>; chosen by <see cref="FootContactChoice"/>).</summary>
     public enum FootContactSource
     {
         /// <summary>No contacts: no set is a gait and no neutral was bound, so the feet are not planted.</summary>
         None,
-        /// <summary>The neutral clip's own contacts, baked into its <see cref="StyleNeutralBinding"/>.</summary>
+        /// <summary>The neutral clip's own contacts, baked into its neutral binding.</summary>
         BoundNeutral,
         /// <summary>The contacts of the neutral the set was extracted against.</summary>
         ReferenceNeutral,
