@@ -3,7 +3,7 @@ using System;
 namespace MotionStyle.Authoring
 {
     /// <summary>
-    /// Shapes what a neutral-binding bake measures into what playback reads: the player keys a neutral's gait phase
+    /// Shapes what measuring a neutral clip finds into what playback reads: the player keys a neutral's gait phase
     /// by evenly spaced normalised times k / (n - 1), while a clip is sampled at i / rate with the last sample clamped
     /// to its length (<see cref="SamplingGrid"/>), so the last interval is usually shorter.
     /// </summary>

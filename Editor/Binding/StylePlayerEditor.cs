@@ -7,14 +7,14 @@ namespace MotionStyle.Editor
 {
     /// <summary>
     /// Inspector of <see cref="StylePlayer"/>: the default fields, a note when the neutral binding does not fit the
-    /// neutral clip, and "Bake Neutral Binding", which measures the clip for the player's sets and assigns the asset.
+    /// neutral clip, and "Measure Neutral Clip", which measures the clip for the player's sets and assigns the asset.
     /// </summary>
     [CustomEditor(typeof(StylePlayer))]
     public sealed class StylePlayerEditor : UnityEditor.Editor
     {
-        static readonly GUIContent BakeButton = new GUIContent("Bake Neutral Binding",
+        static readonly GUIContent MeasureButton = new GUIContent("Measure Neutral Clip",
             "Measure the neutral clip once (gait phase, foot contacts, CoTW alignment of the non-cyclic sets listed) into a " +
-            "Style Neutral Binding asset next to the clip, and assign it. Re-baking updates the assigned asset in place (undoable).");
+            "Style Neutral Binding asset next to the clip, and assign it. Measuring again updates the assigned asset in place (undoable).");
 
         /// <inheritdoc/>
         public override void OnInspectorGUI()
@@ -27,15 +27,15 @@ namespace MotionStyle.Editor
             {
                 if (!binding.IsValid(out string message)) EditorGUILayout.HelpBox($"The neutral binding is ignored: {message}.", MessageType.Warning);
                 else if (clip != null && !binding.IsFor(clip))
-                    EditorGUILayout.HelpBox($"The neutral binding was baked for '{binding.ClipName}', not '{clip.name}', and is ignored: bake it again.", MessageType.Warning);
+                    EditorGUILayout.HelpBox($"The neutral binding was measured from '{binding.ClipName}', not '{clip.name}', and is ignored: measure this clip.", MessageType.Warning);
             }
             using (new EditorGUI.DisabledScope(clip == null || targets.Length != 1))
-                if (GUILayout.Button(BakeButton))
+                if (GUILayout.Button(MeasureButton))
                 {
-                    // The bake (CoTW, asset writes, a dialog on failure) runs once this GUI pass is over: modal work inside
+                    // The measurement (CoTW, asset writes, a dialog on failure) runs once this GUI pass is over: modal work inside
                     // the layout pass breaks the Inspector's layout groups. The set list is read now, as shown.
                     List<StyleFeatureSet> sets = ListedSets();
-                    EditorApplication.delayCall += () => Bake(player, clip, binding, sets);
+                    EditorApplication.delayCall += () => Measure(player, clip, binding, sets);
                 }
         }
 
@@ -48,25 +48,25 @@ namespace MotionStyle.Editor
             return sets;
         }
 
-        static void Bake(StylePlayer player, AnimationClip clip, StyleNeutralBinding assigned, List<StyleFeatureSet> sets)
+        static void Measure(StylePlayer player, AnimationClip clip, StyleNeutralBinding assigned, List<StyleFeatureSet> sets)
         {
-            if (player == null || clip == null) return; // gone before the deferred bake ran
+            if (player == null || clip == null) return; // gone before the deferred measurement ran
             var notes = new List<string>();
             try
             {
-                StyleNeutralBinding existing = assigned != null && (assigned.Clip == clip || assigned.Clip == null) ? assigned : NeutralBindingBaker.FindExisting(clip);
-                StyleNeutralBinding baked = NeutralBindingBaker.BakeToAsset(clip, sets, existing, null, notes);
+                StyleNeutralBinding existing = assigned != null && (assigned.Clip == clip || assigned.Clip == null) ? assigned : NeutralBindingMeasurement.FindExisting(clip);
+                StyleNeutralBinding measured = NeutralBindingMeasurement.MeasureToAsset(clip, sets, existing, null, notes);
                 using (var so = new SerializedObject(player))
                 {
-                    so.FindProperty("m_NeutralBinding").objectReferenceValue = baked;
+                    so.FindProperty("m_NeutralBinding").objectReferenceValue = measured;
                     so.ApplyModifiedProperties();
                 }
                 AssetDatabase.SaveAssets();
-                Debug.Log(NeutralBindingBaker.Summary(baked, notes));
+                Debug.Log(NeutralBindingMeasurement.Summary(measured, notes));
             }
             catch (Exception e) when (e is ArgumentException || e is InvalidOperationException)
             {
-                EditorUtility.DisplayDialog("Motion Style", $"Could not bake a binding for '{clip.name}': {e.Message}", "OK");
+                EditorUtility.DisplayDialog("Motion Style", $"Could not measure a binding from '{clip.name}': {e.Message}", "OK");
             }
         }
     }

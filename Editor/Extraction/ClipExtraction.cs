@@ -73,7 +73,7 @@ namespace MotionStyle.Editor
             if (!moving) notes.Add("A clip has no root motion (walks in place): no speed ratio; a translated gait covers ground at its cadence.");
             ExtractionResult result = FeatureExtractor.Extract(inputs.Style, inputs.Neutrals, settings.ToExtractionOptions(), style.name, names, sampled.Phase, phases,
                 moving ? styleSpeed : (double?)null, moving ? neutralSpeeds : null,
-                rig == RigType.Humanoid ? NeutralBindingBaker.TravelSamplesOf(style, settings.AnalysisRateHz) : null);
+                rig == RigType.Humanoid ? NeutralBindingMeasurement.TravelSamplesOf(style, settings.AnalysisRateHz) : null);
             notes.AddRange(result.Warnings);
             if (rig == RigType.Generic)
                 result.Set.Skeleton = GenericSkeleton(result.Set, sampled, library);

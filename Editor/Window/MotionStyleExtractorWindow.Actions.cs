@@ -96,10 +96,10 @@ namespace MotionStyle.Editor
             var bakeSet = (StyleFeatureSet)m_BakeSetProperty.objectReferenceValue;
             if (bakeSet != null) { set = bakeSet.ToFeatureSet(); styleName = bakeSet.name; }
             else { set = m_Analysis.Set; styleName = m_Analysis.Set.StyleClip; }
-            var report = new BakeReport();
-            var settings = new BakeSettings { Weight = m_BakeWeight, FootCorrection = m_FootCorrection, Weights = Weights() };
+            var report = new StyledClipReport();
+            var settings = new StyledClipSettings { Weight = m_BakeWeight, FootCorrection = m_FootCorrection, Weights = Weights() };
             Progress("Baking " + m_BakeTarget.name, 0.5f);
-            AnimationClip clip = StyleBaker.BakeToAsset(set, styleName, m_BakeTarget, settings, m_BakeFolder, report);
+            AnimationClip clip = StyledClipBaker.BakeToAsset(set, styleName, m_BakeTarget, settings, m_BakeFolder, report);
             EditorGUIUtility.PingObject(clip);
             SetStatus($"Baked '{AssetDatabase.GetAssetPath(clip)}' ({OptionChoices.Word(report.Alignment)}, x{report.TimeScale:0.00} duration). " + string.Join(" ", report.Notes), MessageType.Info);
         }

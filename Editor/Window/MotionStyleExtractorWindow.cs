@@ -16,7 +16,7 @@ namespace MotionStyle.Editor
     /// (chosen neutral, every candidate's score, J(omega), temporal ratio, movement and posture of a DOF), and write
     /// SF set assets, one per clip or a whole folder; bake a styled clip. The window's state is serialized (and undoable)
     /// through its own SerializedObject; the work is done by <see cref="ClipExtraction"/>, <see cref="BatchConverter"/>
-    /// and <see cref="StyleBaker"/>.
+    /// and <see cref="StyledClipBaker"/>.
     /// </summary>
     public sealed partial class MotionStyleExtractorWindow : EditorWindow
     {

@@ -9,7 +9,7 @@ namespace MotionStyle.Benchmarks
     /// <summary>
     /// The per-frame work of one styled character, as the Unity style job and StylePlayer do it: advance a cross-fade
     /// between two SF sets, blend their cadence and speed, advance the application model's clock and sample its phase, sample and blend the two sets'
-    /// baked cycle forms (60 DOFs, 64 phase samples each), add the offsets to a 60-DOF pose, and plant both feet
+    /// tabulated cycle forms (60 DOFs, 64 phase samples each), add the offsets to a 60-DOF pose, and plant both feet
     /// (contact weight lookup, foot lock, analytic two-bone IK), following the direction of travel (each set also has its
     /// posture-only table, weight 0 while the body walks forward). Target: under 1 microsecond on Mono (Unity's runtime) as
     /// on CoreCLR, no allocation; the README gives both runtimes.

@@ -26,7 +26,7 @@ public class CompactSfSetTests
 
     /// <summary>
     /// Largest difference allowed between a translation by the compact set and by the full set, in the output's units
-    /// (degrees for rotation channels, cm for positions). The player bakes posture + movement into float32 tables, so a
+    /// (degrees for rotation channels, cm for positions). The player tabulates posture + movement as float32 tables, so a
     /// compact set changes a table entry by at most about 1.5 float spacings of the sum (float32 rounding of posture and
     /// movement separately, then of their sum); at the largest values a walk's channels reach (~100 cm or degrees) a float
     /// spacing is 7.6e-6. Decoding and foot IK pass that on about one to one: measured 1e-5 on the shipped walks (BVH

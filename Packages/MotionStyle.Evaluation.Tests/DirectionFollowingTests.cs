@@ -47,7 +47,7 @@ namespace MotionStyle.Evaluation.Tests
             MotionClip[] neutrals = { BvhReader.ReadFile(Path.Combine(dir, "dataset-1_walk_normal_001.bvh")), BvhReader.ReadFile(Path.Combine(dir, "dataset-1_walk_normal_002.bvh")) };
             SecondaryFeatureSet set = FeatureExtractor.Extract(BvhReader.ReadFile(Path.Combine(dir, "dataset-1_walk_angry_001.bvh")), neutrals).Set;
             // References on the same clip and clock: the whole set throughout (a set of no direction is never cut down),
-            // and the posture-only table throughout (what the rule bakes, as DirectionTransferStudyTests shows).
+            // and the posture-only table throughout (what the rule tabulates, as DirectionTransferStudyTests shows).
             SecondaryFeatureSet full = DirectionTransferStudy.Copy(set, TravelDirection.InPlace);
             var w = DirectionRule.PostureOnlyWeight;
             SecondaryFeatureSet postureOnly = DirectionTransferStudy.MeanPoseSet(set, new DirectionTransferStudy.Candidate(w, w), TravelDirection.InPlace);

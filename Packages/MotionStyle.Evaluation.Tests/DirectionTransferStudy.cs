@@ -99,7 +99,7 @@ namespace MotionStyle.Evaluation.Tests
         /// <summary>
         /// A copy of <paramref name="set"/> whose cycle form is its phase mean (posture plus movement) scaled per body part,
         /// recorded as travelling <paramref name="travel"/> (so it applies whole) and without its residual: at equal weights,
-        /// exactly what <see cref="DirectionRule"/>'s posture-only transfer bakes.
+        /// exactly what <see cref="DirectionRule"/>'s posture-only transfer tabulates.
         /// </summary>
         public static SecondaryFeatureSet MeanPoseSet(SecondaryFeatureSet set, Candidate candidate, TravelDirection travel)
         {

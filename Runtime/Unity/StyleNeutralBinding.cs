@@ -10,7 +10,7 @@ namespace MotionStyle
     /// What a <see cref="StylePlayer"/> needs to know about its neutral clip, measured once in the editor (reading a
     /// clip's curves needs <c>AnimationUtility</c>, which a player build lacks) and read at <c>OnEnable</c>: the
     /// clip's gait phase, its foot contacts, and for each non-cyclic SF set the CoTW alignment of the set to the clip,
-    /// so no CoTW ever runs at run time. Made by "Assets &gt; Motion Style &gt; Bake Neutral Binding".
+    /// so no CoTW ever runs at run time. Made by "Assets &gt; Motion Style &gt; Measure Neutral Clip".
     /// </summary>
     public sealed class StyleNeutralBinding : ScriptableObject
     {
@@ -19,11 +19,11 @@ namespace MotionStyle
 
         [SerializeField, Tooltip("Asset layout version, for migrations (this package writes 2; 2 stores the alignment as the clip's frame per set frame).")]
         int m_Version = CurrentVersion;
-        [SerializeField, Tooltip("The neutral clip this binding was baked from.")]
+        [SerializeField, Tooltip("The neutral clip this binding was measured from.")]
         AnimationClip m_Clip;
-        [SerializeField, Tooltip("Name of the clip when baked (to say which clip a binding belongs to when the reference is lost).")]
+        [SerializeField, Tooltip("Name of the clip when measured (to say which clip a binding belongs to when the reference is lost).")]
         string m_ClipName = "";
-        [SerializeField, Tooltip("Length of the clip when baked, seconds (a changed length means the binding is stale).")]
+        [SerializeField, Tooltip("Length of the clip when measured, seconds (a changed length means the binding is stale).")]
         double m_ClipLength;
         [SerializeField, Tooltip("Rate the clip was sampled at for phase and contacts, Hz.")]
         double m_SampleRate;
@@ -35,35 +35,35 @@ namespace MotionStyle
         bool[] m_RightContact = Array.Empty<bool>();
         [SerializeField, Tooltip("Frame rate of the contact flags, Hz.")]
         double m_ContactFrameRate;
-        [SerializeField, Tooltip("Which way the clip travels relative to its facing (\"forward\", \"backward\", \"left\", \"right\", \"inPlace\"; empty: forward, bindings baked before the field).")]
+        [SerializeField, Tooltip("Which way the clip travels relative to its facing (\"forward\", \"backward\", \"left\", \"right\", \"inPlace\"; empty: forward, bindings measured before the field).")]
         string m_Travel = "";
         [SerializeField, Tooltip("CoTW alignments of non-cyclic SF sets to this clip.")]
-        List<BakedAlignment> m_Alignments = new List<BakedAlignment>();
+        List<StoredAlignment> m_Alignments = new List<StoredAlignment>();
 
         /// <summary>One SF set's alignment to the clip: the clip's fractional frame (at the set's rate) for each frame of the set.</summary>
         [Serializable]
-        sealed class BakedAlignment
+        sealed class StoredAlignment
         {
             [SerializeField, Tooltip("The SF set aligned.")]
             internal StyleFeatureSet m_Set;
-            [SerializeField, Tooltip("Frames of the set when aligned (a re-extracted set of another length needs a new bake).")]
+            [SerializeField, Tooltip("Frames of the set when aligned (a re-extracted set of another length needs a new measurement).")]
             internal int m_SetFrameCount;
             [SerializeField, Tooltip("The clip's fractional frame at the set's analysis rate for each frame of the set.")]
             internal double[] m_ClipFrames = Array.Empty<double>();
             // Version 1 stored the inverse (the set's frame per clip frame), which cannot carry a held stretch. It is
-            // still read, so a binding baked before plays as it did (its map turned forward by the one inverse,
-            // LinearInterpolation.FrameOf, as the version-1 player did) rather than stretched evenly; re-baking is exact.
+            // still read, so a binding measured before plays as it did (its map turned forward by the one inverse,
+            // LinearInterpolation.FrameOf, as the version-1 player did) rather than stretched evenly; measuring again is exact.
             [SerializeField, HideInInspector]
             internal double[] m_StyleFrames = Array.Empty<double>();
         }
 
         /// <summary>Asset layout version.</summary>
         public int Version => m_Version;
-        /// <summary>The neutral clip this binding was baked from.</summary>
+        /// <summary>The neutral clip this binding was measured from.</summary>
         public AnimationClip Clip => m_Clip;
-        /// <summary>Name of the clip when baked.</summary>
+        /// <summary>Name of the clip when measured.</summary>
         public string ClipName => m_ClipName;
-        /// <summary>Length of the clip when baked, seconds.</summary>
+        /// <summary>Length of the clip when measured, seconds.</summary>
         public double ClipLength => m_ClipLength;
         /// <summary>Rate the clip was sampled at for phase and contacts, Hz.</summary>
         public double SampleRate => m_SampleRate;
@@ -71,7 +71,7 @@ namespace MotionStyle
         public bool HasPhase => m_PhaseCycles.Length >= 2;
         /// <summary>Which way the clip travels relative to its facing (what of each set transfers to it: <c>DirectionRule</c>).</summary>
         public TravelDirection Travel => TravelDirections.TryParse(m_Travel, out TravelDirection d) ? d : TravelDirection.Forward;
-        /// <summary>Stores the clip's direction of travel (editor bake).</summary>
+        /// <summary>Stores the clip's direction of travel (editor measurement).</summary>
         public void SetTravel(TravelDirection travel) => m_Travel = TravelDirections.Name(travel);
         /// <summary>Number of phase samples.</summary>
         public int PhaseSampleCount => m_PhaseCycles.Length;
@@ -79,10 +79,10 @@ namespace MotionStyle
         public bool HasContacts => m_LeftContact.Length >= 2 && m_LeftContact.Length == m_RightContact.Length && m_ContactFrameRate > 0;
         /// <summary>Number of contact frames.</summary>
         public int ContactFrameCount => m_LeftContact.Length;
-        /// <summary>Number of SF sets with a baked alignment.</summary>
+        /// <summary>Number of SF sets with a stored alignment.</summary>
         public int AlignmentCount => m_Alignments.Count;
 
-        /// <summary>Whether this binding was baked for <paramref name="clip"/> (same asset and length).</summary>
+        /// <summary>Whether this binding was measured from <paramref name="clip"/> (same asset and length).</summary>
         public bool IsFor(AnimationClip clip) =>
             clip != null && m_Clip == clip && Math.Abs(clip.length - m_ClipLength) <= 1e-4 * Math.Max(1.0, m_ClipLength);
 
@@ -98,14 +98,14 @@ namespace MotionStyle
         public StyleFeatureSet GetAlignedSet(int index) => m_Alignments[index].m_Set;
 
         /// <summary>
-        /// The baked alignment of <paramref name="set"/> (a copy: the clip's frame per set frame), false when none is
-        /// stored, it was baked for a set of another length, or by version 1 (re-bake).
+        /// The stored alignment of <paramref name="set"/> (a copy: the clip's frame per set frame), false when none is
+        /// stored, it was measured for a set of another length, or by version 1 (measure again).
         /// </summary>
         public bool TryGetAlignment(StyleFeatureSet set, out double[] clipFrames)
         {
             clipFrames = null;
             if (set == null) return false;
-            foreach (BakedAlignment a in m_Alignments)
+            foreach (StoredAlignment a in m_Alignments)
             {
                 if (a == null || a.m_Set != set || a.m_SetFrameCount != set.FrameCount) continue;
                 if (a.m_ClipFrames.Length >= 2)
@@ -122,19 +122,19 @@ namespace MotionStyle
             return false;
         }
 
-        /// <summary>True when an alignment is still in the version-1 form (plays as before; a re-bake makes it exact).</summary>
-        public bool NeedsRebake
+        /// <summary>True when an alignment is still in the version-1 form (plays as before; measuring again makes it exact).</summary>
+        public bool NeedsRemeasure
         {
             get
             {
-                foreach (BakedAlignment a in m_Alignments)
+                foreach (StoredAlignment a in m_Alignments)
                     if (a != null && a.m_ClipFrames.Length < 2 && a.m_StyleFrames.Length >= 2) return true;
                 return false;
             }
         }
 
         /// <summary>
-        /// Replaces the clip data (editor bake): the clip, the rate it was sampled at, its phase at normalised times
+        /// Replaces the clip data (editor measurement): the clip, the rate it was sampled at, its phase at normalised times
         /// k / (n - 1) (null: not a gait) and its contacts (null: not measured). Alignments are kept.
         /// </summary>
         /// <exception cref="ArgumentException">The phase holds a non-finite value, or the rate is not positive.</exception>
@@ -163,7 +163,7 @@ namespace MotionStyle
             if (set == null) throw new ArgumentNullException(nameof(set));
             m_Alignments.RemoveAll(a => a == null || a.m_Set == set || a.m_Set == null);
             if (clipFrames != null)
-                m_Alignments.Add(new BakedAlignment { m_Set = set, m_SetFrameCount = set.FrameCount, m_ClipFrames = (double[])clipFrames.Clone() });
+                m_Alignments.Add(new StoredAlignment { m_Set = set, m_SetFrameCount = set.FrameCount, m_ClipFrames = (double[])clipFrames.Clone() });
         }
 
         /// <summary>Removes every alignment.</summary>
@@ -181,7 +181,7 @@ namespace MotionStyle
         {
             if (m_Version < 1) return $"asset version {m_Version} is not valid";
             if (m_Version > CurrentVersion) return $"asset version {m_Version} is newer than this package reads (1..{CurrentVersion}); update Motion Style";
-            if (m_Clip == null) return string.IsNullOrEmpty(m_ClipName) ? "no neutral clip was baked" : $"the neutral clip '{m_ClipName}' is missing";
+            if (m_Clip == null) return string.IsNullOrEmpty(m_ClipName) ? "no neutral clip was measured" : $"the neutral clip '{m_ClipName}' is missing";
             if (m_PhaseCycles.Length == 1) return "the phase holds 1 sample; at least 2 are needed";
             for (int k = 0; k < m_PhaseCycles.Length; k++)
                 if (double.IsNaN(m_PhaseCycles[k]) || double.IsInfinity(m_PhaseCycles[k])) return $"phase sample {k} is not finite";
@@ -192,9 +192,9 @@ namespace MotionStyle
                 return $"the contact frame rate is {m_ContactFrameRate} Hz; it must be positive";
             for (int i = 0; i < m_Alignments.Count; i++)
             {
-                BakedAlignment a = m_Alignments[i];
+                StoredAlignment a = m_Alignments[i];
                 if (a == null || a.m_Set == null) return $"alignment {i} has no SF set";
-                if (m_Version < 2) continue; // a version-1 alignment is not read (see BakedAlignment)
+                if (m_Version < 2) continue; // a version-1 alignment is not read (see StoredAlignment)
                 if (a.m_ClipFrames.Length < 2) return $"the alignment of '{a.m_Set.name}' holds {a.m_ClipFrames.Length} frame(s); at least 2 are needed";
                 for (int f = 0; f < a.m_ClipFrames.Length; f++)
                     if (double.IsNaN(a.m_ClipFrames[f]) || double.IsInfinity(a.m_ClipFrames[f])) return $"the alignment of '{a.m_Set.name}' is not finite at set frame {f}";

@@ -6,7 +6,7 @@ using UnityEngine;
 namespace MotionStyle
 {
     // The neutral-clip binding API of StylePlayer: what a player build cannot measure itself (it cannot read a clip's
-    // curves), cached here from a baked StyleNeutralBinding or from code, and what the direction of travel leaves out. The
+    // curves), cached here from a StyleNeutralBinding asset or from code, and what the direction of travel leaves out. The
     // component itself is in StylePlayer.cs.
     public sealed partial class StylePlayer
     {
@@ -32,7 +32,7 @@ namespace MotionStyle
         /// <summary>
         /// Caches a non-cyclic <paramref name="set"/>'s alignment to the neutral clip: the clip's (fractional) frame at the
         /// set's analysis rate for each frame of the set, as <c>ClipAlignment.TargetFramesOfStyleFrames</c> computes
-        /// it by CoTW in the editor (the Neutral Binding bake does this; CoTW is extraction code and not in players).
+        /// it by CoTW in the editor ("Measure Neutral Clip" does this; CoTW is extraction code and not in players).
         /// </summary>
         /// <exception cref="ArgumentException">The frames are empty or not finite.</exception>
         public void BindAlignment(StyleFeatureSet set, double[] clipFrameOfStyleFrame)

@@ -47,7 +47,7 @@ namespace MotionStyle
         LegBones m_LeftLeg = new LegBones();
         [SerializeField, Tooltip("Generic rigs: right leg joints for foot planting.")]
         LegBones m_RightLeg = new LegBones();
-        [SerializeField, Tooltip("Optional: the neutral clip's phase, contacts and CoTW alignments, baked in the editor (Assets > Motion Style > Bake Neutral Binding) and applied on enable.")]
+        [SerializeField, Tooltip("Optional: the neutral clip's phase, contacts and CoTW alignments, measured in the editor (Assets > Motion Style > Measure Neutral Clip) and applied on enable.")]
         StyleNeutralBinding m_NeutralBinding;
         [SerializeField, HideInInspector]
         SerializedBinding m_Binding = new SerializedBinding();
@@ -85,7 +85,7 @@ namespace MotionStyle
         }
 
         /// <summary>
-        /// The baked binding of the neutral clip (phase, contacts, alignments), applied when the player is enabled or
+        /// The measured binding of the neutral clip (phase, contacts, alignments), applied when the player is enabled or
         /// when this is set while enabled; what it holds replaces what was bound before. Null leaves the binding alone.
         /// </summary>
         public StyleNeutralBinding NeutralBinding
@@ -168,7 +168,7 @@ namespace MotionStyle
 
         /// <summary>
         /// Cross-fades to <paramref name="set"/> alone (weight 1, every other set 0) over
-        /// <paramref name="fadeSeconds"/>; null fades to the neutral. A set not yet in the blend is added (baked once).
+        /// <paramref name="fadeSeconds"/>; null fades to the neutral. A set not yet in the blend is added (tabulated once).
         /// </summary>
         /// <exception cref="ArgumentException">The set is invalid (the message says how).</exception>
         public void SetStyle(StyleFeatureSet set, float fadeSeconds)
@@ -211,7 +211,7 @@ namespace MotionStyle
             }
             StartAuthoredList(); // the serialized Styles list, or the blend kept over a disable/enable (StylePlayer.Inspector.cs)
 
-            // The baked binding goes in before the job data is built, so enabling builds the arrays once.
+            // The neutral binding goes in before the job data is built, so enabling builds the arrays once.
             ApplyNeutralBinding();
             m_Binder = new StyleJobBinder();
             m_Clock = default; // a new graph starts the clip at 0
@@ -316,34 +316,34 @@ namespace MotionStyle
             return false;
         }
 
-        // Copies the baked binding into the cached one (no CoTW: the alignments were computed in the editor). False
-        // when there is nothing to apply: no asset, an invalid one, or one baked for another clip (warned once).
+        // Copies the neutral binding asset into the cached one (no CoTW: the alignments were computed in the editor). False
+        // when there is nothing to apply: no asset, an invalid one, or one measured from another clip (warned once).
         bool ApplyNeutralBinding()
         {
-            StyleNeutralBinding baked = m_NeutralBinding;
-            if (baked == null || m_NeutralClip == null) return false;
+            StyleNeutralBinding asset = m_NeutralBinding;
+            if (asset == null || m_NeutralClip == null) return false;
             string problem = null;
-            if (!baked.IsValid(out string message)) problem = $"StylePlayer ignores neutral binding '{baked.name}': {message}.";
-            else if (!baked.IsFor(m_NeutralClip))
-                problem = $"StylePlayer ignores neutral binding '{baked.name}': it was baked for clip '{baked.ClipName}' ({baked.ClipLength:0.###} s), " +
-                          $"not '{m_NeutralClip.name}' ({m_NeutralClip.length:0.###} s); bake it again for this clip.";
+            if (!asset.IsValid(out string message)) problem = $"StylePlayer ignores neutral binding '{asset.name}': {message}.";
+            else if (!asset.IsFor(m_NeutralClip))
+                problem = $"StylePlayer ignores neutral binding '{asset.name}': it was measured from clip '{asset.ClipName}' ({asset.ClipLength:0.###} s), " +
+                          $"not '{m_NeutralClip.name}' ({m_NeutralClip.length:0.###} s); measure this clip.";
             if (problem != null)
             {
                 if (!m_WarnedAboutNeutralBinding) Debug.LogWarning(problem, this);
                 m_WarnedAboutNeutralBinding = true;
                 return false;
             }
-            if (baked.HasPhase) m_Binding.SetPhase(baked.GetPhaseCycles());
-            if (baked.HasContacts) m_Binding.SetContacts(baked.GetContacts());
-            m_Binding.Travel = baked.Travel;
-            for (int i = 0; i < baked.AlignmentCount; i++)
+            if (asset.HasPhase) m_Binding.SetPhase(asset.GetPhaseCycles());
+            if (asset.HasContacts) m_Binding.SetContacts(asset.GetContacts());
+            m_Binding.Travel = asset.Travel;
+            for (int i = 0; i < asset.AlignmentCount; i++)
             {
-                StyleFeatureSet set = baked.GetAlignedSet(i);
-                if (baked.TryGetAlignment(set, out double[] frames)) m_Binding.SetAlignment(set, frames);
+                StyleFeatureSet set = asset.GetAlignedSet(i);
+                if (asset.TryGetAlignment(set, out double[] frames)) m_Binding.SetAlignment(set, frames);
             }
-            if (baked.NeedsRebake && !m_WarnedAboutNeutralBinding)
+            if (asset.NeedsRemeasure && !m_WarnedAboutNeutralBinding)
             {
-                Debug.LogWarning($"StylePlayer: the neutral binding '{baked.name}' was baked by an older version; it plays as before, re-bake it for the exact alignment.", this);
+                Debug.LogWarning($"StylePlayer: the neutral binding '{asset.name}' was measured by an older version; it plays as before, measure the clip again for the exact alignment.", this);
                 m_WarnedAboutNeutralBinding = true;
             }
             return true;

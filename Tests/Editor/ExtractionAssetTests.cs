@@ -51,8 +51,8 @@ namespace MotionStyle.Tests
             SampledNeutrals library = SampledNeutrals.Sample(new[] { neutral }, Humanoid(), null);
             ClipExtractionResult r = ClipExtraction.Extract(style, library);
 
-            var report = new BakeReport();
-            AnimationClip baked = StyleBaker.Bake(r.Set, neutral, new BakeSettings(), report);
+            var report = new StyledClipReport();
+            AnimationClip baked = StyledClipBaker.Bake(r.Set, neutral, new StyledClipSettings(), report);
             try
             {
                 Assert.AreEqual(2 * 1.5, baked.length, 0.05, "2 s neutral times temporal 1.5");

@@ -37,7 +37,7 @@ namespace MotionStyle.Tests
             var binding = ScriptableObject.CreateInstance<StyleNeutralBinding>();
             m_Created.Add(binding);
             var notes = new List<string>();
-            NeutralBindingBaker.Fill(binding, clip, null, 60, notes);
+            NeutralBindingMeasurement.Measure(binding, clip, null, 60, notes);
 
             int frames = SamplingGrid.FrameCount(clip.length, 60);
             Assert.That(binding.IsValid(out string message), Is.True, message);
@@ -68,19 +68,19 @@ namespace MotionStyle.Tests
             AnimationUtility.SetAnimationClipSettings(clip, settings);
             var binding = ScriptableObject.CreateInstance<StyleNeutralBinding>();
             m_Created.Add(binding);
-            var e = Assert.Throws<ArgumentException>(() => NeutralBindingBaker.Fill(binding, clip, null, 60, new List<string>()));
+            var e = Assert.Throws<ArgumentException>(() => NeutralBindingMeasurement.Measure(binding, clip, null, 60, new List<string>()));
             StringAssert.Contains("'Mirrored Walk' plays with " + named, e.Message);
             Assert.That(binding.HasPhase, Is.False, "nothing was measured");
         }
 
         [Test]
-        public void AClipWithoutFootGoals_BakesNoPhaseNorContacts_AndSaysSo()
+        public void AClipWithoutFootGoals_MeasuresNoPhaseNorContacts_AndSaysSo()
         {
             AnimationClip clip = EditorTestClips.Save(EditorTestClips.HumanoidWalk("Muscles Only", 2, 1, 0), EditorTestClips.Root);
             var binding = ScriptableObject.CreateInstance<StyleNeutralBinding>();
             m_Created.Add(binding);
             var notes = new List<string>();
-            NeutralBindingBaker.Fill(binding, clip, null, 60, notes);
+            NeutralBindingMeasurement.Measure(binding, clip, null, 60, notes);
             Assert.That(binding.IsValid(out string message), Is.True, message);
             Assert.That(binding.HasPhase, Is.False);
             Assert.That(binding.HasContacts, Is.False);
@@ -100,7 +100,7 @@ namespace MotionStyle.Tests
             var binding = ScriptableObject.CreateInstance<StyleNeutralBinding>();
             m_Created.Add(binding);
             var notes = new List<string>();
-            NeutralBindingBaker.Fill(binding, clip, new[] { timeline, cyclic }, 60, notes);
+            NeutralBindingMeasurement.Measure(binding, clip, new[] { timeline, cyclic }, 60, notes);
 
             Assert.AreEqual(1, binding.AlignmentCount, string.Join("\n", notes));
             Assert.That(binding.TryGetAlignment(timeline, out double[] frames), Is.True);
@@ -111,16 +111,16 @@ namespace MotionStyle.Tests
         }
 
         [Test]
-        public void BakeToAsset_WritesNextToTheClip_AndARebakeUpdatesInPlace()
+        public void MeasureToAsset_WritesNextToTheClip_AndMeasuringAgainUpdatesInPlace()
         {
             AnimationClip clip = Walk("Walk");
             var notes = new List<string>();
-            StyleNeutralBinding first = NeutralBindingBaker.BakeToAsset(clip, null, NeutralBindingBaker.FindExisting(clip), null, notes);
+            StyleNeutralBinding first = NeutralBindingMeasurement.MeasureToAsset(clip, null, NeutralBindingMeasurement.FindExisting(clip), null, notes);
             string path = AssetDatabase.GetAssetPath(first);
             Assert.AreEqual(EditorTestClips.Root + "/Walk Binding.asset", path);
-            StyleNeutralBinding again = NeutralBindingBaker.BakeToAsset(clip, null, NeutralBindingBaker.FindExisting(clip), null, notes);
+            StyleNeutralBinding again = NeutralBindingMeasurement.MeasureToAsset(clip, null, NeutralBindingMeasurement.FindExisting(clip), null, notes);
             Assert.AreSame(first, again);
-            StyleNeutralBinding fresh = NeutralBindingBaker.BakeToAsset(clip, null, null, null, notes);
+            StyleNeutralBinding fresh = NeutralBindingMeasurement.MeasureToAsset(clip, null, null, null, notes);
             Assert.AreEqual(EditorTestClips.Root + "/Walk Binding 1.asset", AssetDatabase.GetAssetPath(fresh), "never overwrites");
         }
 

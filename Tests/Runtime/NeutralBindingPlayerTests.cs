@@ -8,11 +8,11 @@ using Object = UnityEngine.Object;
 
 namespace MotionStyle.Tests
 {
-    /// <summary>PlayMode: a <see cref="StylePlayer"/> with a baked <see cref="StyleNeutralBinding"/> plays from its data.</summary>
+    /// <summary>PlayMode: a <see cref="StylePlayer"/> with a measured <see cref="StyleNeutralBinding"/> plays from its data.</summary>
     [PrebuildSetup(typeof(TestClipAssets)), PostBuildCleanup(typeof(TestClipAssets))]
     public class NeutralBindingPlayerTests
     {
-        const double BakedPhaseAtStart = 0.25;
+        const double MeasuredPhaseAtStart = 0.25;
 
         StylePlayerTestRig m_Rig;
         StyleNeutralBinding m_Binding;
@@ -34,16 +34,16 @@ namespace MotionStyle.Tests
             return rig;
         }
 
-        static StyleNeutralBinding Baked(AnimationClip clip)
+        static StyleNeutralBinding Measured(AnimationClip clip)
         {
             int frames = (int)(clip.length * StylePlayerTestRig.FrameRate) + 1;
             var down = new bool[frames];
             for (int f = 0; f < frames; f++) down[f] = true;
             var contacts = new FootContacts(new FootContactTrack(down), new FootContactTrack((bool[])down.Clone()), StylePlayerTestRig.FrameRate, 0, 0);
             var binding = ScriptableObject.CreateInstance<StyleNeutralBinding>();
-            binding.name = "Baked";
+            binding.name = "Measured";
             // A quarter cycle in at the start (the assumed phase starts at 0), one cycle a second.
-            binding.SetClipData(clip, StylePlayerTestRig.FrameRate, new double[] { BakedPhaseAtStart, BakedPhaseAtStart + clip.length }, contacts);
+            binding.SetClipData(clip, StylePlayerTestRig.FrameRate, new double[] { MeasuredPhaseAtStart, MeasuredPhaseAtStart + clip.length }, contacts);
             return binding;
         }
 
@@ -57,15 +57,15 @@ namespace MotionStyle.Tests
         }
 
         [UnityTest]
-        public IEnumerator ABakedBinding_SuppliesTheContacts_AndThePhase()
+        public IEnumerator AMeasuredBinding_SuppliesTheContacts_AndThePhase()
         {
             m_Rig = UnboundRig();
-            m_Binding = Baked(m_Rig.Clip);
+            m_Binding = Measured(m_Rig.Clip);
             Assert.That(m_Binding.IsValid(out string message), Is.True, message);
             m_Rig.Player.NeutralBinding = m_Binding;
             m_Rig.Enable();
-            Assert.AreEqual(FootContactSource.BoundNeutral, m_Rig.Player.ContactSource, "the baked contacts are applied in OnEnable");
-            Assert.AreEqual(BakedPhaseAtStart, m_Rig.Player.Phase, 1e-6, "the baked phase, not the assumed one (Phase At Start 0)");
+            Assert.AreEqual(FootContactSource.BoundNeutral, m_Rig.Player.ContactSource, "the measured contacts are applied in OnEnable");
+            Assert.AreEqual(MeasuredPhaseAtStart, m_Rig.Player.Phase, 1e-6, "the measured phase, not the assumed one (Phase At Start 0)");
             yield return null;
             Assert.AreEqual(FootContactSource.BoundNeutral, m_Rig.Player.ContactSource);
         }
@@ -76,17 +76,17 @@ namespace MotionStyle.Tests
             m_Rig = UnboundRig();
             m_Rig.Enable();
             yield return null;
-            m_Binding = Baked(m_Rig.Clip);
+            m_Binding = Measured(m_Rig.Clip);
             m_Rig.Player.NeutralBinding = m_Binding;
             Assert.AreEqual(FootContactSource.BoundNeutral, m_Rig.Player.ContactSource);
         }
 
         [UnityTest]
-        public IEnumerator ABindingBakedForAnotherClip_IsIgnored()
+        public IEnumerator ABindingMeasuredFromAnotherClip_IsIgnored()
         {
             m_Rig = UnboundRig();
             m_OtherClip = TestClipAssets.Load(TestClipAssets.Other);
-            m_Binding = Baked(m_OtherClip);
+            m_Binding = Measured(m_OtherClip);
             m_Rig.Player.NeutralBinding = m_Binding;
             m_Rig.Enable(); // warns once that the binding belongs to "Other"
             yield return null;

@@ -46,7 +46,7 @@ namespace MotionStyle.Tests
             };
         }
 
-        // The baked alignment (the clip's frame for each set frame): a square root, so the timeline is far from a uniform retiming.
+        // The measured alignment (the clip's frame for each set frame): a square root, so the timeline is far from a uniform retiming.
         static double[] Alignment()
         {
             var clipFrames = new double[StyleFrames];

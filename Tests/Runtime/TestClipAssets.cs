@@ -19,7 +19,7 @@ namespace MotionStyle.Tests
         /// <summary>Stands still for <see cref="StylePlayerTestRig.ClipSeconds"/>: constant Hips position (0, 0.9, 0) m.</summary>
         public const string Standing = "Standing";
 
-        /// <summary>Another clip (3 s, constant Hips height 0.9 m), for bindings baked against the wrong clip.</summary>
+        /// <summary>Another clip (3 s, constant Hips height 0.9 m), for bindings measured from the wrong clip.</summary>
         public const string Other = "Other";
 
         /// <summary>Walks forward: Hips at 0.9 m height moving along +z at <see cref="WalkMetresPerSecond"/> for

@@ -7,7 +7,7 @@ namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// Folds signals onto the gait phase: a periodic least-squares fit (a Fourier series of a few harmonics in phase)
-    /// averaged over every cycle of the clip, baked into evenly spaced phase samples.
+    /// averaged over every cycle of the clip, at evenly spaced phase samples.
     /// </summary>
     /// <remarks>A Fourier fit rather than phase bins: frames fall unevenly on phase, cycles are partial at the ends,
     /// and bins of a 4-cycle clip would be noisy; a few harmonics are what a gait's style holds (measured: 6 harmonics
@@ -95,7 +95,7 @@ namespace MotionStyle.Authoring.Features
         }
 
         /// <summary>
-        /// Value of DOF <paramref name="dof"/> of a baked cycle (phase-major) at <paramref name="phaseCycles"/>, by periodic
+        /// Value of DOF <paramref name="dof"/> of a folded cycle (phase-major) at <paramref name="phaseCycles"/>, by periodic
         /// linear interpolation between samples. Allocation-free.
         /// </summary>
         public static double Sample(double[][] cycle, int dof, double phaseCycles)

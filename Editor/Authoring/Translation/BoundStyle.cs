@@ -13,10 +13,10 @@ namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// SF sets bound to one target's DOFs, once: the application model (<see cref="StyleApplication"/>: timing,
-    /// looping, alignment), the sets' baked offset tables (<see cref="StyleTable"/>, the same tables the Unity job
+    /// looping, alignment), the sets' tabulated offset tables (<see cref="StyleTable"/>, the same tables the Unity job
     /// reads) and the target sampled per instant. <see cref="Pose"/> is the per-frame step every caller runs, offline at
     /// the analysis rate or at run time at any frame rate; it allocates nothing. Each set has two tables, the full one and
-    /// the posture-only one (<see cref="StyleTable.BakeForDirections"/>), which a <see cref="DirectionFollower"/>
+    /// the posture-only one (<see cref="StyleTable.TabulateForDirections"/>), which a <see cref="DirectionFollower"/>
     /// (<see cref="NewFollower"/>) cross-fades as the target's direction of travel changes frame by frame.
     /// </summary>
     public sealed class BoundStyle
@@ -139,8 +139,8 @@ namespace MotionStyle.Authoring.Translation
                     SecondaryFeatureSet s = sets[i].Set;
                     cadence[i] = s.Temporal;
                     speed[i] = gaitDuration == GaitDuration.Speed ? s.SpeedRatio : null;
-                    StyleTable.BakeForDirections(s, channelOfDof, t.DofCount, false, null, movementScale, out tables[i], out tables[n + i]);
-                    residuals[i] = ResidualTable.Bake(s, channelOfDof, movementScale, s.Travel);
+                    StyleTable.TabulateForDirections(s, channelOfDof, t.DofCount, false, null, movementScale, out tables[i], out tables[n + i]);
+                    residuals[i] = ResidualTable.Tabulate(s, channelOfDof, movementScale, s.Travel);
                     setTravel[i] = s.Travel;
                     string? note = DirectionRule.Note(s.Travel, targetTravel);
                     if (note != null && !notes.Contains(note)) notes.Add(note);

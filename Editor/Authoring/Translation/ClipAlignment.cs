@@ -11,7 +11,7 @@ namespace MotionStyle.Authoring.Translation
     /// Binds a non-cyclic SF set to a neutral clip it was not extracted from, once, at bind time: the clip is
     /// aligned to the set's reference neutral by CoTW (the same composition the translator and the bake use), and the result is
     /// kept as "which target frame belongs to each style frame", which is what playback reads (the player's neutral
-    /// binding bakes this map as it is: inverting it would turn a held stretch into a ramp, see
+    /// binding stores this map as it is: inverting it would turn a held stretch into a ramp, see
     /// <c>StyleApplication.ForTimelineOfClip</c>).
     /// </summary>
     public static class ClipAlignment

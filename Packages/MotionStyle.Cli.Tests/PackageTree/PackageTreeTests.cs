@@ -117,12 +117,12 @@ public class PackageTreeTests
         string copy = CopyTree();
         try
         {
-            string baker = Path.Combine(copy, "Editor", "Bake", "StyleBaker.cs");
+            string baker = Path.Combine(copy, "Editor", "StyledClip", "StyledClipBaker.cs");
             string text = File.ReadAllText(baker);
             Assert.That(text, Does.Contain("AssetDatabase.CreateAsset(clip, path);"));
             File.WriteAllText(baker, text.Replace("AssetDatabase.CreateAsset(clip, path);", "AssetDatabase.CreateAsset(clip, path);\n            Undo.RegisterCreatedObjectUndo(clip, \"Bake\");"));
             var problems = PackageTreeCheck.Check(copy);
-            Assert.That(problems, Is.EqualTo(new[] { "Editor/Bake/StyleBaker.cs: Undo.RegisterCreatedObjectUndo beside AssetDatabase.CreateAsset (an undo would leave the asset file on disk)" }));
+            Assert.That(problems, Is.EqualTo(new[] { "Editor/StyledClip/StyledClipBaker.cs: Undo.RegisterCreatedObjectUndo beside AssetDatabase.CreateAsset (an undo would leave the asset file on disk)" }));
         }
         finally { Directory.Delete(copy, true); }
     }

@@ -3,11 +3,11 @@ using System;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// Reads what older neutral bindings stored. Version 1 baked each set's alignment as the inverse map (the set's
+    /// Reads what older neutral bindings stored. Version 1 stored each set's alignment as the inverse map (the set's
     /// fractional frame for each clip frame); version 2 stores the forward map the timeline path takes (the clip's frame
     /// for each set frame). A version-1 binding is turned forward by the one inverse,
     /// <see cref="Signal.LinearInterpolation.FrameOf"/>, exactly as the version-1 player turned it at bind time, so an
-    /// asset baked before plays as it did; a re-bake gives the exact map (held stretches included).
+    /// asset measured before plays as it did; measuring the clip again gives the exact map (held stretches included).
     /// </summary>
     internal static class BindingMigration
     {

@@ -4,7 +4,7 @@ using MotionStyle.Core.Kinematics;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// The bound neutral's foot contacts baked for playback: a two-channel table (0 left, 1 right, as in
+    /// The bound neutral's foot contacts tabulated for playback: a two-channel table (0 left, 1 right, as in
     /// <see cref="LegRig"/>) of contact weights 0..1, 1 in stance and eased to 0 over a blend time on each side with a
     /// smoothstep, so the IK fades in and out without a kink. Sampled with <see cref="TableSampling"/> like a style
     /// table. Built once at bind time.

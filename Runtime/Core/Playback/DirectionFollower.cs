@@ -4,7 +4,7 @@ using MotionStyle.Core.Kinematics;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// Follows the direction the body travels, frame by frame, and cross-fades each set between its two baked tables:
+    /// Follows the direction the body travels, frame by frame, and cross-fades each set between its two tables:
     /// the full cycle form (the set's own direction, or a quarter turn from it) and the posture-only table
     /// (<see cref="DirectionRule"/>: the opposite direction). A locomotion blend tree that goes from walking forward to
     /// walking backward therefore needs no rebind. Slots are laid out <c>[full_0 .. full_n-1, postureOnly_0 .. postureOnly_n-1]</c>

@@ -22,7 +22,7 @@ namespace MotionStyle.Core.Playback
     /// <summary>
     /// The application model's one rule for the direction of travel (<see cref="TravelDirection"/>): what of a gait set
     /// extracted from a clip travelling one way is applied to a target travelling another, and what the result says
-    /// about it. Every caller bakes cycle forms through <see cref="StyleTable.FromCycle"/>, which applies it.
+    /// about it. Every caller tabulates cycle forms through <see cref="StyleTable.FromCycle"/>, which applies it.
     /// </summary>
     /// <remarks>
     /// Measured on the shared dataset-1 walks, body-frame error against the real styled take, each candidate a weight on

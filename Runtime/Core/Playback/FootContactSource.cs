@@ -5,7 +5,7 @@ namespace MotionStyle.Core.Playback
     {
         /// <summary>No contacts: no set is a gait and no neutral was bound, so the feet are not planted.</summary>
         None,
-        /// <summary>The neutral clip's own contacts, baked into its neutral binding.</summary>
+        /// <summary>The neutral clip's own contacts, measured into its neutral binding.</summary>
         BoundNeutral,
         /// <summary>The contacts of the neutral the set was extracted against.</summary>
         ReferenceNeutral,

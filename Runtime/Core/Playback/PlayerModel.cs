@@ -5,7 +5,7 @@ namespace MotionStyle.Core.Playback
 {
     /// <summary>
     /// The application model a player builds for the sets bound to its neutral clip (the Unity StylePlayer on each
-    /// bind): one non-gait set plays the timeline path from its baked alignment (or a uniform stretch without one),
+    /// bind): one non-gait set plays the timeline path from the neutral binding's measured alignment (or a uniform stretch without one),
     /// anything else the gait path over the clip's phase, as <c>apply --runtime</c> binds them.
     /// </summary>
     internal static class PlayerModel
@@ -40,7 +40,7 @@ namespace MotionStyle.Core.Playback
         }
 
         /// <summary>
-        /// The set's frame at each of the clip's frames, from the baked alignment (the clip's frame for each of the set's
+        /// The set's frame at each of the clip's frames, from the measured alignment (the clip's frame for each of the set's
         /// frames), for the clip-time tables of several timeline sets (which play on the clip's own time, not the model's
         /// timeline): the one inverse, <see cref="Signal.LinearInterpolation.FrameOf"/>, at clip frames
         /// 0..round(last)+1-1 (CoTW aligns the ends, so the last style frame lands on the clip's last frame). Null stays null.

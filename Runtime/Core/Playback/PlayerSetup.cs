@@ -8,14 +8,14 @@ namespace MotionStyle.Core.Playback
     {
         /// <summary>Nothing the playback uses changed.</summary>
         None,
-        /// <summary>The binding (legs, baked neutral binding) changed: rebuild the job's data, the clip plays on.</summary>
+        /// <summary>The binding (legs, neutral binding asset) changed: rebuild the job's data, the clip plays on.</summary>
         Rebind,
         /// <summary>The neutral clip changed: a new playback (graph) for the new clip.</summary>
         Restart,
     }
 
     /// <summary>
-    /// The references a player's playback was built from (the neutral clip, the baked neutral binding, the generic legs'
+    /// The references a player's playback was built from (the neutral clip, the neutral binding asset, the generic legs'
     /// joints), kept so that an edit made behind the setters (the Unity Inspector writes serialized fields directly)
     /// can be told apart from no edit, and answered as the setters would answer it. Compared by reference.
     /// </summary>
@@ -33,7 +33,7 @@ namespace MotionStyle.Core.Playback
 
         /// <summary>The neutral clip.</summary>
         public object? Clip { get; }
-        /// <summary>The baked neutral binding.</summary>
+        /// <summary>The neutral binding asset.</summary>
         public object? Binding { get; }
 
         /// <summary>What going from this setup to <paramref name="edited"/> needs (the largest change wins).</summary>

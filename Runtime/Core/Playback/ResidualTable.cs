@@ -5,7 +5,7 @@ using MotionStyle.Core.Features;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// Where one set's baked movement residual lies in the flat arrays shared by several sets: its values
+    /// Where one set's tabulated movement residual lies in the flat arrays shared by several sets: its values
     /// (sample-major, <see cref="ChannelCount"/> per sample) from <see cref="Start"/>, the target channel of each column
     /// from <see cref="ChannelStart"/>. Periodic in output time with period <see cref="PeriodSeconds"/>. Blittable, so it
     /// fits in a native array. A default slot (no samples) adds nothing.
@@ -25,7 +25,7 @@ namespace MotionStyle.Core.Playback
     }
 
     /// <summary>
-    /// One set's movement residual (<see cref="MovementResidual"/>) baked for playback on a bound target: only the DOFs
+    /// One set's movement residual (<see cref="MovementResidual"/>) tabulated for playback on a bound target: only the DOFs
     /// the set kept that drive a target channel, looped with <see cref="SeamBlend"/> so a long output tiles it without a
     /// jump, keyed by the output's own time (it is not in step with anything: a tremor keeps its own clock). Built once
     /// at bind time; <see cref="StyleBlend.AddResidual"/> samples it per frame without allocating.
@@ -56,12 +56,12 @@ namespace MotionStyle.Core.Playback
         };
 
         /// <summary>
-        /// Bakes <paramref name="set"/>'s residual for the channels <paramref name="channelOfDof"/> maps its DOFs to
+        /// Tabulates <paramref name="set"/>'s residual for the channels <paramref name="channelOfDof"/> maps its DOFs to
         /// (-1 drops a DOF), times <paramref name="movementScale"/>; null when the set has none, none of its DOFs is bound,
         /// or the target travels the other way (<see cref="DirectionRule"/>: then only posture transfers, not movement).
         /// </summary>
         /// <exception cref="ArgumentException">The mapping does not match the set, or the residual's shape is inconsistent.</exception>
-        public static ResidualTable? Bake(SecondaryFeatureSet set, int[] channelOfDof, double movementScale = 1,
+        public static ResidualTable? Tabulate(SecondaryFeatureSet set, int[] channelOfDof, double movementScale = 1,
             Kinematics.TravelDirection targetTravel = Kinematics.TravelDirection.Forward)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));

@@ -6,7 +6,7 @@ namespace MotionStyle.Core.Playback
     /// <summary>
     /// The one model of applying SF sets to a target neutral, in time: which target frames each instant of the result
     /// shows, at what gait phase, how far along the target's path the root is, and how long the result lasts. The
-    /// offline translator (<c>StyleTranslator</c>), the editor bake (<c>DofStyleBake</c>) and the runtime player all
+    /// offline translator (<c>StyleTranslator</c>), the editor's styled-clip bake (<c>DofTranslator</c>) and the runtime player all
     /// advance it with <see cref="Advance"/> and read it with <see cref="Sample"/>; the per-frame offsets come from
     /// <see cref="StyleTable"/>s read at <see cref="StyleFrame.Pose"/>'s phase (gaits) or at
     /// <see cref="StyleFrame.Progress"/> (other actions), blended by <see cref="StyleBlend"/>.
@@ -23,7 +23,7 @@ namespace MotionStyle.Core.Playback
     /// the job's blend; a direction-of-travel key belongs in <see cref="StyleFrame"/>, set by <see cref="Sample"/> from
     /// the clock, and selects which tables <see cref="StyleBlend"/> reads.</para>
     /// <para>Direction of travel: what of a gait set plays on a target travelling another way than the set's source
-    /// (backward against forward: posture only) is <see cref="DirectionRule"/>'s, applied once when the tables are baked
+    /// (backward against forward: posture only) is <see cref="DirectionRule"/>'s, applied once when the tables are tabulated
     /// (<see cref="StyleTable.FromCycle"/>); the gait phase itself needs no key, being defined by the feet (0 = left
     /// mid-swing) whichever way the body travels.</para>
     /// </remarks>
@@ -97,7 +97,7 @@ namespace MotionStyle.Core.Playback
 
         /// <summary>
         /// The timeline path as a player binds it, from what a player build holds: <paramref name="clipFrameOfStyleFrame"/>
-        /// is the clip's (fractional) frame at <paramref name="frameRate"/> for each of the set's frames (the baked neutral
+        /// is the clip's (fractional) frame at <paramref name="frameRate"/> for each of the set's frames (the measured neutral
         /// binding, <c>ClipAlignment.TargetFramesOfStyleFrames</c>: the very map <see cref="ForTimeline"/> takes, so the
         /// player plays what <c>apply</c> plays, held stretches included); the clip has <paramref name="clipFrames"/> frames.
         /// Null (no alignment bound) stretches the set's <paramref name="styleFrames"/> frames uniformly over the clip.

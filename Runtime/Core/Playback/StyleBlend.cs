@@ -1,7 +1,7 @@
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// The per-frame blend of several baked SF sets: the offset added to each DOF is
+    /// The per-frame blend of several tabulated SF sets: the offset added to each DOF is
     /// <c>intensity * sum_i weight_i * table_i(coordinate_i)</c>, each table read at the gait phase or at the clip's
     /// normalised time as its slot says. Weights are not normalised: 0 for every set is the neutral, one set at 1
     /// is that set as extracted, and two sets at 0.5 are their mean. Allocation-free.

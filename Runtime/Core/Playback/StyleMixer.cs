@@ -5,7 +5,7 @@ using System.Collections.Generic;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// Several baked SF sets side by side in one flat table, ready for <see cref="StyleBlend.Mix{TSlots, TFloats}"/>:
+    /// Several tabulated SF sets side by side in one flat table, ready for <see cref="StyleBlend.Mix{TSlots, TFloats}"/>:
     /// the managed form of what the Unity style job holds in native arrays (and what the benchmark measures).
     /// Building allocates; <see cref="Evaluate(double, double, double, float[], float, float[])"/> does not.
     /// </summary>

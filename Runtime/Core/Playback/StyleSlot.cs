@@ -1,6 +1,6 @@
 namespace MotionStyle.Core.Playback
 {
-    /// <summary>What a baked table is indexed by.</summary>
+    /// <summary>What a playback table is indexed by.</summary>
     public enum TableCoordinate
     {
         /// <summary>Gait phase in cycles (0 = left mid-swing); the table is periodic with period 1.</summary>
@@ -10,7 +10,7 @@ namespace MotionStyle.Core.Playback
     }
 
     /// <summary>
-    /// Where one baked table lies in a flat float array shared by several tables, and how it is sampled. Tables are
+    /// Where one playback table lies in a flat float array shared by several tables, and how it is sampled. Tables are
     /// sample-major: the value of channel <c>c</c> at sample <c>k</c> is at <c>Start + k * channels + c</c>.
     /// Only ints, so it is blittable and fits in a native array.
     /// </summary>

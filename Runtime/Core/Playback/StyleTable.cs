@@ -6,7 +6,7 @@ using MotionStyle.Core.Kinematics;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// One SF set baked for playback on a bound neutral: posture plus movement per target channel, sample-major
+    /// One SF set tabulated for playback on a bound neutral: posture plus movement per target channel, sample-major
     /// (<see cref="StyleSlot"/>), in floats, indexed by gait phase (cyclic sets) or by the neutral clip's normalised
     /// time (everything else). Offsets only: timing is the application model's (<see cref="StyleApplication"/>). Built once
     /// when a set is bound, never per frame.
@@ -37,7 +37,7 @@ namespace MotionStyle.Core.Playback
         public StyleSlot SlotAt(int start) => new StyleSlot(start, Samples, Periodic, Coordinate);
 
         /// <summary>
-        /// Bakes <paramref name="set"/>: its cycle form keyed by gait phase when it has one and its alignment is
+        /// Tabulates <paramref name="set"/>: its cycle form keyed by gait phase when it has one and its alignment is
         /// phase, otherwise its frame-major features on the neutral clip's normalised time.
         /// </summary>
         /// <param name="set">The SF set.</param>
@@ -46,12 +46,12 @@ namespace MotionStyle.Core.Playback
         /// <param name="looped">Whether the neutral clip loops (open timelines are then seam-blended, see <see cref="SeamBlend"/>).</param>
         /// <param name="styleFrameAtClipSample">
         /// Timeline sets only: the set's frame for each of a number of evenly spaced samples of the neutral clip's
-        /// normalised time (from <c>ClipAlignment</c>, baked in the editor); null stretches the set uniformly over the clip.
+        /// normalised time (from <c>ClipAlignment</c>, measured into the neutral binding in the editor); null stretches the set uniformly over the clip.
         /// </param>
         /// <param name="movementScale">Factor on the movement feature (1 as extracted).</param>
         /// <param name="targetTravel">Which way the neutral clip travels (cycle forms only, see <see cref="DirectionRule"/>).</param>
         /// <exception cref="ArgumentException">The mapping does not match the set, or the set holds no features.</exception>
-        public static StyleTable Bake(SecondaryFeatureSet set, int[] channelOfDof, int channels, bool looped,
+        public static StyleTable Tabulate(SecondaryFeatureSet set, int[] channelOfDof, int channels, bool looped,
             double[]? styleFrameAtClipSample = null, double movementScale = 1, TravelDirection targetTravel = TravelDirection.Forward)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
@@ -78,17 +78,17 @@ namespace MotionStyle.Core.Playback
 
         /// <summary>
         /// The two tables a playback that follows the direction of travel (<see cref="DirectionFollower"/>) cross-fades
-        /// between for <paramref name="set"/>: <paramref name="full"/>, as <see cref="Bake"/> makes it for a target
+        /// between for <paramref name="set"/>: <paramref name="full"/>, as <see cref="Tabulate"/> makes it for a target
         /// travelling the set's own way, and <paramref name="postureOnly"/>, for one travelling the opposite way
         /// (<see cref="DirectionRule"/>). A set that does not play by phase (timeline sets) has no direction rule: both are
         /// the same table object, which <see cref="StyleMixer"/> lays out once.
         /// </summary>
-        /// <exception cref="ArgumentException">As <see cref="Bake"/>.</exception>
-        public static void BakeForDirections(SecondaryFeatureSet set, int[] channelOfDof, int channels, bool looped,
+        /// <exception cref="ArgumentException">As <see cref="Tabulate"/>.</exception>
+        public static void TabulateForDirections(SecondaryFeatureSet set, int[] channelOfDof, int channels, bool looped,
             double[]? styleFrameAtClipSample, double movementScale, out StyleTable full, out StyleTable postureOnly)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
-            full = Bake(set, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale, set.Travel);
+            full = Tabulate(set, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale, set.Travel);
             TravelDirection opposite = DirectionRule.OppositeOf(set.Travel);
             postureOnly = PlaysByPhase(set) && DirectionRule.For(set.Travel, opposite) == DirectionTransfer.PostureOnly
                 ? FromCycle(set, opposite, channelOfDof, channels, movementScale)

@@ -3,7 +3,7 @@ using System;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// Linear interpolation in sample-major baked tables (see <see cref="StyleSlot"/>): periodic tables wrap, so a
+    /// Linear interpolation in sample-major playback tables (see <see cref="StyleSlot"/>): periodic tables wrap, so a
     /// coordinate going 0.999 -&gt; 1.001 moves smoothly from the last sample back to the first; open tables clamp.
     /// Allocation-free. Buffers are passed by value: implement <see cref="IBuffer{T}"/> on a struct that refers to
     /// its storage (an array, a native array), so the copy writes where the original does.

@@ -36,7 +36,7 @@ namespace MotionStyle.Core.Serialization
 
         /// <summary>
         /// True when application reads <paramref name="set"/>'s cycle form, not its per-frame features: a cycle form
-        /// not extracted by CoTW (the gait path of <c>StyleTable.Bake</c> and <c>BoundStyle</c>). Then per-frame
+        /// not extracted by CoTW (the gait path of <c>StyleTable.Tabulate</c> and <c>BoundStyle</c>). Then per-frame
         /// movement, posture, warp path and neutral signals may be absent.
         /// </summary>
         public static bool CycleFormCarries(SecondaryFeatureSet set)

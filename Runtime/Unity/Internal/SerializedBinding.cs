@@ -25,7 +25,7 @@ namespace MotionStyle.Internal
 
         public double[] PhaseCycles => m_PhaseCycles.Length >= 2 ? m_PhaseCycles : null;
 
-        [SerializeField, Tooltip("Which way the neutral travels relative to its facing (forward when not baked).")]
+        [SerializeField, Tooltip("Which way the neutral travels relative to its facing (forward when not measured).")]
         TravelDirection m_Travel = TravelDirection.Forward;
 
         public TravelDirection Travel { get => m_Travel; set => m_Travel = value; }

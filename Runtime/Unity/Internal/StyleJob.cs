@@ -8,7 +8,7 @@ using UnityEngine.Animations;
 namespace MotionStyle.Internal
 {
     /// <summary>
-    /// The style job: adds the blend of the baked SF sets to the neutral pose streaming through it (humanoid
+    /// The style job: adds the blend of the tabulated SF sets to the neutral pose streaming through it (humanoid
     /// muscles, or generic bones' local rotations), then plants the feet. Holds only native arrays, handles and
     /// scalars; all math is Core's. The main thread writes the weights and the scalars each frame
     /// (<see cref="StylePlayer"/>); the job never allocates.

@@ -51,7 +51,7 @@ namespace MotionStyle.Internal
         public NativeArray<Vector3> TravelVelocity => m_TravelVelocity;
         /// <summary>
         /// Whether the binding plays the model's timeline path: one set, not played by gait phase (a non-gait set, or one
-        /// extracted by CoTW), its table on the style's own timeline (uniform over its frames, open) as the CLI bakes it.
+        /// extracted by CoTW), its table on the style's own timeline (uniform over its frames, open) as the CLI tabulates it.
         /// </summary>
         public bool Timeline { get; private set; }
         /// <summary>Timeline path: the set's frame count and analysis rate, Hz.</summary>
@@ -132,16 +132,16 @@ namespace MotionStyle.Internal
                 int[] channelOfDof = DofNames.Map(names, rig.Names);
                 // One timeline set plays the model's timeline path (StyleApplication.ForTimelineOfClip, built by the player from
                 // the bound alignment): its table is the style's own open timeline, read at the model's progress, as BoundStyle
-                // bakes it. Several timeline sets (which the model refuses to blend) keep the clip-time tables of the alignment.
+                // tabulates it. Several timeline sets (which the model refuses to blend) keep the clip-time tables of the alignment.
                 bool timeline = n == 1 && !StyleTable.PlaysByPhase(core);
                 if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.FrameCount, core.FrameRate);
-                StyleTable.BakeForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : PlayerModel.StyleFramesOfClipFrames(binding.AlignmentOf(sets[i])), 1,
+                StyleTable.TabulateForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : PlayerModel.StyleFramesOfClipFrames(binding.AlignmentOf(sets[i])), 1,
                     out tables[i], out tables[n + i]);
                 setTravel[i] = core.Travel;
                 string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Travel, binding.Travel) : null;
                 if (note != null && !notes.Contains(note)) notes.Add(note);
                 // The residual plays beside a cycle form only (a timeline table already holds the whole movement), with the full table.
-                residuals[i] = tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Bake(core, channelOfDof, 1, core.Travel) : null;
+                residuals[i] = tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Tabulate(core, channelOfDof, 1, core.Travel) : null;
                 Cadence[i] = core.Temporal;
                 Speed[i] = core.SpeedRatio;
                 anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;

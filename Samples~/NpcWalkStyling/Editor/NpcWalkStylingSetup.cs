@@ -77,7 +77,7 @@ namespace MotionStyle.Samples.NpcWalkStyling
             return npc;
         }
 
-        // A generic rig has no humanoid foot goals for the editor's binding baker to measure, so the sample measures
+        // A generic rig has no humanoid foot goals for the editor's neutral-clip measurement to read, so the sample measures
         // the neutral's gait phase and foot contacts from the BVH itself (Core, through forward kinematics) and binds
         // the legs for foot planting. Frames of the BVH are the clip's keys, so per-frame data lines up.
         static void BindNeutral(StylePlayer player, Transform root, string bvhFile)

@@ -8,7 +8,7 @@ using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Playback
 {
-    /// <summary>The application model's direction rule, the tables it bakes and the set's stored direction.</summary>
+    /// <summary>The application model's direction rule, the tables it tabulates and the set's stored direction.</summary>
     public class DirectionRuleTests
     {
         [TestCase(TravelDirection.Forward, TravelDirection.Forward, DirectionTransfer.Full)]
@@ -56,11 +56,11 @@ namespace MotionStyle.Core.Tests.Playback
         }
 
         [Test]
-        public void Bake_KeysTheTableToTheTargetsDirection()
+        public void Tabulate_KeysTheTableToTheTargetsDirection()
         {
             var set = new SecondaryFeatureSet { Cycle = Cycle(), Dofs = new[] { new DofFeature { Name = "a" }, new DofFeature { Name = "b" } } };
-            StyleTable forward = StyleTable.Bake(set, new[] { 0, 1 }, 2, true);
-            StyleTable backward = StyleTable.Bake(set, new[] { 0, 1 }, 2, true, targetTravel: TravelDirection.Backward);
+            StyleTable forward = StyleTable.Tabulate(set, new[] { 0, 1 }, 2, true);
+            StyleTable backward = StyleTable.Tabulate(set, new[] { 0, 1 }, 2, true, targetTravel: TravelDirection.Backward);
             Assert.AreEqual(new[] { 1f, 10f, 3f, 10f, 5f, 10f, 7f, 10f }, forward.Values);
             // The phase means 4 and 10 at the rule's weight.
             Assert.AreEqual((float)(4 * DirectionRule.PostureOnlyWeight), backward.Values[0], 1e-6f);

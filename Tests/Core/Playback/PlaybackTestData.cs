@@ -3,7 +3,7 @@ using MotionStyle.Core.Features;
 
 namespace MotionStyle.Core.Tests.Playback
 {
-    /// <summary>Small synthetic SF sets whose baked values can be worked out by hand.</summary>
+    /// <summary>Small synthetic SF sets whose tabulated values can be worked out by hand.</summary>
     static class PlaybackTestData
     {
         public const int CycleSamples = 64;

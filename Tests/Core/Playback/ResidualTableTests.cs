@@ -29,7 +29,7 @@ namespace MotionStyle.Core.Tests.Playback
         static readonly int[] Identity = { 0, 1, 2 };
 
         static StyleMixer Mixer(SecondaryFeatureSet set, int[] map) =>
-            new StyleMixer(new[] { StyleTable.Bake(set, map, Dofs, true) }, new[] { ResidualTable.Bake(set, map) });
+            new StyleMixer(new[] { StyleTable.Tabulate(set, map, Dofs, true) }, new[] { ResidualTable.Tabulate(set, map) });
 
         // The residual alone: the mix minus the same mix with no residual.
         static float[] Residual(StyleMixer mixer, StyleMixer plain, double seconds, float weight, float intensity)
@@ -46,7 +46,7 @@ namespace MotionStyle.Core.Tests.Playback
         public void AtItsFrames_TheResidualIsReadBack_ScaledByWeightAndIntensity()
         {
             SecondaryFeatureSet set = Set();
-            StyleMixer mixer = Mixer(set, Identity), plain = new StyleMixer(new[] { StyleTable.Bake(set, Identity, Dofs, true) });
+            StyleMixer mixer = Mixer(set, Identity), plain = new StyleMixer(new[] { StyleTable.Tabulate(set, Identity, Dofs, true) });
             // Interior frames (the seam blend touches 10 % at each end).
             for (int f = 20; f <= 100; f += 7)
             {
@@ -73,7 +73,7 @@ namespace MotionStyle.Core.Tests.Playback
         public void OverALongOutput_ItTilesWithoutAJump()
         {
             SecondaryFeatureSet set = Set();
-            StyleMixer mixer = Mixer(set, Identity), plain = new StyleMixer(new[] { StyleTable.Bake(set, Identity, Dofs, true) });
+            StyleMixer mixer = Mixer(set, Identity), plain = new StyleMixer(new[] { StyleTable.Tabulate(set, Identity, Dofs, true) });
             double period = (Frames - 1) / Rate;
             // One period later: the same values (three periods on, as a long output would be).
             for (double t = 0.1; t < period; t += 0.37)
@@ -94,27 +94,27 @@ namespace MotionStyle.Core.Tests.Playback
         }
 
         [Test]
-        public void OppositeTravel_BakesNoResidual_AsTheDirectionRuleTransfersPostureOnly()
+        public void OppositeTravel_TabulatesNoResidual_AsTheDirectionRuleTransfersPostureOnly()
         {
             // A forward-walk style on a backward target: DirectionRule keeps only posture, so the movement residual (a
             // movement feature) must not play either; a strafing target keeps the full transfer, residual included.
             SecondaryFeatureSet set = Set();
             Assert.AreEqual(MotionStyle.Core.Kinematics.TravelDirection.Forward, set.Travel);
-            Assert.IsNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Backward));
-            Assert.IsNotNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Left));
-            Assert.IsNotNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Forward));
+            Assert.IsNull(ResidualTable.Tabulate(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Backward));
+            Assert.IsNotNull(ResidualTable.Tabulate(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Left));
+            Assert.IsNotNull(ResidualTable.Tabulate(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Forward));
         }
 
         [Test]
-        public void DroppedDofs_AreNotBaked_AndASetWithoutAResidualBakesNothing()
+        public void DroppedDofs_AreNotTabulated_AndASetWithoutAResidualTabulatesNothing()
         {
             SecondaryFeatureSet set = Set();
-            ResidualTable? table = ResidualTable.Bake(set, new[] { 0, -1, 1 });
+            ResidualTable? table = ResidualTable.Tabulate(set, new[] { 0, -1, 1 });
             Assert.IsNotNull(table);
             CollectionAssert.AreEqual(new[] { 1 }, table!.Channels, "DOF 2 drives channel 1; DOF 1 is dropped");
-            Assert.IsNull(ResidualTable.Bake(set, new[] { 0, -1, -1 }), "no kept DOF is bound");
+            Assert.IsNull(ResidualTable.Tabulate(set, new[] { 0, -1, -1 }), "no kept DOF is bound");
             set.Residual = null;
-            Assert.IsNull(ResidualTable.Bake(set, Identity));
+            Assert.IsNull(ResidualTable.Tabulate(set, Identity));
         }
 
         [Test]

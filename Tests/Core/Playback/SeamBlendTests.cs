@@ -56,8 +56,8 @@ namespace MotionStyle.Core.Tests.Playback
         {
             SecondaryFeatureSet set = PlaybackTestData.Timeline(2, 61, 1);
             int[] map = PlaybackTestData.Identity(2);
-            StyleTable looped = StyleTable.Bake(set, map, 2, looped: true);
-            StyleTable open = StyleTable.Bake(set, map, 2, looped: false);
+            StyleTable looped = StyleTable.Tabulate(set, map, 2, looped: true);
+            StyleTable open = StyleTable.Tabulate(set, map, 2, looped: false);
             Assert.That(looped.Periodic, Is.True);
             Assert.AreEqual(60, looped.Samples);
             Assert.That(open.Periodic, Is.False);

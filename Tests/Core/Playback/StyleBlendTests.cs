@@ -16,7 +16,7 @@ namespace MotionStyle.Core.Tests.Playback
             a = PlaybackTestData.Cyclic(Dofs, 0, 1, 1.2);
             b = PlaybackTestData.Cyclic(Dofs, 5, -2, 0.8);
             int[] map = PlaybackTestData.Identity(Dofs);
-            return new StyleMixer(new[] { StyleTable.Bake(a, map, Dofs, true), StyleTable.Bake(b, map, Dofs, true) });
+            return new StyleMixer(new[] { StyleTable.Tabulate(a, map, Dofs, true), StyleTable.Tabulate(b, map, Dofs, true) });
         }
 
         static double Expected(SecondaryFeatureSet set, int dof, double phase) =>
@@ -103,7 +103,7 @@ namespace MotionStyle.Core.Tests.Playback
         public void Mix_ClipTimeTable_ClampsOutsideTheClip()
         {
             SecondaryFeatureSet set = PlaybackTestData.Timeline(Dofs, 31, 1);
-            var mixer = new StyleMixer(new[] { StyleTable.Bake(set, PlaybackTestData.Identity(Dofs), Dofs, looped: false) });
+            var mixer = new StyleMixer(new[] { StyleTable.Tabulate(set, PlaybackTestData.Identity(Dofs), Dofs, looped: false) });
             var early = new float[Dofs];
             var late = new float[Dofs];
             var mid = new float[Dofs];
@@ -119,11 +119,11 @@ namespace MotionStyle.Core.Tests.Playback
         }
 
         [Test]
-        public void Bake_UnmappedDofs_AreDropped_AndMappedOnesLandOnTheirChannel()
+        public void Tabulate_UnmappedDofs_AreDropped_AndMappedOnesLandOnTheirChannel()
         {
             SecondaryFeatureSet set = PlaybackTestData.Cyclic(Dofs, 0, 1, 1);
             // DOF 0 -> channel 1, DOF 1 dropped, DOF 2 -> channel 0.
-            StyleTable table = StyleTable.Bake(set, new[] { 1, -1, 0 }, 2, true);
+            StyleTable table = StyleTable.Tabulate(set, new[] { 1, -1, 0 }, 2, true);
             var mixer = new StyleMixer(new[] { table });
             var output = new float[2];
             mixer.Evaluate(0.2, 0, new[] { 1f }, 1f, output);
@@ -135,8 +135,8 @@ namespace MotionStyle.Core.Tests.Playback
         public void Mixer_RejectsTablesOfDifferentChannelCounts()
         {
             SecondaryFeatureSet set = PlaybackTestData.Cyclic(Dofs, 0, 1, 1);
-            StyleTable three = StyleTable.Bake(set, PlaybackTestData.Identity(Dofs), Dofs, true);
-            StyleTable four = StyleTable.Bake(set, PlaybackTestData.Identity(Dofs), 4, true);
+            StyleTable three = StyleTable.Tabulate(set, PlaybackTestData.Identity(Dofs), Dofs, true);
+            StyleTable four = StyleTable.Tabulate(set, PlaybackTestData.Identity(Dofs), 4, true);
             Assert.Throws<ArgumentException>(() => new StyleMixer(new[] { three, four }));
         }
     }

@@ -12,7 +12,7 @@ namespace MotionStyle.Core.Tests.Translation
 {
     /// <summary>
     /// The timeline (CoTW) path in time, as the Unity player plays it and as the CLI does: the target times the player
-    /// sets its clip to each frame (<see cref="StyleFrame.TargetSeconds"/> of the model it builds from a baked binding,
+    /// sets its clip to each frame (<see cref="StyleFrame.TargetSeconds"/> of the model it builds from a measured binding,
     /// <see cref="StyleApplication.ForTimelineOfClip"/>, stepped by <see cref="StylePlayback"/> at a game's jittered rate)
     /// against the offline timeline of the model's definition: the style's timeline stretched by the temporal ratio,
     /// mapped to target frames through the set's warp and a CoTW of the target onto the set's neutral.
@@ -24,7 +24,7 @@ namespace MotionStyle.Core.Tests.Translation
         const double Slowdown = 1.25;
         // A game's frame: 60 fps, each step jittered by up to 30 % (as `apply --runtime --dt-jitter 0.3`).
         const double Fps = 60, Jitter = 0.3;
-        // The player's model is built from the baked binding (the style frame of each clip frame), the inverse of the
+        // The player's model is built from the measured binding (the style frame of each clip frame), the inverse of the
         // offline map, turned back by linear inversion: piecewise-linear both ways, they agree where the map's knots
         // meet whole frames and differ between by a share of the map's bend over one frame (0.79 ms, 0.05 of a frame,
         // measured here). A tenth of an analysis frame holds it: the map itself is a CoTW on a one-frame grid.
@@ -53,16 +53,16 @@ namespace MotionStyle.Core.Tests.Translation
             Assert.IsFalse(StyleTable.PlaysByPhase(set), "a CoTW set plays on the timeline");
             Assert.AreEqual(Slowdown, set.Temporal, 0.02, "the temporal ratio (Eq. 14, durations)");
 
-            // What `apply --runtime` binds (BoundStyle, CoTW) and what the editor bakes for the player: the same map.
+            // What `apply --runtime` binds (BoundStyle, CoTW) and what the editor measures for the player: the same map.
             EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
             BoundStyle bound = BoundStyle.Bind(new[] { new WeightedFeatureSet(set, 1) }, encoded.Dofs, null, AlignmentMode.Cotw, GaitDuration.Speed, 1);
             double[][] signals = SetOrder(set, bound.Target);
             double[] offlineMap = ClipAlignment.TargetFramesOfStyleFrames(set, signals);
-            double[] baked = (double[])offlineMap.Clone();
+            double[] measured = (double[])offlineMap.Clone();
             int clipFrames = bound.Target.FrameCount;
             Assert.AreEqual(clipFrames - 1, offlineMap[offlineMap.Length - 1], 0.5, "CoTW aligns the ends (PlayerModel.StyleFramesOfClipFrames relies on it)");
             double rate = set.FrameRate;
-            StyleApplication player = StyleApplication.ForTimelineOfClip(set.Temporal, baked, set.FrameCount, clipFrames, rate);
+            StyleApplication player = StyleApplication.ForTimelineOfClip(set.Temporal, measured, set.FrameCount, clipFrames, rate);
 
             // The offline timeline, from the model's definition: output time s covers the style's timeline, stretched to
             // `temporal` times the target's duration; the target frame is the map at that point of the style's timeline.
@@ -92,14 +92,14 @@ namespace MotionStyle.Core.Tests.Translation
         }
 
         [Test]
-        public void ForTimelineOfClip_PlaysTheBakedAlignment_OrStretchesUniformly()
+        public void ForTimelineOfClip_PlaysTheMeasuredAlignment_OrStretchesUniformly()
         {
-            // A baked alignment (clip frame per style frame) slowing halfway: clip frame = style frame over the first 50
+            // A measured alignment (clip frame per style frame) slowing halfway: clip frame = style frame over the first 50
             // style frames, then half a clip frame per style frame (style frames 0..150 over clip frames 0..100). Rate
             // 50 Hz; temporal 1.5 (the style's 3 s over the clip's 2 s).
-            var baked = new double[151];
-            for (int y = 0; y < baked.Length; y++) baked[y] = y <= 50 ? y : 50 + (y - 50) / 2.0;
-            StyleApplication model = StyleApplication.ForTimelineOfClip(1.5, baked, 151, 101, 50);
+            var measured = new double[151];
+            for (int y = 0; y < measured.Length; y++) measured[y] = y <= 50 ? y : 50 + (y - 50) / 2.0;
+            StyleApplication model = StyleApplication.ForTimelineOfClip(1.5, measured, 151, 101, 50);
             StyleRates rates = model.Rates(new[] { 1.0 }, 1);
             Assert.AreEqual(101, model.TargetFrames);
             Assert.AreEqual(3.0, model.DurationSeconds(rates), 1e-12, "2 s of clip stretched by 1.5");
@@ -117,7 +117,7 @@ namespace MotionStyle.Core.Tests.Translation
         public void ThePlayersTimeline_KeepsAHeldStretchOfTheMap()
         {
             // f = [0,1,1,1,2]: style frames 1..3 hold clip frame 1 (the style moves while the neutral waits). The player's
-            // path (ForTimelineOfClip on the baked map) must show clip frame 1 for all three, as apply's ForTimeline does;
+            // path (ForTimelineOfClip on the measured map) must show clip frame 1 for all three, as apply's ForTimeline does;
             // the old binding stored the inverse and inverted it back, which gave [0, 1, 1.33, 1.67, 2].
             double[] f = { 0, 1, 1, 1, 2 };
             const double rate = 10, temporal = 2; // the clip's 0.2 s stretched to 0.4 s: one style frame per 0.1 s
@@ -135,7 +135,7 @@ namespace MotionStyle.Core.Tests.Translation
         [Test]
         public void ClipTimeTables_ReadTheOneInverse()
         {
-            // Several timeline sets play on the clip's time: the set's frame per clip frame is FrameOf of the baked map
+            // Several timeline sets play on the clip's time: the set's frame per clip frame is FrameOf of the measured map
             // (a held stretch at clip frame 1 maps to its last style frame, 3).
             var styleFrames = PlayerModel.StyleFramesOfClipFrames(new double[] { 0, 1, 1, 1, 2 });
             CollectionAssert.AreEqual(new[] { 0.0, 3.0, 4.0 }, styleFrames);
@@ -170,7 +170,7 @@ namespace MotionStyle.Core.Tests.Translation
             return result;
         }
 
-        // The target's signals in the set's DOF order (what the neutral-binding bake hands CoTW).
+        // The target's signals in the set's DOF order (what measuring the neutral clip hands CoTW).
         static double[][] SetOrder(SecondaryFeatureSet set, DofMatrix target)
         {
             var signals = new double[set.DofCount][];

@@ -18,18 +18,18 @@ using MotionStyle.Core.Dofs;
 namespace MotionStyle.Editor
 {
     /// <summary>
-    /// Bakes a <see cref="StyleNeutralBinding"/>: reads a neutral clip once (curves need <c>AnimationUtility</c>, so this
+    /// Measures a neutral clip into a <see cref="StyleNeutralBinding"/>: reads the clip once (curves need <c>AnimationUtility</c>, so this
     /// runs in the editor) and stores what the <see cref="StylePlayer"/> would otherwise have to assume at run time:
     /// the gait phase (humanoid foot IK goal heights, <see cref="HumanoidGait"/>), the foot contacts (the goals' height
     /// and speed, <see cref="GoalContacts"/>) and, for each non-cyclic SF set given, the CoTW alignment of the set to the
     /// clip (<see cref="ClipAlignment"/>). Thin: the measuring is Core's.
     /// </summary>
-    public static class NeutralBindingBaker
+    public static class NeutralBindingMeasurement
     {
         /// <summary>The Project window's menu item (on selected AnimationClips; selected SF sets are aligned too).</summary>
-        public const string MenuPath = "Assets/Motion Style/Bake Neutral Binding";
-        /// <summary>Undo label of a bake.</summary>
-        public const string UndoName = "Bake Neutral Binding";
+        public const string MenuPath = "Assets/Motion Style/Measure Neutral Clip";
+        /// <summary>Undo label of a measurement.</summary>
+        public const string UndoName = "Measure Neutral Clip";
         /// <summary>Added to the clip's name to name the asset ("Walk Binding.asset").</summary>
         public const string NameSuffix = " Binding";
         /// <summary>Rate phase and contacts are sampled at, Hz (the analysis rate).</summary>
@@ -42,10 +42,10 @@ namespace MotionStyle.Editor
         /// Measures <paramref name="clip"/> into <paramref name="binding"/> (in memory; not saved): phase and contacts at
         /// <paramref name="sampleRate"/>, and the alignment of every set of <paramref name="sets"/> that plays on the
         /// clip's time (cyclic sets play by gait phase and need none). Alignments already stored for other sets are
-        /// recomputed too, so a re-bake never leaves a stale one. What could not be measured is said in <paramref name="notes"/>.
+        /// recomputed too, so measuring again never leaves a stale one. What could not be measured is said in <paramref name="notes"/>.
         /// </summary>
         /// <exception cref="ArgumentException">The clip cannot be read, plays mirrored or with a cycle offset (<see cref="RejectPlaybackSettings"/>), or the rate is out of range.</exception>
-        public static void Fill(StyleNeutralBinding binding, AnimationClip clip, IReadOnlyList<StyleFeatureSet> sets, double sampleRate, List<string> notes)
+        public static void Measure(StyleNeutralBinding binding, AnimationClip clip, IReadOnlyList<StyleFeatureSet> sets, double sampleRate, List<string> notes)
         {
             if (binding == null) throw new ArgumentNullException(nameof(binding));
             if (clip == null) throw new ArgumentNullException(nameof(clip));
@@ -86,27 +86,27 @@ namespace MotionStyle.Editor
         }
 
         /// <summary>
-        /// Bakes <paramref name="clip"/> and saves the binding: <paramref name="existing"/> (an asset) is updated in place,
+        /// Measures <paramref name="clip"/> and saves the binding: <paramref name="existing"/> (an asset) is updated in place,
         /// keeping its references; otherwise a new asset "&lt;clip&gt; Binding.asset" (unique) is written in
         /// <paramref name="folder"/>, or next to the clip when null. Updating is undoable; a new asset is created through
         /// the AssetDatabase only (RegisterCreatedObjectUndo is for scene objects: undo would leave the file on disk).
         /// </summary>
         /// <exception cref="ArgumentException">The clip cannot be read, or the folder is not under Assets/.</exception>
-        public static StyleNeutralBinding BakeToAsset(AnimationClip clip, IReadOnlyList<StyleFeatureSet> sets, StyleNeutralBinding existing,
+        public static StyleNeutralBinding MeasureToAsset(AnimationClip clip, IReadOnlyList<StyleFeatureSet> sets, StyleNeutralBinding existing,
             string folder, List<string> notes)
         {
             if (clip == null) throw new ArgumentNullException(nameof(clip));
             if (existing != null && AssetDatabase.Contains(existing))
             {
                 Undo.RecordObject(existing, UndoName);
-                Fill(existing, clip, sets, DefaultSampleRate, notes);
+                Measure(existing, clip, sets, DefaultSampleRate, notes);
                 EditorUtility.SetDirty(existing);
                 return existing;
             }
             var created = ScriptableObject.CreateInstance<StyleNeutralBinding>();
             try
             {
-                Fill(created, clip, sets, DefaultSampleRate, notes);
+                Measure(created, clip, sets, DefaultSampleRate, notes);
                 string dir = StyleSetAssets.EnsureFolder(folder ?? FolderOf(clip));
                 string path = AssetNaming.UniquePath(dir, clip.name + NameSuffix, ".asset", StyleSetAssets.ExistsInProject);
                 AssetDatabase.CreateAsset(created, path);
@@ -121,7 +121,7 @@ namespace MotionStyle.Editor
 
         /// <summary>
         /// The binding is measured from the clip's raw curves, but an <c>AnimationClipPlayable</c> plays the clip with its
-        /// import settings: Mirror swaps left and right (contacts), Cycle Offset shifts the phase. Rather than bake a
+        /// import settings: Mirror swaps left and right (contacts), Cycle Offset shifts the phase. Rather than store a
         /// binding that disagrees with what plays, clips using either are refused, saying which and how to fix it.
         /// </summary>
         /// <exception cref="ArgumentException">The clip is mirrored or has a cycle offset.</exception>
@@ -134,10 +134,10 @@ namespace MotionStyle.Editor
             if (used.Count > 0)
                 throw new ArgumentException($"Clip '{clip.name}' plays with {string.Join(" and ", used)} (its import settings), but a neutral binding is measured " +
                     "from the raw curves, so its phase and foot contacts would not match what plays. Turn those settings off for the neutral clip " +
-                    "(or bake from a copy without them).", nameof(clip));
+                    "(or measure a copy without them).", nameof(clip));
         }
 
-        /// <summary>The first binding asset in the project baked for <paramref name="clip"/>, or null.</summary>
+        /// <summary>The first binding asset in the project measured from <paramref name="clip"/>, or null.</summary>
         public static StyleNeutralBinding FindExisting(AnimationClip clip)
         {
             if (clip == null) return null;
@@ -158,38 +158,38 @@ namespace MotionStyle.Editor
         }
 
         [MenuItem(MenuPath, false, 1100)]
-        static void BakeSelection()
+        static void MeasureSelection()
         {
             AnimationClip[] clips = Selection.GetFiltered<AnimationClip>(SelectionMode.Assets);
             StyleFeatureSet[] sets = Selection.GetFiltered<StyleFeatureSet>(SelectionMode.Assets);
             Undo.IncrementCurrentGroup();
             int group = Undo.GetCurrentGroup();
             Undo.SetCurrentGroupName(UndoName);
-            var baked = new List<Object>();
+            var measured = new List<Object>();
             foreach (AnimationClip clip in clips)
             {
                 var notes = new List<string>();
                 try
                 {
-                    StyleNeutralBinding binding = BakeToAsset(clip, sets, FindExisting(clip), null, notes);
-                    baked.Add(binding);
+                    StyleNeutralBinding binding = MeasureToAsset(clip, sets, FindExisting(clip), null, notes);
+                    measured.Add(binding);
                     Debug.Log(Summary(binding, notes));
                 }
                 catch (ArgumentException e)
                 {
-                    Debug.LogError($"Motion Style: could not bake a binding for '{clip.name}': {e.Message}", clip);
+                    Debug.LogError($"Motion Style: could not measure a binding from '{clip.name}': {e.Message}", clip);
                 }
             }
             Undo.CollapseUndoOperations(group);
-            if (baked.Count == 0) return;
+            if (measured.Count == 0) return;
             AssetDatabase.SaveAssets();
-            Selection.objects = baked.ToArray();
+            Selection.objects = measured.ToArray();
         }
 
         [MenuItem(MenuPath, true)]
-        static bool CanBakeSelection() => Selection.GetFiltered<AnimationClip>(SelectionMode.Assets).Length > 0;
+        static bool CanMeasureSelection() => Selection.GetFiltered<AnimationClip>(SelectionMode.Assets).Length > 0;
 
-        /// <summary>One line saying what a bake stored, then its notes.</summary>
+        /// <summary>One line saying what a measurement stored, then its notes.</summary>
         public static string Summary(StyleNeutralBinding binding, List<string> notes)
         {
             string text = $"Motion Style: '{AssetDatabase.GetAssetPath(binding)}' for clip '{binding.ClipName}': " +

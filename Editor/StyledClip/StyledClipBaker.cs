@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
@@ -10,8 +11,8 @@ using MotionStyle.Core.Dofs;
 
 namespace MotionStyle.Editor
 {
-    /// <summary>Settings of a bake.</summary>
-    public sealed class BakeSettings
+    /// <summary>Settings of a styled-clip bake.</summary>
+    public sealed class StyledClipSettings
     {
         /// <summary>Style weight w (0 the neutral, 1 as extracted).</summary>
         public double Weight { get; set; } = 1;
@@ -21,8 +22,8 @@ namespace MotionStyle.Editor
         public BodyPartWeights Weights { get; set; } = BodyPartWeights.Gait();
     }
 
-    /// <summary>What a bake did.</summary>
-    public sealed class BakeReport
+    /// <summary>What a styled-clip bake did.</summary>
+    public sealed class StyledClipReport
     {
         /// <summary>How the features were mapped: <see cref="AlignmentMode.Phase"/> or <see cref="AlignmentMode.Cotw"/>.</summary>
         public AlignmentMode Alignment { get; internal set; } = AlignmentMode.Phase;
@@ -34,23 +35,23 @@ namespace MotionStyle.Editor
 
     /// <summary>
     /// "Bake styled clip": a new AnimationClip holding a neutral clip with an SF set applied, for users who do not want a
-    /// runtime component. The clip is sampled into DOFs, styled by <c>DofStyleBake</c> (Core's translation on DOF
+    /// runtime component. The clip is sampled into DOFs, styled by <c>DofTranslator</c> (the translation on DOF
     /// matrices: <c>StyleTranslator</c> needs a BVH skeleton, which Unity clips do not carry) and written back as curves;
     /// every other curve of the neutral (root motion, IK goals, float parameters) is retimed to match.
     /// </summary>
-    public static class StyleBaker
+    public static class StyledClipBaker
     {
         /// <summary>Builds the styled clip in memory (not saved: see <see cref="BakeToAsset"/>).</summary>
         /// <exception cref="ArgumentException">The neutral is of another rig than the set, or cannot be read.</exception>
-        public static AnimationClip Bake(SecondaryFeatureSet set, AnimationClip neutral, BakeSettings settings, BakeReport report)
+        public static AnimationClip Bake(SecondaryFeatureSet set, AnimationClip neutral, StyledClipSettings settings, StyledClipReport report)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (neutral == null) throw new ArgumentNullException(nameof(neutral));
-            settings ??= new BakeSettings();
-            report ??= new BakeReport();
+            settings ??= new StyledClipSettings();
+            report ??= new StyledClipReport();
             double rate = set.FrameRate;
             bool humanoid = ClipSampler.ResolveRig(neutral, RigType.Auto) == RigType.Humanoid;
-            var options = new DofBakeOptions { Weight = settings.Weight };
+            var options = new DofTranslationOptions { Weight = settings.Weight };
 
             SampledClip sampled;
             Dictionary<string, Quat> references = null;
@@ -67,22 +68,22 @@ namespace MotionStyle.Editor
                 sampled = new SampledClip(neutral, RigType.Generic, GenericDofEncoding.Encode(rotations, references, settings.Weights), null, rotations, notes);
             }
             // Humanoid clips carry the body's path and rotation (RootT, RootQ): the one direction rule keys what transfers.
-            if (humanoid) options.TargetTravel = NeutralBindingBaker.MeasureTravel(neutral, rate, report.Notes);
-            DofBakeResult baked = DofStyleBake.Apply(set, sampled.Dofs, sampled.Phase, options);
-            report.Notes.AddRange(baked.Warnings);
-            report.Alignment = baked.Alignment;
-            report.TimeScale = baked.TimeScale;
-            if (baked.UnstyledDofs.Length > 0) report.Notes.Add($"{baked.UnstyledDofs.Length} DOF(s) of the neutral have no features in the set and play unstyled.");
+            if (humanoid) options.TargetTravel = NeutralBindingMeasurement.MeasureTravel(neutral, rate, report.Notes);
+            DofTranslationResult styled = DofTranslator.Apply(set, sampled.Dofs, sampled.Phase, options);
+            report.Notes.AddRange(styled.Warnings);
+            report.Alignment = styled.Alignment;
+            report.TimeScale = styled.TimeScale;
+            if (styled.UnstyledDofs.Length > 0) report.Notes.Add($"{styled.UnstyledDofs.Length} DOF(s) of the neutral have no features in the set and play unstyled.");
 
             // Pose-like curves follow the pose frames (the style's cadence); the ground covered (root motion's
             // horizontal position) follows the path frames (the style's speed), as the runtime's root-motion scale does.
-            var sourceSeconds = new double[baked.TargetFrames.Length];
-            var pathSeconds = new double[baked.PathFrames.Length];
-            for (int i = 0; i < sourceSeconds.Length; i++) sourceSeconds[i] = Math.Min(baked.TargetFrames[i] / rate, neutral.length);
-            for (int i = 0; i < pathSeconds.Length; i++) pathSeconds[i] = Math.Min(baked.PathFrames[i] / rate, neutral.length);
+            var sourceSeconds = new double[styled.TargetFrames.Length];
+            var pathSeconds = new double[styled.PathFrames.Length];
+            for (int i = 0; i < sourceSeconds.Length; i++) sourceSeconds[i] = Math.Min(styled.TargetFrames[i] / rate, neutral.length);
+            for (int i = 0; i < pathSeconds.Length; i++) pathSeconds[i] = Math.Min(styled.PathFrames[i] / rate, neutral.length);
             var clip = new AnimationClip { frameRate = neutral.frameRate };
             var written = new HashSet<string>(StringComparer.Ordinal);
-            DofMatrix output = baked.Output;
+            DofMatrix output = styled.Output;
 
             if (humanoid)
             {
@@ -152,7 +153,7 @@ namespace MotionStyle.Editor
         /// Bakes and saves the clip as "&lt;neutral&gt; (&lt;style&gt;).anim" in <paramref name="folder"/> (a unique name). Created
         /// through the AssetDatabase only, not registered with Undo (RegisterCreatedObjectUndo is for scene objects).
         /// </summary>
-        public static AnimationClip BakeToAsset(SecondaryFeatureSet set, string styleName, AnimationClip neutral, BakeSettings settings, string folder, BakeReport report)
+        public static AnimationClip BakeToAsset(SecondaryFeatureSet set, string styleName, AnimationClip neutral, StyledClipSettings settings, string folder, StyledClipReport report)
         {
             AnimationClip clip = Bake(set, neutral, settings, report);
             string dir = StyleSetAssets.EnsureFolder(folder);

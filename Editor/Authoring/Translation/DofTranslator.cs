@@ -2,17 +2,16 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Features;
-using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Authoring
+namespace MotionStyle.Authoring.Translation
 {
-    /// <summary>Settings of <see cref="DofStyleBake.Apply"/>.</summary>
-    public sealed class DofBakeOptions
+    /// <summary>Settings of <see cref="DofTranslator.Apply"/>.</summary>
+    public sealed class DofTranslationOptions
     {
         /// <summary>Style weight w of Eq. 1: 0 gives the neutral back, 1 the style as extracted, above 1 exaggerates.</summary>
         public double Weight { get; set; } = 1;
@@ -34,9 +33,9 @@ namespace MotionStyle.Authoring
     }
 
     /// <summary>A styled DOF matrix and the retiming that produced it.</summary>
-    public sealed class DofBakeResult
+    public sealed class DofTranslationResult
     {
-        internal DofBakeResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double periodRatio, AlignmentMode alignment, string[] unstyled)
+        internal DofTranslationResult(DofMatrix output, double[] targetFrames, double[] pathFrames, double timeScale, double periodRatio, AlignmentMode alignment, string[] unstyled)
         {
             Output = output; TargetFrames = targetFrames; PathFrames = pathFrames; TimeScale = timeScale; PeriodRatio = periodRatio; Alignment = alignment; UnstyledDofs = unstyled;
         }
@@ -66,7 +65,7 @@ namespace MotionStyle.Authoring
     /// follow the style's timeline through a CoTW of the target onto the set's neutral. No foot correction: that needs
     /// a skeleton (the editor keeps the neutral's IK goals instead).
     /// </summary>
-    public static class DofStyleBake
+    public static class DofTranslator
     {
         /// <summary>Applies <paramref name="set"/> to <paramref name="target"/>.</summary>
         /// <param name="set">The SF set.</param>
@@ -74,9 +73,9 @@ namespace MotionStyle.Authoring
         /// <param name="targetPhase">The target's gait phase per frame at its own rate, or null when unknown (not a gait).</param>
         /// <param name="options">Weight and alignment; null for defaults.</param>
         /// <exception cref="ArgumentException">No DOF of the set is in the target, the target has fewer than 2 frames, or the chosen path lacks its data.</exception>
-        public static DofBakeResult Apply(SecondaryFeatureSet set, DofMatrix target, GaitPhase? targetPhase = null, DofBakeOptions? options = null)
+        public static DofTranslationResult Apply(SecondaryFeatureSet set, DofMatrix target, GaitPhase? targetPhase = null, DofTranslationOptions? options = null)
         {
-            options ??= new DofBakeOptions();
+            options ??= new DofTranslationOptions();
             options.Validate();
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (target == null) throw new ArgumentNullException(nameof(target));
@@ -100,7 +99,7 @@ namespace MotionStyle.Authoring
             var poseFrames = new double[m];
             var pathFrames = new double[m];
             var clock = new StyleClock();
-            // A sampled clip's DOFs carry no root velocity: the direction stays the target's (the bake's one direction).
+            // A sampled clip's DOFs carry no root velocity: the direction stays the target's (the translation's one direction).
             var slots = new float[DirectionFollower.SlotCount(style.Shares.Length)];
             style.NewFollower().Split(new ArrayBuffer<float>(style.Shares), new ArrayBuffer<float>(slots));
             for (int i = 0; i < m; i++)
@@ -112,7 +111,7 @@ namespace MotionStyle.Authoring
                 pathFrames[i] = frame.PathFrame;
             }
             var styled = new DofMatrix((string[])style.Target.Names.Clone(), (double[])style.Target.Weights.Clone(), rate, output);
-            return new DofBakeResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.PeriodRatio, model.UsesPhase ? AlignmentMode.Phase : AlignmentMode.Cotw, style.UnstyledDofs)
+            return new DofTranslationResult(styled, poseFrames, pathFrames, 1 / rates.SpeedRatio, rates.PeriodRatio, model.UsesPhase ? AlignmentMode.Phase : AlignmentMode.Cotw, style.UnstyledDofs)
             {
                 Warnings = style.DirectionNotes,
             };
