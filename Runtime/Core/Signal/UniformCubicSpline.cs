@@ -42,7 +42,10 @@ namespace MotionStyle.Core.Signal
         public void Evaluate(ReadOnlySpan<double> samples, ReadOnlySpan<double> frames, Span<double> result)
         {
             SecondDerivatives(samples, _m);
-            for (int i = 0; i < frames.Length; i++) result[i] = At(samples, _m, frames[i]);
+            if (_n < 3) { for (int i = 0; i < frames.Length; i++) result[i] = At(samples, _m, frames[i]); return; }
+            // The resampling hot path: At's cubic branch without its per-call checks for one and two samples.
+            int last = _n - 1;
+            for (int i = 0; i < frames.Length; i++) result[i] = Cubic(samples, _m, Clamp(frames[i], last), last);
         }
 
         /// <summary>
@@ -82,6 +85,13 @@ namespace MotionStyle.Core.Signal
             if (last == 0) return y[0];
             double t = Clamp(frame, last);
             if (last == 1) return y[0] + (y[1] - y[0]) * t;
+            return Cubic(y, m, t, last);
+        }
+
+        // The cubic on the interval holding t (already clamped to [0, last], last >= 2).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double Cubic(ReadOnlySpan<double> y, ReadOnlySpan<double> m, double t, int last)
+        {
             int k = (int)t;
             if (k >= last) k = last - 1;
             double u = t - k, v = 1 - u;
