@@ -123,28 +123,20 @@ namespace MotionStyle.Internal
             var contactOffers = new (string, bool, double)[n];
             for (int i = 0; i < sets.Count; i++)
             {
-                SecondaryFeatureSet core = sets[i].ToFeatureSet();
-                // Sets extracted from BVH are right-handed; the generic rig (imported mirrored in X) gets them mirrored once, here.
-                if (!humanoid && FrameMirror.IsBvhFrame(core)) core = FrameMirror.BvhToUnity(core);
+                SecondaryFeatureSet core = PlayerTables.InRigFrame(sets[i].ToFeatureSet(), humanoid);
                 var names = new string[core.DofCount];
                 for (int d = 0; d < names.Length; d++) names[d] = core.Dofs[d].Name;
-                // The one direction rule (DirectionRule, in the core): what of the set transfers to this neutral's direction.
                 int[] channelOfDof = DofNames.Map(names, rig.Names);
-                // One timeline set plays the model's timeline path (StyleApplication.ForTimelineOfClip, built by the player from
-                // the bound alignment): its table is the style's own open timeline, read at the model's progress, as BoundStyle
-                // tabulates it. Several timeline sets (which the model refuses to blend) keep the clip-time tables of the alignment.
-                bool timeline = n == 1 && !StyleTable.PlaysByPhase(core);
+                // Core's PlayerTables decides the path and tabulates the set (the direction rule included); copied as they are.
+                bool timeline = PlayerTables.PlaysTimeline(n, core);
                 if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.FrameCount, core.FrameRate);
-                StyleTable.TabulateForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : PlayerModel.StyleFramesOfClipFrames(binding.AlignmentOf(sets[i])), 1,
-                    out tables[i], out tables[n + i]);
+                PlayerSetTables tabulated = PlayerTables.Of(core, timeline, channelOfDof, channels, looped, binding.AlignmentOf(sets[i]), binding.Travel);
+                (tables[i], tables[n + i], residuals[i]) = (tabulated.Full, tabulated.PostureOnly, tabulated.Residual);
+                if (tabulated.DirectionNote != null && !notes.Contains(tabulated.DirectionNote)) notes.Add(tabulated.DirectionNote);
                 setTravel[i] = core.Travel;
-                string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Travel, binding.Travel) : null;
-                if (note != null && !notes.Contains(note)) notes.Add(note);
-                // The residual plays beside a cycle form only (a timeline table already holds the whole movement), with the full table.
-                residuals[i] = tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Tabulate(core, channelOfDof, 1, core.Travel) : null;
                 Cadence[i] = core.Temporal;
                 Speed[i] = core.SpeedRatio;
-                anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
+                anyCyclic |= tabulated.PlaysByPhase;
                 contactOffers[i] = (sets[i].NeutralName, sets[i].HasNeutralContacts, sets[i].FrameRate);
             }
 
