@@ -66,7 +66,7 @@ namespace MotionStyle.Authoring.Translation
             if (plant)
             {
                 // The runtime's plant (RuntimeFootPlant, FootLock), stepped over the output frames with the inputs the player
-                // gives it: the neutral under the same root, its baked contact weights at the pose shown, the IK's weight.
+                // gives it: the neutral under the same root, its tabulated contact weights at the pose shown, the IK's weight.
                 int frames = styled.FrameCount;
                 double[] recorded = recorder.PoseFrames, at = new double[frames], seconds = new double[frames], ik = new double[frames];
                 double influence = 0;

@@ -22,7 +22,7 @@ namespace MotionStyle.Core.Serialization
 
         /// <summary>
         /// Write feature and signal matrices (movement, posture, cycle form, neutral signals, J(omega)) at float32
-        /// precision: the player bakes features to floats, so nothing it reads changes. Scalars, DOF omegas and weights,
+        /// precision: the player tabulates features as floats, so nothing it reads changes. Scalars, DOF omegas and weights,
         /// the skeleton and the warp path keep double precision: they drive timing, decoding and where on the timeline a
         /// frame falls (a float warp, 6e-5 frames coarse at frame 800, moved CoTW results by 1.4e-4 instead of 1e-5).
         /// </summary>
