@@ -91,7 +91,7 @@ namespace MotionStyle.Authoring
             var weights = new float[style.Shares.Length];
             fader.CopyTo(new ArrayBuffer<float>(weights));
             StyleRates rates = model.Rates(new ArrayBuffer<float>(weights), intensity);
-            OutputLimits.Frames(model, style.Shares, intensity, rate, "target of " + set.StyleClip);
+            OutputLimits.Frames(model, style.Shares, intensity, rate, "target of " + set.Source.StyleClip);
             int m = Math.Max(2, (int)Math.Round(model.DurationSeconds(rates) * rate) + 1);
             int dofs = style.Target.DofCount;
             var output = new double[dofs][];

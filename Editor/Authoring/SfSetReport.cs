@@ -47,14 +47,14 @@ namespace MotionStyle.Authoring
             if (set == null) throw new ArgumentNullException(nameof(set));
             var c = CultureInfo.InvariantCulture;
             var lines = new List<string>();
-            lines.Add("Style clip: " + (set.StyleClip.Length > 0 ? set.StyleClip : "(unnamed)"));
-            NeutralScore? chosen = ScoreOf(set, set.Neutral);
-            lines.Add("Neutral: " + (set.Neutral.Length > 0 ? set.Neutral : "(none)")
-                      + (chosen != null ? string.Format(c, " (G = {0:0.000}, best of {1})", chosen.Score, set.Similarity.Length) : ""));
-            lines.Add(string.Format(c, "Temporal: {0:0.000} ({1}; length ratio {2:0.000}{3})", set.Temporal, OptionChoices.Word(set.TemporalSource), set.TemporalLength,
-                set.TemporalCycle.HasValue ? string.Format(c, ", cycle ratio {0:0.000}", set.TemporalCycle.Value) : ""));
-            double seconds = set.FrameRate > 0 && set.FrameCount > 1 ? (set.FrameCount - 1) / set.FrameRate : 0;
-            lines.Add(string.Format(c, "{0} DOFs, {1} frames at {2:0.##} Hz ({3:0.00} s)", set.DofCount, set.FrameCount, set.FrameRate, seconds));
+            lines.Add("Style clip: " + (set.Source.StyleClip.Length > 0 ? set.Source.StyleClip : "(unnamed)"));
+            NeutralScore? chosen = ScoreOf(set, set.Neutral.Name);
+            lines.Add("Neutral: " + (set.Neutral.Name.Length > 0 ? set.Neutral.Name : "(none)")
+                      + (chosen != null ? string.Format(c, " (G = {0:0.000}, best of {1})", chosen.Score, set.Neutral.Similarity.Length) : ""));
+            lines.Add(string.Format(c, "Temporal: {0:0.000} ({1}; length ratio {2:0.000}{3})", set.Temporal.Ratio, OptionChoices.Word(set.Temporal.RatioSource), set.Temporal.LengthRatio,
+                set.Temporal.CycleRatio.HasValue ? string.Format(c, ", cycle ratio {0:0.000}", set.Temporal.CycleRatio.Value) : ""));
+            double seconds = set.Source.FrameRate > 0 && set.Source.FrameCount > 1 ? (set.Source.FrameCount - 1) / set.Source.FrameRate : 0;
+            lines.Add(string.Format(c, "{0} DOFs, {1} frames at {2:0.##} Hz ({3:0.00} s)", set.DofCount, set.Source.FrameCount, set.Source.FrameRate, seconds));
             if (set.DofCount > 0)
             {
                 double min = double.MaxValue, max = double.MinValue;
@@ -73,16 +73,16 @@ namespace MotionStyle.Authoring
         public static NeutralScore[] RankedCandidates(SecondaryFeatureSet set)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
-            var ranked = (NeutralScore[])set.Similarity.Clone();
+            var ranked = (NeutralScore[])set.Neutral.Similarity.Clone();
             // Stable: equal scores keep library order.
             var order = new int[ranked.Length];
             for (int i = 0; i < order.Length; i++) order[i] = i;
             Array.Sort(order, (a, b) =>
             {
-                int s = set.Similarity[b].Score.CompareTo(set.Similarity[a].Score);
+                int s = set.Neutral.Similarity[b].Score.CompareTo(set.Neutral.Similarity[a].Score);
                 return s != 0 ? s : a.CompareTo(b);
             });
-            for (int i = 0; i < order.Length; i++) ranked[i] = set.Similarity[order[i]];
+            for (int i = 0; i < order.Length; i++) ranked[i] = set.Neutral.Similarity[order[i]];
             return ranked;
         }
 
@@ -101,26 +101,26 @@ namespace MotionStyle.Authoring
 
             if (set.Version > SecondaryFeatureSet.CurrentVersion)
                 Error($"Format version {set.Version} is newer than this package reads ({SecondaryFeatureSet.CurrentVersion}); update the package.");
-            if (!(set.FrameRate > 0) || double.IsInfinity(set.FrameRate)) Error(string.Format(c, "Frame rate is {0}; it must be positive.", set.FrameRate));
+            if (!(set.Source.FrameRate > 0) || double.IsInfinity(set.Source.FrameRate)) Error(string.Format(c, "Frame rate is {0}; it must be positive.", set.Source.FrameRate));
             if (set.DofCount == 0) Error("The set has no DOFs.");
             // A compact gait set holds no per-frame features or warp: its cycle form is what applies.
-            bool compact = SfSetWriteOptions.CycleFormCarries(set) && set.Movement.Length == 0;
+            bool compact = SfSetWriteOptions.CycleFormCarries(set) && set.Timeline.Movement.Length == 0;
             if (compact) Info("Compact set: the cycle form only (no per-frame features, warp or neutral signals; re-extract with --keep-signals for them).");
             else
             {
-                CheckRows(set.Movement, "Movement", set.FrameCount, set.DofCount, Error);
-                CheckRows(set.Posture, "Posture", set.FrameCount, set.DofCount, Error);
+                CheckRows(set.Timeline.Movement, "Movement", set.Source.FrameCount, set.DofCount, Error);
+                CheckRows(set.Timeline.Posture, "Posture", set.Source.FrameCount, set.DofCount, Error);
             }
-            if (set.PostureAverage.Length != set.DofCount)
-                Error($"Average posture has {set.PostureAverage.Length} values for {set.DofCount} DOFs.");
-            else CheckFinite(set.PostureAverage, "Average posture", Error);
-            if (set.WarpPath.Length != set.FrameCount && !(compact && set.WarpPath.Length == 0))
-                Error($"The warp path has {set.WarpPath.Length} entries for {set.FrameCount} frames.");
-            if (!(set.Temporal > 0) || double.IsInfinity(set.Temporal))
-                Error(string.Format(c, "Temporal ratio is {0}; it must be positive.", set.Temporal));
-            else if (set.Temporal > UnusualTemporal || set.Temporal < 1 / UnusualTemporal)
-                Warn(string.Format(c, "Temporal ratio {0:0.###} is unusual: the style plays {1:0.#} times {2} than its neutral.", set.Temporal,
-                    set.Temporal > 1 ? set.Temporal : 1 / set.Temporal, set.Temporal > 1 ? "slower" : "faster"));
+            if (set.Timeline.PostureAverage.Length != set.DofCount)
+                Error($"Average posture has {set.Timeline.PostureAverage.Length} values for {set.DofCount} DOFs.");
+            else CheckFinite(set.Timeline.PostureAverage, "Average posture", Error);
+            if (set.Neutral.WarpPath.Length != set.Source.FrameCount && !(compact && set.Neutral.WarpPath.Length == 0))
+                Error($"The warp path has {set.Neutral.WarpPath.Length} entries for {set.Source.FrameCount} frames.");
+            if (!(set.Temporal.Ratio > 0) || double.IsInfinity(set.Temporal.Ratio))
+                Error(string.Format(c, "Temporal ratio is {0}; it must be positive.", set.Temporal.Ratio));
+            else if (set.Temporal.Ratio > UnusualTemporal || set.Temporal.Ratio < 1 / UnusualTemporal)
+                Warn(string.Format(c, "Temporal ratio {0:0.###} is unusual: the style plays {1:0.#} times {2} than its neutral.", set.Temporal.Ratio,
+                    set.Temporal.Ratio > 1 ? set.Temporal.Ratio : 1 / set.Temporal.Ratio, set.Temporal.Ratio > 1 ? "slower" : "faster"));
             var names = new HashSet<string>(StringComparer.Ordinal);
             double weightSum = 0;
             for (int d = 0; d < set.DofCount; d++)
@@ -133,17 +133,17 @@ namespace MotionStyle.Authoring
                 if (!(f.Omega > 0) || double.IsInfinity(f.Omega)) Warn(string.Format(c, "DOF '{0}' has omega {1} Hz.", f.Name, f.Omega));
             }
             if (set.DofCount > 0 && weightSum <= 0) Warn("Every DOF has weight 0: nothing took part in neutral selection or alignment.");
-            if (set.Similarity.Length == 0) Warn("No candidate scores are recorded.");
+            if (set.Neutral.Similarity.Length == 0) Warn("No candidate scores are recorded.");
             else
             {
-                NeutralScore? chosen = ScoreOf(set, set.Neutral);
-                if (chosen == null) Warn($"The chosen neutral '{set.Neutral}' is not among the scored candidates.");
+                NeutralScore? chosen = ScoreOf(set, set.Neutral.Name);
+                if (chosen == null) Warn($"The chosen neutral '{set.Neutral.Name}' is not among the scored candidates.");
                 else if (chosen.Score < WeakScore)
                     Warn(string.Format(c, "Weak neutral match: G = {0:0.000} (below {1}). The library may lack a neutral of the same action.", chosen.Score, WeakScore));
             }
             if (set.Cycle == null)
             {
-                if (set.NeutralSignals.Length < 2) Error("No cycle form and no neutral signals: the set cannot be aligned to any target.");
+                if (set.Neutral.Signals.Length < 2) Error("No cycle form and no neutral signals: the set cannot be aligned to any target.");
                 else Info("Not a gait (no cycle form): targets are aligned to the set's neutral by CoTW when bound.");
             }
             else
@@ -151,8 +151,8 @@ namespace MotionStyle.Authoring
                 CheckRows(set.Cycle.Movement, "Cycle movement", set.Cycle.Samples, set.DofCount, Error);
                 CheckRows(set.Cycle.Posture, "Cycle posture", set.Cycle.Samples, set.DofCount, Error);
             }
-            if (set.NeutralSignals.Length > 0)
-                CheckRows(set.NeutralSignals, "Neutral signals", set.NeutralFrameCount, set.DofCount, Error);
+            if (set.Neutral.Signals.Length > 0)
+                CheckRows(set.Neutral.Signals, "Neutral signals", set.Neutral.FrameCount, set.DofCount, Error);
             return m;
         }
 
@@ -167,7 +167,7 @@ namespace MotionStyle.Authoring
 
         static NeutralScore? ScoreOf(SecondaryFeatureSet set, string neutral)
         {
-            foreach (NeutralScore s in set.Similarity)
+            foreach (NeutralScore s in set.Neutral.Similarity)
                 if (s != null && s.Neutral == neutral) return s;
             return null;
         }

@@ -48,7 +48,7 @@ namespace MotionStyle.Editor
             if (neutral == null) throw new ArgumentNullException(nameof(neutral));
             settings ??= new BakeSettings();
             report ??= new BakeReport();
-            double rate = set.FrameRate;
+            double rate = set.Source.FrameRate;
             bool humanoid = ClipSampler.ResolveRig(neutral, RigType.Auto) == RigType.Humanoid;
             var options = new DofBakeOptions { Weight = settings.Weight };
 

@@ -105,11 +105,11 @@ namespace MotionStyle.Editor
             try
             {
                 ClipExtractionResult r = ClipExtraction.Extract(style, library);
-                entry.Neutral = r.Set.Neutral;
-                foreach (var s in r.Set.Similarity)
-                    if (s.Neutral == r.Set.Neutral) entry.Score = s.Score;
-                entry.Temporal = r.Set.Temporal;
-                entry.TemporalSource = r.Set.TemporalSource;
+                entry.Neutral = r.Set.Neutral.Name;
+                foreach (var s in r.Set.Neutral.Similarity)
+                    if (s.Neutral == r.Set.Neutral.Name) entry.Score = s.Score;
+                entry.Temporal = r.Set.Temporal.Ratio;
+                entry.TemporalSource = r.Set.Temporal.RatioSource;
                 entry.Notes.AddRange(r.Notes);
                 string path = request.Overwrite ? reservations.ReserveStyleSetOverwriting(output, style.name) : reservations.ReserveStyleSet(output, style.name);
                 StyleSetAssets.Write(r.Set, path, request.RegisterUndo, request.Settings.Choices.KeepSignals);

@@ -289,7 +289,7 @@ namespace MotionStyle.Editor
                 notes.Add($"'{set.name}' is cyclic: it plays by gait phase and needs no alignment.");
                 return null;
             }
-            if (core.NeutralSignals.Length < 2)
+            if (core.Neutral.Signals.Length < 2)
             {
                 notes.Add($"'{set.name}' holds no neutral signals to align to: it is stretched over the clip.");
                 return null;
@@ -312,8 +312,8 @@ namespace MotionStyle.Editor
         // The clip's DOFs at the set's rate, encoded as the set's were (generic bones from the set's references).
         static DofMatrix SampleForSet(SecondaryFeatureSet set, AnimationClip clip, bool humanoid)
         {
-            if (humanoid) return ClipSampler.SampleHumanoid(clip, ClipSampler.HumanoidLayout(BodyPartWeights.Gait(), true), set.FrameRate).Dofs;
-            BoneRotationSet rotations = ClipSampler.SampleBoneRotations(clip, set.FrameRate, true, null);
+            if (humanoid) return ClipSampler.SampleHumanoid(clip, ClipSampler.HumanoidLayout(BodyPartWeights.Gait(), true), set.Source.FrameRate).Dofs;
+            BoneRotationSet rotations = ClipSampler.SampleBoneRotations(clip, set.Source.FrameRate, true, null);
             Dictionary<string, Quat> references = GenericDofEncoding.FirstFrameRotations(rotations);
             foreach (var r in GenericDofEncoding.ReferencesOf(set.Skeleton)) references[r.Key] = r.Value;
             return GenericDofEncoding.Encode(rotations, references, BodyPartWeights.Gait());

@@ -50,7 +50,7 @@ namespace MotionStyle.Editor
             foreach (ValidationMessage m in m_Messages)
                 EditorGUILayout.HelpBox(m.Text, m.Severity == Severity.Error ? MessageType.Error : m.Severity == Severity.Warning ? MessageType.Warning : MessageType.Info);
 
-            if (m_Set.DofCount > 0 && m_Set.FrameCount > 1)
+            if (m_Set.DofCount > 0 && m_Set.Source.FrameCount > 1)
             {
                 EditorGUILayout.Space();
                 EditorGUILayout.LabelField(Content.InspectorPreview, EditorStyles.boldLabel);
@@ -99,10 +99,10 @@ namespace MotionStyle.Editor
         void BuildCurves()
         {
             m_CurvesDof = m_Dof;
-            double dt = 1 / m_Set.FrameRate;
+            double dt = 1 / m_Set.Source.FrameRate;
             // A compact gait set holds only its cycle form: preview one cycle over phase 0..1 instead of the clip's frames.
-            bool cycleOnly = m_Set.Movement.Length == 0 && m_Set.Cycle != null && m_Set.Cycle.Samples > 0;
-            double[][] posture = cycleOnly ? m_Set.Cycle.Posture : m_Set.Posture, movement = cycleOnly ? m_Set.Cycle.Movement : m_Set.Movement;
+            bool cycleOnly = m_Set.Timeline.Movement.Length == 0 && m_Set.Cycle != null && m_Set.Cycle.Samples > 0;
+            double[][] posture = cycleOnly ? m_Set.Cycle.Posture : m_Set.Timeline.Posture, movement = cycleOnly ? m_Set.Cycle.Movement : m_Set.Timeline.Movement;
             if (cycleOnly) dt = 1.0 / m_Set.Cycle.Samples;
             m_Posture = PreviewCurve.Uniform(CurvePreview.Column(posture, m_Dof), 0, dt);
             m_Movement = PreviewCurve.Uniform(CurvePreview.Column(movement, m_Dof), 0, dt);

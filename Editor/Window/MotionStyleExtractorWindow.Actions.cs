@@ -56,7 +56,7 @@ namespace MotionStyle.Editor
             foreach (string n in m_Analysis.Notes) m_Messages.Add(new ValidationMessage(Severity.Info, n));
             m_Messages.AddRange(SfSetReport.Validate(m_Analysis.Set));
             m_CurvesDof = -1;
-            SetStatus($"Analyzed '{clip.name}': neutral '{m_Analysis.Set.Neutral}', temporal {m_Analysis.Set.Temporal:0.000}.", MessageType.Info);
+            SetStatus($"Analyzed '{clip.name}': neutral '{m_Analysis.Set.Neutral.Name}', temporal {m_Analysis.Set.Temporal.Ratio:0.000}.", MessageType.Info);
         }
 
         void Convert(bool useFolder)
@@ -95,7 +95,7 @@ namespace MotionStyle.Editor
             string styleName;
             var bakeSet = (StyleFeatureSet)m_BakeSetProperty.objectReferenceValue;
             if (bakeSet != null) { set = bakeSet.ToFeatureSet(); styleName = bakeSet.name; }
-            else { set = m_Analysis.Set; styleName = m_Analysis.Set.StyleClip; }
+            else { set = m_Analysis.Set; styleName = m_Analysis.Set.Source.StyleClip; }
             var report = new BakeReport();
             var settings = new BakeSettings { Weight = m_BakeWeight, FootCorrection = m_FootCorrection, Weights = Weights() };
             Progress("Baking " + m_BakeTarget.name, 0.5f);
@@ -202,12 +202,12 @@ namespace MotionStyle.Editor
             m_CurvesDof = dof;
             ExtractionResult r = m_Analysis.Result;
             SecondaryFeatureSet set = r.Set;
-            double dt = 1 / set.FrameRate;
+            double dt = 1 / set.Source.FrameRate;
             m_Y = PreviewCurve.Uniform(r.Style.Signals[dof], 0, dt);
             m_Approx = PreviewCurve.Uniform(r.Approximation.Signals[dof], 0, dt);
             m_Neutral = PreviewCurve.Uniform(r.WarpedNeutral.Signals[dof], 0, dt);
-            m_Movement = PreviewCurve.Uniform(CurvePreview.Column(set.Movement, dof), 0, dt);
-            m_Posture = PreviewCurve.Uniform(CurvePreview.Column(set.Posture, dof), 0, dt);
+            m_Movement = PreviewCurve.Uniform(CurvePreview.Column(set.Timeline.Movement, dof), 0, dt);
+            m_Posture = PreviewCurve.Uniform(CurvePreview.Column(set.Timeline.Posture, dof), 0, dt);
             OmegaCurves omega = set.Omega;
             if (omega != null && omega.OmegaHz.Length > 1 && dof < omega.J.Length)
             {

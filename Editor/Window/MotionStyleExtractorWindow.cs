@@ -247,13 +247,13 @@ namespace MotionStyle.Editor
                 return;
             }
             SecondaryFeatureSet set = m_Analysis.Set;
-            EditorGUILayout.LabelField(Content.ChosenNeutral, new GUIContent(set.Neutral));
-            EditorGUILayout.LabelField(Content.Temporal, new GUIContent(string.Format("{0:0.000} ({1})", set.Temporal, OptionChoices.Word(set.TemporalSource))));
+            EditorGUILayout.LabelField(Content.ChosenNeutral, new GUIContent(set.Neutral.Name));
+            EditorGUILayout.LabelField(Content.Temporal, new GUIContent(string.Format("{0:0.000} ({1})", set.Temporal.Ratio, OptionChoices.Word(set.Temporal.RatioSource))));
             EditorGUILayout.LabelField(Content.Elapsed, new GUIContent(string.Format("{0:0} ms ({1} alignment)", m_Analysis.ElapsedMs, OptionChoices.Word(set.Settings.Alignment))));
             EditorGUILayout.LabelField(Content.Candidates, EditorStyles.miniLabel);
             EditorGUI.indentLevel++;
             foreach (NeutralScore s in SfSetReport.RankedCandidates(set))
-                EditorGUILayout.LabelField(new GUIContent(s.Neutral), new GUIContent(s.Score.ToString("0.000") + (s.Neutral == set.Neutral ? "  (chosen)" : "")));
+                EditorGUILayout.LabelField(new GUIContent(s.Neutral), new GUIContent(s.Score.ToString("0.000") + (s.Neutral == set.Neutral.Name ? "  (chosen)" : "")));
             EditorGUI.indentLevel--;
             foreach (ValidationMessage m in m_Messages) EditorGUILayout.HelpBox(m.Text, ToMessageType(m.Severity));
 

@@ -71,7 +71,7 @@ public class CliDirectionTests
         for (int f = 0; f < n; f++) Array.Copy(clip.Values, (n - 1 - f) * c, values, (n + f) * c, c);
         string target = Path.Combine(_dir, "normal_003_there_and_back.bvh");
         BvhWriter.WriteFile(new MotionClip("normal_003_there_and_back", clip.Skeleton, clip.FrameRate, 2 * n, values), target, 6);
-        double cycleRatio = MotionStyle.Core.Serialization.SfSetJson.ReadFile(ElderlySet()).Temporal;
+        double cycleRatio = MotionStyle.Core.Serialization.SfSetJson.ReadFile(ElderlySet()).Temporal.Ratio;
 
         var r = CliRunner.Run("apply", "-f", ElderlySet(), "--neutral", target, "-o", Path.Combine(_dir, "out.bvh"), "--json", "--runtime", "--fps", "30", "--no-foot-ik");
         Assert.AreEqual(0, r.code, r.stderr);

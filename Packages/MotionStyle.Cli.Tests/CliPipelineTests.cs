@@ -46,7 +46,7 @@ public class CliPipelineTests
         JsonElement o = JsonDocument.Parse(stdout).RootElement;
         Assert.AreEqual("length", o.GetProperty("temporalUsed").GetString());
         Assert.AreEqual(o.GetProperty("temporalLength").GetDouble(), o.GetProperty("temporal").GetDouble(), 0.0, "Eq. 14 is the set's temporal");
-        Assert.AreEqual((207 - 1) / (273 - 1.0), SfSetJson.ReadFile(set).Temporal, 1e-12, "(m_Y - 1) / (m_N - 1) at one rate");
+        Assert.AreEqual((207 - 1) / (273 - 1.0), SfSetJson.ReadFile(set).Temporal.Ratio, 1e-12, "(m_Y - 1) / (m_N - 1) at one rate");
         var bad = Run("extract", "--style", Repo.SampleClip("dataset-2_walk_active_001.bvh"),
             "--neutral", Repo.SampleClip("dataset-2_walk_normal_001.bvh"), "-o", set, "--temporal", "stride");
         Assert.AreEqual(2, bad.code);

@@ -48,8 +48,8 @@ public class CliUnitsTests
         // The centimetre extraction's speed ratio (the shipped set's 0.664): the style really is in the neutrals' unit now.
         var (_, cmOut, _) = CliRunner.Run("extract", "--style", Sample("elderly_001"), "--neutral", Sample("normal_001"), "--neutral", Sample("normal_002"), "-o", Path.Combine(_dir, "cm.sfset"), "--json");
         Assert.AreEqual(0, JsonNode.Parse(cmOut)!["warnings"]!.AsArray().Count, "no warning for one unit");
-        Assert.AreEqual(MotionStyle.Core.Serialization.SfSetJson.ReadFile(Path.Combine(_dir, "cm.sfset")).SpeedRatio!.Value,
-            MotionStyle.Core.Serialization.SfSetJson.ReadFile(set).SpeedRatio!.Value, 1e-6);
+        Assert.AreEqual(MotionStyle.Core.Serialization.SfSetJson.ReadFile(Path.Combine(_dir, "cm.sfset")).Temporal.SpeedRatio!.Value,
+            MotionStyle.Core.Serialization.SfSetJson.ReadFile(set).Temporal.SpeedRatio!.Value, 1e-6);
     }
 
     [Test]

@@ -84,18 +84,18 @@ public class CompactSfSetTests
 
         SecondaryFeatureSet small = SfSetJson.ReadFile(compact);
         Assert.AreEqual(64, small.DofCount);
-        Assert.Greater(small.FrameCount / small.FrameRate, 13.0, "a walk of more than 13 s");
+        Assert.Greater(small.Source.FrameCount / small.Source.FrameRate, 13.0, "a walk of more than 13 s");
         Assert.LessOrEqual(compactBytes, MaxCompactBytes);
         Assert.AreEqual(2, small.Version);
         Assert.IsNotNull(small.Cycle);
-        Assert.AreEqual(0, small.Movement.Length + small.Posture.Length + small.WarpPath.Length + small.NeutralSignals.Length);
+        Assert.AreEqual(0, small.Timeline.Movement.Length + small.Timeline.Posture.Length + small.Neutral.WarpPath.Length + small.Neutral.Signals.Length);
 
         SecondaryFeatureSet full = SfSetJson.ReadFile(kept);
         Assert.AreEqual(1, full.Version, "with the per-frame data, version-1 readers read it");
-        Assert.AreEqual(full.FrameCount, full.Movement.Length);
-        Assert.AreEqual(full.FrameCount, full.Posture.Length);
-        Assert.AreEqual(full.FrameCount, full.WarpPath.Length);
-        Assert.AreEqual(full.NeutralFrameCount, full.NeutralSignals.Length);
+        Assert.AreEqual(full.Source.FrameCount, full.Timeline.Movement.Length);
+        Assert.AreEqual(full.Source.FrameCount, full.Timeline.Posture.Length);
+        Assert.AreEqual(full.Source.FrameCount, full.Neutral.WarpPath.Length);
+        Assert.AreEqual(full.Neutral.FrameCount, full.Neutral.Signals.Length);
         Assert.IsNotNull(full.Omega);
         Assert.Greater(keptBytes, 4 * compactBytes);
     }
@@ -121,16 +121,16 @@ public class CompactSfSetTests
         string text = OldFullFileText();
         SecondaryFeatureSet old = SfSetJson.Read(text, "walk_feminine_v1.sfset.json");
         Assert.AreEqual(1, old.Version);
-        Assert.AreEqual(old.FrameCount, old.Movement.Length);
-        Assert.AreEqual(old.FrameCount, old.WarpPath.Length);
-        Assert.Greater(old.NeutralSignals.Length, 1);
+        Assert.AreEqual(old.Source.FrameCount, old.Timeline.Movement.Length);
+        Assert.AreEqual(old.Source.FrameCount, old.Neutral.WarpPath.Length);
+        Assert.Greater(old.Neutral.Signals.Length, 1);
         Assert.AreEqual(text, SfSetJson.Write(old), "a full write reproduces the old file byte for byte");
         var asset = Asset(old);
         Assert.IsTrue(asset.IsValid(out string message), message);
 
         SecondaryFeatureSet compact = SfSetJson.Read(SfSetJson.Write(old, SfSetWriteOptions.Compact), "compact.sfset");
-        Assert.AreEqual(old.Temporal, compact.Temporal, 0.0);
-        Assert.AreEqual(old.SpeedRatio!.Value, compact.SpeedRatio!.Value, 0.0);
+        Assert.AreEqual(old.Temporal.Ratio, compact.Temporal.Ratio, 0.0);
+        Assert.AreEqual(old.Temporal.SpeedRatio!.Value, compact.Temporal.SpeedRatio!.Value, 0.0);
         for (int k = 0; k < old.Cycle!.Samples; k++)
             for (int d = 0; d < old.DofCount; d++)
                 Assert.AreEqual((float)old.Cycle.Movement[k][d], (float)compact.Cycle!.Movement[k][d], 0f, "the float the player's table holds");
@@ -143,8 +143,8 @@ public class CompactSfSetTests
         // The shipped sample's extraction written whole (17 digits) against the shipped compact file.
         SecondaryFeatureSet full = SfSetJson.Read(FullFileText(), "walk_feminine_full.sfset.json");
         SecondaryFeatureSet compact = SfSetJson.ReadFile(ShippedSet("feminine"));
-        Assert.AreEqual(0, compact.Movement.Length, "the shipped sample is compact");
-        Assert.AreEqual(full.FrameCount, full.Movement.Length, "the fixture holds the per-frame data");
+        Assert.AreEqual(0, compact.Timeline.Movement.Length, "the shipped sample is compact");
+        Assert.AreEqual(full.Source.FrameCount, full.Timeline.Movement.Length, "the fixture holds the per-frame data");
         Assert.IsNotNull(compact.Residual, "the shipped sample carries the movement residual the extractor writes today");
         Assert.IsNotNull(full.Residual);
         foreach (string target in new[] { "normal_003", "normal_001" })
@@ -182,9 +182,9 @@ public class CompactSfSetTests
         string text = SfSetJson.Write(extracted, SfSetWriteOptions.Compact);
         SecondaryFeatureSet compact = SfSetJson.Read(text, "compact.sfset");
         Assert.AreEqual(1, compact.Version);
-        Assert.AreEqual(compact.FrameCount, compact.Movement.Length);
-        Assert.AreEqual(compact.FrameCount, compact.WarpPath.Length);
-        Assert.AreEqual(compact.NeutralFrameCount, compact.NeutralSignals.Length);
+        Assert.AreEqual(compact.Source.FrameCount, compact.Timeline.Movement.Length);
+        Assert.AreEqual(compact.Source.FrameCount, compact.Neutral.WarpPath.Length);
+        Assert.AreEqual(compact.Neutral.FrameCount, compact.Neutral.Signals.Length);
         Assert.IsNotNull(compact.Omega, "J(omega) stays with sets that keep their per-frame data");
         TestContext.WriteLine($"CoTW set of the elderly walk: full {SfSetJson.Write(full).Length / 1024.0:F0} KB, compact {text.Length / 1024.0:F0} KB");
         var options = new TranslationOptions { Alignment = AlignmentMode.Cotw };

@@ -23,7 +23,7 @@ public class StyleFeatureSetRoundTripTests
     public void ShippedSet_JsonToAssetToJson_KeepsEveryValue(string style)
     {
         SecondaryFeatureSet set = SfSetJson.ReadFile(SampleSet(style));
-        Assert.IsNotNull(set.SpeedRatio, "the sample carries a speed ratio");
+        Assert.IsNotNull(set.Temporal.SpeedRatio, "the sample carries a speed ratio");
         Assert.IsNotEmpty(set.Skeleton.CoordinateFrame, "and a coordinate frame");
         Assert.IsNotNull(set.Residual, "and the movement residual: the asset must carry it through");
         AssertRoundTrip(set);

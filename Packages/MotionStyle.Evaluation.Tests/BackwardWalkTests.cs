@@ -49,14 +49,14 @@ namespace MotionStyle.Evaluation.Tests
                 string style = Styles[i / Takes.Length], take = Takes[i % Takes.Length];
                 MotionClip real = Read($"walk-back_{style}_001");
                 SecondaryFeatureSet set = FeatureExtractor.Extract(Read($"walk_{style}_{take}"), neutrals).Set;
-                Assert.AreEqual(TravelDirection.Forward, set.Travel, $"walk_{style}_{take} is recorded as a forward walk");
+                Assert.AreEqual(TravelDirection.Forward, set.Source.Travel, $"walk_{style}_{take} is recorded as a forward walk");
                 neutral[i] = BodyFrameError.Measure(target, real).MeanCm;
                 TranslationResult result = StyleTranslator.Apply(set, target);
                 after[i] = BodyFrameError.Measure(result.Clip, real).MeanCm;
                 warnings[i] = result.Warnings;
                 // Before the rule: the whole cycle form, which the rule still applies when the set's direction is the
                 // target's (so this is the translation as it was, unchanged in every other respect).
-                set.Travel = TravelDirection.Backward;
+                set.Source.Travel = TravelDirection.Backward;
                 before[i] = BodyFrameError.Measure(StyleTranslator.Apply(set, target).Clip, real).MeanCm;
             });
 

@@ -120,17 +120,23 @@ namespace MotionStyle.Evaluation.Tests
                 StylePeriodSeconds = cycle.StylePeriodSeconds, NeutralPeriodSeconds = cycle.NeutralPeriodSeconds,
             };
             copy.Residual = null;
-            copy.Travel = travel;
+            copy.Source.Travel = travel;
             return copy;
         }
 
         /// <summary>A shallow copy of <paramref name="set"/> recorded as travelling <paramref name="travel"/>.</summary>
         public static SecondaryFeatureSet Copy(SecondaryFeatureSet set, TravelDirection travel)
         {
-            var copy = new SecondaryFeatureSet();
+            var copy = new SecondaryFeatureSet(set.Version);
             foreach (PropertyInfo p in typeof(SecondaryFeatureSet).GetProperties())
+            {
                 if (p.CanWrite) p.SetValue(copy, p.GetValue(set));
-            copy.Travel = travel;
+                // The groups (Source, Temporal, Timeline, Neutral) are read-only references: copy their members.
+                else if (p.PropertyType.Namespace == typeof(SecondaryFeatureSet).Namespace && p.GetValue(set) is object group)
+                    foreach (PropertyInfo q in p.PropertyType.GetProperties())
+                        if (q.CanWrite) q.SetValue(p.GetValue(copy), q.GetValue(group));
+            }
+            copy.Source.Travel = travel;
             return copy;
         }
 

@@ -97,7 +97,7 @@ namespace MotionStyle.Evaluation.Tests
                 {
                     TranslationResult production = StyleTranslator.Apply(cases[i].Set, cases[i].Target);
                     Assert.AreEqual(errors[i][ruleColumn], BodyFrameError.Measure(production.Clip, cases[i].Real).MeanCm, SamePathToleranceCm, cases[i].Label);
-                    CollectionAssert.AreEqual(new[] { DirectionRule.Note(cases[i].Set.Travel, TravelDirections.Classify(cases[i].Target)) }, production.Warnings, cases[i].Label);
+                    CollectionAssert.AreEqual(new[] { DirectionRule.Note(cases[i].Set.Source.Travel, TravelDirections.Classify(cases[i].Target)) }, production.Warnings, cases[i].Label);
                 }
 
                 // What ships is what the procedure selects on all seven styles; its nested held-out figures beat the

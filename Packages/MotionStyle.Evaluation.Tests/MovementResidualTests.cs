@@ -96,10 +96,10 @@ namespace MotionStyle.Evaluation.Tests
             double raised = Mean(ChannelTrack(wiggly.Clip, shoulder)) - Mean(ChannelTrack(target, shoulder));
             double seconds = (wiggly.Clip.FrameCount - 1) / wiggly.Clip.FrameRate, targetSeconds = (target.FrameCount - 1) / target.FrameRate;
             TestContext.WriteLine($"kept DOFs {set.Residual!.Dofs.Length} of {set.DofCount}; wiggle {recovered:F2} of {WiggleDegrees} deg; shoulder +{raised:F2} deg; "
-                + $"temporal {set.Temporal:F3}, duration x{seconds / targetSeconds:F3}");
+                + $"temporal {set.Temporal.Ratio:F3}, duration x{seconds / targetSeconds:F3}");
             Assert.GreaterOrEqual(recovered, MinRecoveredShare * WiggleDegrees, "8 Hz wiggle amplitude, degrees");
             Assert.AreEqual(ShoulderDegrees, raised, PostureToleranceDegrees, "shoulder posture, degrees");
-            Assert.AreEqual(Stretch, set.Temporal, TemporalTolerance * Stretch, "cycle ratio");
+            Assert.AreEqual(Stretch, set.Temporal.Ratio, TemporalTolerance * Stretch, "cycle ratio");
             Assert.AreEqual(Stretch, seconds / targetSeconds, TemporalTolerance * Stretch, "output duration over the target's");
         }
 

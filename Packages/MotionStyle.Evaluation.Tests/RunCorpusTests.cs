@@ -62,7 +62,7 @@ namespace MotionStyle.Evaluation.Tests
                 methodCm[i] = BodyFrameError.Measure(result.Clip, real).MeanCm;
                 allFramesCm[i] = BodyFrameError.Measure(result.Clip, real, new BodyFrameErrorOptions { MatchCycles = false }).MeanCm;
                 skate[i] = result.SkateAfter?.Overall.MeanSlideCmPerFrame ?? double.NaN;
-                speed[i] = set.SpeedRatio;
+                speed[i] = set.Temporal.SpeedRatio;
                 temporal[i] = $"{result.Alignment} {result.TimeScale:F3}";
             });
 

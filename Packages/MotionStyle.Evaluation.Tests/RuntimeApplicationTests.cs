@@ -127,13 +127,13 @@ namespace MotionStyle.Evaluation.Tests
             MotionClip target = Target.Value;
             TranslationResult r = StyleTranslator.ApplyRuntime(Blend("elderly"), target, new TranslationOptions { FootCorrection = false }, 30, 0.3, seed: 11);
             double neutralSpeed = GroundSpeed(target), styledSpeed = GroundSpeed(r.Clip);
-            double expected = neutralSpeed * elderly.SpeedRatio!.Value;
-            TestContext.WriteLine($"ground speed: neutral {neutralSpeed:F1} cm/s, styled {styledSpeed:F1} cm/s, expected {expected:F1} (speed ratio {elderly.SpeedRatio:F4})");
+            double expected = neutralSpeed * elderly.Temporal.SpeedRatio!.Value;
+            TestContext.WriteLine($"ground speed: neutral {neutralSpeed:F1} cm/s, styled {styledSpeed:F1} cm/s, expected {expected:F1} (speed ratio {elderly.Temporal.SpeedRatio:F4})");
             Assert.AreEqual(expected, styledSpeed, 0.05 * expected, "root displacement per second within 5 % of neutral speed x speed ratio");
 
             double neutralPeriod = GaitAnalysis.TryPhase(target)!.PeriodSeconds, styledPeriod = GaitAnalysis.TryPhase(r.Clip)!.PeriodSeconds;
-            TestContext.WriteLine($"gait period: neutral {neutralPeriod:F3} s, styled {styledPeriod:F3} s, ratio {styledPeriod / neutralPeriod:F4} (cycle ratio {elderly.Temporal:F4})");
-            Assert.AreEqual(elderly.Temporal, styledPeriod / neutralPeriod, 0.05 * elderly.Temporal, "cadence of the cycle ratio, within 5 %");
+            TestContext.WriteLine($"gait period: neutral {neutralPeriod:F3} s, styled {styledPeriod:F3} s, ratio {styledPeriod / neutralPeriod:F4} (cycle ratio {elderly.Temporal.Ratio:F4})");
+            Assert.AreEqual(elderly.Temporal.Ratio, styledPeriod / neutralPeriod, 0.05 * elderly.Temporal.Ratio, "cadence of the cycle ratio, within 5 %");
         }
 
         [Test]

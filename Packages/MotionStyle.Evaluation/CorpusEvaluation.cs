@@ -230,7 +230,7 @@ namespace MotionStyle.Evaluation
             LegRig legs = LegDetection.Detect(b.Skeleton);
             double before = translation.SkateBefore?.Overall.MeanSlideCmPerFrame ?? double.NaN;
             double after = translation.SkateAfter?.Overall.MeanSlideCmPerFrame ?? before;
-            MotionClip chosen = clips[set.Neutral];
+            MotionClip chosen = clips[set.Neutral.Name];
             MotionClip additive = AdditiveLayer.Apply(a, chosen, bn);
             FootContacts neutralContacts = FootContactDetector.Detect(bn, legs);
             var e = new PairEvaluation
@@ -241,12 +241,12 @@ namespace MotionStyle.Evaluation
                 Target = p.B.Name,
                 TargetNeutral = p.BN.Name,
                 Library = p.Library.ConvertAll(t => t.Name).ToArray(),
-                ChosenNeutral = set.Neutral,
+                ChosenNeutral = set.Neutral.Name,
                 Alignment = translation.Alignment,
                 RealDurationSeconds = b.DurationSeconds,
                 TimeScale = translation.TimeScale,
-                TemporalLength = set.TemporalLength,
-                TemporalCycle = set.TemporalCycle,
+                TemporalLength = set.Temporal.LengthRatio,
+                TemporalCycle = set.Temporal.CycleRatio,
                 Method = Score(translation.Clip, b, options.Error, after, model, p.A.Name),
                 Neutral = neutralScore,
                 Additive = Score(additive, b, options.Error, Skate(additive, legs, neutralContacts), model, p.A.Name),
@@ -369,7 +369,7 @@ namespace MotionStyle.Evaluation
             Parallel.For(0, jobs.Count, parallel, i =>
             {
                 SecondaryFeatureSet set = FeatureExtractor.Extract(clips[jobs[i].take.Name], jobs[i].neutrals, options.Extraction).Set;
-                measured[i] = new TemporalTake { Take = jobs[i].take.Name, Neutral = set.Neutral, Length = set.TemporalLength, Cycle = set.TemporalCycle ?? double.NaN };
+                measured[i] = new TemporalTake { Take = jobs[i].take.Name, Neutral = set.Neutral.Name, Length = set.Temporal.LengthRatio, Cycle = set.Temporal.CycleRatio ?? double.NaN };
             });
             var rows = new List<TemporalRow>();
             foreach (string style in styles)

@@ -88,7 +88,7 @@ public static class Program
             bool bvh = file.EndsWith(".bvh", StringComparison.OrdinalIgnoreCase);
             long before = GC.GetAllocatedBytesForCurrentThread();
             string outcome;
-            try { outcome = bvh ? "read: " + BvhReader.Parse(text, file).FrameCount + " frames" : "read: " + SfSetJson.Read(text, file).FrameCount + " frames"; }
+            try { outcome = bvh ? "read: " + BvhReader.Parse(text, file).FrameCount + " frames" : "read: " + SfSetJson.Read(text, file).Source.FrameCount + " frames"; }
             catch (Exception e) { outcome = e.GetType().Name + ": " + ErrorText.OneLine(e.Message); }
             long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
             Console.WriteLine($"{file}: {new FileInfo(file).Length} bytes, read allocated {allocated} bytes; {outcome}");
@@ -133,12 +133,12 @@ public static class Program
     static string Crop(string json, int frames, int neutralFrames)
     {
         SecondaryFeatureSet set = SfSetJson.Read(json, "seed.sfset.json");
-        set.FrameCount = frames;
-        set.Movement = set.Movement.Take(frames).ToArray();
-        set.Posture = set.Posture.Take(frames).ToArray();
-        set.WarpPath = set.WarpPath.Take(frames).ToArray();
-        set.NeutralFrameCount = neutralFrames;
-        set.NeutralSignals = set.NeutralSignals.Take(neutralFrames).ToArray();
+        set.Source.FrameCount = frames;
+        set.Timeline.Movement = set.Timeline.Movement.Take(frames).ToArray();
+        set.Timeline.Posture = set.Timeline.Posture.Take(frames).ToArray();
+        set.Neutral.WarpPath = set.Neutral.WarpPath.Take(frames).ToArray();
+        set.Neutral.FrameCount = neutralFrames;
+        set.Neutral.Signals = set.Neutral.Signals.Take(neutralFrames).ToArray();
         set.Omega = null; // the full-size seeds (one input in 50) carry the J(omega) curves
         string text = SfSetJson.Write(set);
         SfSetJson.Read(text, "cropped.sfset.json"); // the seed itself must be valid

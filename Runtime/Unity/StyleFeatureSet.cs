@@ -122,16 +122,16 @@ namespace MotionStyle
             int dofs = set.DofCount;
             m_Version = CurrentVersion;
             m_FormatVersion = set.Version;
-            m_FrameRate = set.FrameRate;
-            m_FrameCount = set.FrameCount;
-            m_Temporal = set.Temporal;
-            m_TemporalLength = set.TemporalLength;
-            m_HasTemporalCycle = set.TemporalCycle.HasValue;
-            m_TemporalCycle = set.TemporalCycle ?? 0;
-            m_TemporalSource = SetModeWords.Temporal.Word(set.TemporalSource);
-            m_Travel = TravelDirections.Name(set.Travel);
-            m_HasSpeedRatio = set.SpeedRatio.HasValue;
-            m_SpeedRatio = set.SpeedRatio ?? 0;
+            m_FrameRate = set.Source.FrameRate;
+            m_FrameCount = set.Source.FrameCount;
+            m_Temporal = set.Temporal.Ratio;
+            m_TemporalLength = set.Temporal.LengthRatio;
+            m_HasTemporalCycle = set.Temporal.CycleRatio.HasValue;
+            m_TemporalCycle = set.Temporal.CycleRatio ?? 0;
+            m_TemporalSource = SetModeWords.Temporal.Word(set.Temporal.RatioSource);
+            m_Travel = TravelDirections.Name(set.Source.Travel);
+            m_HasSpeedRatio = set.Temporal.SpeedRatio.HasValue;
+            m_SpeedRatio = set.Temporal.SpeedRatio ?? 0;
             m_DofNames = new string[dofs];
             m_DofWeights = new double[dofs];
             m_DofOmegas = new double[dofs];
@@ -141,9 +141,9 @@ namespace MotionStyle
                 m_DofWeights[d] = set.Dofs[d].Weight;
                 m_DofOmegas[d] = set.Dofs[d].Omega;
             }
-            m_Movement = FlatArrays.Flatten(set.Movement, dofs);
-            m_Posture = FlatArrays.Flatten(set.Posture, dofs);
-            m_PostureAverage = (double[])set.PostureAverage.Clone();
+            m_Movement = FlatArrays.Flatten(set.Timeline.Movement, dofs);
+            m_Posture = FlatArrays.Flatten(set.Timeline.Posture, dofs);
+            m_PostureAverage = (double[])set.Timeline.PostureAverage.Clone();
             m_Cycle.From(set.Cycle, dofs);
             m_Residual.From(set.Residual);
             m_Neutral.From(set);
@@ -162,22 +162,30 @@ namespace MotionStyle
             if (!IsValid(out string message)) throw new InvalidOperationException($"Style feature set '{name}' is invalid: {message}.");
             int dofs = DofCount;
             var dofFeatures = new DofFeature[dofs];
-            for (int d = 0; d < dofs; d++) dofFeatures[d] = new DofFeature { Name = m_DofNames[d], Weight = m_DofWeights[d], Omega = m_DofOmegas[d] };
-            var set = new SecondaryFeatureSet
+            for (int d = 0; d < dofs; d++) dofFeatures[d] = new DofFeature(m_DofNames[d], m_DofWeights[d], m_DofOmegas[d]);
+            var set = new SecondaryFeatureSet(m_FormatVersion)
             {
-                Version = m_FormatVersion,
-                FrameRate = m_FrameRate,
-                FrameCount = m_FrameCount,
-                Temporal = m_Temporal,
-                TemporalLength = m_TemporalLength,
-                TemporalCycle = m_HasTemporalCycle ? m_TemporalCycle : (double?)null,
-                TemporalSource = SetModeWords.Temporal.ParseOr(m_TemporalSource, TemporalRatio.Length),
-                Travel = TravelDirections.TryParse(m_Travel, out TravelDirection travel) ? travel : TravelDirection.Forward,
-                SpeedRatio = m_HasSpeedRatio ? m_SpeedRatio : (double?)null,
+                Source =
+                {
+                    FrameRate = m_FrameRate,
+                    FrameCount = m_FrameCount,
+                    Travel = TravelDirections.TryParse(m_Travel, out TravelDirection travel) ? travel : TravelDirection.Forward,
+                },
+                Temporal =
+                {
+                    Ratio = m_Temporal,
+                    LengthRatio = m_TemporalLength,
+                    CycleRatio = m_HasTemporalCycle ? m_TemporalCycle : (double?)null,
+                    RatioSource = SetModeWords.Temporal.ParseOr(m_TemporalSource, TemporalRatio.Length),
+                    SpeedRatio = m_HasSpeedRatio ? m_SpeedRatio : (double?)null,
+                },
                 Dofs = dofFeatures,
-                Movement = FlatArrays.Unflatten(m_Movement, dofs == 0 ? 0 : m_Movement.Length / dofs, dofs),
-                Posture = FlatArrays.Unflatten(m_Posture, dofs == 0 ? 0 : m_Posture.Length / dofs, dofs),
-                PostureAverage = (double[])m_PostureAverage.Clone(),
+                Timeline =
+                {
+                    Movement = FlatArrays.Unflatten(m_Movement, dofs == 0 ? 0 : m_Movement.Length / dofs, dofs),
+                    Posture = FlatArrays.Unflatten(m_Posture, dofs == 0 ? 0 : m_Posture.Length / dofs, dofs),
+                    PostureAverage = (double[])m_PostureAverage.Clone(),
+                },
                 Cycle = m_Cycle.ToCore(dofs),
                 Residual = m_Residual.ToCore(),
                 Skeleton = m_Skeleton.ToCore(),

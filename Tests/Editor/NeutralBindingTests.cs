@@ -175,16 +175,10 @@ namespace MotionStyle.Tests
             }
             return new SecondaryFeatureSet
             {
-                FrameRate = rate,
-                FrameCount = frames,
-                Dofs = new[] { new DofFeature { Name = Thigh, Weight = 2, Omega = 4 }, new DofFeature { Name = OtherThigh, Weight = 2, Omega = 4 } },
-                Movement = zeros,
-                Posture = (double[][])zeros.Clone(),
-                PostureAverage = new double[2],
-                Neutral = "Reference",
-                WarpPath = warp,
-                NeutralFrameCount = frames,
-                NeutralSignals = neutral,
+                Source = { FrameRate = rate, FrameCount = frames },
+                Dofs = new[] { new DofFeature(Thigh, 2, 4), new DofFeature(OtherThigh, 2, 4) },
+                Timeline = { Movement = zeros, Posture = (double[][])zeros.Clone(), PostureAverage = new double[2] },
+                Neutral = { Name = "Reference", WarpPath = warp, FrameCount = frames, Signals = neutral },
             };
         }
 

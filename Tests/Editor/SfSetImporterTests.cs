@@ -40,7 +40,7 @@ namespace MotionStyle.Tests
             var expected = SfSetJson.Read(File.ReadAllText(ShippedSet), SetFile);
             Assert.AreEqual("walk_elderly", set.name);
             Assert.AreEqual(expected.DofCount, set.DofCount);
-            Assert.AreEqual(expected.Temporal, set.Temporal, 0.0, "doubles are stored as read");
+            Assert.AreEqual(expected.Temporal.Ratio, set.Temporal, 0.0, "doubles are stored as read");
             Assert.AreEqual(expected.Dofs[0].Name, set.GetDofName(0));
         }
     }

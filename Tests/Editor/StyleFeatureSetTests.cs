@@ -38,29 +38,35 @@ namespace MotionStyle.Tests
             }
             return new SecondaryFeatureSet
             {
-                FrameRate = 60,
-                FrameCount = frames,
-                Temporal = 1.0 / 3.0,
-                TemporalLength = 1.2345678901234567,
-                TemporalCycle = 0.987654321,
-                TemporalSource = TemporalRatio.Cycle,
-                SpeedRatio = 0.6640916011006784,
+                Source = { FrameRate = 60, FrameCount = frames, StyleClip = "sad_walk", NeutralClips = new[] { "neutral_walk", "other" } },
+                Temporal =
+                {
+                    Ratio = 1.0 / 3.0,
+                    LengthRatio = 1.2345678901234567,
+                    CycleRatio = 0.987654321,
+                    RatioSource = TemporalRatio.Cycle,
+                    SpeedRatio = 0.6640916011006784,
+                },
                 Dofs = new[]
                 {
-                    new DofFeature { Name = "Hips.rx", Weight = 2, Omega = 0.5 },
-                    new DofFeature { Name = "Hips/Spine.ry", Weight = 1, Omega = 15 },
-                    new DofFeature { Name = "Left Upper Leg Front-Back", Weight = 0, Omega = 4.25 },
+                    new DofFeature("Hips.rx", 2, 0.5),
+                    new DofFeature("Hips/Spine.ry", 1, 15),
+                    new DofFeature("Left Upper Leg Front-Back", 0, 4.25),
                 },
-                Movement = Matrix(frames, dofs, 1e-300),
-                Posture = Matrix(frames, dofs, -7.5),
-                PostureAverage = new[] { 0.1, -0.2, 1e10 },
-                Neutral = "neutral_walk",
-                Similarity = new[] { new NeutralScore { Neutral = "neutral_walk", Score = 0.93 }, new NeutralScore { Neutral = "other", Score = -0.1 } },
-                WarpPath = new[] { 0.0, 1.25, 2.5, 3.0 },
-                NeutralFrameCount = 5,
-                NeutralSignals = Matrix(5, dofs, 2.0 / 3.0),
-                StyleClip = "sad_walk",
-                NeutralClips = new[] { "neutral_walk", "other" },
+                Timeline =
+                {
+                    Movement = Matrix(frames, dofs, 1e-300),
+                    Posture = Matrix(frames, dofs, -7.5),
+                    PostureAverage = new[] { 0.1, -0.2, 1e10 },
+                },
+                Neutral =
+                {
+                    Name = "neutral_walk",
+                    Similarity = new[] { new NeutralScore("neutral_walk", 0.93), new NeutralScore("other", -0.1) },
+                    WarpPath = new[] { 0.0, 1.25, 2.5, 3.0 },
+                    FrameCount = 5,
+                    Signals = Matrix(5, dofs, 2.0 / 3.0),
+                },
                 Skeleton = new SkeletonDescription
                 {
                     Joints = new[] { "Hips", "Spine" },
@@ -97,9 +103,9 @@ namespace MotionStyle.Tests
         public void TravelDirection_RoundTrips()
         {
             SecondaryFeatureSet original = FullSet();
-            original.Travel = TravelDirection.Backward;
+            original.Source.Travel = TravelDirection.Backward;
             m_Asset = StyleFeatureSet.Create(original);
-            Assert.AreEqual(TravelDirection.Backward, m_Asset.ToFeatureSet().Travel);
+            Assert.AreEqual(TravelDirection.Backward, m_Asset.ToFeatureSet().Source.Travel);
             Assert.AreEqual(SfSetJson.Write(original), m_Asset.ToJson());
         }
 
@@ -120,12 +126,12 @@ namespace MotionStyle.Tests
             SecondaryFeatureSet original = FullSet();
             original.Cycle = null;
             original.Omega = null;
-            original.TemporalCycle = null;
+            original.Temporal.CycleRatio = null;
             m_Asset = StyleFeatureSet.Create(original);
             SecondaryFeatureSet back = m_Asset.ToFeatureSet();
             Assert.That(back.Cycle, Is.Null);
             Assert.That(back.Omega, Is.Null);
-            Assert.That(back.TemporalCycle, Is.Null);
+            Assert.That(back.Temporal.CycleRatio, Is.Null);
             Assert.AreEqual(SfSetJson.Write(original), SfSetJson.Write(back));
         }
 
@@ -142,7 +148,7 @@ namespace MotionStyle.Tests
         public void IsValid_NamesTheBrokenField()
         {
             SecondaryFeatureSet set = FullSet();
-            set.PostureAverage = new[] { 1.0 };
+            set.Timeline.PostureAverage = new[] { 1.0 };
             m_Asset = StyleFeatureSet.Create(set);
             Assert.That(m_Asset.IsValid(out string message), Is.False);
             StringAssert.Contains("posture average", message);
@@ -153,7 +159,7 @@ namespace MotionStyle.Tests
         public void IsValid_RejectsNonFiniteFeatures()
         {
             SecondaryFeatureSet set = FullSet();
-            set.Posture[2][1] = double.NaN;
+            set.Timeline.Posture[2][1] = double.NaN;
             m_Asset = StyleFeatureSet.Create(set);
             Assert.That(m_Asset.IsValid(out string message), Is.False);
             StringAssert.Contains("frame 2", message);

@@ -72,7 +72,7 @@ namespace MotionStyle.Tests
             animator.avatar = AvatarBuilder.BuildGenericAvatar(m_Root, "Hips");
             animator.applyRootMotion = true;
             SecondaryFeatureSet set = StylePlayerTestRig.CyclicSet("Spine.rx", Amplitude, Offset, 1);
-            set.Travel = TravelDirection.Forward;
+            set.Source.Travel = TravelDirection.Forward;
             m_Set = StyleFeatureSet.Create(set);
             m_Set.name = "Sway";
             player = m_Root.AddComponent<StylePlayer>();

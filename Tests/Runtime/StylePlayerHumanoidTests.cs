@@ -33,7 +33,7 @@ namespace MotionStyle.Tests
         StyleFeatureSet SlowSet()
         {
             var core = StylePlayerTestRig.CyclicSet("Spine Front-Back", 0.05, 0.0, 1.0);
-            core.SpeedRatio = SpeedRatio;
+            core.Temporal.SpeedRatio = SpeedRatio;
             StyleFeatureSet set = StyleFeatureSet.Create(core);
             set.name = "Slow";
             return set;

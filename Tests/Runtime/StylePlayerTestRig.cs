@@ -95,14 +95,10 @@ namespace MotionStyle.Tests
             for (int f = 0; f < frames; f++) flat[f] = new[] { 0.0 };
             return new SecondaryFeatureSet
             {
-                FrameRate = FrameRate,
-                FrameCount = frames,
-                Temporal = temporal,
-                TemporalSource = TemporalRatio.Cycle,
-                Dofs = new[] { new DofFeature { Name = dof, Weight = 1, Omega = 4 } },
-                Movement = flat,
-                Posture = (double[][])flat.Clone(),
-                PostureAverage = new[] { offset },
+                Source = { FrameRate = FrameRate, FrameCount = frames },
+                Temporal = { Ratio = temporal, RatioSource = TemporalRatio.Cycle },
+                Dofs = new[] { new DofFeature(dof, 1, 4) },
+                Timeline = { Movement = flat, Posture = (double[][])flat.Clone(), PostureAverage = new[] { offset } },
                 Cycle = new CycleForm { Posture = posture, Movement = movement, StylePeriodSeconds = temporal, NeutralPeriodSeconds = 1, Cycles = 2 },
             };
         }

@@ -35,14 +35,10 @@ namespace MotionStyle.Tests
             for (int f = 0; f < StyleFrames; f++) { posture[f] = new[] { 2.0 }; movement[f] = new[] { 0.0 }; }
             return new SecondaryFeatureSet
             {
-                FrameRate = Rate,
-                FrameCount = StyleFrames,
-                Temporal = Temporal,
-                TemporalSource = TemporalRatio.Length,
-                Dofs = new[] { new DofFeature { Name = "Hips.rx", Weight = 1, Omega = 4 } },
-                Movement = movement,
-                Posture = posture,
-                PostureAverage = new[] { 2.0 },
+                Source = { FrameRate = Rate, FrameCount = StyleFrames },
+                Temporal = { Ratio = Temporal, RatioSource = TemporalRatio.Length },
+                Dofs = new[] { new DofFeature("Hips.rx", 1, 4) },
+                Timeline = { Movement = movement, Posture = posture, PostureAverage = new[] { 2.0 } },
             };
         }
 

@@ -50,7 +50,7 @@ namespace MotionStyle.Tests
             {
                 m_Clip = TestClipAssets.Load(TestClipAssets.WalkForward); // an asset: not destroyed in TearDown
                 SecondaryFeatureSet elderly = StylePlayerTestRig.CyclicSet("Hips.rx", 2, 0, ElderlyCycleRatio);
-                elderly.SpeedRatio = ElderlySpeedRatio;
+                elderly.Temporal.SpeedRatio = ElderlySpeedRatio;
                 m_Set = StyleFeatureSet.Create(elderly);
                 m_Set.name = "Elderly";
             }

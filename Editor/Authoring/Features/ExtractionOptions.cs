@@ -49,7 +49,7 @@ namespace MotionStyle.Authoring.Features
         public Func<string, double>? WeightOfJoint { get; set; }
         /// <summary>
         /// The temporal feature: cycle-period ratio for gaits (default) or the paper's Eq. 14 length ratio. The speed
-        /// ratio (<see cref="SecondaryFeatureSet.SpeedRatio"/>) is measured either way.
+        /// ratio (<see cref="TemporalFeatures.SpeedRatio"/>) is measured either way.
         /// </summary>
         public TemporalRatio Temporal { get; set; } = TemporalRatio.Cycle;
         /// <summary>Harmonics of the gait frequency kept in the cycle form.</summary>

@@ -70,7 +70,7 @@ namespace MotionStyle.Authoring.Features
             stages.Mark("encode");
             ExtractionResult result = Run(styleClip, clips, options, SkeletonDescriptions.Describe(layout), watch, stages);
             // The style clip's direction of travel, so translation knows what of it transfers to a target going another way.
-            result.Set.Travel = TravelDirections.Classify(style, styleWorld, out _, out _);
+            result.Set.Source.Travel = TravelDirections.Classify(style, styleWorld, out _, out _);
             result.Stages.Mark("travel direction");
             if (unitWarning != null) result.Warnings = new[] { unitWarning };
             return result;
@@ -150,7 +150,7 @@ namespace MotionStyle.Authoring.Features
             // The style's direction of travel, as the BVH overload measures it (a backward walk's set must say so, or its
             // full cycle form lands on forward targets).
             if (styleTravel != null)
-                result.Set.Travel = styleTravel.Classify(out _);
+                result.Set.Source.Travel = styleTravel.Classify(out _);
             else
                 result.Warnings = new[] { $"'{styleName}': no body path was given, so the set's direction of travel was not measured (forward assumed)." };
             result.Stages.Mark("travel direction");
@@ -210,7 +210,7 @@ namespace MotionStyle.Authoring.Features
             }
             stages.Mark("neutral selection");
             var scores = new NeutralScore[n.Length];
-            for (int i = 0; i < n.Length; i++) scores[i] = new NeutralScore { Neutral = candidates[i].Name, Score = g[i] };
+            for (int i = 0; i < n.Length; i++) scores[i] = new NeutralScore(candidates[i].Name, g[i]);
             ExtractionClip chosen = candidates[bestIndex];
             DofMatrix neutral = chosen.Dofs;
             ClipPhase? neutralPhase = chosen.Phase;
@@ -251,30 +251,24 @@ namespace MotionStyle.Authoring.Features
                 postureSegments[d] = PostureFeature.Segments(approx, warped[d], omega.CueFrames[d]);
                 posture[d] = SmoothingSpline.Smooth(postureSegments[d], options.PostureSmoothing);
                 postureAverage[d] = PostureFeature.Average(approx, warped[d]);
-                dofFeatures[d] = new DofFeature { Name = y.Names[d], Weight = y.Weights[d], Omega = omega.OmegaHz[d] };
+                dofFeatures[d] = new DofFeature(y.Names[d], y.Weights[d], omega.OmegaHz[d]);
             }
 
             stages.Mark("movement and posture");
             var set = new SecondaryFeatureSet
             {
-                FrameRate = y.FrameRate,
-                FrameCount = m,
-                TemporalLength = temporal.LengthRatio,
-                TemporalCycle = temporal.CycleRatio,
-                Temporal = temporal.Value,
-                TemporalSource = temporal.UsesCycleRatio ? TemporalRatio.Cycle : TemporalRatio.Length,
-                SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond, styleClip.RigScale, chosen.RigScale),
+                Source = { StyleClip = styleClip.Name, NeutralClips = Names(candidates), FrameRate = y.FrameRate, FrameCount = m },
+                Temporal =
+                {
+                    LengthRatio = temporal.LengthRatio,
+                    CycleRatio = temporal.CycleRatio,
+                    Ratio = temporal.Value,
+                    RatioSource = temporal.UsesCycleRatio ? TemporalRatio.Cycle : TemporalRatio.Length,
+                    SpeedRatio = WalkingSpeed.Ratio(styleClip.SpeedCmPerSecond, chosen.SpeedCmPerSecond, styleClip.RigScale, chosen.RigScale),
+                },
                 Dofs = dofFeatures,
-                Movement = Transpose(movement),
-                Posture = Transpose(posture),
-                PostureAverage = postureAverage,
-                Neutral = chosen.Name,
-                Similarity = scores,
-                WarpPath = warpPath,
-                NeutralFrameCount = neutral.FrameCount,
-                NeutralSignals = Transpose(neutral.Signals),
-                StyleClip = styleClip.Name,
-                NeutralClips = Names(candidates),
+                Timeline = { Movement = Transpose(movement), Posture = Transpose(posture), PostureAverage = postureAverage },
+                Neutral = { Name = chosen.Name, Similarity = scores, WarpPath = warpPath, FrameCount = neutral.FrameCount, Signals = Transpose(neutral.Signals) },
                 Skeleton = skeleton,
                 Omega = omega.Curves,
                 Settings = new ExtractionSettings

@@ -5,7 +5,7 @@ namespace MotionStyle.Authoring.Features
 {
     /// <summary>
     /// The temporal feature: the paper's Eq. 14 (take lengths) and, for gaits, the ratio of mean gait-cycle periods;
-    /// <see cref="ExtractionOptions.Temporal"/> says which one is the set's <see cref="SecondaryFeatureSet.Temporal"/>.
+    /// <see cref="ExtractionOptions.Temporal"/> says which one is the set's <see cref="TemporalFeatures.Ratio"/>.
     /// </summary>
     public sealed class TemporalFeature
     {

@@ -83,17 +83,17 @@ namespace MotionStyle.Authoring.Translation
             if (target == null) throw new ArgumentNullException(nameof(target));
             if (target.FrameCount < 2) throw new ArgumentException($"The target has {target.FrameCount} frame(s); at least 2 are needed.", nameof(target));
             SecondaryFeatureSet first = sets[0].Set ?? throw new ArgumentNullException(nameof(sets));
-            if (!(first.FrameRate > 0)) throw new ArgumentException("The SF set has no frame rate.", nameof(sets));
+            if (!(first.Source.FrameRate > 0)) throw new ArgumentException("The SF set has no frame rate.", nameof(sets));
             foreach (WeightedFeatureSet ws in sets)
             {
                 if (ws.Set == null) throw new ArgumentNullException(nameof(sets));
-                if (!(ws.Weight >= 0) || ws.Weight > 10) throw new ArgumentOutOfRangeException(nameof(sets), ws.Weight, $"Weight of '{ws.Set.StyleClip}' must be in [0, 10].");
-                if (ws.Set.DofCount != first.DofCount) throw new ArgumentException($"'{ws.Set.StyleClip}' has {ws.Set.DofCount} DOFs, '{first.StyleClip}' {first.DofCount}: blended sets need the same DOFs.", nameof(sets));
+                if (!(ws.Weight >= 0) || ws.Weight > 10) throw new ArgumentOutOfRangeException(nameof(sets), ws.Weight, $"Weight of '{ws.Set.Source.StyleClip}' must be in [0, 10].");
+                if (ws.Set.DofCount != first.DofCount) throw new ArgumentException($"'{ws.Set.Source.StyleClip}' has {ws.Set.DofCount} DOFs, '{first.Source.StyleClip}' {first.DofCount}: blended sets need the same DOFs.", nameof(sets));
                 for (int d = 0; d < first.DofCount; d++)
-                    if (ws.Set.Dofs[d].Name != first.Dofs[d].Name) throw new ArgumentException($"DOF {d} is '{ws.Set.Dofs[d].Name}' in '{ws.Set.StyleClip}' but '{first.Dofs[d].Name}' in '{first.StyleClip}'.", nameof(sets));
+                    if (ws.Set.Dofs[d].Name != first.Dofs[d].Name) throw new ArgumentException($"DOF {d} is '{ws.Set.Dofs[d].Name}' in '{ws.Set.Source.StyleClip}' but '{first.Dofs[d].Name}' in '{first.Source.StyleClip}'.", nameof(sets));
             }
 
-            double rate = first.FrameRate;
+            double rate = first.Source.FrameRate;
             DofMatrix t = Math.Abs(target.FrameRate - rate) < 1e-9 ? target : target.Resample(rate);
             var setNames = new string[first.DofCount];
             for (int d = 0; d < setNames.Length; d++) setNames[d] = first.Dofs[d].Name;
@@ -115,7 +115,7 @@ namespace MotionStyle.Authoring.Translation
                     // Auto keeps a set's own CoTW choice for one set; blending cannot, and must say so rather than switch.
                     if (ws.Set.Cycle != null && ws.Set.Cycle.Samples > 0 && !StyleTable.PlaysByPhase(ws.Set))
                         throw new ArgumentException(
-                            $"'{ws.Set.StyleClip}' was extracted with CoTW alignment, which applies one set at a time; several sets blend only by gait phase. " +
+                            $"'{ws.Set.Source.StyleClip}' was extracted with CoTW alignment, which applies one set at a time; several sets blend only by gait phase. " +
                             "Apply it alone, or ask for phase alignment to blend its cycle form.", nameof(sets));
             if (usePhase && (!allCyclic || targetPhase == null))
                 throw new ArgumentException(!allCyclic ? "The SF set has no cycle form (its source was not a gait)." : "The target is not a gait (its phase is unknown): phase alignment is impossible.", nameof(alignment));
@@ -137,12 +137,12 @@ namespace MotionStyle.Authoring.Translation
                 for (int i = 0; i < sets.Count; i++)
                 {
                     SecondaryFeatureSet s = sets[i].Set;
-                    cadence[i] = s.Temporal;
-                    speed[i] = gaitDuration == GaitDuration.Speed ? s.SpeedRatio : null;
+                    cadence[i] = s.Temporal.Ratio;
+                    speed[i] = gaitDuration == GaitDuration.Speed ? s.Temporal.SpeedRatio : null;
                     StyleTable.BakeForDirections(s, channelOfDof, t.DofCount, false, null, movementScale, out tables[i], out tables[n + i]);
-                    residuals[i] = ResidualTable.Bake(s, channelOfDof, movementScale, s.Travel);
-                    setTravel[i] = s.Travel;
-                    string? note = DirectionRule.Note(s.Travel, targetTravel);
+                    residuals[i] = ResidualTable.Bake(s, channelOfDof, movementScale, s.Source.Travel);
+                    setTravel[i] = s.Source.Travel;
+                    string? note = DirectionRule.Note(s.Source.Travel, targetTravel);
                     if (note != null && !notes.Contains(note)) notes.Add(note);
                     shares[i] = (float)sets[i].Weight;
                 }
@@ -150,14 +150,14 @@ namespace MotionStyle.Authoring.Translation
             }
             else
             {
-                if (first.Movement.Length == 0 || first.NeutralSignals.Length < 2)
-                    throw new ArgumentException($"'{first.StyleClip}' is a compact gait set (cycle form only), which applies by gait phase: re-extract it with --keep-signals to apply it by CoTW.", nameof(alignment));
+                if (first.Timeline.Movement.Length == 0 || first.Neutral.Signals.Length < 2)
+                    throw new ArgumentException($"'{first.Source.StyleClip}' is a compact gait set (cycle form only), which applies by gait phase: re-extract it with --keep-signals to apply it by CoTW.", nameof(alignment));
                 var signals = new double[]?[first.DofCount];
                 for (int d = 0; d < signals.Length; d++) signals[d] = channelOfDof[d] >= 0 ? t.Signals[channelOfDof[d]] : null;
                 double[] map = ClipAlignment.TargetFramesOfStyleFrames(first, signals);
-                model = StyleApplication.ForTimeline(first.Temporal, map, t.FrameCount, rate);
+                model = StyleApplication.ForTimeline(first.Temporal.Ratio, map, t.FrameCount, rate);
                 // No direction rule off the gait path: both slots hold the one table, laid out once.
-                tables[0] = tables[1] = StyleTable.FromTimeline(first.Posture, first.Movement, channelOfDof, t.DofCount, false, null, movementScale);
+                tables[0] = tables[1] = StyleTable.FromTimeline(first.Timeline.Posture, first.Timeline.Movement, channelOfDof, t.DofCount, false, null, movementScale);
                 shares[0] = (float)sets[0].Weight;
                 setTravel[0] = targetTravel;
             }

@@ -29,13 +29,13 @@ namespace MotionStyle.Authoring.Translation
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (targetSignals == null) throw new ArgumentNullException(nameof(targetSignals));
-            if (set.NeutralSignals.Length < 2)
+            if (set.Neutral.Signals.Length < 2)
                 throw new ArgumentException("The SF set holds no neutral signals to align the target to (CoTW path).", nameof(set));
             if (targetSignals.Length != set.DofCount)
                 throw new ArgumentException($"The target has {targetSignals.Length} DOFs, the SF set {set.DofCount}.", nameof(targetSignals));
             // A made-up linear warp would apply the style out of step with its neutral (skate 3.85 cm/frame instead of 2.20).
-            if (set.WarpPath.Length != set.FrameCount)
-                throw new ArgumentException($"'{set.StyleClip}' has a warp path of {set.WarpPath.Length} of its {set.FrameCount} frames, which the CoTW path needs: re-extract it with --keep-signals, or apply it by phase.", nameof(set));
+            if (set.Neutral.WarpPath.Length != set.Source.FrameCount)
+                throw new ArgumentException($"'{set.Source.StyleClip}' has a warp path of {set.Neutral.WarpPath.Length} of its {set.Source.FrameCount} frames, which the CoTW path needs: re-extract it with --keep-signals, or apply it by phase.", nameof(set));
             var reference = new List<double[]>();
             var sample = new List<double[]>();
             var weights = new List<double>();
@@ -43,19 +43,19 @@ namespace MotionStyle.Authoring.Translation
             {
                 double[]? signal = targetSignals[d];
                 if (signal == null) continue;
-                var column = new double[set.NeutralSignals.Length];
-                for (int f = 0; f < column.Length; f++) column[f] = set.NeutralSignals[f][d];
+                var column = new double[set.Neutral.Signals.Length];
+                for (int f = 0; f < column.Length; f++) column[f] = set.Neutral.Signals[f][d];
                 reference.Add(column);
                 sample.Add(signal);
                 weights.Add(set.Dofs[d].Weight);
             }
             if (sample.Count == 0) throw new ArgumentException("The target shares no DOF with the SF set.", nameof(targetSignals));
-            CotwResult warp = Cotw.Align(reference.ToArray(), sample.ToArray(), weights.ToArray(), set.FrameRate, options ?? new CotwOptions());
+            CotwResult warp = Cotw.Align(reference.ToArray(), sample.ToArray(), weights.ToArray(), set.Source.FrameRate, options ?? new CotwOptions());
             double[] targetFrameOfNeutralFrame = warp.SampleFrameOfReferenceFrame;
-            var result = new double[Math.Max(1, set.FrameCount)];
+            var result = new double[Math.Max(1, set.Source.FrameCount)];
             for (int y = 0; y < result.Length; y++)
             {
-                result[y] = LinearInterpolation.At(targetFrameOfNeutralFrame, set.WarpPath[y]);
+                result[y] = LinearInterpolation.At(targetFrameOfNeutralFrame, set.Neutral.WarpPath[y]);
             }
             return result;
         }

@@ -283,7 +283,7 @@ namespace MotionStyle.Authoring.Translation
                 own[j] = target.Skeleton.Joints[j].Offset;
             }
             if (ClipUnits.MismatchFactor(recorded, own) is double factor)
-                throw new MotionDataException(target.Name, $"is in another length unit than the SF set of '{set.StyleClip}': every bone is {ClipUnits.Words(factor)} times "
+                throw new MotionDataException(target.Name, $"is in another length unit than the SF set of '{set.Source.StyleClip}': every bone is {ClipUnits.Words(factor)} times "
                     + "as long as the set's skeleton, so its position features would be off by that factor. Re-extract the set against neutrals in this clip's unit, or convert the clip.");
         }
 

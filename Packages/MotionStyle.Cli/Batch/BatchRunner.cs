@@ -123,8 +123,8 @@ public static class BatchRunner
                 applied.Add((target.Name, outFile, t.SkateBefore?.Overall.MeanSlideCmPerFrame, t.SkateAfter?.Overall.MeanSlideCmPerFrame));
             }
             if (targets.Count > 0) stages.Add(new("apply to targets", watch.Elapsed.TotalMilliseconds - beforeApply));
-            double score = result.Set.Similarity.First(s => s.Neutral == result.Set.Neutral).Score;
-            return new BatchRow(name, result.Set.Neutral, score, result.Set.Temporal, result.Set.TemporalSource, watch.Elapsed.TotalMilliseconds, setFile, null, applied, stages);
+            double score = result.Set.Neutral.Similarity.First(s => s.Neutral == result.Set.Neutral.Name).Score;
+            return new BatchRow(name, result.Set.Neutral.Name, score, result.Set.Temporal.Ratio, result.Set.Temporal.RatioSource, watch.Elapsed.TotalMilliseconds, setFile, null, applied, stages);
         }
         // Out of memory on one clip (a limited container) fails that clip, not the batch: the others' results survive.
         catch (Exception e) when (Commands.CliErrors.IsExpected(e) || e is OutOfMemoryException)

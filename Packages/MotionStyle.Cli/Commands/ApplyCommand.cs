@@ -61,7 +61,7 @@ public static class ApplyCommand
             // Said on stderr too, so a plain run does not pass over what was left out.
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
             Console.WriteLine(r.GetValue(json) ? CliJson.Text(summary)
-                : $"{set.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {OptionChoices.Word(result.Alignment)}); skate {Skate(result.SkateBefore, unit)} -> {Skate(result.SkateAfter ?? result.SkateBefore, unit)}{note} -> {r.GetValue(output)}");
+                : $"{set.Source.StyleClip} -> {target.Name}: {result.Clip.FrameCount} frames (x{result.TimeScale:F3}, {OptionChoices.Word(result.Alignment)}); skate {Skate(result.SkateBefore, unit)} -> {Skate(result.SkateAfter ?? result.SkateBefore, unit)}{note} -> {r.GetValue(output)}");
             return 0;
         }));
         return command;
@@ -71,7 +71,7 @@ public static class ApplyCommand
     public static JsonValue Summary(TranslationResult result, SecondaryFeatureSet set)
     {
         JsonValue summary = JsonValue.NewObject()
-            .Set("style", set.StyleClip)
+            .Set("style", set.Source.StyleClip)
             .Set("frames", result.Clip.FrameCount)
             .Set("fps", result.Clip.FrameRate)
             .Set("timeScale", result.TimeScale)

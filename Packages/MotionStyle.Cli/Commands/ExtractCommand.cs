@@ -87,13 +87,13 @@ public static class ExtractCommand
         JsonValue omegas = JsonValue.NewObject();
         foreach (var d in set.Dofs) omegas.Set(d.Name, Math.Round(d.Omega, 4));
         return JsonValue.NewObject()
-            .Set("style", set.StyleClip)
-            .Set("neutral", set.Neutral)
-            .Set("scores", JsonValue.Array(set.Similarity.Select(x => JsonValue.NewObject().Set("neutral", x.Neutral).Set("score", Math.Round(x.Score, 6)))))
-            .Set("temporal", set.Temporal)
-            .Set("temporalLength", JsonValues.NumberOrNull(set.TemporalLength))
-            .Set("temporalCycle", JsonValues.NumberOrNull(set.TemporalCycle))
-            .Set("temporalUsed", OptionChoices.Word(set.TemporalSource))
+            .Set("style", set.Source.StyleClip)
+            .Set("neutral", set.Neutral.Name)
+            .Set("scores", JsonValue.Array(set.Neutral.Similarity.Select(x => JsonValue.NewObject().Set("neutral", x.Neutral).Set("score", Math.Round(x.Score, 6)))))
+            .Set("temporal", set.Temporal.Ratio)
+            .Set("temporalLength", JsonValues.NumberOrNull(set.Temporal.LengthRatio))
+            .Set("temporalCycle", JsonValues.NumberOrNull(set.Temporal.CycleRatio))
+            .Set("temporalUsed", OptionChoices.Word(set.Temporal.RatioSource))
             .Set("alignment", OptionChoices.Word(set.Settings.Alignment))
             .Set("dofs", set.DofCount)
             .Set("omegas", omegas)
@@ -105,9 +105,9 @@ public static class ExtractCommand
     static string Text(ExtractionResult result, string path)
     {
         SecondaryFeatureSet set = result.Set;
-        string scores = string.Join(", ", set.Similarity.Select(x => $"{x.Neutral} {x.Score:F3}"));
-        string cycle = set.TemporalCycle.HasValue ? $"{set.TemporalCycle:F3}" : "n/a";
-        return $"{set.StyleClip}: neutral {set.Neutral} (G: {scores}); temporal {set.Temporal:F3} ({OptionChoices.Word(set.TemporalSource)}; length {set.TemporalLength:F3}, cycle {cycle}); " +
+        string scores = string.Join(", ", set.Neutral.Similarity.Select(x => $"{x.Neutral} {x.Score:F3}"));
+        string cycle = set.Temporal.CycleRatio.HasValue ? $"{set.Temporal.CycleRatio:F3}" : "n/a";
+        return $"{set.Source.StyleClip}: neutral {set.Neutral.Name} (G: {scores}); temporal {set.Temporal.Ratio:F3} ({OptionChoices.Word(set.Temporal.RatioSource)}; length {set.Temporal.LengthRatio:F3}, cycle {cycle}); " +
                $"{set.DofCount} DOFs, mean omega {set.Dofs.Average(d => d.Omega):F2} Hz; {result.ElapsedMs:F0} ms -> {path}";
     }
 }

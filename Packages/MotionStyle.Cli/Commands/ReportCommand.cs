@@ -160,16 +160,16 @@ public static class ReportCommand
         MotionClip? real = request.Real != null ? BvhReader.ReadFile(request.Real) : null;
         ExtractionResult extraction = FeatureExtractor.Extract(style, neutrals);
         TranslationResult translation = StyleTranslator.Apply(extraction.Set, target);
-        MotionClip chosen = neutrals.First(n => n.Name == extraction.Set.Neutral);
+        MotionClip chosen = neutrals.First(n => n.Name == extraction.Set.Neutral.Name);
         MotionClip additive = AdditiveLayer.Apply(style, chosen, target);
 
         var md = new StringBuilder();
         var ci = CultureInfo.InvariantCulture;
         md.Append("## Extraction and translation\n\n| quantity | value |\n| --- | ---: |\n");
-        md.Append($"| style clip | {style.Name} |\n| chosen neutral | {extraction.Set.Neutral} |\n");
-        foreach (NeutralScore s in extraction.Set.Similarity) md.Append(string.Format(ci, "| G after CoTW, {0} | {1:F3} |\n", s.Neutral, s.Score));
-        md.Append(string.Format(ci, "| temporal ratio, length (Eq. 14) | {0:F3} |\n", extraction.Set.TemporalLength));
-        md.Append(extraction.Set.TemporalCycle.HasValue ? string.Format(ci, "| temporal ratio, cycle | {0:F3} |\n", extraction.Set.TemporalCycle.Value) : "| temporal ratio, cycle | n/a |\n");
+        md.Append($"| style clip | {style.Name} |\n| chosen neutral | {extraction.Set.Neutral.Name} |\n");
+        foreach (NeutralScore s in extraction.Set.Neutral.Similarity) md.Append(string.Format(ci, "| G after CoTW, {0} | {1:F3} |\n", s.Neutral, s.Score));
+        md.Append(string.Format(ci, "| temporal ratio, length (Eq. 14) | {0:F3} |\n", extraction.Set.Temporal.LengthRatio));
+        md.Append(extraction.Set.Temporal.CycleRatio.HasValue ? string.Format(ci, "| temporal ratio, cycle | {0:F3} |\n", extraction.Set.Temporal.CycleRatio.Value) : "| temporal ratio, cycle | n/a |\n");
         md.Append($"| alignment | {OptionChoices.Word(translation.Alignment)} |\n");
         md.Append(string.Format(ci, "| target | {0} ({1:F2} s) |\n| translated | {2} frames ({3:F2} s, ×{4:F3}) |\n", target.Name, target.DurationSeconds, translation.Clip.FrameCount, translation.Clip.DurationSeconds, translation.TimeScale));
         if (translation.SkateBefore != null)
@@ -205,7 +205,7 @@ public static class ReportCommand
     {
         string[] chosen = dofs.Count > 0 ? dofs.ToArray() : Figures.DefaultDofs(extraction);
         PlotCommand.FeatureFigures(extraction, chosen, dir, png: true, svg: true);
-        string of = $"{extraction.Set.StyleClip} against {extraction.Set.Neutral}";
+        string of = $"{extraction.Set.Source.StyleClip} against {extraction.Set.Neutral.Name}";
         var figures = new List<ReportFigure>
         {
             new($"J(ω) per DOF and J_seq with their maxima: the cue rate that makes the approximation most like the aligned neutral ({of}; the paper's Fig. 2).", Path.Combine(dir, "jomega.png")),

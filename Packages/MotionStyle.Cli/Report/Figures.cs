@@ -37,7 +37,7 @@ public static class Figures
     public static string[] DefaultDofs(ExtractionResult result, int count = 3)
     {
         DofMatrix y = result.Style;
-        double[] posture = result.Set.PostureAverage;
+        double[] posture = result.Set.Timeline.PostureAverage;
         return Enumerable.Range(0, y.DofCount)
             .Where(d => y.Weights[d] > 0 && Unit(y.Names[d]) == "deg")
             .Select(d => (name: y.Names[d], size: Math.Abs(posture[d])))
@@ -65,7 +65,7 @@ public static class Figures
             AddCurveWithMaximum(plt, x, curves.J[d], $"J {dofs[i]}", Palette[i % Palette.Length], 2);
         }
         if (curves.JSeq.Length == x.Length) AddCurveWithMaximum(plt, x, curves.JSeq, "J_seq (weighted, all DOFs)", Colors.Black, 3f);
-        plt.Title($"J(ω) of {result.Set.StyleClip} against {result.Set.Neutral}");
+        plt.Title($"J(ω) of {result.Set.Source.StyleClip} against {result.Set.Neutral.Name}");
         plt.XLabel("cue rate ω (Hz)");
         plt.YLabel("J = ρ(Y_approx, Ñ) (correlation, unitless)");
         plt.ShowLegend(Alignment.LowerRight);
@@ -96,10 +96,10 @@ public static class Figures
         var plt = new Plot();
         Line(plt, t, y, "Y: style signal", Palette[0], 1.5f);
         Line(plt, t, approx, $"Y_approx: cue spline at ω = {omega:0.##} Hz", Palette[1], 2f);
-        Line(plt, t, neutral, $"Ñ: neutral {result.Set.Neutral} aligned ({OptionChoices.Word(result.Alignment)})", Palette[2], 1.5f);
+        Line(plt, t, neutral, $"Ñ: neutral {result.Set.Neutral.Name} aligned ({OptionChoices.Word(result.Alignment)})", Palette[2], 1.5f);
         Line(plt, t, movement, "movement feature Y − Y_approx", Palette[3], 1.5f);
         string unit = Unit(dof);
-        plt.Title($"{dof} of {result.Set.StyleClip}{Shown(n, result.Style.FrameCount, rate)}");
+        plt.Title($"{dof} of {result.Set.Source.StyleClip}{Shown(n, result.Style.FrameCount, rate)}");
         plt.XLabel("time (s)");
         plt.YLabel($"{dof} ({unit})");
         plt.ShowLegend(Edge.Bottom);
@@ -114,16 +114,16 @@ public static class Figures
         int n = Window(result.PostureSegments[d].Length, rate);
         double[] segments = result.PostureSegments[d][..n];
         double[] t = Time(n, rate);
-        double[] smooth = result.Set.Posture.Take(n).Select(row => row[d]).ToArray();
+        double[] smooth = result.Set.Timeline.Posture.Take(n).Select(row => row[d]).ToArray();
         var plt = new Plot();
         var step = plt.Add.ScatterLine(t, segments, Palette[4]);
         step.ConnectStyle = ConnectStyle.StepHorizontal;
         step.LineWidth = 1.5f;
         step.LegendText = "posture per segment (Eq. 12)";
         Line(plt, Time(smooth.Length, rate), smooth, $"smoothed, r = {result.Set.Settings.PostureSmoothing:0.###} (Eq. 13)", Palette[0], 2.5f);
-        plt.Add.HorizontalLine(result.Set.PostureAverage[d], 1, Colors.Gray).LegendText = $"average {result.Set.PostureAverage[d]:0.##} (Eq. 11)";
+        plt.Add.HorizontalLine(result.Set.Timeline.PostureAverage[d], 1, Colors.Gray).LegendText = $"average {result.Set.Timeline.PostureAverage[d]:0.##} (Eq. 11)";
         string unit = Unit(dof);
-        plt.Title($"Posture feature of {dof}: {result.Set.StyleClip}{Shown(n, result.PostureSegments[d].Length, rate)}");
+        plt.Title($"Posture feature of {dof}: {result.Set.Source.StyleClip}{Shown(n, result.PostureSegments[d].Length, rate)}");
         plt.XLabel("time (s)");
         plt.YLabel($"posture offset, style − neutral ({unit})");
         plt.ShowLegend(Edge.Bottom);

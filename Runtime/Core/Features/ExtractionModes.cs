@@ -55,7 +55,7 @@ namespace MotionStyle.Core.Features
         Cotw,
     }
 
-    /// <summary>Which ratio becomes the set's temporal feature <see cref="SecondaryFeatureSet.Temporal"/>.</summary>
+    /// <summary>Which ratio becomes the set's temporal feature (<see cref="TemporalFeatures.Ratio"/>).</summary>
     public enum TemporalRatio
     {
         /// <summary>

@@ -10,7 +10,7 @@ namespace MotionStyle.Core.Features
     /// </summary>
     /// <remarks>
     /// Stored compactly: only the DOFs whose residual RMS exceeds the extraction's threshold, at the set's analysis rate
-    /// (<see cref="SecondaryFeatureSet.FrameRate"/>), values rounded to <see cref="Resolution"/> (DOF units: degrees,
+    /// (<see cref="SetSource.FrameRate"/>), values rounded to <see cref="Resolution"/> (DOF units: degrees,
     /// cm or muscle units). Frame-major like the set's other per-frame features: <c>Values[frame][k]</c> is DOF
     /// <c>Dofs[k]</c>.
     /// </remarks>

@@ -6,10 +6,12 @@ using MotionStyle.Core.Mathematics;
 namespace MotionStyle.Core.Features
 {
     /// <summary>
-    /// The secondary features of one stylistic clip: temporal ratio, per-DOF omega, movement and posture on the
-    /// stylistic clip's timeline, the chosen neutral and every candidate's score, the warp between them, and for
-    /// cyclic actions the cycle form (features folded onto gait phase). Plain data; <c>.sfset.json</c> holds the same.
-    /// Layout of <see cref="Movement"/> and <see cref="Posture"/>: frame-major, <c>[frame][dof]</c>.
+    /// The secondary features of one stylistic clip, grouped by what they describe: where they came from
+    /// (<see cref="Source"/>: the clips, the analysis rate, the direction of travel), the temporal features
+    /// (<see cref="Temporal"/>), movement and posture on the stylistic clip's timeline (<see cref="Timeline"/>), the chosen
+    /// neutral and the warp onto it (<see cref="Neutral"/>), for cyclic actions the cycle form (<see cref="Cycle"/>, features
+    /// folded onto gait phase) and what it leaves out (<see cref="Residual"/>), and how they were extracted
+    /// (<see cref="Settings"/>, <see cref="Omega"/>). Plain data; a <c>.sfset</c> file holds the same.
     /// </summary>
     public sealed class SecondaryFeatureSet
     {
@@ -18,63 +20,34 @@ namespace MotionStyle.Core.Features
         /// <summary>The newest format version this code reads and writes (2: per-frame data optional where the cycle form carries it).</summary>
         public const int CurrentVersion = 2;
 
+        /// <summary>A set of the current format version, every group empty.</summary>
+        public SecondaryFeatureSet() : this(CurrentVersion) { }
+
+        /// <summary>A set read from format <paramref name="version"/>, every group empty.</summary>
+        public SecondaryFeatureSet(int version) { Version = version; }
+
         /// <summary>Format version the set was read from (or <see cref="CurrentVersion"/>).</summary>
-        public int Version { get; set; } = CurrentVersion;
-        /// <summary>Analysis rate the features are sampled at, Hz.</summary>
-        public double FrameRate { get; set; }
-        /// <summary>Frames of the stylistic clip at <see cref="FrameRate"/>.</summary>
-        public int FrameCount { get; set; }
-        /// <summary>The temporal ratio translation uses (style duration / neutral duration; &gt; 1 is slower).</summary>
-        public double Temporal { get; set; } = 1;
-        /// <summary>Eq. 14 in seconds: the stylistic clip's duration over the chosen neutral's.</summary>
-        public double TemporalLength { get; set; } = 1;
-        /// <summary>Cycle-based ratio: mean gait-cycle period of the style over the neutral's; null when either is not cyclic.</summary>
-        public double? TemporalCycle { get; set; }
-        /// <summary>Which ratio <see cref="Temporal"/> is: the cycle-period ratio or Eq. 14's length ratio.</summary>
-        public TemporalRatio TemporalSource { get; set; } = TemporalRatio.Length;
-        /// <summary>
-        /// Walking speed of the style over the neutral's (root path, sway removed); null when either stays in place or the
-        /// source had no root track. Gait translation sets the result's duration by it and its cadence by <see cref="Temporal"/>.
-        /// </summary>
-        public double? SpeedRatio { get; set; }
-        /// <summary>The DOFs, in signal order.</summary>
+        public int Version { get; }
+        /// <summary>Where the features came from: the stylistic clip, the neutrals offered, the analysis rate and frames, the direction of travel.</summary>
+        public SetSource Source { get; } = new SetSource();
+        /// <summary>The DOFs, in signal order: name, weight and cue rate of each.</summary>
         public DofFeature[] Dofs { get; set; } = Array.Empty<DofFeature>();
-        /// <summary>Movement feature (Eq. 10), frame-major; empty in a compact gait set (<see cref="Serialization.SfSetWriteOptions.CycleFormCarries"/>), like <see cref="Posture"/>, <see cref="WarpPath"/> and <see cref="NeutralSignals"/>.</summary>
-        public double[][] Movement { get; set; } = Array.Empty<double[]>();
-        /// <summary>Smoothed posture feature (Eq. 13), frame-major.</summary>
-        public double[][] Posture { get; set; } = Array.Empty<double[]>();
-        /// <summary>Average posture (Eq. 11) per DOF.</summary>
-        public double[] PostureAverage { get; set; } = Array.Empty<double>();
-        /// <summary>Name of the chosen neutral.</summary>
-        public string Neutral { get; set; } = "";
-        /// <summary>Similarity G of every candidate neutral after CoTW.</summary>
-        public NeutralScore[] Similarity { get; set; } = Array.Empty<NeutralScore>();
-        /// <summary>For every stylistic frame, the chosen neutral's fractional frame aligned to it (at <see cref="FrameRate"/>).</summary>
-        public double[] WarpPath { get; set; } = Array.Empty<double>();
-        /// <summary>Frames of the chosen neutral at <see cref="FrameRate"/>.</summary>
-        public int NeutralFrameCount { get; set; }
-        /// <summary>The chosen neutral's DOFs at <see cref="FrameRate"/>, frame-major: what binding another neutral aligns to (CoTW).</summary>
-        public double[][] NeutralSignals { get; set; } = Array.Empty<double[]>();
-        /// <summary>Name of the stylistic source clip.</summary>
-        public string StyleClip { get; set; } = "";
-        /// <summary>Names of every neutral clip offered.</summary>
-        public string[] NeutralClips { get; set; } = Array.Empty<string>();
-        /// <summary>The skeleton and DOF encoding the features belong to.</summary>
-        public SkeletonDescription Skeleton { get; set; } = new SkeletonDescription();
+        /// <summary>The temporal features: the ratio translation uses, the length and cycle ratios it came from, the speed ratio.</summary>
+        public TemporalFeatures Temporal { get; } = new TemporalFeatures();
+        /// <summary>Movement and posture on the stylistic clip's timeline (frame-major <c>[frame][dof]</c>), and the average posture.</summary>
+        public TimelineFeatures Timeline { get; } = new TimelineFeatures();
+        /// <summary>The chosen neutral: its name, frames and signals, the warp of the style onto it, and every candidate's score.</summary>
+        public ChosenNeutral Neutral { get; } = new ChosenNeutral();
         /// <summary>Features folded onto gait phase, for cyclic actions; null otherwise.</summary>
         public CycleForm? Cycle { get; set; }
         /// <summary>Movement the cycle form does not explain (gaits), played on the output's own time; null when none was kept.</summary>
         public MovementResidual? Residual { get; set; }
-        /// <summary>J(omega) curves: users want to see them.</summary>
-        public OmegaCurves? Omega { get; set; }
-        /// <summary>
-        /// Which way the stylistic clip travels relative to its facing (measured by <see cref="Kinematics.TravelDirections"/>
-        /// at extraction); sets written before the field existed read as forward. Playback keys what it applies to it
-        /// (<see cref="Playback.DirectionRule"/>).
-        /// </summary>
-        public Kinematics.TravelDirection Travel { get; set; }
+        /// <summary>The skeleton and DOF encoding the features belong to.</summary>
+        public SkeletonDescription Skeleton { get; set; } = new SkeletonDescription();
         /// <summary>The settings that produced the set.</summary>
         public ExtractionSettings Settings { get; set; } = new ExtractionSettings();
+        /// <summary>J(omega) curves: users want to see them.</summary>
+        public OmegaCurves? Omega { get; set; }
 
         /// <summary>Number of DOFs.</summary>
         public int DofCount => Dofs.Length;
@@ -83,21 +56,27 @@ namespace MotionStyle.Core.Features
     /// <summary>One DOF's identity and per-DOF results.</summary>
     public sealed class DofFeature
     {
+        /// <summary>A DOF named <paramref name="name"/> with weight <paramref name="weight"/> and cue rate <paramref name="omega"/>.</summary>
+        public DofFeature(string name, double weight, double omega) { Name = name; Weight = weight; Omega = omega; }
+
         /// <summary>DOF name, e.g. "Spine.rx".</summary>
-        public string Name { get; set; } = "";
+        public string Name { get; }
         /// <summary>Weight (Eq. 3's u).</summary>
-        public double Weight { get; set; }
+        public double Weight { get; }
         /// <summary>Cue rate chosen for the DOF, Hz (Eq. 9).</summary>
-        public double Omega { get; set; }
+        public double Omega { get; }
     }
 
     /// <summary>A candidate neutral's similarity.</summary>
     public sealed class NeutralScore
     {
+        /// <summary>Candidate <paramref name="neutral"/> scored <paramref name="score"/>.</summary>
+        public NeutralScore(string neutral, double score) { Neutral = neutral; Score = score; }
+
         /// <summary>The neutral's name.</summary>
-        public string Neutral { get; set; } = "";
+        public string Neutral { get; }
         /// <summary>G after CoTW (Eq. 3, normalised by the weight sum), in [-1, 1].</summary>
-        public double Score { get; set; }
+        public double Score { get; }
     }
 
     /// <summary>Features folded onto gait phase and averaged over the style's cycles.</summary>
@@ -174,7 +153,7 @@ namespace MotionStyle.Core.Features
         public double OmegaTolerance { get; set; }
         /// <summary>Least-squares or interpolating (the paper) cue splines.</summary>
         public CueFit CueFit { get; set; } = CueFit.LeastSquares;
-        /// <summary>Reference segment length CoTW used, frames at <see cref="SecondaryFeatureSet.FrameRate"/>.</summary>
+        /// <summary>Reference segment length CoTW used, frames at the analysis rate (<see cref="SetSource.FrameRate"/>).</summary>
         public int CotwSegmentFrames { get; set; }
         /// <summary>CoTW slack used, frames.</summary>
         public int CotwSlackFrames { get; set; }

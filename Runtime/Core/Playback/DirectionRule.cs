@@ -104,9 +104,9 @@ namespace MotionStyle.Core.Playback
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (set.Cycle == null) throw new ArgumentException("The SF set has no cycle form.", nameof(set));
-            DirectionTransfer transfer = For(set.Travel, target);
+            DirectionTransfer transfer = For(set.Source.Travel, target);
             var weights = new double[set.DofCount];
-            for (int d = 0; d < weights.Length; d++) weights[d] = PostureWeight(set.Travel, target, BodyParts.OfDof(set.Dofs[d].Name));
+            for (int d = 0; d < weights.Length; d++) weights[d] = PostureWeight(set.Source.Travel, target, BodyParts.OfDof(set.Dofs[d].Name));
             return Offsets(set.Cycle, transfer, movementScale, transfer == DirectionTransfer.PostureOnly ? weights : null);
         }
 

@@ -54,15 +54,21 @@ namespace MotionStyle.Core.Playback
             if (set == null) throw new ArgumentNullException(nameof(set));
             var sign = new double[set.DofCount];
             for (int d = 0; d < sign.Length; d++) sign[d] = SignOf(set.Dofs[d].Name) * UnitOf(set.Dofs[d].Name);
-            var copy = new SecondaryFeatureSet
+            var copy = new SecondaryFeatureSet(set.Version)
             {
-                Version = set.Version, FrameRate = set.FrameRate, FrameCount = set.FrameCount, Temporal = set.Temporal,
-                TemporalLength = set.TemporalLength, TemporalCycle = set.TemporalCycle, TemporalSource = set.TemporalSource,
-                SpeedRatio = set.SpeedRatio, Dofs = set.Dofs, Neutral = set.Neutral, Similarity = set.Similarity,
-                WarpPath = set.WarpPath, NeutralFrameCount = set.NeutralFrameCount, StyleClip = set.StyleClip,
-                NeutralClips = set.NeutralClips, Omega = set.Omega, Settings = set.Settings,
-                Movement = Rows(set.Movement, sign), Posture = Rows(set.Posture, sign), NeutralSignals = Rows(set.NeutralSignals, sign),
-                PostureAverage = Row(set.PostureAverage, sign),
+                Source = { StyleClip = set.Source.StyleClip, NeutralClips = set.Source.NeutralClips, FrameRate = set.Source.FrameRate, FrameCount = set.Source.FrameCount },
+                Temporal =
+                {
+                    Ratio = set.Temporal.Ratio, RatioSource = set.Temporal.RatioSource, LengthRatio = set.Temporal.LengthRatio,
+                    CycleRatio = set.Temporal.CycleRatio, SpeedRatio = set.Temporal.SpeedRatio,
+                },
+                Timeline = { Movement = Rows(set.Timeline.Movement, sign), Posture = Rows(set.Timeline.Posture, sign), PostureAverage = Row(set.Timeline.PostureAverage, sign) },
+                Neutral =
+                {
+                    Name = set.Neutral.Name, FrameCount = set.Neutral.FrameCount, Signals = Rows(set.Neutral.Signals, sign),
+                    WarpPath = set.Neutral.WarpPath, Similarity = set.Neutral.Similarity,
+                },
+                Dofs = set.Dofs, Omega = set.Omega, Settings = set.Settings,
             };
             if (set.Cycle != null)
                 copy.Cycle = new CycleForm

@@ -66,9 +66,9 @@ namespace MotionStyle.Core.Playback
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (channelOfDof == null) throw new ArgumentNullException(nameof(channelOfDof));
-            if (DirectionRule.For(set.Travel, targetTravel) == DirectionTransfer.PostureOnly) return null;
+            if (DirectionRule.For(set.Source.Travel, targetTravel) == DirectionTransfer.PostureOnly) return null;
             MovementResidual? r = set.Residual;
-            if (r == null || r.FrameCount < 2 || !(set.FrameRate > 0)) return null;
+            if (r == null || r.FrameCount < 2 || !(set.Source.FrameRate > 0)) return null;
             if (channelOfDof.Length != set.DofCount)
                 throw new ArgumentException($"The mapping has {channelOfDof.Length} DOFs, the set {set.DofCount}.", nameof(channelOfDof));
             int kept = 0;
@@ -97,7 +97,7 @@ namespace MotionStyle.Core.Playback
             }
             int window = (int)Math.Ceiling(SeamBlend.DefaultWindowFraction * frames);
             float[] periodic = SeamBlend.MakePeriodic(open, frames, kept, window);
-            return new ResidualTable(periodic, channels, frames - 1, (frames - 1) / set.FrameRate);
+            return new ResidualTable(periodic, channels, frames - 1, (frames - 1) / set.Source.FrameRate);
         }
     }
 }

@@ -58,7 +58,7 @@ namespace MotionStyle.Core.Playback
             bool phase = PlaysByPhase(set);
             if (phase)
                 return FromCycle(set, targetTravel, channelOfDof, channels, movementScale);
-            return FromTimeline(set.Posture, set.Movement, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale);
+            return FromTimeline(set.Timeline.Posture, set.Timeline.Movement, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale);
         }
 
         /// <summary>
@@ -88,9 +88,9 @@ namespace MotionStyle.Core.Playback
             double[]? styleFrameAtClipSample, double movementScale, out StyleTable full, out StyleTable postureOnly)
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
-            full = Bake(set, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale, set.Travel);
-            TravelDirection opposite = DirectionRule.OppositeOf(set.Travel);
-            postureOnly = PlaysByPhase(set) && DirectionRule.For(set.Travel, opposite) == DirectionTransfer.PostureOnly
+            full = Bake(set, channelOfDof, channels, looped, styleFrameAtClipSample, movementScale, set.Source.Travel);
+            TravelDirection opposite = DirectionRule.OppositeOf(set.Source.Travel);
+            postureOnly = PlaysByPhase(set) && DirectionRule.For(set.Source.Travel, opposite) == DirectionTransfer.PostureOnly
                 ? FromCycle(set, opposite, channelOfDof, channels, movementScale)
                 : full;
         }

@@ -31,34 +31,36 @@ namespace MotionStyle.Core.Serialization
             // Per-frame data is written unless the cycle form carries what application reads (and the set holds it at all).
             bool carried = SfSetWriteOptions.CycleFormCarries(set);
             bool PerFrame(Array values) => !carried || (options.KeepSignals && values.Length > 0);
-            bool v1Readable = PerFrame(set.Movement) && PerFrame(set.Posture) && PerFrame(set.WarpPath);
+            bool v1Readable = PerFrame(set.Timeline.Movement) && PerFrame(set.Timeline.Posture) && PerFrame(set.Neutral.WarpPath);
             JsonValue o = JsonValue.NewObject();
             o.Set("format", SecondaryFeatureSet.FormatName);
             o.Set("version", v1Readable ? 1 : SecondaryFeatureSet.CurrentVersion);
-            o.Set("fps", set.FrameRate);
-            o.Set("frames", set.FrameCount);
-            o.Set("temporal", set.Temporal);
-            o.Set("temporalLength", set.TemporalLength);
-            o.Set("temporalCycle", set.TemporalCycle.HasValue ? JsonValue.From(set.TemporalCycle.Value) : JsonValue.Null);
-            o.Set("temporalSource", SetModeWords.Temporal.Word(set.TemporalSource));
-            o.Set("speedRatio", set.SpeedRatio.HasValue ? JsonValue.From(set.SpeedRatio.Value) : JsonValue.Null);
+            o.Set("fps", set.Source.FrameRate);
+            o.Set("frames", set.Source.FrameCount);
+            TemporalFeatures temporal = set.Temporal;
+            o.Set("temporal", temporal.Ratio);
+            o.Set("temporalLength", temporal.LengthRatio);
+            o.Set("temporalCycle", temporal.CycleRatio.HasValue ? JsonValue.From(temporal.CycleRatio.Value) : JsonValue.Null);
+            o.Set("temporalSource", SetModeWords.Temporal.Word(temporal.RatioSource));
+            o.Set("speedRatio", temporal.SpeedRatio.HasValue ? JsonValue.From(temporal.SpeedRatio.Value) : JsonValue.Null);
             JsonValue dofs = JsonValue.NewArray();
             foreach (DofFeature d in set.Dofs)
                 dofs.Add(JsonValue.NewObject().Set("name", d.Name).Set("weight", d.Weight).Set("omega", d.Omega));
             o.Set("dofs", dofs);
-            if (PerFrame(set.Movement)) o.Set("movement", set.Movement, single);
-            if (PerFrame(set.Posture)) o.Set("posture", set.Posture, single);
-            o.Set("postureAverage", set.PostureAverage);
-            o.Set("neutral", set.Neutral);
+            if (PerFrame(set.Timeline.Movement)) o.Set("movement", set.Timeline.Movement, single);
+            if (PerFrame(set.Timeline.Posture)) o.Set("posture", set.Timeline.Posture, single);
+            o.Set("postureAverage", set.Timeline.PostureAverage);
+            ChosenNeutral neutral = set.Neutral;
+            o.Set("neutral", neutral.Name);
             JsonValue similarity = JsonValue.NewArray();
-            foreach (NeutralScore s in set.Similarity)
+            foreach (NeutralScore s in neutral.Similarity)
                 similarity.Add(JsonValue.NewObject().Set("neutral", s.Neutral).Set("score", s.Score));
             o.Set("similarity", similarity);
-            if (PerFrame(set.WarpPath)) o.Set("warpPath", set.WarpPath);
-            o.Set("neutralFrames", set.NeutralFrameCount);
-            if (PerFrame(set.NeutralSignals)) o.Set("neutralSignals", set.NeutralSignals, single);
-            o.Set("styleClip", set.StyleClip);
-            o.Set("neutralClips", Strings(set.NeutralClips));
+            if (PerFrame(neutral.WarpPath)) o.Set("warpPath", neutral.WarpPath);
+            o.Set("neutralFrames", neutral.FrameCount);
+            if (PerFrame(neutral.Signals)) o.Set("neutralSignals", neutral.Signals, single);
+            o.Set("styleClip", set.Source.StyleClip);
+            o.Set("neutralClips", Strings(set.Source.NeutralClips));
             o.Set("skeleton", WriteSkeleton(set.Skeleton));
             if (set.Cycle != null)
                 o.Set("cycle", JsonValue.NewObject()
@@ -74,7 +76,7 @@ namespace MotionStyle.Core.Serialization
             if (set.Omega != null && (!carried || options.KeepSignals))
                 o.Set("omegaCurves", JsonValue.NewObject().Set("omegaHz", set.Omega.OmegaHz).Set("j", set.Omega.J, single).Set("jSeq", set.Omega.JSeq));
             // Forward (the default) is left out, so forward sets stay as they were written.
-            if (set.Travel != Kinematics.TravelDirection.Forward) o.Set("travel", Kinematics.TravelDirections.Name(set.Travel));
+            if (set.Source.Travel != Kinematics.TravelDirection.Forward) o.Set("travel", Kinematics.TravelDirections.Name(set.Source.Travel));
             ExtractionSettings st = set.Settings;
             JsonValue settings = JsonValue.NewObject()
                 .Set("omegaMode", SetModeWords.Omega.Word(st.OmegaMode)).Set("cueFit", SetModeWords.CueFit.Word(st.CueFit))
@@ -98,39 +100,49 @@ namespace MotionStyle.Core.Serialization
             int version = o.Get("version").AsInt();
             if (version < 1 || version > SecondaryFeatureSet.CurrentVersion)
                 throw o.Get("version").CreateError($"version {version} is not supported (this build reads 1..{SecondaryFeatureSet.CurrentVersion})");
-            var set = new SecondaryFeatureSet
+            var set = new SecondaryFeatureSet(version)
             {
-                Version = version,
-                FrameRate = o.Get("fps").AsDouble(),
-                FrameCount = o.Get("frames").AsInt(),
-                Temporal = o.Get("temporal").AsDouble(),
-                TemporalLength = Optional(o, "temporalLength")?.AsDouble() ?? o.Get("temporal").AsDouble(),
-                TemporalSource = Mode(Optional(o, "temporalSource"), "temporalSource", SetModeWords.Temporal, TemporalRatio.Length),
+                Source =
+                {
+                    FrameRate = o.Get("fps").AsDouble(),
+                    FrameCount = o.Get("frames").AsInt(),
+                },
+                Temporal =
+                {
+                    Ratio = o.Get("temporal").AsDouble(),
+                    LengthRatio = Optional(o, "temporalLength")?.AsDouble() ?? o.Get("temporal").AsDouble(),
+                    RatioSource = Mode(Optional(o, "temporalSource"), "temporalSource", SetModeWords.Temporal, TemporalRatio.Length),
+                },
                 // Version 2 (compact gait sets): absent when the cycle form carries them; SfSetValidation refuses a set that needs them.
-                Movement = Optional(o, "movement")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
-                Posture = Optional(o, "posture")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
-                PostureAverage = o.Get("postureAverage").AsDoubleArray(),
-                Neutral = o.Get("neutral").AsString(),
-                WarpPath = Optional(o, "warpPath")?.AsDoubleArray() ?? Array.Empty<double>(),
-                NeutralFrameCount = Optional(o, "neutralFrames")?.AsInt() ?? 0,
-                NeutralSignals = Optional(o, "neutralSignals")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
-                StyleClip = Optional(o, "styleClip")?.AsString() ?? "",
-                NeutralClips = StringArray(Optional(o, "neutralClips")),
-                Skeleton = ReadSkeleton(o.Get("skeleton")),
+                Timeline =
+                {
+                    Movement = Optional(o, "movement")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
+                    Posture = Optional(o, "posture")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
+                    PostureAverage = o.Get("postureAverage").AsDoubleArray(),
+                },
+                Neutral =
+                {
+                    Name = o.Get("neutral").AsString(),
+                    WarpPath = Optional(o, "warpPath")?.AsDoubleArray() ?? Array.Empty<double>(),
+                    FrameCount = Optional(o, "neutralFrames")?.AsInt() ?? 0,
+                    Signals = Optional(o, "neutralSignals")?.AsDoubleMatrix() ?? Array.Empty<double[]>(),
+                },
             };
-            JsonValue? cycle = Optional(o, "temporalCycle");
-            set.TemporalCycle = cycle == null || cycle.Kind == JsonKind.Null ? (double?)null : cycle.AsDouble();
-            JsonValue? speed = Optional(o, "speedRatio");
-            set.SpeedRatio = speed == null || speed.Kind == JsonKind.Null ? (double?)null : speed.AsDouble();
+            // Read in the order of the file's fields, so a file with several problems reports the same one first.
+            set.Source.StyleClip = Optional(o, "styleClip")?.AsString() ?? "";
+            set.Source.NeutralClips = StringArray(Optional(o, "neutralClips"));
+            set.Skeleton = ReadSkeleton(o.Get("skeleton"));
+            set.Temporal.CycleRatio = OptionalNumber(o, "temporalCycle");
+            set.Temporal.SpeedRatio = OptionalNumber(o, "speedRatio");
             var dofs = new List<DofFeature>();
             foreach (JsonValue d in o.Get("dofs").Items)
-                dofs.Add(new DofFeature { Name = d.Get("name").AsString(), Weight = d.Get("weight").AsDouble(), Omega = d.Get("omega").AsDouble() });
+                dofs.Add(new DofFeature(d.Get("name").AsString(), d.Get("weight").AsDouble(), d.Get("omega").AsDouble()));
             set.Dofs = dofs.ToArray();
             var scores = new List<NeutralScore>();
             if (Optional(o, "similarity") is JsonValue sim)
                 foreach (JsonValue s in sim.Items)
-                    scores.Add(new NeutralScore { Neutral = s.Get("neutral").AsString(), Score = s.Get("score").AsDouble() });
-            set.Similarity = scores.ToArray();
+                    scores.Add(new NeutralScore(s.Get("neutral").AsString(), s.Get("score").AsDouble()));
+            set.Neutral.Similarity = scores.ToArray();
             if (OptionalObject(o, "cycle") is JsonValue c)
                 set.Cycle = new CycleForm
                 {
@@ -161,7 +173,7 @@ namespace MotionStyle.Core.Serialization
             {
                 if (!Kinematics.TravelDirections.TryParse(travel.AsString(), out Kinematics.TravelDirection direction))
                     throw travel.CreateError($"travel '{ErrorText.Cut(travel.AsString())}' is not forward, backward, left, right or inPlace");
-                set.Travel = direction;
+                set.Source.Travel = direction;
             }
             SfSetValidation.Check(set, o);
             return set;
@@ -247,6 +259,9 @@ namespace MotionStyle.Core.Serialization
         }
 
         static JsonValue? Optional(JsonValue o, string key) => o.TryGet(key, out JsonValue? v) ? v : null;
+
+        // A number that may be absent or null (a ratio that was not measured).
+        static double? OptionalNumber(JsonValue o, string key) => Optional(o, key) is JsonValue v && v.Kind != JsonKind.Null ? v.AsDouble() : (double?)null;
 
         // An optional object: absent or null is absent; any other kind is refused with its path, never read as absent
         // ("cycle": [] would otherwise turn a phase-applied gait set into a CoTW one).

@@ -87,24 +87,24 @@ namespace MotionStyle.Core.Serialization
                 if (s.Dofs == null || Array.IndexOf(s.Dofs, null) >= 0) throw Fail("a DOF is missing", "dofs");
                 if (s.Skeleton == null) throw Fail("the skeleton is missing", "skeleton");
                 if (s.Settings == null) throw Fail("the settings are missing", "settings");
-                if (s.Similarity == null || Array.IndexOf(s.Similarity, null) >= 0) throw Fail("a similarity entry is missing", "similarity");
-                if (s.WarpPath == null) throw Fail("the warp path is missing", "warpPath");
-                if (s.NeutralSignals == null) throw Fail("the neutral signals are missing", "neutralSignals");
-                Range(s.FrameRate, MinFrameRate, MaxFrameRate, "Hz", "fps");
-                if (s.FrameCount < 2 || s.FrameCount > BvhReader.MaxFrames)
-                    throw Fail($"frames is {s.FrameCount}; it must be 2..{BvhReader.MaxFrames}", "frames");
-                Range(s.Temporal, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "temporal");
-                Range(s.TemporalLength, 1 / MaxLengthRatio, MaxLengthRatio, "", "temporalLength");
-                if (s.TemporalCycle.HasValue) Range(s.TemporalCycle.Value, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "temporalCycle");
-                if (s.SpeedRatio.HasValue) Range(s.SpeedRatio.Value, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "speedRatio");
+                if (s.Neutral.Similarity == null || Array.IndexOf(s.Neutral.Similarity, null) >= 0) throw Fail("a similarity entry is missing", "similarity");
+                if (s.Neutral.WarpPath == null) throw Fail("the warp path is missing", "warpPath");
+                if (s.Neutral.Signals == null) throw Fail("the neutral signals are missing", "neutralSignals");
+                Range(s.Source.FrameRate, MinFrameRate, MaxFrameRate, "Hz", "fps");
+                if (s.Source.FrameCount < 2 || s.Source.FrameCount > BvhReader.MaxFrames)
+                    throw Fail($"frames is {s.Source.FrameCount}; it must be 2..{BvhReader.MaxFrames}", "frames");
+                Range(s.Temporal.Ratio, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "temporal");
+                Range(s.Temporal.LengthRatio, 1 / MaxLengthRatio, MaxLengthRatio, "", "temporalLength");
+                if (s.Temporal.CycleRatio.HasValue) Range(s.Temporal.CycleRatio.Value, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "temporalCycle");
+                if (s.Temporal.SpeedRatio.HasValue) Range(s.Temporal.SpeedRatio.Value, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "speedRatio");
                 CheckDofs();
                 // A compact gait set (format version 2) leaves the per-frame features out: its cycle form is what applies.
                 bool compact = SfSetWriteOptions.CycleFormCarries(s);
-                if (!(compact && s.Movement?.Length == 0)) Matrix(s.Movement!, s.FrameCount, true, "movement");
-                if (!(compact && s.Posture?.Length == 0)) Matrix(s.Posture!, s.FrameCount, true, "posture");
-                Row(s.PostureAverage, "postureAverage");
-                for (int i = 0; i < s.Similarity.Length; i++)
-                    Range(s.Similarity[i].Score, -1 - Epsilon, 1 + Epsilon, "", "similarity", i, "score");
+                if (!(compact && s.Timeline.Movement?.Length == 0)) Matrix(s.Timeline.Movement!, s.Source.FrameCount, true, "movement");
+                if (!(compact && s.Timeline.Posture?.Length == 0)) Matrix(s.Timeline.Posture!, s.Source.FrameCount, true, "posture");
+                Row(s.Timeline.PostureAverage, "postureAverage");
+                for (int i = 0; i < s.Neutral.Similarity.Length; i++)
+                    Range(s.Neutral.Similarity[i].Score, -1 - Epsilon, 1 + Epsilon, "", "similarity", i, "score");
                 CheckNeutral();
                 if (s.Cycle != null) CheckCycle(s.Cycle);
                 if (s.Residual != null) CheckResidual(s.Residual);
@@ -130,29 +130,30 @@ namespace MotionStyle.Core.Serialization
                     _dofBound[d] = IsRotationDof(name) ? MaxRotationDegrees : MaxLinear;
                     Range(dofs[d].Weight, 0, MaxWeight, "", "dofs", d, "weight");
                     // Cues at omega Hz over the clip: more than one per frame is no longer a spline through cues.
-                    Range(dofs[d].Omega, 0, _set.FrameRate, "Hz (at most fps)", "dofs", d, "omega");
+                    Range(dofs[d].Omega, 0, _set.Source.FrameRate, "Hz (at most fps)", "dofs", d, "omega");
                 }
             }
 
             void CheckNeutral()
             {
                 SecondaryFeatureSet s = _set;
-                if (s.NeutralFrameCount < 0 || s.NeutralFrameCount > BvhReader.MaxFrames)
-                    throw Fail($"neutralFrames is {s.NeutralFrameCount}; it must be 0..{BvhReader.MaxFrames}", "neutralFrames");
-                if (s.NeutralSignals.Length > 0) Matrix(s.NeutralSignals, s.NeutralFrameCount, false, "neutralSignals");
+                ChosenNeutral n = s.Neutral;
+                if (n.FrameCount < 0 || n.FrameCount > BvhReader.MaxFrames)
+                    throw Fail($"neutralFrames is {n.FrameCount}; it must be 0..{BvhReader.MaxFrames}", "neutralFrames");
+                if (n.Signals.Length > 0) Matrix(n.Signals, n.FrameCount, false, "neutralSignals");
                 // Without a cycle form, applying aligns a target to the stored neutral through the warp path: both must be there.
                 bool warpUsed = s.Cycle == null || s.Settings.Alignment == AlignmentMode.Cotw;
-                if (s.Cycle == null && s.NeutralSignals.Length < 2)
+                if (s.Cycle == null && n.Signals.Length < 2)
                     throw Fail("a set without a cycle form needs the neutral's signals (at least 2 frames) to be applied", "neutralSignals");
                 // Every full set carries its warp (`apply --alignment cotw` uses it even on a gait set); a compact gait set none.
-                double[] warp = s.WarpPath;
+                double[] warp = n.WarpPath;
                 if (warp.Length == 0 && SfSetWriteOptions.CycleFormCarries(s)) return;
-                if (warp.Length != s.FrameCount)
-                    throw Fail($"expected {s.FrameCount} entries (one per frame), found {warp.Length}", "warpPath");
-                double last = Math.Max(0, s.NeutralFrameCount - 1);
+                if (warp.Length != s.Source.FrameCount)
+                    throw Fail($"expected {s.Source.FrameCount} entries (one per frame), found {warp.Length}", "warpPath");
+                double last = Math.Max(0, n.FrameCount - 1);
                 for (int f = 0; f < warp.Length; f++)
                 {
-                    Range(warp[f], -Epsilon, last + Epsilon, $"(a frame of the {s.NeutralFrameCount}-frame neutral)", "warpPath", f);
+                    Range(warp[f], -Epsilon, last + Epsilon, $"(a frame of the {n.FrameCount}-frame neutral)", "warpPath", f);
                     // Phase-aligned sets wrap back by a neutral cycle; a CoTW warp never runs backwards.
                     if (warpUsed && f > 0 && warp[f] < warp[f - 1])
                         throw Fail($"the warp path runs backwards ({N(warp[f - 1])} then {N(warp[f])}): it must not decrease", "warpPath", f);
@@ -255,7 +256,7 @@ namespace MotionStyle.Core.Serialization
             void CheckOmegaCurves(OmegaCurves w)
             {
                 if (w.OmegaHz == null || w.J == null || w.JSeq == null || Array.IndexOf(w.J, null) >= 0) throw Fail("omegaHz, j and jSeq are all needed", "omegaCurves");
-                for (int i = 0; i < w.OmegaHz.Length; i++) Range(w.OmegaHz[i], 0, _set.FrameRate, "Hz", "omegaCurves", "omegaHz", i);
+                for (int i = 0; i < w.OmegaHz.Length; i++) Range(w.OmegaHz[i], 0, _set.Source.FrameRate, "Hz", "omegaCurves", "omegaHz", i);
                 for (int d = 0; d < w.J.Length; d++)
                     for (int i = 0; i < w.J[d].Length; i++) Finite(w.J[d][i], "omegaCurves", "j", d, i);
                 for (int i = 0; i < w.JSeq.Length; i++) Finite(w.JSeq[i], "omegaCurves", "jSeq", i);

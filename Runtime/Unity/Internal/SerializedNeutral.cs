@@ -8,7 +8,8 @@ namespace MotionStyle.Internal
 {
     /// <summary>
     /// The reference neutral of an SF set: its name and score, the warp from the style onto it, its signals (what a
-    /// different neutral is aligned to by CoTW at bind time) and, when measured, its foot contacts.
+    /// different neutral is aligned to by CoTW at bind time) and, when measured, its foot contacts. The style clip's and
+    /// the offered neutrals' names (Core's <see cref="SetSource"/>) are kept here too, as assets have always stored them.
     /// </summary>
     [Serializable]
     sealed class SerializedNeutral
@@ -44,33 +45,33 @@ namespace MotionStyle.Internal
         public void From(SecondaryFeatureSet set)
         {
             int dofs = set.DofCount;
-            m_Name = set.Neutral ?? "";
-            m_StyleClip = set.StyleClip ?? "";
-            m_Clips = (string[])set.NeutralClips.Clone();
-            m_ScoreNames = new string[set.Similarity.Length];
-            m_Scores = new double[set.Similarity.Length];
+            m_Name = set.Neutral.Name ?? "";
+            m_StyleClip = set.Source.StyleClip ?? "";
+            m_Clips = (string[])set.Source.NeutralClips.Clone();
+            m_ScoreNames = new string[set.Neutral.Similarity.Length];
+            m_Scores = new double[set.Neutral.Similarity.Length];
             for (int i = 0; i < m_Scores.Length; i++)
             {
-                m_ScoreNames[i] = set.Similarity[i].Neutral;
-                m_Scores[i] = set.Similarity[i].Score;
+                m_ScoreNames[i] = set.Neutral.Similarity[i].Neutral;
+                m_Scores[i] = set.Neutral.Similarity[i].Score;
             }
-            m_WarpPath = (double[])set.WarpPath.Clone();
-            m_FrameCount = set.NeutralFrameCount;
-            m_Signals = FlatArrays.Flatten(set.NeutralSignals, dofs);
+            m_WarpPath = (double[])set.Neutral.WarpPath.Clone();
+            m_FrameCount = set.Neutral.FrameCount;
+            m_Signals = FlatArrays.Flatten(set.Neutral.Signals, dofs);
         }
 
         public void To(SecondaryFeatureSet set)
         {
             int dofs = set.DofCount;
-            set.Neutral = m_Name;
-            set.StyleClip = m_StyleClip;
-            set.NeutralClips = (string[])m_Clips.Clone();
+            set.Neutral.Name = m_Name;
+            set.Source.StyleClip = m_StyleClip;
+            set.Source.NeutralClips = (string[])m_Clips.Clone();
             var scores = new NeutralScore[m_Scores.Length];
-            for (int i = 0; i < scores.Length; i++) scores[i] = new NeutralScore { Neutral = m_ScoreNames[i], Score = m_Scores[i] };
-            set.Similarity = scores;
-            set.WarpPath = (double[])m_WarpPath.Clone();
-            set.NeutralFrameCount = m_FrameCount;
-            set.NeutralSignals = FlatArrays.Unflatten(m_Signals, dofs == 0 ? 0 : m_Signals.Length / dofs, dofs);
+            for (int i = 0; i < scores.Length; i++) scores[i] = new NeutralScore(m_ScoreNames[i], m_Scores[i]);
+            set.Neutral.Similarity = scores;
+            set.Neutral.WarpPath = (double[])m_WarpPath.Clone();
+            set.Neutral.FrameCount = m_FrameCount;
+            set.Neutral.Signals = FlatArrays.Unflatten(m_Signals, dofs == 0 ? 0 : m_Signals.Length / dofs, dofs);
         }
 
         public void SetContacts(FootContacts contacts)

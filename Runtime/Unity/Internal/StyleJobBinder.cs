@@ -137,16 +137,16 @@ namespace MotionStyle.Internal
                 // the bound alignment): its table is the style's own open timeline, read at the model's progress, as BoundStyle
                 // bakes it. Several timeline sets (which the model refuses to blend) keep the clip-time tables of the alignment.
                 bool timeline = n == 1 && !StyleTable.PlaysByPhase(core);
-                if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.FrameCount, core.FrameRate);
+                if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.Source.FrameCount, core.Source.FrameRate);
                 StyleTable.BakeForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : PlayerModel.StyleFramesOfClipFrames(binding.AlignmentOf(sets[i])), 1,
                     out tables[i], out tables[n + i]);
-                setTravel[i] = core.Travel;
-                string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Travel, binding.Travel) : null;
+                setTravel[i] = core.Source.Travel;
+                string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Source.Travel, binding.Travel) : null;
                 if (note != null && !notes.Contains(note)) notes.Add(note);
                 // The residual plays beside a cycle form only (a timeline table already holds the whole movement), with the full table.
-                residuals[i] = tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Bake(core, channelOfDof, 1, core.Travel) : null;
-                Cadence[i] = core.Temporal;
-                Speed[i] = core.SpeedRatio;
+                residuals[i] = tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Bake(core, channelOfDof, 1, core.Source.Travel) : null;
+                Cadence[i] = core.Temporal.Ratio;
+                Speed[i] = core.Temporal.SpeedRatio;
                 anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
                 if (referenceContacts == null && sets[i].HasNeutralContacts && sets[i].NeutralName == clipName)
                 {

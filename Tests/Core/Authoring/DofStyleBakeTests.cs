@@ -38,7 +38,7 @@ namespace MotionStyle.Core.Tests.Authoring
         static SecondaryFeatureSet GaitSet(double temporal, double posture)
         {
             SecondaryFeatureSet set = SfSetReportTests.ValidSet(10, 2);
-            set.Temporal = temporal;
+            set.Temporal.Ratio = temporal;
             var cyclePosture = new double[64][];
             var cycleMovement = new double[64][];
             for (int k = 0; k < 64; k++) { cyclePosture[k] = new[] { posture, 0.0 }; cycleMovement[k] = new double[2]; }
@@ -87,11 +87,11 @@ namespace MotionStyle.Core.Tests.Authoring
         {
             DofMatrix target = Target(121);
             SecondaryFeatureSet set = SfSetReportTests.ValidSet(121, 2);
-            set.Temporal = 1;
+            set.Temporal.Ratio = 1;
             for (int f = 0; f < 121; f++)
             {
-                set.NeutralSignals[f] = new[] { target.Signals[0][f], target.Signals[1][f] };
-                set.Posture[f] = new[] { 0.0, 0.25 };
+                set.Neutral.Signals[f] = new[] { target.Signals[0][f], target.Signals[1][f] };
+                set.Timeline.Posture[f] = new[] { 0.0, 0.25 };
             }
             DofBakeResult r = DofStyleBake.Apply(set, target);
             Assert.AreEqual(AlignmentMode.Cotw, r.Alignment);
@@ -138,10 +138,10 @@ namespace MotionStyle.Core.Tests.Authoring
             MotionClip target = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
             EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
             DofBakeResult baked = DofStyleBake.Apply(set, encoded.Dofs, GaitAnalysis.TryPhase(target));
-            TranslationResult applied = StyleTranslator.Apply(set, target, new TranslationOptions { FootCorrection = false, OutputFrameRate = set.FrameRate });
-            Assert.AreEqual(1 / set.SpeedRatio!.Value, baked.TimeScale, 1e-12);
+            TranslationResult applied = StyleTranslator.Apply(set, target, new TranslationOptions { FootCorrection = false, OutputFrameRate = set.Source.FrameRate });
+            Assert.AreEqual(1 / set.Temporal.SpeedRatio!.Value, baked.TimeScale, 1e-12);
             Assert.AreEqual(applied.TimeScale, baked.TimeScale, 1e-12);
-            Assert.AreEqual(set.Temporal, baked.PeriodRatio, 1e-12);
+            Assert.AreEqual(set.Temporal.Ratio, baked.PeriodRatio, 1e-12);
             Assert.AreEqual(applied.Clip.FrameCount, baked.Output.FrameCount, "same frames at the analysis rate");
             // The translator's DOFs are the bake's, decoded into a clip: encoding that clip again gives them back.
             DofMatrix again = DofEncoder.Encode(applied.Clip, SkeletonDescriptions.LayoutFor(set, target.Skeleton)).Dofs;

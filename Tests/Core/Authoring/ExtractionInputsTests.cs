@@ -72,9 +72,9 @@ namespace MotionStyle.Core.Tests.Authoring
             DofMatrix style = Matrix(names, 181, 60, (d, f) => 0.3 * Math.Sin(2 * Math.PI * f / 90.0 + d) + 0.01 * d + (d == 2 ? 0.1 : 0));
             ExtractionInputs inputs = ExtractionInputs.Prepare(style, new[] { neutral });
             ExtractionResult r = FeatureExtractor.Extract(inputs.Style, inputs.Neutrals, new ExtractionOptions(), "Styled", new[] { "Neutral" });
-            Assert.AreEqual(1.5, r.Set.Temporal, 1e-9);
-            Assert.AreEqual(TemporalRatio.Length, r.Set.TemporalSource);
-            Assert.AreEqual("Neutral", r.Set.Neutral);
+            Assert.AreEqual(1.5, r.Set.Temporal.Ratio, 1e-9);
+            Assert.AreEqual(TemporalRatio.Length, r.Set.Temporal.RatioSource);
+            Assert.AreEqual("Neutral", r.Set.Neutral.Name);
             Assert.AreEqual(names.Length, r.Set.DofCount);
         }
     }

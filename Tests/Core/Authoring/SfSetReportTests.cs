@@ -23,13 +23,21 @@ namespace MotionStyle.Core.Tests.Authoring
                 for (int d = 0; d < dofs; d++) neutral[f][d] = System.Math.Sin(0.3 * f + d);
             }
             var features = new DofFeature[dofs];
-            for (int d = 0; d < dofs; d++) features[d] = new DofFeature { Name = "dof" + d, Weight = 1, Omega = 2 + d };
+            for (int d = 0; d < dofs; d++) features[d] = new DofFeature("dof" + d, 1, 2 + d);
             return new SecondaryFeatureSet
             {
-                FrameRate = 60, FrameCount = frames, Temporal = 1.2, TemporalLength = 1.2, TemporalSource = TemporalRatio.Length,
-                Dofs = features, Movement = movement, Posture = posture, PostureAverage = new double[dofs],
-                Neutral = "N2", Similarity = new[] { new NeutralScore { Neutral = "N1", Score = 0.7 }, new NeutralScore { Neutral = "N2", Score = 0.9 } },
-                WarpPath = warp, NeutralFrameCount = frames, NeutralSignals = neutral, StyleClip = "Sad",
+                Source = { FrameRate = 60, FrameCount = frames, StyleClip = "Sad" },
+                Temporal = { Ratio = 1.2, LengthRatio = 1.2, RatioSource = TemporalRatio.Length },
+                Dofs = features,
+                Timeline = { Movement = movement, Posture = posture, PostureAverage = new double[dofs] },
+                Neutral =
+                {
+                    Name = "N2",
+                    Similarity = new[] { new NeutralScore("N1", 0.7), new NeutralScore("N2", 0.9) },
+                    WarpPath = warp,
+                    FrameCount = frames,
+                    Signals = neutral,
+                },
             };
         }
 
@@ -44,7 +52,7 @@ namespace MotionStyle.Core.Tests.Authoring
         public void RowCountMismatch_IsAnError()
         {
             SecondaryFeatureSet s = ValidSet();
-            s.Movement = new double[3][];
+            s.Timeline.Movement = new double[3][];
             List<ValidationMessage> m = SfSetReport.Validate(s);
             Assert.AreEqual(Severity.Error, SfSetReport.Worst(m));
             Assert.That(m.Exists(x => x.Text == "Movement has 3 frames, expected 10."), Is.True, string.Join("\n", m));
@@ -54,7 +62,7 @@ namespace MotionStyle.Core.Tests.Authoring
         public void NonFiniteValue_IsAnError_NamingWhere()
         {
             SecondaryFeatureSet s = ValidSet();
-            s.Posture[4][1] = double.NaN;
+            s.Timeline.Posture[4][1] = double.NaN;
             List<ValidationMessage> m = SfSetReport.Validate(s);
             Assert.That(m.Exists(x => x.Severity == Severity.Error && x.Text == "Posture is not finite at frame 4, DOF 1."), Is.True, string.Join("\n", m));
         }
@@ -64,7 +72,7 @@ namespace MotionStyle.Core.Tests.Authoring
         public void WeakNeutralMatch_IsAWarning(double score, Severity expected)
         {
             SecondaryFeatureSet s = ValidSet();
-            s.Similarity[1].Score = score;
+            s.Neutral.Similarity[1] = new NeutralScore(s.Neutral.Similarity[1].Neutral, score);
             Assert.AreEqual(expected, SfSetReport.Worst(SfSetReport.Validate(s)));
         }
 
@@ -73,7 +81,7 @@ namespace MotionStyle.Core.Tests.Authoring
         public void OddTemporal_IsReported(double temporal, Severity expected)
         {
             SecondaryFeatureSet s = ValidSet();
-            s.Temporal = temporal;
+            s.Temporal.Ratio = temporal;
             Assert.AreEqual(expected, SfSetReport.Worst(SfSetReport.Validate(s)));
         }
 

@@ -72,8 +72,8 @@ namespace MotionStyle.Core.Tests.Features
             Assert.AreEqual(0, cm.Warnings.Length);
             Assert.AreEqual(1, m.Warnings.Length);
             StringAssert.Contains("scaled by 100", m.Warnings[0]);
-            Assert.AreEqual(cm.Set.SpeedRatio!.Value, m.Set.SpeedRatio!.Value, 1e-9);
-            Assert.AreEqual(cm.Set.PostureAverage[0], m.Set.PostureAverage[0], 1e-6, "the root's first DOF, cm");
+            Assert.AreEqual(cm.Set.Temporal.SpeedRatio!.Value, m.Set.Temporal.SpeedRatio!.Value, 1e-9);
+            Assert.AreEqual(cm.Set.Timeline.PostureAverage[0], m.Set.Timeline.PostureAverage[0], 1e-6, "the root's first DOF, cm");
         }
 
         // Apply refuses a set whose skeleton is in another unit than the target's, naming both and the factor.

@@ -24,12 +24,12 @@ namespace MotionStyle.Core.Tests.Features
             double neutralSpeed = WalkingSpeed.MeanCmPerSecond(n.Root, neutral.FrameRate, GaitAnalysis.TryPhase(neutral)!.PeriodSeconds);
             SecondaryFeatureSet set = FeatureExtractor.Extract(s.Dofs, new[] { n.Dofs }, null, style.Name, new[] { neutral.Name },
                 GaitAnalysis.TryPhase(style), new[] { GaitAnalysis.TryPhase(neutral) }, styleSpeed, new[] { neutralSpeed }).Set;
-            TestContext.WriteLine($"speed ratio: DOF-matrix path {set.SpeedRatio:F4}, BVH path {reference.SpeedRatio:F4}");
-            Assert.AreEqual(reference.SpeedRatio!.Value, set.SpeedRatio!.Value, 1e-9);
+            TestContext.WriteLine($"speed ratio: DOF-matrix path {set.Temporal.SpeedRatio:F4}, BVH path {reference.Temporal.SpeedRatio:F4}");
+            Assert.AreEqual(reference.Temporal.SpeedRatio!.Value, set.Temporal.SpeedRatio!.Value, 1e-9);
 
             SecondaryFeatureSet without = FeatureExtractor.Extract(s.Dofs, new[] { n.Dofs }, null, style.Name, new[] { neutral.Name },
                 GaitAnalysis.TryPhase(style), new[] { GaitAnalysis.TryPhase(neutral) }).Set;
-            Assert.IsNull(without.SpeedRatio, "no speeds given, none invented");
+            Assert.IsNull(without.Temporal.SpeedRatio, "no speeds given, none invented");
         }
     }
 }

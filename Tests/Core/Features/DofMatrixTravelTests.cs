@@ -57,8 +57,8 @@ namespace MotionStyle.Core.Tests.Features
             EncodedMotion s = DofEncoder.Encode(style, layout), n = DofEncoder.Encode(neutral, layout);
             ExtractionResult editor = FeatureExtractor.Extract(s.Dofs, new[] { n.Dofs }, null, style.Name, new[] { neutral.Name },
                 GaitAnalysis.TryPhase(style), new[] { GaitAnalysis.TryPhase(neutral) }, styleTravel: SamplesOf(style));
-            Assert.AreEqual(expected, cli.Travel, "the CLI's (BVH) travel");
-            Assert.AreEqual(cli.Travel, editor.Set.Travel, "the clip-sampling path's");
+            Assert.AreEqual(expected, cli.Source.Travel, "the CLI's (BVH) travel");
+            Assert.AreEqual(cli.Source.Travel, editor.Set.Source.Travel, "the clip-sampling path's");
             Assert.AreEqual(0, editor.Warnings.Length);
         }
 
@@ -69,7 +69,7 @@ namespace MotionStyle.Core.Tests.Features
             DofLayout layout = DofLayout.Create(new[] { style, neutral }, RotationMode.LogMap);
             ExtractionResult r = FeatureExtractor.Extract(DofEncoder.Encode(style, layout).Dofs, new[] { DofEncoder.Encode(neutral, layout).Dofs }, null,
                 style.Name, new[] { neutral.Name }, GaitAnalysis.TryPhase(style), new[] { GaitAnalysis.TryPhase(neutral) });
-            Assert.AreEqual(TravelDirection.Forward, r.Set.Travel);
+            Assert.AreEqual(TravelDirection.Forward, r.Set.Source.Travel);
             StringAssert.Contains("direction of travel was not measured", r.Warnings[0]);
         }
     }

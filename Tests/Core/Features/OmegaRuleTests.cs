@@ -89,7 +89,7 @@ namespace MotionStyle.Core.Tests.Features
                     if (u == 0) continue;
                     for (int f = 0; f < r.Style.FrameCount; f++)
                     {
-                        double e = r.Approximation.Signals[d][f] - r.WarpedNeutral.Signals[d][f] - r.Set.Posture[f][d];
+                        double e = r.Approximation.Signals[d][f] - r.WarpedNeutral.Signals[d][f] - r.Set.Timeline.Posture[f][d];
                         sum += u * e * e;
                     }
                     weights += u * r.Style.FrameCount;

@@ -156,8 +156,8 @@ namespace MotionStyle.Core.Tests.Features
             // blind to scale, so every omega is the same; a rotation's posture is the same to rounding; Eq. 14 and the
             // cycle ratio do not depend on units.
             var (a, b) = Extract(c => ToCmu(c, cmPerUnit));
-            Assert.AreEqual(a.Temporal, b.Temporal, 1e-12);
-            Assert.AreEqual(a.SpeedRatio!.Value, b.SpeedRatio!.Value, 1e-9, "a ratio of speeds: units cancel");
+            Assert.AreEqual(a.Temporal.Ratio, b.Temporal.Ratio, 1e-12);
+            Assert.AreEqual(a.Temporal.SpeedRatio!.Value, b.Temporal.SpeedRatio!.Value, 1e-9, "a ratio of speeds: units cancel");
             var index = new Dictionary<string, int>();
             for (int d = 0; d < a.DofCount; d++) index[a.Dofs[d].Name] = d;
             int compared = 0;
@@ -170,7 +170,7 @@ namespace MotionStyle.Core.Tests.Features
                 Assert.AreEqual(a.Dofs[k].Weight, b.Dofs[d].Weight, 0.0, $"{name}: gait weight");
                 Assert.AreEqual(a.Dofs[k].Omega, b.Dofs[d].Omega, 1e-12, $"{name}: omega");
                 if (name!.EndsWith("height", StringComparison.Ordinal)) continue; // a length: scaled by the units
-                Assert.AreEqual(a.PostureAverage[k], b.PostureAverage[d], 1e-6, $"{name}: posture (degrees)");
+                Assert.AreEqual(a.Timeline.PostureAverage[k], b.Timeline.PostureAverage[d], 1e-6, $"{name}: posture (degrees)");
             }
             Assert.AreEqual(a.DofCount, compared);
         }
@@ -182,9 +182,9 @@ namespace MotionStyle.Core.Tests.Features
             // 30 -> 60), so J curves move by rounding-sized amounts. Where a curve is flat near its top (its asymptote,
             // Fig. 2) the argmax can jump; what must hold is that the original omega is still (near) optimal.
             var (a, b) = Extract(c => Converted(c, CmPerInch));
-            TestContext.WriteLine($"temporal {a.Temporal:F4} vs {b.Temporal:F4}, speed ratio {a.SpeedRatio:F4} vs {b.SpeedRatio:F4}");
-            Assert.AreEqual(a.Temporal, b.Temporal, 0.01 * a.Temporal, "cycle ratio from frame-quantised peaks: 1 %");
-            Assert.AreEqual(a.SpeedRatio!.Value, b.SpeedRatio!.Value, 0.01 * a.SpeedRatio.Value);
+            TestContext.WriteLine($"temporal {a.Temporal.Ratio:F4} vs {b.Temporal.Ratio:F4}, speed ratio {a.Temporal.SpeedRatio:F4} vs {b.Temporal.SpeedRatio:F4}");
+            Assert.AreEqual(a.Temporal.Ratio, b.Temporal.Ratio, 0.01 * a.Temporal.Ratio, "cycle ratio from frame-quantised peaks: 1 %");
+            Assert.AreEqual(a.Temporal.SpeedRatio!.Value, b.Temporal.SpeedRatio!.Value, 0.01 * a.Temporal.SpeedRatio.Value);
             OmegaCurves curvesA = a.Omega!, curvesB = b.Omega!;
             Assert.That(curvesB.OmegaHz, Is.EqualTo(curvesA.OmegaHz).Within(1e-9), "the same omega grid (same analysis length)");
             var index = new Dictionary<string, int>();

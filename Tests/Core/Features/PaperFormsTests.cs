@@ -41,17 +41,17 @@ namespace MotionStyle.Core.Tests.Features
             var options = new ExtractionOptions { RotationMode = RotationMode.Euler };
             SecondaryFeatureSet set = FeatureExtractor.Extract(style, new[] { neutral, Clip("normal_002") }, options).Set;
 
-            Assert.AreEqual("dataset-2_walk_normal_001", set.Neutral, "the unchanged take is the closest neutral (Eq. 3)");
-            Assert.AreEqual(1.0, set.Temporal, 1e-9, "same timing: Eq. 14 (or the cycle ratio) is exactly 1");
+            Assert.AreEqual("dataset-2_walk_normal_001", set.Neutral.Name, "the unchanged take is the closest neutral (Eq. 3)");
+            Assert.AreEqual(1.0, set.Temporal.Ratio, 1e-9, "same timing: Eq. 14 (or the cycle ratio) is exactly 1");
             int dof = Array.FindIndex(set.Dofs, d => d.Name == Channel);
             Assert.GreaterOrEqual(dof, 0, "Euler mode keeps the BVH channel as its DOF");
             // Tolerance: Y_approx is a least-squares spline of the style, N~ the neutral itself; their difference on
             // the offset channel is the offset plus the spline's residual of the walk (under 0.3 degrees on this take).
-            Assert.AreEqual(OffsetDeg, set.PostureAverage[dof], 0.3, "Eq. 11 on the offset channel");
+            Assert.AreEqual(OffsetDeg, set.Timeline.PostureAverage[dof], 0.3, "Eq. 11 on the offset channel");
             for (int d = 0; d < set.DofCount; d++)
             {
                 if (d == dof) continue;
-                Assert.AreEqual(0, set.PostureAverage[d], 0.3, $"Eq. 11 on {set.Dofs[d].Name}, which was not offset");
+                Assert.AreEqual(0, set.Timeline.PostureAverage[d], 0.3, $"Eq. 11 on {set.Dofs[d].Name}, which was not offset");
             }
         }
 
@@ -92,7 +92,7 @@ namespace MotionStyle.Core.Tests.Features
             Assert.That(best, Is.InRange(3.6, 16.0), "the cue rate keeps the walk and drops the wiggle");
             for (int d = 0; d < Dofs; d++)
             {
-                double[] movement = set.Movement.Select(frame => frame[d]).ToArray();
+                double[] movement = set.Timeline.Movement.Select(frame => frame[d]).ToArray();
                 Assert.Greater(Correlation.Pearson(movement, wiggle), 0.9, $"DOF {d}: movement (Eq. 10) is the wiggle");
             }
         }

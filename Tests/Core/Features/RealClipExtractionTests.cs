@@ -22,8 +22,8 @@ namespace MotionStyle.Core.Tests.Features
             foreach (string style in new[] { "elderly_001", "active_001", "feminine_001", "masculine_001" })
             {
                 SecondaryFeatureSet set = FeatureExtractor.Extract(Clip(style), Neutrals.Value).Set;
-                ratio[style] = set.TemporalLength;
-                TestContext.WriteLine($"{style}: length {set.TemporalLength:F3}, cycle {set.TemporalCycle:F3}, neutral {set.Neutral}");
+                ratio[style] = set.Temporal.LengthRatio;
+                TestContext.WriteLine($"{style}: length {set.Temporal.LengthRatio:F3}, cycle {set.Temporal.CycleRatio:F3}, neutral {set.Neutral.Name}");
             }
             Assert.AreEqual("elderly_001", ratio.OrderByDescending(kv => kv.Value).First().Key, "elderly is slowest");
             Assert.Greater(ratio["elderly_001"], 1.3);
@@ -43,10 +43,10 @@ namespace MotionStyle.Core.Tests.Features
             {
                 if (file.Contains("_normal_")) continue;
                 SecondaryFeatureSet set = FeatureExtractor.Extract(BvhReader.ReadFile(file), neutrals).Set;
-                TestContext.WriteLine($"{Path.GetFileNameWithoutExtension(file)}: cycle {set.TemporalCycle:F3}, length {set.TemporalLength:F3}, neutral {set.Neutral}");
-                Assert.IsNotNull(set.TemporalCycle, file);
-                Assert.That(set.TemporalCycle!.Value, Is.InRange(0.5, 2.0), file);
-                Assert.AreEqual(TemporalRatio.Cycle, set.TemporalSource);
+                TestContext.WriteLine($"{Path.GetFileNameWithoutExtension(file)}: cycle {set.Temporal.CycleRatio:F3}, length {set.Temporal.LengthRatio:F3}, neutral {set.Neutral.Name}");
+                Assert.IsNotNull(set.Temporal.CycleRatio, file);
+                Assert.That(set.Temporal.CycleRatio!.Value, Is.InRange(0.5, 2.0), file);
+                Assert.AreEqual(TemporalRatio.Cycle, set.Temporal.RatioSource);
             }
         }
 
@@ -57,8 +57,8 @@ namespace MotionStyle.Core.Tests.Features
             string text = SfSetJson.Write(set);
             SecondaryFeatureSet back = SfSetJson.Read(text, "set.sfset.json");
             Assert.AreEqual(text, SfSetJson.Write(back), "write(read(write(x))) == write(x)");
-            Assert.AreEqual(set.Temporal, back.Temporal);
-            Assert.AreEqual(set.Movement[17][5], back.Movement[17][5]);
+            Assert.AreEqual(set.Temporal.Ratio, back.Temporal.Ratio);
+            Assert.AreEqual(set.Timeline.Movement[17][5], back.Timeline.Movement[17][5]);
             Assert.AreEqual(set.Cycle!.Posture[3][2], back.Cycle!.Posture[3][2]);
             Assert.AreEqual(set.Skeleton.Reference[4][1], back.Skeleton.Reference[4][1]);
         }
@@ -69,7 +69,7 @@ namespace MotionStyle.Core.Tests.Features
             SecondaryFeatureSet set = FeatureExtractor.Extract(Clip("active_001"), Neutrals.Value).Set;
             string text = SfSetJson.Write(set);
             string future = text.Replace("\"format\":", "\"someFutureField\": {\"x\": [1, 2]},\n  \"format\":");
-            Assert.AreEqual(set.Temporal, SfSetJson.Read(future, "future.sfset.json").Temporal);
+            Assert.AreEqual(set.Temporal.Ratio, SfSetJson.Read(future, "future.sfset.json").Temporal.Ratio);
             var e = Assert.Throws<JsonException>(() => SfSetJson.Read(text.Replace("\"temporal\":", "\"temporalX\":"), "bad.sfset.json"))!;
             StringAssert.Contains("temporal", e.Message);
             e = Assert.Throws<JsonException>(() => SfSetJson.Read(text.Replace("\"version\": 1", "\"version\": 99"), "new.sfset.json"))!;
@@ -86,7 +86,7 @@ namespace MotionStyle.Core.Tests.Features
                     if (neutral.Skeleton.ChannelName(c).EndsWith("rotation", StringComparison.Ordinal))
                         shifted.Values[f * neutral.ChannelCount + c] += 360.0;
             SecondaryFeatureSet set = FeatureExtractor.Extract(shifted, new[] { neutral }).Set;
-            double worst = set.PostureAverage.Max(Math.Abs);
+            double worst = set.Timeline.PostureAverage.Max(Math.Abs);
             TestContext.WriteLine($"largest |posture average| {worst:E2}");
             Assert.Less(worst, 0.05, "degrees: the same motion has no posture offset");
         }

@@ -44,7 +44,7 @@ namespace MotionStyle.Core.Tests.Features
         public void DofOfAJointTheClipLacks_NamesTheDofEntry()
         {
             SecondaryFeatureSet set = Sample();
-            set.Dofs[4].Name = "Nobody.rx";
+            set.Dofs[4] = new DofFeature("Nobody.rx", set.Dofs[4].Weight, set.Dofs[4].Omega);
             var e = Assert.Throws<ArgumentException>(() => SkeletonDescriptions.LayoutFor(set, Clip().Skeleton))!;
             StringAssert.StartsWith("$.dofs[4].name: DOF 'Nobody.rx' names a joint", e.Message);
         }

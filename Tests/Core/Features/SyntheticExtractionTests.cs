@@ -55,8 +55,8 @@ namespace MotionStyle.Core.Tests.Features
         public void Temporal_IsTheLengthRatio_ForAUniformlyStretchedNeutral()
         {
             ExtractionResult r = Extract(CueFit.LeastSquares);
-            Assert.AreEqual(Stretch, r.Set.Temporal, 0.01 * Stretch);
-            Assert.AreEqual(TemporalRatio.Length, r.Set.TemporalSource, "no feet, no cycles: Eq. 14");
+            Assert.AreEqual(Stretch, r.Set.Temporal.Ratio, 0.01 * Stretch);
+            Assert.AreEqual(TemporalRatio.Length, r.Set.Temporal.RatioSource, "no feet, no cycles: Eq. 14");
         }
 
         [TestCase(CueFit.LeastSquares)]
@@ -66,10 +66,10 @@ namespace MotionStyle.Core.Tests.Features
             ExtractionResult r = Extract(fit);
             for (int d = 0; d < r.Set.DofCount; d++)
             {
-                Assert.AreEqual(Offset, r.Set.PostureAverage[d], 0.05 * Offset, $"Eq. 11, DOF {d}");
+                Assert.AreEqual(Offset, r.Set.Timeline.PostureAverage[d], 0.05 * Offset, $"Eq. 11, DOF {d}");
                 double mean = 0;
-                foreach (double[] frame in r.Set.Posture) mean += frame[d];
-                mean /= r.Set.Posture.Length;
+                foreach (double[] frame in r.Set.Timeline.Posture) mean += frame[d];
+                mean /= r.Set.Timeline.Posture.Length;
                 Assert.AreEqual(Offset, mean, 0.05 * Offset, $"Eq. 13, DOF {d}");
             }
         }
@@ -81,8 +81,8 @@ namespace MotionStyle.Core.Tests.Features
             ExtractionResult r = FeatureExtractor.Extract(style, new[] { neutral }, new ExtractionOptions { CueFit = CueFit.LeastSquares }, "style", new[] { "neutral" });
             for (int d = 0; d < r.Set.DofCount; d++)
             {
-                var movement = new double[r.Set.FrameCount];
-                for (int f = 0; f < movement.Length; f++) movement[f] = r.Set.Movement[f][d];
+                var movement = new double[r.Set.Source.FrameCount];
+                for (int f = 0; f < movement.Length; f++) movement[f] = r.Set.Timeline.Movement[f][d];
                 double rho = Correlation.Pearson(movement, wiggle);
                 TestContext.WriteLine($"DOF {d}: omega {r.Set.Dofs[d].Omega:F2} Hz, rho(movement, wiggle) = {rho:F3}");
                 Assert.Greater(rho, 0.9);

@@ -36,11 +36,11 @@ namespace MotionStyle.Core.Tests.Features
             var (style, neutral) = Build();
             double expected = style.DurationSeconds / neutral.DurationSeconds; // (m_Y - 1) / (m_N - 1), same rate
             SecondaryFeatureSet set = FeatureExtractor.Extract(style, new[] { neutral }, new ExtractionOptions { Temporal = TemporalRatio.Length }).Set;
-            Assert.AreEqual(expected, set.Temporal, 1e-12, "Eq. 14, exactly");
-            Assert.AreEqual(TemporalRatio.Length, set.TemporalSource);
-            Assert.That(set.TemporalCycle, Is.Not.Null, "both are gaits: the cycle ratio is still measured");
-            Assert.AreEqual(Stretch, set.TemporalCycle!.Value, CycleTolerance, "the cadence ratio is the stretch");
-            Assert.That(Math.Abs(set.Temporal - set.TemporalCycle.Value), Is.GreaterThan(0.2), "the cut take's Eq. 14 differs from its cadence ratio");
+            Assert.AreEqual(expected, set.Temporal.Ratio, 1e-12, "Eq. 14, exactly");
+            Assert.AreEqual(TemporalRatio.Length, set.Temporal.RatioSource);
+            Assert.That(set.Temporal.CycleRatio, Is.Not.Null, "both are gaits: the cycle ratio is still measured");
+            Assert.AreEqual(Stretch, set.Temporal.CycleRatio!.Value, CycleTolerance, "the cadence ratio is the stretch");
+            Assert.That(Math.Abs(set.Temporal.Ratio - set.Temporal.CycleRatio.Value), Is.GreaterThan(0.2), "the cut take's Eq. 14 differs from its cadence ratio");
         }
 
         [Test]
@@ -48,9 +48,9 @@ namespace MotionStyle.Core.Tests.Features
         {
             var (style, neutral) = Build();
             SecondaryFeatureSet set = FeatureExtractor.Extract(style, new[] { neutral }).Set;
-            Assert.AreEqual(TemporalRatio.Cycle, set.TemporalSource);
-            Assert.AreEqual(Stretch, set.Temporal, CycleTolerance);
-            Assert.AreEqual(style.DurationSeconds / neutral.DurationSeconds, set.TemporalLength, 1e-12, "Eq. 14 is kept beside");
+            Assert.AreEqual(TemporalRatio.Cycle, set.Temporal.RatioSource);
+            Assert.AreEqual(Stretch, set.Temporal.Ratio, CycleTolerance);
+            Assert.AreEqual(style.DurationSeconds / neutral.DurationSeconds, set.Temporal.LengthRatio, 1e-12, "Eq. 14 is kept beside");
         }
     }
 }

@@ -13,19 +13,19 @@ namespace MotionStyle.Core.Tests.Playback
         {
             const int frames = 120, dofs = 2;
             SecondaryFeatureSet set = PlaybackTestData.Timeline(dofs, frames, 1);
-            set.NeutralFrameCount = frames;
-            set.WarpPath = new double[frames];
-            set.NeutralSignals = new double[frames][];
+            set.Neutral.FrameCount = frames;
+            set.Neutral.WarpPath = new double[frames];
+            set.Neutral.Signals = new double[frames][];
             var clip = new double[dofs][];
             for (int d = 0; d < dofs; d++) clip[d] = new double[frames];
             for (int f = 0; f < frames; f++)
             {
-                set.WarpPath[f] = f;
-                set.NeutralSignals[f] = new double[dofs];
+                set.Neutral.WarpPath[f] = f;
+                set.Neutral.Signals[f] = new double[dofs];
                 for (int d = 0; d < dofs; d++)
                 {
                     double v = Math.Sin(2 * Math.PI * (d + 1) * f / 50.0) + 0.3 * Math.Sin(2 * Math.PI * f / 17.0);
-                    set.NeutralSignals[f][d] = v;
+                    set.Neutral.Signals[f][d] = v;
                     clip[d][f] = v;
                 }
             }

@@ -58,7 +58,7 @@ namespace MotionStyle.Core.Tests.Playback
         [Test]
         public void Bake_KeysTheTableToTheTargetsDirection()
         {
-            var set = new SecondaryFeatureSet { Cycle = Cycle(), Dofs = new[] { new DofFeature { Name = "a" }, new DofFeature { Name = "b" } } };
+            var set = new SecondaryFeatureSet { Cycle = Cycle(), Dofs = new[] { new DofFeature("a", 0, 0), new DofFeature("b", 0, 0) } };
             StyleTable forward = StyleTable.Bake(set, new[] { 0, 1 }, 2, true);
             StyleTable backward = StyleTable.Bake(set, new[] { 0, 1 }, 2, true, targetTravel: TravelDirection.Backward);
             Assert.AreEqual(new[] { 1f, 10f, 3f, 10f, 5f, 10f, 7f, 10f }, forward.Values);
@@ -75,8 +75,9 @@ namespace MotionStyle.Core.Tests.Playback
         {
             var set = new SecondaryFeatureSet
             {
-                Cycle = Cycle(), Travel = TravelDirection.Backward,
-                Dofs = new[] { new DofFeature { Name = "UpperLeg_L.rx" }, new DofFeature { Name = "Spine.rx" } },
+                Cycle = Cycle(),
+                Source = { Travel = TravelDirection.Backward },
+                Dofs = new[] { new DofFeature("UpperLeg_L.rx", 0, 0), new DofFeature("Spine.rx", 0, 0) },
             };
             double[][] o = DirectionRule.Offsets(set, TravelDirection.Forward);
             foreach (double[] row in o)
@@ -101,11 +102,11 @@ namespace MotionStyle.Core.Tests.Playback
         {
             string json = System.IO.File.ReadAllText(System.IO.Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly.sfset"));
             SecondaryFeatureSet old = SfSetJson.Read(json, "walk_elderly.sfset");
-            Assert.AreEqual(TravelDirection.Forward, old.Travel, "a file without the field");
+            Assert.AreEqual(TravelDirection.Forward, old.Source.Travel, "a file without the field");
             StringAssert.DoesNotContain("\"travel\"", SfSetJson.Write(old), "forward is left out");
-            old.Travel = TravelDirection.Backward;
+            old.Source.Travel = TravelDirection.Backward;
             string written = SfSetJson.Write(old);
-            Assert.AreEqual(TravelDirection.Backward, SfSetJson.Read(written, "back").Travel);
+            Assert.AreEqual(TravelDirection.Backward, SfSetJson.Read(written, "back").Source.Travel);
             Assert.Throws<JsonException>(() => SfSetJson.Read(written.Replace("\"backward\"", "\"sideways\""), "bad"));
         }
     }

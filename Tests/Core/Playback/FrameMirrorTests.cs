@@ -41,7 +41,7 @@ namespace MotionStyle.Core.Tests.Playback
             int height = Array.FindIndex(set.Dofs, d => d.Name == "Hips.height");
             Assert.AreEqual(set.Cycle!.Posture[7][rx], mirrored.Cycle!.Posture[7][rx]);
             Assert.AreEqual(-set.Cycle.Posture[7][ry], mirrored.Cycle.Posture[7][ry]);
-            Assert.AreEqual(set.Movement[30][height] * 0.01, mirrored.Movement[30][height], 1e-15, "the root height goes from BVH cm to the imported rig's metres (BvhClipConversion.DefaultScale)");
+            Assert.AreEqual(set.Timeline.Movement[30][height] * 0.01, mirrored.Timeline.Movement[30][height], 1e-15, "the root height goes from BVH cm to the imported rig's metres (BvhClipConversion.DefaultScale)");
             int spine = Array.IndexOf(set.Skeleton.Joints, "Spine");
             Assert.AreEqual(set.Skeleton.Reference[spine][1], mirrored.Skeleton.Reference[spine][1]);
             Assert.AreEqual(-set.Skeleton.Reference[spine][2], mirrored.Skeleton.Reference[spine][2]);

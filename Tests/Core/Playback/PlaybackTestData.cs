@@ -29,9 +29,8 @@ namespace MotionStyle.Core.Tests.Playback
             }
             return new SecondaryFeatureSet
             {
-                FrameRate = 60,
-                Temporal = temporal,
-                TemporalSource = TemporalRatio.Cycle,
+                Source = { FrameRate = 60 },
+                Temporal = { Ratio = temporal, RatioSource = TemporalRatio.Cycle },
                 Dofs = Dofs(dofs),
                 Cycle = new CycleForm { Posture = posture, Movement = movement, StylePeriodSeconds = 1.2, NeutralPeriodSeconds = 1.0, Cycles = 3 },
             };
@@ -50,19 +49,17 @@ namespace MotionStyle.Core.Tests.Playback
             }
             return new SecondaryFeatureSet
             {
-                FrameRate = 60,
-                FrameCount = frames,
-                Temporal = temporal,
+                Source = { FrameRate = 60, FrameCount = frames },
+                Temporal = { Ratio = temporal },
                 Dofs = Dofs(dofs),
-                Posture = posture,
-                Movement = movement,
+                Timeline = { Posture = posture, Movement = movement },
             };
         }
 
         public static DofFeature[] Dofs(int count)
         {
             var dofs = new DofFeature[count];
-            for (int d = 0; d < count; d++) dofs[d] = new DofFeature { Name = "Joint" + d + ".rx", Weight = 1, Omega = 4 };
+            for (int d = 0; d < count; d++) dofs[d] = new DofFeature("Joint" + d + ".rx", 1, 4);
             return dofs;
         }
 

@@ -99,7 +99,7 @@ namespace MotionStyle.Core.Tests.Playback
             // A forward-walk style on a backward target: DirectionRule keeps only posture, so the movement residual (a
             // movement feature) must not play either; a strafing target keeps the full transfer, residual included.
             SecondaryFeatureSet set = Set();
-            Assert.AreEqual(MotionStyle.Core.Kinematics.TravelDirection.Forward, set.Travel);
+            Assert.AreEqual(MotionStyle.Core.Kinematics.TravelDirection.Forward, set.Source.Travel);
             Assert.IsNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Backward));
             Assert.IsNotNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Left));
             Assert.IsNotNull(ResidualTable.Bake(set, Identity, 1, MotionStyle.Core.Kinematics.TravelDirection.Forward));
@@ -121,8 +121,8 @@ namespace MotionStyle.Core.Tests.Playback
         public void MirroredForAUnityRig_TheResidualTakesEachDofsSign()
         {
             SecondaryFeatureSet set = Set();
-            set.Dofs[1].Name = "Joint1.ry"; // changes sign under the X mirror
-            set.Dofs[2].Name = "Joint2.rx"; // does not
+            set.Dofs[1] = new DofFeature("Joint1.ry", 1, 4); // changes sign under the X mirror
+            set.Dofs[2] = new DofFeature("Joint2.rx", 1, 4); // does not
             SecondaryFeatureSet mirrored = FrameMirror.BvhToUnity(set);
             for (int f = 0; f < Frames; f += 10)
             {

@@ -54,7 +54,7 @@ namespace MotionStyle.Core.Tests.Serialization
             Assert.AreEqual(CueFit.LeastSquares, set.Settings.CueFit);
             Assert.AreEqual(NeutralSearch.Screened, set.Settings.NeutralSearch);
             Assert.AreEqual(AlignmentMode.Phase, set.Settings.Alignment);
-            Assert.AreEqual(TemporalRatio.Cycle, set.TemporalSource);
+            Assert.AreEqual(TemporalRatio.Cycle, set.Temporal.RatioSource);
             Assert.AreEqual(RotationMode.LogMap, set.Skeleton.RotationMode);
         }
 

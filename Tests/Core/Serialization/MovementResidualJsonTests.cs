@@ -23,7 +23,7 @@ namespace MotionStyle.Core.Tests.Serialization
         static SecondaryFeatureSet WithResidual()
         {
             SecondaryFeatureSet set = SfSetJson.Read(SampleText, "sample.sfset");
-            var values = new double[set.FrameCount][];
+            var values = new double[set.Source.FrameCount][];
             for (int f = 0; f < values.Length; f++)
                 values[f] = new[] { MovementResidual.Round(0.25 * Math.Sin(f * 0.7)), MovementResidual.Round(-0.125 * Math.Cos(f * 0.3)) };
             set.Residual = new MovementResidual { Dofs = new[] { 3, 7 }, Values = values };
@@ -70,7 +70,7 @@ namespace MotionStyle.Core.Tests.Serialization
             {
                 s.Cycle = null;
                 // A set without a cycle form is applied through its warp, which must then run forward.
-                for (int f = 0; f < s.WarpPath.Length; f++) s.WarpPath[f] = f * (s.NeutralFrameCount - 1.0) / (s.WarpPath.Length - 1);
+                for (int f = 0; f < s.Neutral.WarpPath.Length; f++) s.Neutral.WarpPath[f] = f * (s.Neutral.FrameCount - 1.0) / (s.Neutral.WarpPath.Length - 1);
             });
         }
 

@@ -40,45 +40,45 @@ namespace MotionStyle.Core.Tests.Serialization
         public static IEnumerable<TestCaseData> OutOfRange()
         {
             TestCaseData C(string name, string path, Action<SecondaryFeatureSet> edit) => new TestCaseData(edit, path).SetName("OutOfRange_" + name);
-            yield return C("FpsTiny", "$.fps", s => s.FrameRate = 1e-6);
-            yield return C("FpsDenormal", "$.fps", s => s.FrameRate = 5e-324);
-            yield return C("FpsHuge", "$.fps", s => s.FrameRate = 1e9);
-            yield return C("TemporalHuge", "$.temporal", s => s.Temporal = 1e300);
-            yield return C("TemporalZero", "$.temporal", s => s.Temporal = 0);
-            yield return C("TemporalLengthTiny", "$.temporalLength", s => s.TemporalLength = 1e-300);
-            yield return C("TemporalCycleNegative", "$.temporalCycle", s => s.TemporalCycle = -1);
-            yield return C("SpeedRatioZero", "$.speedRatio", s => s.SpeedRatio = 0);
-            yield return C("SpeedRatioNegative", "$.speedRatio", s => s.SpeedRatio = -1);
-            yield return C("SpeedRatioTiny", "$.speedRatio", s => s.SpeedRatio = 1e-300);
-            yield return C("MovementHuge", "$.movement[5][3]", s => s.Movement[5][3] = 1e300);
-            yield return C("PostureRotationOverThreeTurns", "$.posture[0][0]", s => s.Posture[0][0] = 1100);
-            yield return C("PostureAverageHuge", "$.postureAverage[2]", s => s.PostureAverage[2] = -1e12);
+            yield return C("FpsTiny", "$.fps", s => s.Source.FrameRate = 1e-6);
+            yield return C("FpsDenormal", "$.fps", s => s.Source.FrameRate = 5e-324);
+            yield return C("FpsHuge", "$.fps", s => s.Source.FrameRate = 1e9);
+            yield return C("TemporalHuge", "$.temporal", s => s.Temporal.Ratio = 1e300);
+            yield return C("TemporalZero", "$.temporal", s => s.Temporal.Ratio = 0);
+            yield return C("TemporalLengthTiny", "$.temporalLength", s => s.Temporal.LengthRatio = 1e-300);
+            yield return C("TemporalCycleNegative", "$.temporalCycle", s => s.Temporal.CycleRatio = -1);
+            yield return C("SpeedRatioZero", "$.speedRatio", s => s.Temporal.SpeedRatio = 0);
+            yield return C("SpeedRatioNegative", "$.speedRatio", s => s.Temporal.SpeedRatio = -1);
+            yield return C("SpeedRatioTiny", "$.speedRatio", s => s.Temporal.SpeedRatio = 1e-300);
+            yield return C("MovementHuge", "$.movement[5][3]", s => s.Timeline.Movement[5][3] = 1e300);
+            yield return C("PostureRotationOverThreeTurns", "$.posture[0][0]", s => s.Timeline.Posture[0][0] = 1100);
+            yield return C("PostureAverageHuge", "$.postureAverage[2]", s => s.Timeline.PostureAverage[2] = -1e12);
             yield return C("ReferenceZero", "$.skeleton.reference[1]", s => s.Skeleton.Reference[1] = new double[] { 0, 0, 0, 0 });
             yield return C("ReferenceHuge", "$.skeleton.reference[1][0]", s => s.Skeleton.Reference[1] = new double[] { 1e300, 0, 0, 0 });
             yield return C("ReferenceNotUnit", "$.skeleton.reference[2]", s => s.Skeleton.Reference[2] = new double[] { 0.9, 0, 0, 0 });
-            yield return C("DofNameDuplicated", "$.dofs[5].name", s => s.Dofs[5].Name = s.Dofs[4].Name);
-            yield return C("DofWeightNegative", "$.dofs[2].weight", s => s.Dofs[2].Weight = -3);
-            yield return C("DofOmegaAboveFps", "$.dofs[2].omega", s => s.Dofs[2].Omega = 1e9);
+            yield return C("DofNameDuplicated", "$.dofs[5].name", s => s.Dofs[5] = new DofFeature(s.Dofs[4].Name, s.Dofs[5].Weight, s.Dofs[5].Omega));
+            yield return C("DofWeightNegative", "$.dofs[2].weight", s => s.Dofs[2] = new DofFeature(s.Dofs[2].Name, -3, s.Dofs[2].Omega));
+            yield return C("DofOmegaAboveFps", "$.dofs[2].omega", s => s.Dofs[2] = new DofFeature(s.Dofs[2].Name, s.Dofs[2].Weight, 1e9));
             yield return C("RotationModeContradictsDofs", "$.dofs[0].name", s => s.Skeleton.RotationMode = RotationMode.Euler);
-            yield return C("WarpFarBeforeTheNeutral", "$.warpPath[10]", s => s.WarpPath[10] = -1e6);
+            yield return C("WarpFarBeforeTheNeutral", "$.warpPath[10]", s => s.Neutral.WarpPath[10] = -1e6);
             // An empty warp is the compact form of a phase-aligned set; one of the wrong length is not.
-            yield return C("WarpTooShort", "$.warpPath", s => s.WarpPath = new double[5]);
-            yield return C("WarpMissingOnCotwSet", "$.warpPath", s => { s.Settings.Alignment = AlignmentMode.Cotw; s.WarpPath = Array.Empty<double>(); });
-            yield return C("MovementMissingOnCotwSet", "$.movement", s => { s.Settings.Alignment = AlignmentMode.Cotw; s.Movement = Array.Empty<double[]>(); });
-            yield return C("PostureMissingWithoutCycle", "$.posture", s => { s.Cycle = null; s.Posture = Array.Empty<double[]>(); });
-            yield return C("MovementPartlyThere", "$.movement", s => s.Movement = new[] { s.Movement[0] });
+            yield return C("WarpTooShort", "$.warpPath", s => s.Neutral.WarpPath = new double[5]);
+            yield return C("WarpMissingOnCotwSet", "$.warpPath", s => { s.Settings.Alignment = AlignmentMode.Cotw; s.Neutral.WarpPath = Array.Empty<double>(); });
+            yield return C("MovementMissingOnCotwSet", "$.movement", s => { s.Settings.Alignment = AlignmentMode.Cotw; s.Timeline.Movement = Array.Empty<double[]>(); });
+            yield return C("PostureMissingWithoutCycle", "$.posture", s => { s.Cycle = null; s.Timeline.Posture = Array.Empty<double[]>(); });
+            yield return C("MovementPartlyThere", "$.movement", s => s.Timeline.Movement = new[] { s.Timeline.Movement[0] });
             yield return C("WarpBackwardsOnCotwSet", "$.warpPath[8]", s => s.Settings.Alignment = AlignmentMode.Cotw);
             yield return C("CyclePeriodZero", "$.cycle.stylePeriodSeconds", s => s.Cycle!.StylePeriodSeconds = 0);
             yield return C("CycleMovementHuge", "$.cycle.movement[3][1]", s => s.Cycle!.Movement[3][1] = 1e200);
-            yield return C("SimilarityOutsideG", "$.similarity[0].score", s => s.Similarity[0].Score = 1e10);
+            yield return C("SimilarityOutsideG", "$.similarity[0].score", s => s.Neutral.Similarity[0] = new NeutralScore(s.Neutral.Similarity[0].Neutral, 1e10));
             yield return C("JointDuplicated", "$.skeleton.joints[3]", s => s.Skeleton.Joints[3] = s.Skeleton.Joints[2]);
             yield return C("JointNameEndsInBrace", "$.skeleton.joints[3]", s => s.Skeleton.Joints[3] += "{");
             yield return C("ParentAfterChild", "$.skeleton.parents[2]", s => s.Skeleton.Parents[2] = 40);
             yield return C("ChannelUnknown", "$.skeleton.channels[1][0]", s => s.Skeleton.Channels[1][0] = "Wrotation");
             yield return C("OffsetHuge", "$.skeleton.offsets[1][0]", s => s.Skeleton.Offsets[1][0] = 1e200);
             yield return C("MotionRootNotAJoint", "$.skeleton.motionRoot", s => s.Skeleton.MotionRoot = "Nobody");
-            yield return C("NeutralSignalHuge", "$.neutralSignals[4][0]", s => s.NeutralSignals[4][0] = 1e300);
-            yield return C("NoCycleAndNoNeutral", "$.neutralSignals", s => { s.Cycle = null; s.NeutralSignals = Array.Empty<double[]>(); s.NeutralFrameCount = 0; });
+            yield return C("NeutralSignalHuge", "$.neutralSignals[4][0]", s => s.Neutral.Signals[4][0] = 1e300);
+            yield return C("NoCycleAndNoNeutral", "$.neutralSignals", s => { s.Cycle = null; s.Neutral.Signals = Array.Empty<double[]>(); s.Neutral.FrameCount = 0; });
             yield return C("PostureSmoothingZero", "$.settings.postureSmoothing", s => s.Settings.PostureSmoothing = 0);
         }
 
@@ -111,7 +111,7 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             TestCaseData C(string name, string path, Action<SecondaryFeatureSet> edit) => new TestCaseData(edit, path).SetName("Missing_" + name);
             yield return C("Dof", "$.dofs", s => s.Dofs[3] = null!);
-            yield return C("MovementRow", "$.movement[2]", s => s.Movement[2] = null!);
+            yield return C("MovementRow", "$.movement[2]", s => s.Timeline.Movement[2] = null!);
             yield return C("Skeleton", "$.skeleton", s => s.Skeleton = null!);
             yield return C("ChannelName", "$.skeleton.channels[1][0]", s => s.Skeleton.Channels[1][0] = null!);
             yield return C("ReferenceRow", "$.skeleton.reference[0]", s => s.Skeleton.Reference[0] = null!);
@@ -138,11 +138,11 @@ namespace MotionStyle.Core.Tests.Serialization
                 Assert.AreEqual(-1, text.IndexOf("\n  " + key, StringComparison.Ordinal), key + " is left out at the top level");
             SecondaryFeatureSet back = SfSetJson.Read(text, "compact.sfset");
             Assert.AreEqual(2, back.Version);
-            Assert.AreEqual(0, back.Movement.Length + back.Posture.Length + back.WarpPath.Length + back.NeutralSignals.Length);
+            Assert.AreEqual(0, back.Timeline.Movement.Length + back.Timeline.Posture.Length + back.Neutral.WarpPath.Length + back.Neutral.Signals.Length);
             Assert.IsNull(back.Omega);
-            Assert.AreEqual(full.FrameCount, back.FrameCount);
-            Assert.AreEqual(full.Temporal, back.Temporal, 0.0, "scalars keep double precision");
-            Assert.AreEqual(full.SpeedRatio!.Value, back.SpeedRatio!.Value, 0.0);
+            Assert.AreEqual(full.Source.FrameCount, back.Source.FrameCount);
+            Assert.AreEqual(full.Temporal.Ratio, back.Temporal.Ratio, 0.0, "scalars keep double precision");
+            Assert.AreEqual(full.Temporal.SpeedRatio!.Value, back.Temporal.SpeedRatio!.Value, 0.0);
             // Float32 matrices: each value within half a float spacing (2^-24 relative) of the double.
             Assert.AreEqual((float)full.Cycle!.Posture[3][2], (float)back.Cycle!.Posture[3][2], 0f);
             Assert.AreEqual(full.Cycle.Movement[17][5], back.Cycle.Movement[17][5], Math.Abs(full.Cycle.Movement[17][5]) * 6e-8);
@@ -154,7 +154,7 @@ namespace MotionStyle.Core.Tests.Serialization
         public void EveryDofAtWeightZero_StillLoads()
         {
             SecondaryFeatureSet set = Sample();
-            foreach (DofFeature d in set.Dofs) d.Weight = 0;
+            for (int d = 0; d < set.DofCount; d++) set.Dofs[d] = new DofFeature(set.Dofs[d].Name, 0, set.Dofs[d].Omega);
             SecondaryFeatureSet back = SfSetJson.Read(SfSetJson.Write(set), "weightless.sfset.json");
             Assert.AreEqual(0.0, back.Dofs[7].Weight, 0.0);
         }
@@ -165,8 +165,8 @@ namespace MotionStyle.Core.Tests.Serialization
         public void RatiosInsideTheRange_Load(double ratio)
         {
             SecondaryFeatureSet set = Sample();
-            set.Temporal = ratio; set.TemporalCycle = ratio; set.SpeedRatio = ratio;
-            Assert.AreEqual(ratio, SfSetJson.Read(SfSetJson.Write(set), "ratio.sfset.json").SpeedRatio!.Value, 0.0);
+            set.Temporal.Ratio = ratio; set.Temporal.CycleRatio = ratio; set.Temporal.SpeedRatio = ratio;
+            Assert.AreEqual(ratio, SfSetJson.Read(SfSetJson.Write(set), "ratio.sfset.json").Temporal.SpeedRatio!.Value, 0.0);
         }
 
         [Test]
@@ -185,7 +185,7 @@ namespace MotionStyle.Core.Tests.Serialization
         public void UnknownFields_AreTolerated()
         {
             string text = SampleText.Replace("\"fps\":", "\"futureField\": {\"x\": [1e300]}, \"fps\":");
-            Assert.AreEqual(60.0, SfSetJson.Read(text, "future.sfset.json").FrameRate, 0.0);
+            Assert.AreEqual(60.0, SfSetJson.Read(text, "future.sfset.json").Source.FrameRate, 0.0);
         }
 
         [Test]

@@ -21,7 +21,7 @@ namespace MotionStyle.Core.Tests.Serialization
         public void AValueTheReaderRefuses_IsNotWritten_AndTheErrorNamesTheFileAndJsonPath(double value)
         {
             SecondaryFeatureSet set = Sample();
-            set.Movement[5][3] = value;
+            set.Timeline.Movement[5][3] = value;
             string path = Path.Combine(Path.GetTempPath(), $"ms-write-{Guid.NewGuid():N}.sfset");
             var e = Assert.Throws<JsonException>(() => SfSetJson.WriteFile(set, path));
             StringAssert.StartsWith(path, e!.Message);
@@ -38,7 +38,7 @@ namespace MotionStyle.Core.Tests.Serialization
             try
             {
                 SfSetJson.WriteFile(Sample(), path);
-                Assert.AreEqual(Sample().FrameCount, SfSetJson.ReadFile(path).FrameCount);
+                Assert.AreEqual(Sample().Source.FrameCount, SfSetJson.ReadFile(path).Source.FrameCount);
             }
             finally { File.Delete(path); }
         }

@@ -20,11 +20,11 @@ namespace MotionStyle.Core.Tests.Translation
         {
             // The feminine gait set as shipped in format 1 (phase-extracted: the validation lets a phase set go without a warp).
             SecondaryFeatureSet set = SfSetJson.Read(SfSetValidationTests.FullV1SampleText(), "feminine.sfset");
-            set.WarpPath = set.WarpPath.AsSpan(0, warpFrames).ToArray();
+            set.Neutral.WarpPath = set.Neutral.WarpPath.AsSpan(0, warpFrames).ToArray();
             MotionClip target = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_003.bvh"));
             var e = Assert.Throws<ArgumentException>(() => StyleTranslator.Apply(set, target, new TranslationOptions { Alignment = AlignmentMode.Cotw }));
-            StringAssert.Contains($"warp path of {warpFrames} of its {set.FrameCount} frames", e!.Message);
-            StringAssert.Contains(set.StyleClip, e.Message);
+            StringAssert.Contains($"warp path of {warpFrames} of its {set.Source.FrameCount} frames", e!.Message);
+            StringAssert.Contains(set.Source.StyleClip, e.Message);
             // The phase path does not read the warp: the same set applies by phase.
             Assert.DoesNotThrow(() => StyleTranslator.Apply(set, target, new TranslationOptions { Alignment = AlignmentMode.Phase, FootCorrection = false }));
         }

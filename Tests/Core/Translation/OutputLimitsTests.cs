@@ -29,7 +29,7 @@ namespace MotionStyle.Core.Tests.Translation
         public void SlowSetAtHighWeight_IsRefusedBeforePlaying_NamingTheClip(double weight)
         {
             SecondaryFeatureSet set = Elderly();
-            set.SpeedRatio = 0.25;
+            set.Temporal.SpeedRatio = 0.25;
             var e = Assert.Throws<MotionDataException>(() => StyleTranslator.Apply(set, Target(), new TranslationOptions { Weight = weight }));
             StringAssert.Contains("dataset-2_walk_normal_003", e!.Message);
             StringAssert.Contains("1/20..20", e.Message);
@@ -41,7 +41,7 @@ namespace MotionStyle.Core.Tests.Translation
         {
             // 0.25^2 = 1/16: inside the range, 16 times the target's 279 frames (+ 1).
             SecondaryFeatureSet set = Elderly();
-            set.SpeedRatio = 0.25;
+            set.Temporal.SpeedRatio = 0.25;
             TranslationResult r = StyleTranslator.Apply(set, Target(), new TranslationOptions { Weight = 2, FootCorrection = false });
             Assert.AreEqual(16.0, r.TimeScale, 1e-9);
             Assert.AreEqual(279 * 16 + 1, r.Clip.FrameCount);
@@ -70,8 +70,8 @@ namespace MotionStyle.Core.Tests.Translation
             // it is stepped at the output rate. The bind still samples the 279-frame target at the set's rate (its CoTW map
             // needs it), a cost of the target's length, not the output's: hence 1.5x rather than 1x.
             SecondaryFeatureSet at60 = Elderly(), at1000 = Elderly();
-            at60.SpeedRatio = at1000.SpeedRatio = 0.1105;
-            at1000.FrameRate = 1000;
+            at60.Temporal.SpeedRatio = at1000.Temporal.SpeedRatio = 0.1105;
+            at1000.Source.FrameRate = 1000;
             MotionClip target = Target();
             var options = new TranslationOptions { FootCorrection = false };
             StyleTranslator.Apply(at60, target, options); // warm

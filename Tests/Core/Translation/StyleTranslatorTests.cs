@@ -38,9 +38,9 @@ namespace MotionStyle.Core.Tests.Translation
             Assert.AreEqual(neutralShare, styledShare, 0.15, "feet plant in about the neutral's share of frames");
 
             SecondaryFeatureSet again = FeatureExtractor.Extract(r.Clip, new[] { target }).Set;
-            TestContext.WriteLine($"cadence: applied {r.PeriodRatio:F4}, re-extracted {again.TemporalCycle:F4}; duration: applied {r.TimeScale:F4}, re-extracted {again.TemporalLength:F4}, speed ratio {again.SpeedRatio:F4}");
-            Assert.AreEqual(r.PeriodRatio, again.Temporal, 0.03 * r.PeriodRatio, "the temporal feature (cycle ratio) is recovered within 3 %");
-            Assert.AreEqual(r.TimeScale, again.TemporalLength, 0.03 * r.TimeScale, "so is the duration");
+            TestContext.WriteLine($"cadence: applied {r.PeriodRatio:F4}, re-extracted {again.Temporal.CycleRatio:F4}; duration: applied {r.TimeScale:F4}, re-extracted {again.Temporal.LengthRatio:F4}, speed ratio {again.Temporal.SpeedRatio:F4}");
+            Assert.AreEqual(r.PeriodRatio, again.Temporal.Ratio, 0.03 * r.PeriodRatio, "the temporal feature (cycle ratio) is recovered within 3 %");
+            Assert.AreEqual(r.TimeScale, again.Temporal.LengthRatio, 0.03 * r.TimeScale, "so is the duration");
         }
 
         [Test]
@@ -91,9 +91,9 @@ namespace MotionStyle.Core.Tests.Translation
             for (int i = 0; i < single.Clip.Values.Length; i++) Assert.AreEqual(single.Clip.Values[i], halves.Clip.Values[i], 1e-5);
 
             TranslationResult mix = StyleTranslator.Apply(new[] { new WeightedFeatureSet(Elderly.Value, 0.5), new WeightedFeatureSet(active, 0.5) }, target, noIk);
-            double expected = Math.Sqrt(Elderly.Value.Temporal * active.Temporal);
+            double expected = Math.Sqrt(Elderly.Value.Temporal.Ratio * active.Temporal.Ratio);
             Assert.AreEqual(expected, mix.PeriodRatio, 1e-12);
-            Assert.AreEqual(Math.Sqrt(1 / (Elderly.Value.SpeedRatio!.Value * active.SpeedRatio!.Value)), mix.TimeScale, 1e-12);
+            Assert.AreEqual(Math.Sqrt(1 / (Elderly.Value.Temporal.SpeedRatio!.Value * active.Temporal.SpeedRatio!.Value)), mix.TimeScale, 1e-12);
         }
 
         [Test]

@@ -51,7 +51,7 @@ namespace MotionStyle.Core.Tests.Translation
             MotionClip neutral = Clip("normal_001"), target = Clip("normal_002");
             SecondaryFeatureSet set = SlowStyle(neutral, target);
             Assert.IsFalse(StyleTable.PlaysByPhase(set), "a CoTW set plays on the timeline");
-            Assert.AreEqual(Slowdown, set.Temporal, 0.02, "the temporal ratio (Eq. 14, durations)");
+            Assert.AreEqual(Slowdown, set.Temporal.Ratio, 0.02, "the temporal ratio (Eq. 14, durations)");
 
             // What `apply --runtime` binds (BoundStyle, CoTW) and what the editor bakes for the player: the same map.
             EncodedMotion encoded = DofEncoder.Encode(target, SkeletonDescriptions.LayoutFor(set, target.Skeleton));
@@ -61,12 +61,12 @@ namespace MotionStyle.Core.Tests.Translation
             double[] baked = (double[])offlineMap.Clone();
             int clipFrames = bound.Target.FrameCount;
             Assert.AreEqual(clipFrames - 1, offlineMap[offlineMap.Length - 1], 0.5, "CoTW aligns the ends (PlayerModel.StyleFramesOfClipFrames relies on it)");
-            double rate = set.FrameRate;
-            StyleApplication player = StyleApplication.ForTimelineOfClip(set.Temporal, baked, set.FrameCount, clipFrames, rate);
+            double rate = set.Source.FrameRate;
+            StyleApplication player = StyleApplication.ForTimelineOfClip(set.Temporal.Ratio, baked, set.Source.FrameCount, clipFrames, rate);
 
             // The offline timeline, from the model's definition: output time s covers the style's timeline, stretched to
             // `temporal` times the target's duration; the target frame is the map at that point of the style's timeline.
-            double targetSeconds = (clipFrames - 1) / rate, duration = set.Temporal * targetSeconds;
+            double targetSeconds = (clipFrames - 1) / rate, duration = set.Temporal.Ratio * targetSeconds;
             double Offline(double s) => MotionStyle.Core.Signal.LinearInterpolation.At(offlineMap, Math.Min(1, s / duration) * (offlineMap.Length - 1)) / rate;
 
             List<(double Seconds, double Player, double Runtime)> played = Play(player, bound.Model, duration + 0.5);
@@ -77,9 +77,9 @@ namespace MotionStyle.Core.Tests.Translation
                 worstRuntime = Math.Max(worstRuntime, Math.Abs(r - Offline(s)));
                 // What the player did before, while the style plays: the clip's own time retimed by the cadence (it then
                 // wrapped to the clip's start instead of ending).
-                if (s < duration) worstBefore = Math.Max(worstBefore, Math.Abs(Math.Min(s / set.Temporal, targetSeconds) - Offline(s)));
+                if (s < duration) worstBefore = Math.Max(worstBefore, Math.Abs(Math.Min(s / set.Temporal.Ratio, targetSeconds) - Offline(s)));
             }
-            TestContext.WriteLine($"temporal {set.Temporal:F4}; {played.Count} frames over {duration:F3} s (+0.5 s held); " +
+            TestContext.WriteLine($"temporal {set.Temporal.Ratio:F4}; {played.Count} frames over {duration:F3} s (+0.5 s held); " +
                                   $"player vs offline worst {worst * 1000:F4} ms, runtime model {worstRuntime * 1e3:G3} ms, clip time / cadence (before) {worstBefore * 1000:F1} ms");
             Assert.Less(worst, MaxBindingErrorSeconds(rate), "the player's clip times follow the offline timeline");
             Assert.Less(worstRuntime, SameModelSeconds, "apply --runtime's model gives the same times");

@@ -43,14 +43,14 @@ namespace MotionStyle.Core.Tests.Translation
         {
             Run cm = Centimetres.Value, other = RunIn(factor);
             // The shipped set's own figures (README): speed ratio 0.664, forward, 421 frames on normal_003.
-            Assert.AreEqual(0.664, cm.Set.SpeedRatio!.Value, 0.0005, "the centimetre set's speed ratio");
+            Assert.AreEqual(0.664, cm.Set.Temporal.SpeedRatio!.Value, 0.0005, "the centimetre set's speed ratio");
             Assert.AreEqual(421, cm.Applied.Clip.FrameCount, "the centimetre walk's frames");
-            Assert.IsNotNull(other.Set.SpeedRatio, "a speed ratio in this unit too");
+            Assert.IsNotNull(other.Set.Temporal.SpeedRatio, "a speed ratio in this unit too");
             // The clips differ only by the rounding of their lengths' last bits: ratios agree far inside 1e-6.
-            Assert.AreEqual(cm.Set.SpeedRatio!.Value, other.Set.SpeedRatio!.Value, 1e-6, "speed ratio");
-            Assert.AreEqual(cm.Set.Temporal, other.Set.Temporal, 1e-6, "temporal ratio");
-            Assert.AreEqual(cm.Set.Neutral, other.Set.Neutral, "chosen neutral");
-            Assert.AreEqual(TravelDirection.Forward, other.Set.Travel, "travel");
+            Assert.AreEqual(cm.Set.Temporal.SpeedRatio!.Value, other.Set.Temporal.SpeedRatio!.Value, 1e-6, "speed ratio");
+            Assert.AreEqual(cm.Set.Temporal.Ratio, other.Set.Temporal.Ratio, 1e-6, "temporal ratio");
+            Assert.AreEqual(cm.Set.Neutral.Name, other.Set.Neutral.Name, "chosen neutral");
+            Assert.AreEqual(TravelDirection.Forward, other.Set.Source.Travel, "travel");
             Assert.AreEqual(cm.Applied.Clip.FrameCount, other.Applied.Clip.FrameCount, "styled frames");
             Assert.AreEqual(cm.Applied.TimeScale, other.Applied.TimeScale, 1e-6, "time scale");
             Assert.AreEqual(cm.Applied.Travel, other.Applied.Travel, "target travel");
