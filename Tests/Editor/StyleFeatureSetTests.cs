@@ -85,8 +85,8 @@ namespace MotionStyle.Tests
                     NeutralPeriodSeconds = 0.9,
                     Cycles = 3.5,
                 },
-                Omega = new OmegaCurves { OmegaHz = new[] { 0.5, 0.75 }, J = Matrix(dofs, 2, 0.3), JSeq = new[] { 0.4, 0.6 } },
-                Settings = new ExtractionSettings { OmegaMode = OmegaMode.Sequence, CueFit = CueFit.Interpolating, CotwSegmentFrames = 30, CotwSlackFrames = 3, PostureSmoothing = 0.02, Alignment = AlignmentMode.Phase },
+                Omega = new OmegaCurves(new[] { 0.5, 0.75 }, Matrix(dofs, 2, 0.3), new[] { 0.4, 0.6 }),
+                Settings = { OmegaMode = OmegaMode.Sequence, CueFit = CueFit.Interpolating, CotwSegmentFrames = 30, CotwSlackFrames = 3, PostureSmoothing = 0.02, Alignment = AlignmentMode.Phase },
             };
         }
 

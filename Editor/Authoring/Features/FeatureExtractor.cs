@@ -271,7 +271,7 @@ namespace MotionStyle.Authoring.Features
                 Neutral = { Name = chosen.Name, Similarity = scores, WarpPath = warpPath, FrameCount = neutral.FrameCount, Signals = Transpose(neutral.Signals) },
                 Skeleton = skeleton,
                 Omega = omega.Curves,
-                Settings = new ExtractionSettings
+                Settings =
                 {
                     OmegaMode = options.OmegaMode,
                     OmegaTolerance = options.OmegaTolerance,

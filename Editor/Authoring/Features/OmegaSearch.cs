@@ -108,7 +108,7 @@ namespace MotionStyle.Authoring.Features
                     fitter.Fit(style.Signals[d], approx[d]);
                 }
             }
-            return new Result(chosenOmega, cueFrames, approx, new OmegaCurves { OmegaHz = omegas.ToArray(), J = j, JSeq = jSeq });
+            return new Result(chosenOmega, cueFrames, approx, new OmegaCurves(omegas.ToArray(), j, jSeq));
         }
 
         /// <summary>The style's and the aligned neutral's DOFs in blocks of Vector&lt;double&gt;.Count, frame-major within a block.</summary>

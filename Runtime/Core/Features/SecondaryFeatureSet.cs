@@ -45,7 +45,7 @@ namespace MotionStyle.Core.Features
         /// <summary>The skeleton and DOF encoding the features belong to.</summary>
         public SkeletonDescription Skeleton { get; set; } = new SkeletonDescription();
         /// <summary>The settings that produced the set.</summary>
-        public ExtractionSettings Settings { get; set; } = new ExtractionSettings();
+        public ExtractionSettings Settings { get; } = new ExtractionSettings();
         /// <summary>J(omega) curves: users want to see them.</summary>
         public OmegaCurves? Omega { get; set; }
 
@@ -103,12 +103,15 @@ namespace MotionStyle.Core.Features
     /// <summary>J(omega) for every DOF and J_seq, over the omega grid.</summary>
     public sealed class OmegaCurves
     {
+        /// <summary>J per DOF (<paramref name="j"/>) and J_seq (<paramref name="jSeq"/>) over the grid <paramref name="omegaHz"/>.</summary>
+        public OmegaCurves(double[] omegaHz, double[][] j, double[] jSeq) { OmegaHz = omegaHz; J = j; JSeq = jSeq; }
+
         /// <summary>The omega grid, Hz (only values giving a distinct, valid cue count).</summary>
-        public double[] OmegaHz { get; set; } = Array.Empty<double>();
+        public double[] OmegaHz { get; }
         /// <summary>J per DOF, DOF-major <c>[dof][grid index]</c>.</summary>
-        public double[][] J { get; set; } = Array.Empty<double[]>();
+        public double[][] J { get; }
         /// <summary>J_seq (weighted over DOFs, normalised by the weight sum) per grid value.</summary>
-        public double[] JSeq { get; set; } = Array.Empty<double>();
+        public double[] JSeq { get; }
     }
 
     /// <summary>The skeleton and DOF encoding an SF set applies to.</summary>

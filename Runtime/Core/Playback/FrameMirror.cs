@@ -68,7 +68,13 @@ namespace MotionStyle.Core.Playback
                     Name = set.Neutral.Name, FrameCount = set.Neutral.FrameCount, Signals = Rows(set.Neutral.Signals, sign),
                     WarpPath = set.Neutral.WarpPath, Similarity = set.Neutral.Similarity,
                 },
-                Dofs = set.Dofs, Omega = set.Omega, Settings = set.Settings,
+                Dofs = set.Dofs, Omega = set.Omega,
+                Settings =
+                {
+                    OmegaMode = set.Settings.OmegaMode, OmegaTolerance = set.Settings.OmegaTolerance, CueFit = set.Settings.CueFit,
+                    CotwSegmentFrames = set.Settings.CotwSegmentFrames, CotwSlackFrames = set.Settings.CotwSlackFrames,
+                    NeutralSearch = set.Settings.NeutralSearch, PostureSmoothing = set.Settings.PostureSmoothing, Alignment = set.Settings.Alignment,
+                },
             };
             if (set.Cycle != null)
                 copy.Cycle = new CycleForm

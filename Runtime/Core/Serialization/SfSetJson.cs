@@ -155,20 +155,20 @@ namespace MotionStyle.Core.Serialization
             if (OptionalObject(o, "movementResidual") is JsonValue r)
                 set.Residual = new MovementResidual { Dofs = IntArray(r.Get("dofs")), Values = r.Get("values").AsDoubleMatrix() };
             if (OptionalObject(o, "omegaCurves") is JsonValue w)
-                set.Omega = new OmegaCurves { OmegaHz = w.Get("omegaHz").AsDoubleArray(), J = w.Get("j").AsDoubleMatrix(), JSeq = w.Get("jSeq").AsDoubleArray() };
+                set.Omega = new OmegaCurves(w.Get("omegaHz").AsDoubleArray(), w.Get("j").AsDoubleMatrix(), w.Get("jSeq").AsDoubleArray());
             if (OptionalObject(o, "settings") is JsonValue st)
-                set.Settings = new ExtractionSettings
-                {
-                    OmegaMode = Mode(Optional(st, "omegaMode"), "omegaMode", SetModeWords.Omega, OmegaMode.PerDof),
-                    OmegaTolerance = Optional(st, "omegaTolerance")?.AsDouble() ?? 0,
-                    CueFit = Mode(Optional(st, "cueFit"), "cueFit", SetModeWords.CueFit, CueFit.LeastSquares),
-                    CotwSegmentFrames = Optional(st, "cotwSegmentFrames")?.AsInt() ?? 0,
-                    CotwSlackFrames = Optional(st, "cotwSlackFrames")?.AsInt() ?? 0,
-                    PostureSmoothing = Optional(st, "postureSmoothing")?.AsDouble() ?? 0.01,
-                    Alignment = Mode(Optional(st, "alignment"), "alignment", SetModeWords.Alignment, AlignmentMode.Phase),
-                    // Sets written before the screened search existed searched exhaustively.
-                    NeutralSearch = Mode(Optional(st, "neutralSearch"), "neutralSearch", SetModeWords.NeutralSearch, NeutralSearch.Exhaustive),
-                };
+            {
+                ExtractionSettings s = set.Settings;
+                s.OmegaMode = Mode(Optional(st, "omegaMode"), "omegaMode", SetModeWords.Omega, OmegaMode.PerDof);
+                s.OmegaTolerance = Optional(st, "omegaTolerance")?.AsDouble() ?? 0;
+                s.CueFit = Mode(Optional(st, "cueFit"), "cueFit", SetModeWords.CueFit, CueFit.LeastSquares);
+                s.CotwSegmentFrames = Optional(st, "cotwSegmentFrames")?.AsInt() ?? 0;
+                s.CotwSlackFrames = Optional(st, "cotwSlackFrames")?.AsInt() ?? 0;
+                s.PostureSmoothing = Optional(st, "postureSmoothing")?.AsDouble() ?? 0.01;
+                s.Alignment = Mode(Optional(st, "alignment"), "alignment", SetModeWords.Alignment, AlignmentMode.Phase);
+                // Sets written before the screened search existed searched exhaustively.
+                s.NeutralSearch = Mode(Optional(st, "neutralSearch"), "neutralSearch", SetModeWords.NeutralSearch, NeutralSearch.Exhaustive);
+            }
             if (Optional(o, "travel") is JsonValue travel)
             {
                 if (!Kinematics.TravelDirections.TryParse(travel.AsString(), out Kinematics.TravelDirection direction))

@@ -86,7 +86,6 @@ namespace MotionStyle.Core.Serialization
                 // Sets built in code (a Unity asset) may hold nulls where a file holds arrays: refuse them by name, never by NullReferenceException.
                 if (s.Dofs == null || Array.IndexOf(s.Dofs, null) >= 0) throw Fail("a DOF is missing", "dofs");
                 if (s.Skeleton == null) throw Fail("the skeleton is missing", "skeleton");
-                if (s.Settings == null) throw Fail("the settings are missing", "settings");
                 if (s.Neutral.Similarity == null || Array.IndexOf(s.Neutral.Similarity, null) >= 0) throw Fail("a similarity entry is missing", "similarity");
                 if (s.Neutral.WarpPath == null) throw Fail("the warp path is missing", "warpPath");
                 if (s.Neutral.Signals == null) throw Fail("the neutral signals are missing", "neutralSignals");

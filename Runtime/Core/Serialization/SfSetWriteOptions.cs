@@ -43,7 +43,7 @@ namespace MotionStyle.Core.Serialization
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             // Null-safe: validation asks before it has checked the cycle form of a set built in code.
-            return set.Cycle?.Movement != null && set.Cycle.Movement.Length > 0 && set.Settings?.Alignment != AlignmentMode.Cotw;
+            return set.Cycle?.Movement != null && set.Cycle.Movement.Length > 0 && set.Settings.Alignment != AlignmentMode.Cotw;
         }
     }
 }

@@ -40,7 +40,7 @@ namespace MotionStyle.Internal
 
         public void From(SecondaryFeatureSet set)
         {
-            ExtractionSettings s = set.Settings ?? new ExtractionSettings();
+            ExtractionSettings s = set.Settings;
             m_OmegaMode = SetModeWords.Omega.Word(s.OmegaMode);
             m_CueFit = SetModeWords.CueFit.Word(s.CueFit);
             m_CotwSegmentFrames = s.CotwSegmentFrames;
@@ -57,24 +57,17 @@ namespace MotionStyle.Internal
 
         public void To(SecondaryFeatureSet set)
         {
-            set.Settings = new ExtractionSettings
-            {
-                OmegaMode = SetModeWords.Omega.ParseOr(m_OmegaMode, OmegaMode.PerDof),
-                CueFit = SetModeWords.CueFit.ParseOr(m_CueFit, CueFit.LeastSquares),
-                CotwSegmentFrames = m_CotwSegmentFrames,
-                CotwSlackFrames = m_CotwSlackFrames,
-                PostureSmoothing = m_PostureSmoothing,
-                NeutralSearch = SetModeWords.NeutralSearch.ParseOr(m_NeutralSearch, NeutralSearch.Screened),
-                Alignment = SetModeWords.Alignment.ParseOr(m_Alignment, AlignmentMode.Phase),
-            };
+            ExtractionSettings s = set.Settings;
+            s.OmegaMode = SetModeWords.Omega.ParseOr(m_OmegaMode, OmegaMode.PerDof);
+            s.CueFit = SetModeWords.CueFit.ParseOr(m_CueFit, CueFit.LeastSquares);
+            s.CotwSegmentFrames = m_CotwSegmentFrames;
+            s.CotwSlackFrames = m_CotwSlackFrames;
+            s.PostureSmoothing = m_PostureSmoothing;
+            s.NeutralSearch = SetModeWords.NeutralSearch.ParseOr(m_NeutralSearch, NeutralSearch.Screened);
+            s.Alignment = SetModeWords.Alignment.ParseOr(m_Alignment, AlignmentMode.Phase);
             int grid = m_OmegaHz.Length;
             set.Omega = m_HasOmegaCurves
-                ? new OmegaCurves
-                {
-                    OmegaHz = (double[])m_OmegaHz.Clone(),
-                    J = FlatArrays.Unflatten(m_J, m_JRows, grid),
-                    JSeq = (double[])m_JSeq.Clone(),
-                }
+                ? new OmegaCurves((double[])m_OmegaHz.Clone(), FlatArrays.Unflatten(m_J, m_JRows, grid), (double[])m_JSeq.Clone())
                 : null;
         }
 

@@ -10,7 +10,7 @@ namespace MotionStyle.Core.Tests.Playback
         static SecondaryFeatureSet Set(bool cycle, AlignmentMode alignment) => new SecondaryFeatureSet
         {
             Cycle = cycle ? new CycleForm { Movement = new[] { new[] { 0.0 } }, Posture = new[] { new[] { 0.0 } } } : null,
-            Settings = new ExtractionSettings { Alignment = alignment },
+            Settings = { Alignment = alignment },
         };
 
         [Test]
