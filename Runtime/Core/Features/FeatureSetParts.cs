@@ -6,6 +6,9 @@ namespace MotionStyle.Core.Features
     /// <summary>Where a set's features came from: the clips extraction was given and the analysis rate it ran at.</summary>
     public sealed class SetSource
     {
+        // A set creates its own (SecondaryFeatureSet.Source); nothing else needs one.
+        internal SetSource() { }
+
         /// <summary>Name of the stylistic source clip.</summary>
         public string StyleClip { get; set; } = "";
         /// <summary>Names of every neutral clip offered.</summary>
@@ -28,6 +31,9 @@ namespace MotionStyle.Core.Features
     /// </summary>
     public sealed class TemporalFeatures
     {
+        // A set creates its own (SecondaryFeatureSet.Temporal); nothing else needs one.
+        internal TemporalFeatures() { }
+
         /// <summary>The temporal ratio translation uses (style duration / neutral duration; &gt; 1 is slower).</summary>
         public double Ratio { get; set; } = 1;
         /// <summary>Which ratio <see cref="Ratio"/> is: the cycle-period ratio or Eq. 14's length ratio.</summary>
@@ -50,6 +56,9 @@ namespace MotionStyle.Core.Features
     /// </summary>
     public sealed class TimelineFeatures
     {
+        // A set creates its own (SecondaryFeatureSet.Timeline); nothing else needs one.
+        internal TimelineFeatures() { }
+
         /// <summary>Movement feature (Eq. 10), frame-major.</summary>
         public double[][] Movement { get; set; } = Array.Empty<double[]>();
         /// <summary>Smoothed posture feature (Eq. 13), frame-major.</summary>
@@ -64,6 +73,9 @@ namespace MotionStyle.Core.Features
     /// </summary>
     public sealed class ChosenNeutral
     {
+        // A set creates its own (SecondaryFeatureSet.Neutral); nothing else needs one.
+        internal ChosenNeutral() { }
+
         /// <summary>Name of the chosen neutral.</summary>
         public string Name { get; set; } = "";
         /// <summary>Frames of the chosen neutral at the analysis rate (<see cref="SetSource.FrameRate"/>).</summary>

@@ -150,6 +150,9 @@ namespace MotionStyle.Core.Features
     /// <summary>Settings of an extraction, recorded in the set so results can be reproduced.</summary>
     public sealed class ExtractionSettings
     {
+        // A set creates its own (SecondaryFeatureSet.Settings); nothing else needs one.
+        internal ExtractionSettings() { }
+
         /// <summary>Per-DOF omega (J) or one for the sequence (J_seq).</summary>
         public OmegaMode OmegaMode { get; set; } = OmegaMode.PerDof;
         /// <summary>Where omega stopped on J: 0 at the first maximum, else the lowest omega within this of the maximum.</summary>
