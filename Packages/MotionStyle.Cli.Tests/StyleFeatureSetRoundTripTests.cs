@@ -29,6 +29,19 @@ public class StyleFeatureSetRoundTripTests
         AssertRoundTrip(set);
     }
 
+    public static string[] ShippedSets() =>
+        Directory.GetFiles(Path.Combine(Repo.Root, "Samples~"), "*" + SfSetJson.FileExtension, SearchOption.AllDirectories).OrderBy(p => p, System.StringComparer.Ordinal).ToArray();
+
+    /// <summary>Every shipped file through the asset and written compact, as extraction wrote it: the file's own bytes.</summary>
+    [TestCaseSource(nameof(ShippedSets))]
+    public void ShippedFile_ThroughTheAsset_WritesItsOwnBytes(string path)
+    {
+        string text = File.ReadAllText(path);
+        var asset = new StyleFeatureSet();
+        asset.LoadJson(text, path);
+        Assert.AreEqual(text, SfSetJson.Write(asset.ToFeatureSet(), SfSetWriteOptions.Compact));
+    }
+
     [Test]
     public void FreshlyExtractedSet_JsonToAssetToJson_KeepsEveryValue()
     {
