@@ -11,8 +11,12 @@ namespace MotionStyle.Core.Features
     /// (<see cref="Temporal"/>), movement and posture on the stylistic clip's timeline (<see cref="Timeline"/>), the chosen
     /// neutral and the warp onto it (<see cref="Neutral"/>), for cyclic actions the cycle form (<see cref="Cycle"/>, features
     /// folded onto gait phase) and what it leaves out (<see cref="Residual"/>), and how they were extracted
-    /// (<see cref="Settings"/>, <see cref="Omega"/>). Plain data; a <c>.sfset</c> file holds the same.
+    /// (<see cref="Settings"/>, <see cref="Omega"/>). Plain data; a <c>.sfset</c> file holds the same, flat.
     /// </summary>
+    /// <remarks>
+    /// The groups belong to the set (never null, never shared between sets); code that builds a set fills them with
+    /// nested initializers: <c>new SecondaryFeatureSet { Source = { FrameRate = 60 }, Temporal = { Ratio = 1.2 } }</c>.
+    /// </remarks>
     public sealed class SecondaryFeatureSet
     {
         /// <summary>The file format's identifier.</summary>
