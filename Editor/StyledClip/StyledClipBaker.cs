@@ -49,7 +49,7 @@ namespace MotionStyle.Editor
             if (neutral == null) throw new ArgumentNullException(nameof(neutral));
             settings ??= new StyledClipSettings();
             report ??= new StyledClipReport();
-            double rate = set.FrameRate;
+            double rate = set.Source.FrameRate;
             bool humanoid = ClipSampler.ResolveRig(neutral, RigType.Auto) == RigType.Humanoid;
             var options = new DofTranslationOptions { Weight = settings.Weight };
 

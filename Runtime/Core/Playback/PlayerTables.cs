@@ -66,8 +66,8 @@ namespace MotionStyle.Core.Playback
                 timeline ? null : PlayerModel.StyleFramesOfClipFrames(clipFrameOfStyleFrame), 1, out StyleTable full, out StyleTable postureOnly);
             bool byPhase = full.Coordinate == TableCoordinate.GaitPhase;
             // The residual plays beside a cycle form only (a timeline table already holds the whole movement), with the full table.
-            ResidualTable? residual = byPhase ? ResidualTable.Tabulate(set, channelOfDof, 1, set.Travel) : null;
-            string? note = byPhase ? DirectionRule.Note(set.Travel, clipTravel) : null;
+            ResidualTable? residual = byPhase ? ResidualTable.Tabulate(set, channelOfDof, 1, set.Source.Travel) : null;
+            string? note = byPhase ? DirectionRule.Note(set.Source.Travel, clipTravel) : null;
             return new PlayerSetTables(full, postureOnly, residual, note);
         }
     }

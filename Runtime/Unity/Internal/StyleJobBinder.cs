@@ -129,13 +129,13 @@ namespace MotionStyle.Internal
                 int[] channelOfDof = DofNames.Map(names, rig.Names);
                 // Core's PlayerTables decides the path and tabulates the set (the direction rule included); copied as they are.
                 bool timeline = PlayerTables.PlaysTimeline(n, core);
-                if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.FrameCount, core.FrameRate);
+                if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.Source.FrameCount, core.Source.FrameRate);
                 PlayerSetTables tabulated = PlayerTables.Of(core, timeline, channelOfDof, channels, looped, binding.AlignmentOf(sets[i]), binding.Travel);
                 (tables[i], tables[n + i], residuals[i]) = (tabulated.Full, tabulated.PostureOnly, tabulated.Residual);
                 if (tabulated.DirectionNote != null && !notes.Contains(tabulated.DirectionNote)) notes.Add(tabulated.DirectionNote);
-                setTravel[i] = core.Travel;
-                Cadence[i] = core.Temporal;
-                Speed[i] = core.SpeedRatio;
+                setTravel[i] = core.Source.Travel;
+                Cadence[i] = core.Temporal.Ratio;
+                Speed[i] = core.Temporal.SpeedRatio;
                 anyCyclic |= tabulated.PlaysByPhase;
                 contactOffers[i] = (sets[i].NeutralName, sets[i].HasNeutralContacts, sets[i].FrameRate);
             }

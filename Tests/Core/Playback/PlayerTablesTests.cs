@@ -39,7 +39,7 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.IsFalse(t.PlaysByPhase);
             Assert.IsNull(t.Residual, "a timeline table holds the whole movement");
             Assert.IsNull(t.DirectionNote);
-            StyleTable expected = StyleTable.FromTimeline(set.Posture, set.Movement, Identity, Dofs, false, null);
+            StyleTable expected = StyleTable.FromTimeline(set.Timeline.Posture, set.Timeline.Movement, Identity, Dofs, false, null);
             CollectionAssert.AreEqual(expected.Values, t.Full.Values);
             // Frame 20 of 31 holds 20 / 30 on DOF 0 (sample-major, 3 channels).
             Assert.AreEqual(20 / 30.0, t.Full.Values[20 * Dofs], 1e-6);
@@ -70,10 +70,10 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.IsNotNull(forward.Residual);
             Assert.IsNull(forward.DirectionNote, "forward on forward transfers everything");
             PlayerSetTables backward = PlayerTables.Of(set, false, Identity, Dofs, true, null, TravelDirection.Backward);
-            Assert.AreEqual(DirectionRule.Note(set.Travel, TravelDirection.Backward), backward.DirectionNote);
+            Assert.AreEqual(DirectionRule.Note(set.Source.Travel, TravelDirection.Backward), backward.DirectionNote);
             Assert.IsNotNull(backward.DirectionNote);
             // The set's own travel keys the residual, as the full table it plays beside (the follower fades it with that table).
-            CollectionAssert.AreEqual(ResidualTable.Tabulate(set, Identity, 1, set.Travel)!.Values, backward.Residual!.Values);
+            CollectionAssert.AreEqual(ResidualTable.Tabulate(set, Identity, 1, set.Source.Travel)!.Values, backward.Residual!.Values);
         }
 
         [Test]
