@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Serialization;
 using MotionStyle.Core.Features;
 
@@ -172,7 +173,7 @@ namespace MotionStyle.Authoring
         /// </summary>
         public string ToJson(bool indented = true)
         {
-            var root = JsonValue.NewObject()
+            var root = JsonBuild.NewObject()
                 .Set("format", "motionstyle.batch")
                 .Set("version", 2)
                 .Set("clips", Entries.Count)
@@ -181,15 +182,15 @@ namespace MotionStyle.Authoring
                 .Set("cancelled", Cancelled)
                 .Set("exitCode", ExitCode)
                 .Set("totalMs", Round(TotalMs));
-            var entries = JsonValue.NewArray();
+            var entries = JsonBuild.NewArray();
             foreach (BatchEntry e in Entries)
             {
-                var notes = JsonValue.NewArray();
+                var notes = JsonBuild.NewArray();
                 foreach (string n in e.Notes) notes.Add(n);
                 entries.Add(EntryJson(e).Set("source", e.Source).Set("ms", Round(e.ElapsedMs)).Set("notes", notes));
             }
             root.Set("entries", entries);
-            var general = JsonValue.NewArray();
+            var general = JsonBuild.NewArray();
             foreach (string g in GeneralErrors) general.Add(g);
             root.Set("errors", general);
             return JsonWriter.Write(root, indented);
@@ -202,19 +203,19 @@ namespace MotionStyle.Authoring
         public static JsonValue EntryJson(BatchEntry e)
         {
             if (e == null) throw new ArgumentNullException(nameof(e));
-            var applied = JsonValue.NewArray();
+            var applied = JsonBuild.NewArray();
             foreach (BatchAppliedTarget a in e.Applied)
-                applied.Add(JsonValue.NewObject()
+                applied.Add(JsonBuild.NewObject()
                     .Set("target", a.Target)
                     .Set("path", a.Path)
                     .Set("skateBefore", JsonValues.NumberOrNull(a.SkateBefore))
                     .Set("skateAfter", JsonValues.NumberOrNull(a.SkateAfter)));
-            return JsonValue.NewObject()
+            return JsonBuild.NewObject()
                 .Set("style", e.Clip)
                 .Set("neutral", JsonValues.StringOrNull(e.Neutral))
                 .Set("score", JsonValues.NumberOrNull(e.Score))
                 .Set("temporal", JsonValues.NumberOrNull(e.Temporal))
-                .Set("temporalSource", e.TemporalSource.HasValue ? JsonValue.From(OptionChoices.Word(e.TemporalSource.Value)) : JsonValue.Null)
+                .Set("temporalSource", e.TemporalSource.HasValue ? JsonBuild.From(OptionChoices.Word(e.TemporalSource.Value)) : JsonBuild.Null)
                 .Set("output", JsonValues.StringOrNull(e.Output))
                 .Set("error", JsonValues.StringOrNull(e.Error))
                 .Set("applied", applied);

@@ -1,4 +1,5 @@
 #nullable enable
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Authoring
@@ -8,9 +9,9 @@ namespace MotionStyle.Authoring
     {
         /// <summary>A number, or null where there is none or it is not finite (JSON has no NaN).</summary>
         public static JsonValue NumberOrNull(double? d) =>
-            d.HasValue && !double.IsNaN(d.Value) && !double.IsInfinity(d.Value) ? JsonValue.From(d.Value) : JsonValue.Null;
+            d.HasValue && !double.IsNaN(d.Value) && !double.IsInfinity(d.Value) ? JsonBuild.From(d.Value) : JsonBuild.Null;
 
         /// <summary>A string, or null.</summary>
-        public static JsonValue StringOrNull(string? s) => s == null ? JsonValue.Null : JsonValue.From(s);
+        public static JsonValue StringOrNull(string? s) => s == null ? JsonBuild.Null : JsonBuild.From(s);
     }
 }

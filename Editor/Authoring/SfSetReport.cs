@@ -104,7 +104,7 @@ namespace MotionStyle.Authoring
             if (!(set.Source.FrameRate > 0) || double.IsInfinity(set.Source.FrameRate)) Error(string.Format(c, "Frame rate is {0}; it must be positive.", set.Source.FrameRate));
             if (set.DofCount == 0) Error("The set has no DOFs.");
             // A compact gait set holds no per-frame features or warp: its cycle form is what applies.
-            bool compact = SfSetWriteOptions.CycleFormCarries(set) && set.Timeline.Movement.Length == 0;
+            bool compact = SfSetJson.CycleFormCarries(set) && set.Timeline.Movement.Length == 0;
             if (compact) Info("Compact set: the cycle form only (no per-frame features, warp or neutral signals; re-extract with --keep-signals for them).");
             else
             {

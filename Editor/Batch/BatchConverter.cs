@@ -3,7 +3,7 @@ using System.Collections.Generic;
 using System.Diagnostics;
 using System.IO;
 using MotionStyle.Authoring;
-using MotionStyle.Core.Serialization;
+using MotionStyle.Authoring.Files;
 using UnityEditor;
 using UnityEngine;
 using Debug = UnityEngine.Debug;

@@ -1,6 +1,7 @@
 using System;
 using System.IO;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
 using UnityEditor;
@@ -50,7 +51,7 @@ namespace MotionStyle.Editor
             if (set == null) throw new ArgumentNullException(nameof(set));
             // Through the compact file's text: the asset is then exactly what importing that file gives, fields added to the
             // format later included.
-            if (!keepSignals) set = SfSetJson.Read(SfSetJson.Write(set, SfSetWriteOptions.Compact), assetPath);
+            if (!keepSignals) set = SfSetJson.Read(SfSetWriter.Write(set, SfSetWriteOptions.Compact), assetPath);
             Object existing = AssetDatabase.LoadMainAssetAtPath(assetPath);
             if (existing is StyleFeatureSet asset)
             {

@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using UnityEditor;
 using UnityEngine;
@@ -115,7 +116,7 @@ namespace MotionStyle.Editor
             if (string.IsNullOrEmpty(path)) return;
             try
             {
-                File.WriteAllText(path, asset.ToJson());
+                File.WriteAllText(path, SfSetWriter.Write(asset.ToFeatureSet()));
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is InvalidOperationException)
             {

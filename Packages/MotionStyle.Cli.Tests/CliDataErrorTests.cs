@@ -1,6 +1,7 @@
 using System;
 using System.IO;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Cli.Commands;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

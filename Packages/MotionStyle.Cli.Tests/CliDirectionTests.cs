@@ -1,6 +1,7 @@
 using System;
 using System.IO;
 using System.Text.Json;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 

@@ -3,6 +3,7 @@ using System.IO;
 using System.Linq;
 using System.Text.Json.Nodes;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Cli.Commands;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

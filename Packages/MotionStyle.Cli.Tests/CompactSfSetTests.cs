@@ -7,6 +7,7 @@ using System.Reflection;
 using System.Text;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
@@ -53,7 +54,7 @@ public class CompactSfSetTests
 
     /// <summary>
     /// The shipped feminine sample's extraction (the README's command, through <c>FeatureExtractor.Extract</c>) written
-    /// whole by <c>SfSetJson.Write</c> at 17 digits: the same set, residual included, before float32 compaction.
+    /// whole by <c>SfSetWriter.Write</c> at 17 digits: the same set, residual included, before float32 compaction.
     /// </summary>
     static string FullFileText() => GzipText("walk_feminine_full.sfset.json.gz");
 
@@ -124,11 +125,11 @@ public class CompactSfSetTests
         Assert.AreEqual(old.Source.FrameCount, old.Timeline.Movement.Length);
         Assert.AreEqual(old.Source.FrameCount, old.Neutral.WarpPath.Length);
         Assert.Greater(old.Neutral.Signals.Length, 1);
-        Assert.AreEqual(text, SfSetJson.Write(old), "a full write reproduces the old file byte for byte");
+        Assert.AreEqual(text, SfSetWriter.Write(old), "a full write reproduces the old file byte for byte");
         var asset = Asset(old);
         Assert.IsTrue(asset.IsValid(out string message), message);
 
-        SecondaryFeatureSet compact = SfSetJson.Read(SfSetJson.Write(old, SfSetWriteOptions.Compact), "compact.sfset");
+        SecondaryFeatureSet compact = SfSetJson.Read(SfSetWriter.Write(old, SfSetWriteOptions.Compact), "compact.sfset");
         Assert.AreEqual(old.Temporal.Ratio, compact.Temporal.Ratio, 0.0);
         Assert.AreEqual(old.Temporal.SpeedRatio!.Value, compact.Temporal.SpeedRatio!.Value, 0.0);
         for (int k = 0; k < old.Cycle!.Samples; k++)
@@ -178,15 +179,15 @@ public class CompactSfSetTests
         // at float32 precision: the target's CoTW alignment to the stored neutral must not move.
         MotionClip[] neutrals = { Clip("normal_001"), Clip("normal_002") };
         SecondaryFeatureSet extracted = FeatureExtractor.Extract(Clip("elderly_001"), neutrals, new ExtractionOptions { Alignment = AlignmentMode.Cotw }).Set;
-        SecondaryFeatureSet full = SfSetJson.Read(SfSetJson.Write(extracted), "full.sfset");
-        string text = SfSetJson.Write(extracted, SfSetWriteOptions.Compact);
+        SecondaryFeatureSet full = SfSetJson.Read(SfSetWriter.Write(extracted), "full.sfset");
+        string text = SfSetWriter.Write(extracted, SfSetWriteOptions.Compact);
         SecondaryFeatureSet compact = SfSetJson.Read(text, "compact.sfset");
         Assert.AreEqual(1, compact.Version);
         Assert.AreEqual(compact.Source.FrameCount, compact.Timeline.Movement.Length);
         Assert.AreEqual(compact.Source.FrameCount, compact.Neutral.WarpPath.Length);
         Assert.AreEqual(compact.Neutral.FrameCount, compact.Neutral.Signals.Length);
         Assert.IsNotNull(compact.Omega, "J(omega) stays with sets that keep their per-frame data");
-        TestContext.WriteLine($"CoTW set of the elderly walk: full {SfSetJson.Write(full).Length / 1024.0:F0} KB, compact {text.Length / 1024.0:F0} KB");
+        TestContext.WriteLine($"CoTW set of the elderly walk: full {SfSetWriter.Write(full).Length / 1024.0:F0} KB, compact {text.Length / 1024.0:F0} KB");
         var options = new TranslationOptions { Alignment = AlignmentMode.Cotw };
         MotionClip target = Clip("normal_003");
         TranslationResult a = StyleTranslator.Apply(full, target, options), b = StyleTranslator.Apply(compact, target, options);

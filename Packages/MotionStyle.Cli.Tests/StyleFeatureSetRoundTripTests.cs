@@ -1,6 +1,7 @@
 using System.IO;
 using System.Linq;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
@@ -39,7 +40,7 @@ public class StyleFeatureSetRoundTripTests
         string text = File.ReadAllText(path);
         var asset = new StyleFeatureSet();
         asset.LoadJson(text, path);
-        Assert.AreEqual(text, SfSetJson.Write(asset.ToFeatureSet(), SfSetWriteOptions.Compact));
+        Assert.AreEqual(text, SfSetWriter.Write(asset.ToFeatureSet(), SfSetWriteOptions.Compact));
     }
 
     [Test]
@@ -55,11 +56,11 @@ public class StyleFeatureSetRoundTripTests
 
     static void AssertRoundTrip(SecondaryFeatureSet set)
     {
-        string json = SfSetJson.Write(set);
+        string json = SfSetWriter.Write(set);
         var asset = new StyleFeatureSet();
         asset.LoadJson(json, "test.sfset.json");
         Assert.IsTrue(asset.IsValid(out string message), message);
-        string back = asset.ToJson();
+        string back = SfSetWriter.Write(asset.ToFeatureSet());
         if (back == json) return;
         string[] a = json.Split('\n'), b = back.Split('\n');
         int line = Enumerable.Range(0, System.Math.Min(a.Length, b.Length)).FirstOrDefault(i => a[i] != b[i]);

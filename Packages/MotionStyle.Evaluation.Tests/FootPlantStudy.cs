@@ -4,11 +4,11 @@ using System.Globalization;
 using System.IO;
 using System.Text;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Serialization;
 using MotionStyle.Core.Tests;
 
 namespace MotionStyle.Evaluation.Tests

@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.IO;
 using System.Threading.Tasks;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;

@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Serialization;
 using MotionStyle.Authoring;
 
@@ -14,55 +15,55 @@ namespace MotionStyle.Evaluation
         public static JsonValue ToJson(EvaluationResults r)
         {
             if (r == null) throw new ArgumentNullException(nameof(r));
-            JsonValue root = JsonValue.NewObject();
+            JsonValue root = JsonBuild.NewObject();
             root.Set("format", "motionstyle.evaluation");
             root.Set("version", 1);
             root.Set("corpus", r.Corpus);
-            root.Set("styles", JsonValue.Array(Strings(r.Styles)));
-            root.Set("maxPairsPerStyle", r.MaxPairsPerStyle.HasValue ? JsonValue.From(r.MaxPairsPerStyle.Value) : JsonValue.Null);
+            root.Set("styles", JsonBuild.Array(Strings(r.Styles)));
+            root.Set("maxPairsPerStyle", r.MaxPairsPerStyle.HasValue ? JsonBuild.From(r.MaxPairsPerStyle.Value) : JsonBuild.Null);
             root.Set("metric", "mean body-frame position error of the hips and every joint below them, cm, over the same whole gait cycles of both (each from its first left mid-swing), after CoTW alignment of the real take onto the output");
-            JsonValue styles = JsonValue.NewArray();
+            JsonValue styles = JsonBuild.NewArray();
             foreach (StyleSummary s in r.PerStyle) styles.Add(Summary(s));
             root.Set("perStyle", styles);
             root.Set("overall", Summary(r.Overall));
-            JsonValue temporal = JsonValue.NewArray();
+            JsonValue temporal = JsonBuild.NewArray();
             foreach (TemporalRow t in r.Temporal)
             {
-                JsonValue row = JsonValue.NewObject()
+                JsonValue row = JsonBuild.NewObject()
                     .Set("style", t.Style).Set("takes", t.Takes)
                     .Set("lengthMean", Num(t.LengthMean)).Set("lengthSd", Num(t.LengthSd))
                     .Set("cycleMean", Num(t.CycleMean)).Set("cycleSd", Num(t.CycleSd));
-                JsonValue takes = JsonValue.NewArray();
+                JsonValue takes = JsonBuild.NewArray();
                 foreach (TemporalTake k in t.PerTake)
-                    takes.Add(JsonValue.NewObject().Set("take", k.Take).Set("neutral", k.Neutral).Set("length", Num(k.Length)).Set("cycle", Num(k.Cycle)));
+                    takes.Add(JsonBuild.NewObject().Set("take", k.Take).Set("neutral", k.Neutral).Set("length", Num(k.Length)).Set("cycle", Num(k.Cycle)));
                 row.Set("perTake", takes);
                 temporal.Add(row);
             }
             root.Set("temporal", temporal);
-            root.Set("classifier", JsonValue.NewObject()
+            root.Set("classifier", JsonBuild.NewObject()
                 .Set("kind", "nearest centroid, z-scored descriptors, trained on every real take")
-                .Set("descriptors", JsonValue.Array(Strings(r.DescriptorNames)))
+                .Set("descriptors", JsonBuild.Array(Strings(r.DescriptorNames)))
                 .Set("realLeaveOneOutAccuracy", Num(r.RealLeaveOneOutAccuracy))
                 .Set("real", Confusion(r.RealConfusion))
                 .Set("method", Confusion(r.MethodConfusion))
                 .Set("methodSourceHeldOut", Confusion(r.MethodConfusionHeldOut))
                 .Set("additive", Confusion(r.AdditiveConfusion)));
-            JsonValue pairs = JsonValue.NewArray();
+            JsonValue pairs = JsonBuild.NewArray();
             foreach (PairEvaluation p in r.Pairs)
             {
-                pairs.Add(JsonValue.NewObject()
+                pairs.Add(JsonBuild.NewObject()
                     .Set("style", p.Style).Set("content", p.Content)
                     .Set("source", p.Source).Set("target", p.Target).Set("targetNeutral", p.TargetNeutral)
-                    .Set("library", JsonValue.Array(Strings(p.Library)))
+                    .Set("library", JsonBuild.Array(Strings(p.Library)))
                     .Set("chosenNeutral", p.ChosenNeutral).Set("alignment", OptionChoices.Word(p.Alignment))
                     .Set("realDurationS", Num(p.RealDurationSeconds)).Set("timeScale", Num(p.TimeScale))
-                    .Set("temporalLength", Num(p.TemporalLength)).Set("temporalCycle", p.TemporalCycle.HasValue ? Num(p.TemporalCycle.Value) : JsonValue.Null)
+                    .Set("temporalLength", Num(p.TemporalLength)).Set("temporalCycle", p.TemporalCycle.HasValue ? Num(p.TemporalCycle.Value) : JsonBuild.Null)
                     .Set("method", Score(p.Method)).Set("neutral", Score(p.Neutral)).Set("additive", Score(p.Additive))
                     .Set("skateBeforeCmPerFrame", Num(p.SkateBeforeCmPerFrame)).Set("skateAfterCmPerFrame", Num(p.SkateAfterCmPerFrame))
                     .Set("realSkateCmPerFrame", Num(p.RealSkateCmPerFrame)));
             }
             root.Set("pairs", pairs);
-            root.Set("skipped", JsonValue.Array(Strings(r.Skipped)));
+            root.Set("skipped", JsonBuild.Array(Strings(r.Skipped)));
             return root;
         }
 
@@ -183,20 +184,20 @@ namespace MotionStyle.Evaluation
             sb.Append('\n');
         }
 
-        static JsonValue Summary(StyleSummary s) => JsonValue.NewObject()
+        static JsonValue Summary(StyleSummary s) => JsonBuild.NewObject()
             .Set("style", s.Style).Set("pairs", s.Pairs)
             .Set("method", ScoreSummary(s.Method)).Set("neutral", ScoreSummary(s.Neutral)).Set("additive", ScoreSummary(s.Additive))
             .Set("beatsNeutralShare", Num(s.BeatsNeutralShare)).Set("beatsAdditiveShare", Num(s.BeatsAdditiveShare))
             .Set("skateBeforeCmPerFrame", Num(s.SkateBeforeCmPerFrame)).Set("skateAfterCmPerFrame", Num(s.SkateAfterCmPerFrame))
             .Set("realSkateCmPerFrame", Num(s.RealSkateCmPerFrame));
 
-        static JsonValue ScoreSummary(ScoreSummary s) => JsonValue.NewObject()
+        static JsonValue ScoreSummary(ScoreSummary s) => JsonBuild.NewObject()
             .Set("meanErrorCm", Num(s.MeanErrorCm)).Set("sdErrorCm", Num(s.SdErrorCm)).Set("meanG", Num(s.MeanSimilarity))
             .Set("meanDurationErrorRelative", Num(s.MeanDurationErrorRelative)).Set("meanDurationErrorS", Num(s.MeanDurationErrorSeconds))
             .Set("meanSkateCmPerFrame", Num(s.MeanSkateCmPerFrame)).Set("recognisedShare", Num(s.RecognisedShare))
             .Set("recognisedShareSourceHeldOut", Num(s.RecognisedShareHeldOut));
 
-        static JsonValue Score(ClipScore s) => JsonValue.NewObject()
+        static JsonValue Score(ClipScore s) => JsonBuild.NewObject()
             .Set("errorCm", Num(s.ErrorCm)).Set("g", Num(s.Similarity)).Set("durationS", Num(s.DurationSeconds))
             .Set("durationErrorS", Num(s.DurationErrorSeconds)).Set("durationErrorRelative", Num(s.DurationErrorRelative))
             .Set("skateCmPerFrame", Num(s.SkateCmPerFrame)).Set("recognised", s.Predicted)
@@ -204,21 +205,21 @@ namespace MotionStyle.Evaluation
 
         static JsonValue Confusion(ConfusionMatrix m)
         {
-            JsonValue counts = JsonValue.NewArray();
+            JsonValue counts = JsonBuild.NewArray();
             foreach (int[] row in m.Counts)
             {
                 var d = new double[row.Length];
                 for (int i = 0; i < d.Length; i++) d[i] = row[i];
-                counts.Add(JsonValue.Array(d));
+                counts.Add(JsonBuild.Array(d));
             }
-            return JsonValue.NewObject().Set("labels", JsonValue.Array(Strings(m.Labels))).Set("counts", counts).Set("accuracy", Num(m.Accuracy));
+            return JsonBuild.NewObject().Set("labels", JsonBuild.Array(Strings(m.Labels))).Set("counts", counts).Set("accuracy", Num(m.Accuracy));
         }
 
-        static JsonValue Num(double v) => double.IsNaN(v) || double.IsInfinity(v) ? JsonValue.Null : JsonValue.From(Math.Round(v, 6));
+        static JsonValue Num(double v) => double.IsNaN(v) || double.IsInfinity(v) ? JsonBuild.Null : JsonBuild.From(Math.Round(v, 6));
 
         static IEnumerable<JsonValue> Strings(IEnumerable<string> items)
         {
-            foreach (string s in items) yield return JsonValue.From(s);
+            foreach (string s in items) yield return JsonBuild.From(s);
         }
 
         static string F(string format, params object[] args) => string.Format(CultureInfo.InvariantCulture, format, args);

@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
@@ -105,7 +106,7 @@ public sealed class Exercises : IDisposable
     public void WriteThenRead(SecondaryFeatureSet set)
     {
         string path = Path.Combine(_dir, "w.sfset");
-        try { SfSetJson.WriteFile(set, path, _random.Next(2) == 0 ? SfSetWriteOptions.Full : SfSetWriteOptions.Compact); }
+        try { SfSetWriter.WriteFile(set, path, _random.Next(2) == 0 ? SfSetWriteOptions.Full : SfSetWriteOptions.Compact); }
         catch (JsonException) { WriteRefused++; return; }
         catch (Exception e) { Untyped.Add(Line($"set write: {e.GetType().Name}: {e.Message}")); return; }
         try { SfSetJson.ReadFile(path); WrittenRead++; }

@@ -5,6 +5,7 @@ using System.Globalization;
 using System.IO;
 using System.Linq;
 using System.Text;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
@@ -140,7 +141,7 @@ public static class Program
         set.Neutral.FrameCount = neutralFrames;
         set.Neutral.Signals = set.Neutral.Signals.Take(neutralFrames).ToArray();
         set.Omega = null; // the full-size seeds (one input in 50) carry the J(omega) curves
-        string text = SfSetJson.Write(set);
+        string text = SfSetWriter.Write(set);
         SfSetJson.Read(text, "cropped.sfset.json"); // the seed itself must be valid
         return text;
     }

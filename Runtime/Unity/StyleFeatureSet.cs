@@ -195,10 +195,6 @@ namespace MotionStyle
             return set;
         }
 
-        /// <summary>The <c>.sfset.json</c> text of the features.</summary>
-        /// <exception cref="InvalidOperationException">The asset is inconsistent.</exception>
-        public string ToJson() => SfSetJson.Write(ToFeatureSet());
-
         /// <summary>Stores the reference neutral's foot contacts (per neutral frame at <see cref="FrameRate"/>); null clears them.</summary>
         public void SetNeutralContacts(FootContacts contacts)
         {

@@ -1,5 +1,6 @@
 using System;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
@@ -96,7 +97,7 @@ namespace MotionStyle.Tests
             SecondaryFeatureSet original = FullSet();
             m_Asset = StyleFeatureSet.Create(original);
             Assert.That(m_Asset.IsValid(out string message), Is.True, message);
-            Assert.AreEqual(SfSetJson.Write(original), SfSetJson.Write(m_Asset.ToFeatureSet()));
+            Assert.AreEqual(SfSetWriter.Write(original), SfSetWriter.Write(m_Asset.ToFeatureSet()));
         }
 
         [Test]
@@ -106,15 +107,15 @@ namespace MotionStyle.Tests
             original.Source.Travel = TravelDirection.Backward;
             m_Asset = StyleFeatureSet.Create(original);
             Assert.AreEqual(TravelDirection.Backward, m_Asset.ToFeatureSet().Source.Travel);
-            Assert.AreEqual(SfSetJson.Write(original), m_Asset.ToJson());
+            Assert.AreEqual(SfSetWriter.Write(original), SfSetWriter.Write(m_Asset.ToFeatureSet()));
         }
 
         [Test]
         public void JsonToAssetToJson_IsExact()
         {
-            string json = SfSetJson.Write(FullSet());
+            string json = SfSetWriter.Write(FullSet());
             m_Asset = StyleFeatureSet.FromJson(json, "full.sfset.json");
-            Assert.AreEqual(json, m_Asset.ToJson());
+            Assert.AreEqual(json, SfSetWriter.Write(m_Asset.ToFeatureSet()));
             Assert.AreEqual(3, m_Asset.DofCount);
             Assert.AreEqual(1.0 / 3.0, m_Asset.Temporal, 0.0);
             Assert.That(m_Asset.IsCyclic, Is.True);
@@ -132,7 +133,7 @@ namespace MotionStyle.Tests
             Assert.That(back.Cycle, Is.Null);
             Assert.That(back.Omega, Is.Null);
             Assert.That(back.Temporal.CycleRatio, Is.Null);
-            Assert.AreEqual(SfSetJson.Write(original), SfSetJson.Write(back));
+            Assert.AreEqual(SfSetWriter.Write(original), SfSetWriter.Write(back));
         }
 
         [Test]

@@ -1,4 +1,5 @@
 using System;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;

@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;

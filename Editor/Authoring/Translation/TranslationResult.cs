@@ -1,4 +1,5 @@
 #nullable enable
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;

@@ -33,7 +33,7 @@ public class PackageTreeTests
         string copy = CopyTree();
         try
         {
-            File.Copy(Path.Combine(copy, "Runtime", "Core", "Motion", "BvhReader.cs.meta"), Path.Combine(copy, "Runtime", "Core", "Motion", "BvhWriter.cs.meta"), true);
+            File.Copy(Path.Combine(copy, "Runtime", "Core", "Motion", "BvhReader.cs.meta"), Path.Combine(copy, "Runtime", "Core", "Motion", "Skeleton.cs.meta"), true);
             Directory.CreateDirectory(Path.Combine(copy, "Editor2"));
             File.WriteAllText(Path.Combine(copy, "Tests", "Stray.cs"), "");
             File.Delete(Path.Combine(copy, "Tests", "Core", "MotionStyle.Core.Tests.asmdef"));

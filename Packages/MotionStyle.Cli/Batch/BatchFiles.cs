@@ -4,7 +4,7 @@ using System.Globalization;
 using System.IO;
 using System.Linq;
 using System.Text.Json;
-using MotionStyle.Core.Serialization;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Authoring;
 
@@ -27,7 +27,7 @@ public static class BatchFiles
     /// <summary>summary.json: every row's <see cref="MotionStyle.Authoring.BatchSummary.EntryJson"/>, in order.</summary>
     public static string Json(IReadOnlyList<BatchRow> rows)
     {
-        var array = JsonValue.NewArray();
+        var array = JsonBuild.NewArray();
         foreach (BatchRow r in rows) array.Add(MotionStyle.Authoring.BatchSummary.EntryJson(Entry(r)));
         return JsonWriter.Write(array, true); // with its final newline
     }

@@ -7,6 +7,7 @@ using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
@@ -109,7 +110,7 @@ public static class BatchRunner
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {file}: {w}");
             string setFile = name + SfSetJson.FileExtension;
             double beforeWrite = watch.Elapsed.TotalMilliseconds;
-            SfSetJson.WriteFile(result.Set, Path.Combine(outputFolder, setFile), write);
+            SfSetWriter.WriteFile(result.Set, Path.Combine(outputFolder, setFile), write);
             var stages = new List<KeyValuePair<string, double>> { new("read bvh", readMs) };
             stages.AddRange(result.Stages.Milliseconds);
             stages.Add(new("write sfset", watch.Elapsed.TotalMilliseconds - beforeWrite));

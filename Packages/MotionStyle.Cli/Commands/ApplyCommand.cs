@@ -2,6 +2,8 @@ using System;
 using System.CommandLine;
 using System.Linq;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Feet;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
@@ -70,7 +72,7 @@ public static class ApplyCommand
     /// <summary>The JSON summary of a translation; where the played frames changed direction, when and to what ("directionChanges").</summary>
     public static JsonValue Summary(TranslationResult result, SecondaryFeatureSet set)
     {
-        JsonValue summary = JsonValue.NewObject()
+        JsonValue summary = JsonBuild.NewObject()
             .Set("style", set.Source.StyleClip)
             .Set("frames", result.Clip.FrameCount)
             .Set("fps", result.Clip.FrameRate)
@@ -83,7 +85,7 @@ public static class ApplyCommand
             .Set("travel", TravelDirections.Name(result.Travel))
             .Set("warnings", CliJson.Strings(result.Warnings));
         if (result.DirectionChanges.Length > 0)
-            summary.Set("directionChanges", JsonValue.Array(result.DirectionChanges.Select((d, i) => JsonValue.NewObject()
+            summary.Set("directionChanges", JsonBuild.Array(result.DirectionChanges.Select((d, i) => JsonBuild.NewObject()
                 .Set("seconds", result.DirectionChangeSeconds[i])
                 .Set("travel", TravelDirections.Name(d)))));
         return summary;

@@ -4,8 +4,8 @@ using System.CommandLine;
 using System.IO;
 using System.Linq;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Cli.Batch;
-using MotionStyle.Core.Serialization;
 using Spectre.Console;
 
 namespace MotionStyle.Cli.Commands;

@@ -1,6 +1,7 @@
 using System.Collections.Generic;
 using System.Linq;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Cli.Commands;
@@ -13,7 +14,7 @@ namespace MotionStyle.Cli.Commands;
 static class CliJson
 {
     /// <summary>An array of strings.</summary>
-    public static JsonValue Strings(IEnumerable<string> values) => JsonValue.Array(values.Select(JsonValue.From));
+    public static JsonValue Strings(IEnumerable<string> values) => JsonBuild.Array(values.Select(JsonBuild.From));
 
     /// <summary>The indented text of <paramref name="value"/>.</summary>
     public static string Text(JsonValue value) => JsonWriter.Write(value, true).TrimEnd('\n');

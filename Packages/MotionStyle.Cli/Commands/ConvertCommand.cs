@@ -1,6 +1,7 @@
 using System;
 using System.CommandLine;
 using System.IO;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 

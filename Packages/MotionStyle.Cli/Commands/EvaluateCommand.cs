@@ -5,6 +5,8 @@ using System.IO;
 using System.Linq;
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Feet;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
@@ -111,16 +113,16 @@ public static class EvaluateCommand
         SkateReport report = SkateMetric.Measure(clip, legs, contacts);
         if (json)
         {
-            JsonValue o = JsonValue.NewObject().Set("clip", clip.Name).Set("frames", clip.FrameCount).Set("fps", clip.FrameRate);
+            JsonValue o = JsonBuild.NewObject().Set("clip", clip.Name).Set("frames", clip.FrameCount).Set("fps", clip.FrameRate);
             foreach ((string name, FootSkate s) in new[] { ("left", report.Left), ("right", report.Right), ("overall", report.Overall) })
-                o.Set(name, JsonValue.NewObject()
+                o.Set(name, JsonBuild.NewObject()
                     .Set("contactFrames", s.ContactFrames).Set("contactShare", Math.Round(s.ContactShare, 6))
                     .Set("meanSlideCmPerFrame", Math.Round(s.MeanSlideCmPerFrame, 6)).Set("maxSlideCmPerFrame", Math.Round(s.MaxSlideCmPerFrame, 6))
                     .Set("meanSlideCmPerSecond", Math.Round(s.MeanSlideCmPerSecond, 6))
                     .Set("meanPenetrationCm", Math.Round(s.MeanPenetrationCm, 6)).Set("maxPenetrationCm", Math.Round(s.MaxPenetrationCm, 6)));
-            o.Set("contacts", JsonValue.NewObject()
-                .Set("left", JsonValue.Array(contacts.Left.Intervals.Select(i => JsonValue.Array(new double[] { i.StartFrame, i.EndFrame }))))
-                .Set("right", JsonValue.Array(contacts.Right.Intervals.Select(i => JsonValue.Array(new double[] { i.StartFrame, i.EndFrame })))));
+            o.Set("contacts", JsonBuild.NewObject()
+                .Set("left", JsonBuild.Array(contacts.Left.Intervals.Select(i => JsonBuild.Array(new double[] { i.StartFrame, i.EndFrame }))))
+                .Set("right", JsonBuild.Array(contacts.Right.Intervals.Select(i => JsonBuild.Array(new double[] { i.StartFrame, i.EndFrame })))));
             stdout.Write(JsonWriter.Write(o, true));
         }
         else

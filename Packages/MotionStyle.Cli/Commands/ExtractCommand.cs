@@ -6,6 +6,7 @@ using System.Linq;
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
@@ -71,7 +72,7 @@ public static class ExtractCommand
             MotionClip s = BvhReader.ReadFile(r.GetValue(style)!);
             var ns = r.GetValue(neutral)!.Select(BvhReader.ReadFile).ToList();
             ExtractionResult result = FeatureExtractor.Extract(s, ns, shared.Build(r));
-            SfSetJson.WriteFile(result.Set, r.GetValue(output)!, shared.WriteOptions(r));
+            SfSetWriter.WriteFile(result.Set, r.GetValue(output)!, shared.WriteOptions(r));
             // Said on stderr too (as apply does), so a plain run does not pass over a style brought to its neutrals' unit.
             foreach (string w in result.Warnings) Console.Error.WriteLine($"warning: {w}");
             Console.WriteLine(r.GetValue(json) ? CliJson.Text(Summary(result)) : Text(result, r.GetValue(output)!));
@@ -84,12 +85,12 @@ public static class ExtractCommand
     public static JsonValue Summary(ExtractionResult result)
     {
         SecondaryFeatureSet set = result.Set;
-        JsonValue omegas = JsonValue.NewObject();
+        JsonValue omegas = JsonBuild.NewObject();
         foreach (var d in set.Dofs) omegas.Set(d.Name, Math.Round(d.Omega, 4));
-        return JsonValue.NewObject()
+        return JsonBuild.NewObject()
             .Set("style", set.Source.StyleClip)
             .Set("neutral", set.Neutral.Name)
-            .Set("scores", JsonValue.Array(set.Neutral.Similarity.Select(x => JsonValue.NewObject().Set("neutral", x.Neutral).Set("score", Math.Round(x.Score, 6)))))
+            .Set("scores", JsonBuild.Array(set.Neutral.Similarity.Select(x => JsonBuild.NewObject().Set("neutral", x.Neutral).Set("score", Math.Round(x.Score, 6)))))
             .Set("temporal", set.Temporal.Ratio)
             .Set("temporalLength", JsonValues.NumberOrNull(set.Temporal.LengthRatio))
             .Set("temporalCycle", JsonValues.NumberOrNull(set.Temporal.CycleRatio))
@@ -97,7 +98,7 @@ public static class ExtractCommand
             .Set("alignment", OptionChoices.Word(set.Settings.Alignment))
             .Set("dofs", set.DofCount)
             .Set("omegas", omegas)
-            .Set("cotw", JsonValue.NewObject().Set("segmentFrames", set.Settings.CotwSegmentFrames).Set("slackFrames", set.Settings.CotwSlackFrames))
+            .Set("cotw", JsonBuild.NewObject().Set("segmentFrames", set.Settings.CotwSegmentFrames).Set("slackFrames", set.Settings.CotwSlackFrames))
             .Set("elapsedMs", Math.Round(result.ElapsedMs, 2))
             .Set("warnings", CliJson.Strings(result.Warnings));
     }

@@ -3,6 +3,7 @@ using System.CommandLine;
 using System.IO;
 using System.Linq;
 using MotionStyle.Authoring;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
@@ -30,11 +31,11 @@ public static class InfoCommand
         Skeleton s = clip.Skeleton;
         if (asJson)
         {
-            JsonValue joints = JsonValue.Array(s.Joints.Select(j => JsonValue.NewObject()
+            JsonValue joints = JsonBuild.Array(s.Joints.Select(j => JsonBuild.NewObject()
                 .Set("name", j.Name)
                 .Set("parent", JsonValues.StringOrNull(j.Parent >= 0 ? s.Joints[j.Parent].Name : null))
                 .Set("channels", CliJson.Strings(j.Channels.Select(c => c.ToString())))));
-            JsonValue o = JsonValue.NewObject()
+            JsonValue o = JsonBuild.NewObject()
                 .Set("file", Path.GetFileName(path))
                 .Set("joints", s.JointCount)
                 .Set("channels", s.ChannelCount)

@@ -7,12 +7,12 @@ using System.Linq;
 using System.Text;
 using MotionStyle.Authoring;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Cli.Report;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Serialization;
 using MotionStyle.Evaluation;
 
 namespace MotionStyle.Cli.Commands;

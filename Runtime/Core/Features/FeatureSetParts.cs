@@ -52,7 +52,7 @@ namespace MotionStyle.Core.Features
     /// <summary>
     /// Movement and posture on the stylistic clip's timeline (<see cref="SetSource.FrameCount"/> frames at
     /// <see cref="SetSource.FrameRate"/>), frame-major <c>[frame][dof]</c>. A compact gait set leaves both empty: its cycle
-    /// form carries what application reads (<see cref="Serialization.SfSetWriteOptions.CycleFormCarries"/>).
+    /// form carries what application reads (<see cref="Serialization.SfSetJson.CycleFormCarries"/>).
     /// </summary>
     public sealed class TimelineFeatures
     {

@@ -25,7 +25,7 @@ namespace MotionStyle.Core.Kinematics
     /// <summary>The contact state of one foot in one frame.</summary>
     public struct FootPlantGoal
     {
-        /// <summary>Where the ankle should be, world, cm: the planted position (see <see cref="FootPlantCorrection"/> for how the offline pass picks it).</summary>
+        /// <summary>Where the ankle should be, world, cm: the planted position (see <c>FootPlantCorrection</c> for how the offline pass picks it).</summary>
         public Vec3 AnkleTarget;
         /// <summary>0 when the foot is free, 1 when planted, in between while blending into or out of a contact.</summary>
         public double ContactWeight;
@@ -43,7 +43,7 @@ namespace MotionStyle.Core.Kinematics
         /// </summary>
         public double KneeForwardBiasFraction;
 
-        /// <summary>Soft zone and knee bias both 1 % of the leg (the <see cref="CorrectionOptions"/> defaults).</summary>
+        /// <summary>Soft zone and knee bias both 1 % of the leg (the <c>CorrectionOptions</c> defaults).</summary>
         public static FootPlantSettings Default => new FootPlantSettings { SoftFraction = 0.01, KneeForwardBiasFraction = 0.01 };
     }
 

@@ -5,14 +5,14 @@ using MotionStyle.Core.Motion;
 namespace MotionStyle.Core.Kinematics
 {
     /// <summary>
-    /// Step 1 of <see cref="FootPlantCorrection"/>, Etemad and Arya's remedy: the skate trajectory of the stance
+    /// Step 1 of <c>FootPlantCorrection</c>, Etemad and Arya's remedy: the skate trajectory of the stance
     /// foot over its stance is subtracted from the root's horizontal path.
     /// </summary>
     /// <remarks>
     /// The skate is taken frame by frame (the planted point's horizontal step) and accumulated, so within a stance
     /// the root offset is minus that stance's skate trajectory and between stances it holds its last value: snapping
     /// back to zero when a stance ends would put a jump in the root path (an optional decay lets the offset relax
-    /// toward the original path instead, see <see cref="CorrectionOptions.RootOffsetDecaySeconds"/>). Only steps
+    /// toward the original path instead, see <c>CorrectionOptions.RootOffsetDecaySeconds</c>). Only steps
     /// within a contact count; a touch-down frame's step is the landing. In double support the feet's steps are
     /// averaged. Each frame's change is limited so that the corrected root never steps further in one frame than
     /// the uncorrected root's largest step; what is held back is applied in the next frames.

@@ -20,7 +20,7 @@ namespace MotionStyle.Core.Kinematics
 
     /// <summary>
     /// The stance rule of the foot plant (<c>FootLock</c>, stepped by the runtime's job and over a clip by
-    /// <see cref="FootPlantCorrection"/>), one frame at a time and causal (it sees this frame and the one before): each point in contact (heel, later toe) is held where it was while it
+    /// <c>FootPlantCorrection</c>), one frame at a time and causal (it sees this frame and the one before): each point in contact (heel, later toe) is held where it was while it
     /// carries the foot, and once the toe carries the foot with the heel down too, the foot is turned about the pinned
     /// toe so the heel keeps where it came down.
     /// </summary>

@@ -28,7 +28,7 @@ namespace MotionStyle.Core.Playback
 
     /// <summary>
     /// Where a styled foot is planted, frame by frame and causally: the one plant of the runtime's job and of the offline
-    /// <c>apply</c> (<see cref="FootPlantCorrection"/> steps it over a clip). The approach is the contact lock of Holden's
+    /// <c>apply</c> (<c>FootPlantCorrection</c> steps it over a clip). The approach is the contact lock of Holden's
     /// Motion-Matching demo (orangeduck, <c>controller.cpp</c> <c>contact_update</c>): a lock that lets go beyond an unlock
     /// radius, and the foot's offset inertialised when it does; here on the neutral's contact weights.
     /// <list type="bullet">

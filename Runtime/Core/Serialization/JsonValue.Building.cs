@@ -6,18 +6,19 @@ using System.Globalization;
 namespace MotionStyle.Core.Serialization
 {
     // Building documents in code: factories, Add and Set (the writer's side of JsonValue; reading is in JsonValue.cs).
+    // Internal: players only read; the offline writers build through MotionStyle.Authoring.Files.JsonBuild.
     public sealed partial class JsonValue
     {
         // ---------------------------------------------------------------- factories
 
         /// <summary>A new <c>null</c> value (a fresh node each time, so it can take its own place in a tree).</summary>
-        public static JsonValue Null => new JsonValue(JsonKind.Null, 0, null);
+        internal static JsonValue Null => new JsonValue(JsonKind.Null, 0, null);
 
         /// <summary>A <c>true</c> or <c>false</c> value.</summary>
-        public static JsonValue From(bool value) => new JsonValue(JsonKind.Bool, value ? 1 : 0, null);
+        internal static JsonValue From(bool value) => new JsonValue(JsonKind.Bool, value ? 1 : 0, null);
 
         /// <summary>A number. Throws <see cref="ArgumentException"/> for NaN or infinity: JSON cannot represent them.</summary>
-        public static JsonValue From(double value)
+        internal static JsonValue From(double value)
         {
             if (!IsFinite(value))
                 throw new ArgumentException($"{value.ToString(CultureInfo.InvariantCulture)} cannot be written: JSON has no NaN or Infinity.", nameof(value));
@@ -25,14 +26,14 @@ namespace MotionStyle.Core.Serialization
         }
 
         /// <summary>A string value (not null).</summary>
-        public static JsonValue From(string value)
+        internal static JsonValue From(string value)
         {
             if (value == null) throw new ArgumentNullException(nameof(value));
             return new JsonValue(JsonKind.String, 0, value);
         }
 
         /// <summary>An array holding <paramref name="items"/> in order.</summary>
-        public static JsonValue Array(IEnumerable<JsonValue> items)
+        internal static JsonValue Array(IEnumerable<JsonValue> items)
         {
             if (items == null) throw new ArgumentNullException(nameof(items));
             var array = NewArray();
@@ -41,13 +42,13 @@ namespace MotionStyle.Core.Serialization
         }
 
         /// <summary>An array of numbers. Throws <see cref="ArgumentException"/> if any is NaN or infinite.</summary>
-        public static JsonValue Array(IReadOnlyList<double> numbers) => Numbers(numbers, false);
+        internal static JsonValue Array(IReadOnlyList<double> numbers) => Numbers(numbers, false);
 
         /// <summary>
-        /// An array of numbers that <see cref="JsonWriter"/> writes at float32 precision (the shortest text that reads back
+        /// An array of numbers that <c>JsonWriter</c> writes at float32 precision (the shortest text that reads back
         /// to the same <c>float</c>): for data the player bakes to floats anyway, at half the characters of doubles.
         /// </summary>
-        public static JsonValue SingleArray(IReadOnlyList<double> numbers) => Numbers(numbers, true);
+        internal static JsonValue SingleArray(IReadOnlyList<double> numbers) => Numbers(numbers, true);
 
         static JsonValue Numbers(IReadOnlyList<double> numbers, bool single)
         {
@@ -64,10 +65,10 @@ namespace MotionStyle.Core.Serialization
         }
 
         /// <summary>A new, empty array; fill it with <see cref="Add(JsonValue)"/>.</summary>
-        public static JsonValue NewArray() => new JsonValue(JsonKind.Array, 0, new List<JsonValue>());
+        internal static JsonValue NewArray() => new JsonValue(JsonKind.Array, 0, new List<JsonValue>());
 
         /// <summary>A new, empty object; fill it with <see cref="Set(string, JsonValue)"/>.</summary>
-        public static JsonValue NewObject() => new JsonValue(JsonKind.Object, 0, new Members());
+        internal static JsonValue NewObject() => new JsonValue(JsonKind.Object, 0, new Members());
 
         internal static JsonValue Parsed(JsonKind kind, double number, object? payload,
             JsonValue? parent, string? key, int index, string source, int line, int column) =>
@@ -84,7 +85,7 @@ namespace MotionStyle.Core.Serialization
         // ---------------------------------------------------------------- building
 
         /// <summary>Appends <paramref name="item"/> to this array and returns this array (for chaining).</summary>
-        public JsonValue Add(JsonValue item)
+        internal JsonValue Add(JsonValue item)
         {
             if (item == null) throw new ArgumentNullException(nameof(item));
             var list = ArrayList("add an item");
@@ -94,16 +95,16 @@ namespace MotionStyle.Core.Serialization
         }
 
         /// <summary>Appends a number to this array. Throws <see cref="ArgumentException"/> for NaN or infinity.</summary>
-        public JsonValue Add(double item) => Add(From(item));
+        internal JsonValue Add(double item) => Add(From(item));
 
         /// <summary>Appends a string to this array.</summary>
-        public JsonValue Add(string item) => Add(From(item));
+        internal JsonValue Add(string item) => Add(From(item));
 
         /// <summary>
         /// Sets member <paramref name="key"/> of this object and returns this object (for chaining). A new key goes
         /// last; an existing key keeps its position and gets the new value.
         /// </summary>
-        public JsonValue Set(string key, JsonValue value)
+        internal JsonValue Set(string key, JsonValue value)
         {
             if (key == null) throw new ArgumentNullException(nameof(key));
             if (value == null) throw new ArgumentNullException(nameof(value));
@@ -114,25 +115,25 @@ namespace MotionStyle.Core.Serialization
         }
 
         /// <summary>Sets a number member. Throws <see cref="ArgumentException"/> for NaN or infinity.</summary>
-        public JsonValue Set(string key, double value) => Set(key, From(value));
+        internal JsonValue Set(string key, double value) => Set(key, From(value));
 
         /// <summary>Sets an integer member.</summary>
-        public JsonValue Set(string key, int value) => Set(key, From(value));
+        internal JsonValue Set(string key, int value) => Set(key, From(value));
 
         /// <summary>Sets a string member (not null).</summary>
-        public JsonValue Set(string key, string value) => Set(key, From(value));
+        internal JsonValue Set(string key, string value) => Set(key, From(value));
 
         /// <summary>Sets a bool member.</summary>
-        public JsonValue Set(string key, bool value) => Set(key, From(value));
+        internal JsonValue Set(string key, bool value) => Set(key, From(value));
 
         /// <summary>Sets a member to an array of numbers. Throws <see cref="ArgumentException"/> if any is NaN or infinite.</summary>
-        public JsonValue Set(string key, double[] values) => Set(key, Array(values));
+        internal JsonValue Set(string key, double[] values) => Set(key, Array(values));
 
         /// <summary>Sets a member to an array of rows, each an array of numbers (the inverse of <see cref="AsDoubleMatrix"/>).</summary>
-        public JsonValue Set(string key, double[][] rows) => Set(key, rows, false);
+        internal JsonValue Set(string key, double[][] rows) => Set(key, rows, false);
 
         /// <summary>Sets a member to an array of rows of numbers, written at float32 precision when <paramref name="single"/> (see <see cref="SingleArray"/>).</summary>
-        public JsonValue Set(string key, double[][] rows, bool single)
+        internal JsonValue Set(string key, double[][] rows, bool single)
         {
             if (rows == null) throw new ArgumentNullException(nameof(rows));
             var matrix = NewArray();

@@ -161,7 +161,7 @@ namespace MotionStyle.Core.Serialization
                     var v = chain[i];
                     if (v._key == null) sb.Append('[').Append(v._index.ToString(CultureInfo.InvariantCulture)).Append(']');
                     else if (IsIdentifier(v._key)) sb.Append('.').Append(v._key);
-                    else { sb.Append('['); JsonWriter.AppendString(sb, ErrorText.Cut(v._key)); sb.Append(']'); } // a 1 MB key must not make a 1 MB message
+                    else { sb.Append('['); AppendQuoted(sb, ErrorText.Cut(v._key)); sb.Append(']'); } // a 1 MB key must not make a 1 MB message
                 }
                 return sb.ToString();
             }
@@ -186,7 +186,7 @@ namespace MotionStyle.Core.Serialization
                 case JsonKind.String:
                     string s = (string)_payload!;
                     var sb = new StringBuilder("a string ");
-                    JsonWriter.AppendString(sb, s.Length <= 40 ? s : s.Substring(0, 40) + "...");
+                    AppendQuoted(sb, s.Length <= 40 ? s : s.Substring(0, 40) + "...");
                     return sb.ToString();
                 case JsonKind.Array:
                     int n = _payload is NumberArray p ? p.Values.Length : ((List<JsonValue>)_payload!).Count;
@@ -289,6 +289,36 @@ namespace MotionStyle.Core.Serialization
                     for (int j = 0; j < List.Count; j++) _index.Add(List[j].Key, j);
                 }
             }
+        }
+
+        /// <summary>Appends <paramref name="s"/> as a quoted JSON string literal.</summary>
+        internal static void AppendQuoted(StringBuilder sb, string s)
+        {
+            sb.Append('"');
+            int run = 0;
+            for (int i = 0; i < s.Length; i++)
+            {
+                char c = s[i];
+                if (c >= ' ' && c != '"' && c != '\\' && !char.IsSurrogate(c)) continue;
+                if (char.IsHighSurrogate(c) && i + 1 < s.Length && char.IsLowSurrogate(s[i + 1])) { i++; continue; }
+                sb.Append(s, run, i - run);
+                run = i + 1;
+                switch (c)
+                {
+                    case '"': sb.Append("\\\""); break;
+                    case '\\': sb.Append("\\\\"); break;
+                    case '\b': sb.Append("\\b"); break;
+                    case '\f': sb.Append("\\f"); break;
+                    case '\n': sb.Append("\\n"); break;
+                    case '\r': sb.Append("\\r"); break;
+                    case '\t': sb.Append("\\t"); break;
+                    default: // other control characters, and lone surrogates (which UTF-8 could not encode)
+                        sb.Append("\\u").Append(((int)c).ToString("X4", CultureInfo.InvariantCulture));
+                        break;
+                }
+            }
+            sb.Append(s, run, s.Length - run);
+            sb.Append('"');
         }
     }
 }

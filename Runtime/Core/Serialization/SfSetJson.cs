@@ -7,87 +7,17 @@ using MotionStyle.Core.Features;
 namespace MotionStyle.Core.Serialization
 {
     /// <summary>
-    /// The <c>.sfset.json</c> file: a versioned JSON form of <see cref="SecondaryFeatureSet"/>. Written <see cref="SfSetWriteOptions.Full"/>
-    /// it round-trips exactly (doubles written shortest-round-trip); <see cref="SfSetWriteOptions.Compact"/> leaves out the
-    /// per-frame data a gait set's cycle form carries and writes matrices at float32 precision. Unknown fields are ignored,
-    /// so newer files still read; a newer version than this code knows is refused with a clear message. A file is written
-    /// with the oldest version that reads it: 1 when it holds the per-frame features, 2 (compact gait set) when not.
+    /// The <c>.sfset</c> file: a versioned JSON form of <see cref="SecondaryFeatureSet"/>, read here (a player may load a
+    /// set at run time, <c>StyleFeatureSet.FromJson</c>) and written offline (<c>MotionStyle.Authoring.Files.SfSetWriter</c>).
+    /// Unknown fields are ignored, so newer files still read; a newer version than this code knows is refused with a
+    /// clear message. Version 2 (a compact gait set) leaves out the per-frame data its cycle form carries
+    /// (<see cref="CycleFormCarries"/>); files named ".sfset.json" by earlier versions read the same.
     /// </summary>
     public static class SfSetJson
     {
         /// <summary>The file extension SF sets are written with (one period: Unity's ScriptedImporter matches only the
         /// last extension before 6000.3). Files named ".sfset.json" by earlier versions read the same.</summary>
         public const string FileExtension = ".sfset";
-
-        /// <summary>The JSON text of every field <paramref name="set"/> holds, at double precision (indented; numeric rows on one line each).</summary>
-        public static string Write(SecondaryFeatureSet set) => Write(set, SfSetWriteOptions.Full);
-
-        /// <summary>The JSON text of <paramref name="set"/> as <paramref name="options"/> say (see <see cref="SfSetWriteOptions"/>).</summary>
-        public static string Write(SecondaryFeatureSet set, SfSetWriteOptions options)
-        {
-            if (set == null) throw new ArgumentNullException(nameof(set));
-            if (options == null) throw new ArgumentNullException(nameof(options));
-            bool single = options.SinglePrecision;
-            // Per-frame data is written unless the cycle form carries what application reads (and the set holds it at all).
-            bool carried = SfSetWriteOptions.CycleFormCarries(set);
-            bool PerFrame(Array values) => !carried || (options.KeepSignals && values.Length > 0);
-            bool v1Readable = PerFrame(set.Timeline.Movement) && PerFrame(set.Timeline.Posture) && PerFrame(set.Neutral.WarpPath);
-            JsonValue o = JsonValue.NewObject();
-            o.Set("format", SecondaryFeatureSet.FormatName);
-            o.Set("version", v1Readable ? 1 : SecondaryFeatureSet.CurrentVersion);
-            o.Set("fps", set.Source.FrameRate);
-            o.Set("frames", set.Source.FrameCount);
-            TemporalFeatures temporal = set.Temporal;
-            o.Set("temporal", temporal.Ratio);
-            o.Set("temporalLength", temporal.LengthRatio);
-            o.Set("temporalCycle", temporal.CycleRatio.HasValue ? JsonValue.From(temporal.CycleRatio.Value) : JsonValue.Null);
-            o.Set("temporalSource", SetModeWords.Temporal.Word(temporal.RatioSource));
-            o.Set("speedRatio", temporal.SpeedRatio.HasValue ? JsonValue.From(temporal.SpeedRatio.Value) : JsonValue.Null);
-            JsonValue dofs = JsonValue.NewArray();
-            foreach (DofFeature d in set.Dofs)
-                dofs.Add(JsonValue.NewObject().Set("name", d.Name).Set("weight", d.Weight).Set("omega", d.Omega));
-            o.Set("dofs", dofs);
-            if (PerFrame(set.Timeline.Movement)) o.Set("movement", set.Timeline.Movement, single);
-            if (PerFrame(set.Timeline.Posture)) o.Set("posture", set.Timeline.Posture, single);
-            o.Set("postureAverage", set.Timeline.PostureAverage);
-            ChosenNeutral neutral = set.Neutral;
-            o.Set("neutral", neutral.Name);
-            JsonValue similarity = JsonValue.NewArray();
-            foreach (NeutralScore s in neutral.Similarity)
-                similarity.Add(JsonValue.NewObject().Set("neutral", s.Neutral).Set("score", s.Score));
-            o.Set("similarity", similarity);
-            if (PerFrame(neutral.WarpPath)) o.Set("warpPath", neutral.WarpPath);
-            o.Set("neutralFrames", neutral.FrameCount);
-            if (PerFrame(neutral.Signals)) o.Set("neutralSignals", neutral.Signals, single);
-            o.Set("styleClip", set.Source.StyleClip);
-            o.Set("neutralClips", Strings(set.Source.NeutralClips));
-            o.Set("skeleton", WriteSkeleton(set.Skeleton));
-            if (set.Cycle != null)
-                o.Set("cycle", JsonValue.NewObject()
-                    .Set("samples", set.Cycle.Samples)
-                    .Set("stylePeriodSeconds", set.Cycle.StylePeriodSeconds)
-                    .Set("neutralPeriodSeconds", set.Cycle.NeutralPeriodSeconds)
-                    .Set("cycles", set.Cycle.Cycles)
-                    .Set("movement", set.Cycle.Movement, single)
-                    .Set("posture", set.Cycle.Posture, single));
-            if (set.Residual != null)
-                o.Set("movementResidual", JsonValue.NewObject().Set("dofs", Ints(set.Residual.Dofs)).Set("values", set.Residual.Values));
-            // J(omega) is for figures only; gait sets keep it with the other research data.
-            if (set.Omega != null && (!carried || options.KeepSignals))
-                o.Set("omegaCurves", JsonValue.NewObject().Set("omegaHz", set.Omega.OmegaHz).Set("j", set.Omega.J, single).Set("jSeq", set.Omega.JSeq));
-            // Forward (the default) is left out, so forward sets stay as they were written.
-            if (set.Source.Travel != Kinematics.TravelDirection.Forward) o.Set("travel", Kinematics.TravelDirections.Name(set.Source.Travel));
-            ExtractionSettings st = set.Settings;
-            JsonValue settings = JsonValue.NewObject()
-                .Set("omegaMode", SetModeWords.Omega.Word(st.OmegaMode)).Set("cueFit", SetModeWords.CueFit.Word(st.CueFit))
-                .Set("cotwSegmentFrames", st.CotwSegmentFrames).Set("cotwSlackFrames", st.CotwSlackFrames)
-                .Set("postureSmoothing", st.PostureSmoothing).Set("alignment", SetModeWords.Alignment.Word(st.Alignment))
-                .Set("neutralSearch", SetModeWords.NeutralSearch.Word(st.NeutralSearch));
-            // The first maximum (0) is left out, so sets extracted by it stay as they were written.
-            if (st.OmegaTolerance != 0) settings.Set("omegaTolerance", st.OmegaTolerance);
-            o.Set("settings", settings);
-            return JsonWriter.Write(o, true);
-        }
 
         /// <summary>Reads an SF set; <paramref name="sourceName"/> names the file in errors.</summary>
         /// <exception cref="JsonException">Malformed JSON, a missing or mistyped field, inconsistent sizes or a field out of its physical range (<see cref="SfSetValidation"/>; the message gives the JSON path).</exception>
@@ -183,46 +113,6 @@ namespace MotionStyle.Core.Serialization
         public static SecondaryFeatureSet ReadFile(string path) =>
             System.IO.Directory.Exists(path) ? throw new JsonException(path, 0, 0, null, "is a folder, not an SF set file") : Read(System.IO.File.ReadAllText(path), path);
 
-        /// <summary>Writes an SF set file atomically, every field at double precision.</summary>
-        public static void WriteFile(SecondaryFeatureSet set, string path) => WriteFile(set, path, SfSetWriteOptions.Full);
-
-        /// <summary>Writes an SF set file atomically as <paramref name="options"/> say.</summary>
-        public static void WriteFile(SecondaryFeatureSet set, string path, SfSetWriteOptions options) => AtomicFile.WriteAllText(path, Checked(set, path, options));
-
-        // The text of a set that our own reader will take back: the reader's checks run before anything is written, and
-        // a value JSON cannot hold (NaN, Infinity) is refused naming the file, not a .NET parameter.
-        static string Checked(SecondaryFeatureSet set, string path, SfSetWriteOptions options)
-        {
-            try
-            {
-                SfSetValidation.Check(set, path);
-                return Write(set, options);
-            }
-            catch (JsonException e) { throw new JsonException(path, 0, 0, e.JsonPath, "not written: " + e.Problem, e); }
-            catch (ArgumentException e) when (!(e is ArgumentNullException))
-            {
-                string problem = e.ParamName != null ? e.Message.Replace($" (Parameter '{e.ParamName}')", "") : e.Message;
-                throw new JsonException(path, 0, 0, null, "not written: " + problem, e);
-            }
-        }
-
-        static JsonValue WriteSkeleton(SkeletonDescription s)
-        {
-            JsonValue channels = JsonValue.NewArray();
-            foreach (string[] c in s.Channels) channels.Add(Strings(c));
-            JsonValue parents = JsonValue.NewArray();
-            foreach (int p in s.Parents) parents.Add(p);
-            return JsonValue.NewObject()
-                .Set("joints", Strings(s.Joints))
-                .Set("parents", parents)
-                .Set("channels", channels)
-                .Set("offsets", s.Offsets)
-                .Set("rotationMode", SetModeWords.Rotation.Word(s.RotationMode))
-                .Set("motionRoot", s.MotionRoot)
-                .Set("coordinateFrame", s.CoordinateFrame)
-                .Set("reference", s.Reference);
-        }
-
         // A mode written as its word (ModeWords); absent: the value files written before the field existed mean.
         static T Mode<T>(JsonValue? word, string field, ModeWords<T> words, T absent) where T : struct, Enum
         {
@@ -273,20 +163,6 @@ namespace MotionStyle.Core.Serialization
             throw v.CreateError($"{key} must be an object (or absent), found {found}");
         }
 
-        static JsonValue Strings(string[] values)
-        {
-            JsonValue a = JsonValue.NewArray();
-            foreach (string v in values) a.Add(v);
-            return a;
-        }
-
-        static JsonValue Ints(int[] values)
-        {
-            JsonValue a = JsonValue.NewArray();
-            foreach (int v in values) a.Add(v);
-            return a;
-        }
-
         static int[] IntArray(JsonValue a)
         {
             var list = new List<int>();
@@ -300,6 +176,18 @@ namespace MotionStyle.Core.Serialization
             var list = new List<string>();
             foreach (JsonValue v in a.Items) list.Add(v.AsString());
             return list.ToArray();
+        }
+
+        /// <summary>
+        /// True when application reads <paramref name="set"/>'s cycle form, not its per-frame features: a cycle form
+        /// not extracted by CoTW (the gait path of <c>StyleTable.Tabulate</c> and <c>BoundStyle</c>). Then per-frame
+        /// movement, posture, warp path and neutral signals may be absent.
+        /// </summary>
+        public static bool CycleFormCarries(SecondaryFeatureSet set)
+        {
+            if (set == null) throw new ArgumentNullException(nameof(set));
+            // Null-safe: validation asks before it has checked the cycle form of a set built in code.
+            return set.Cycle?.Movement != null && set.Cycle.Movement.Length > 0 && set.Settings.Alignment != AlignmentMode.Cotw;
         }
     }
 }

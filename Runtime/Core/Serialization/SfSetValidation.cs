@@ -98,7 +98,7 @@ namespace MotionStyle.Core.Serialization
                 if (s.Temporal.SpeedRatio.HasValue) Range(s.Temporal.SpeedRatio.Value, 1 / MaxSpeedRatio, MaxSpeedRatio, "", "speedRatio");
                 CheckDofs();
                 // A compact gait set (format version 2) leaves the per-frame features out: its cycle form is what applies.
-                bool compact = SfSetWriteOptions.CycleFormCarries(s);
+                bool compact = SfSetJson.CycleFormCarries(s);
                 if (!(compact && s.Timeline.Movement?.Length == 0)) Matrix(s.Timeline.Movement!, s.Source.FrameCount, true, "movement");
                 if (!(compact && s.Timeline.Posture?.Length == 0)) Matrix(s.Timeline.Posture!, s.Source.FrameCount, true, "posture");
                 Row(s.Timeline.PostureAverage, "postureAverage");
@@ -146,7 +146,7 @@ namespace MotionStyle.Core.Serialization
                     throw Fail("a set without a cycle form needs the neutral's signals (at least 2 frames) to be applied", "neutralSignals");
                 // Every full set carries its warp (`apply --alignment cotw` uses it even on a gait set); a compact gait set none.
                 double[] warp = n.WarpPath;
-                if (warp.Length == 0 && SfSetWriteOptions.CycleFormCarries(s)) return;
+                if (warp.Length == 0 && SfSetJson.CycleFormCarries(s)) return;
                 if (warp.Length != s.Source.FrameCount)
                     throw Fail($"expected {s.Source.FrameCount} entries (one per frame), found {warp.Length}", "warpPath");
                 double last = Math.Max(0, n.FrameCount - 1);

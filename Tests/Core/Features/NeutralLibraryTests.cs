@@ -2,8 +2,8 @@ using System;
 using System.Linq;
 using System.Threading.Tasks;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Motion;
-using MotionStyle.Core.Serialization;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Features
@@ -25,8 +25,8 @@ namespace MotionStyle.Core.Tests.Features
             foreach (string name in Styles.Take(2))
             {
                 MotionClip style = Clip(name);
-                string expected = SfSetJson.Write(FeatureExtractor.Extract(style, neutrals).Set);
-                string actual = SfSetJson.Write(FeatureExtractor.Extract(style, library).Set);
+                string expected = SfSetWriter.Write(FeatureExtractor.Extract(style, neutrals).Set);
+                string actual = SfSetWriter.Write(FeatureExtractor.Extract(style, library).Set);
                 Assert.AreEqual(expected, actual, name);
             }
         }
@@ -36,9 +36,9 @@ namespace MotionStyle.Core.Tests.Features
         {
             var library = new NeutralLibrary(new[] { Clip("normal_001"), Clip("normal_003") });
             MotionClip[] styles = Styles.Select(Clip).ToArray();
-            string[] sequential = styles.Select(s => SfSetJson.Write(FeatureExtractor.Extract(s, library).Set)).ToArray();
+            string[] sequential = styles.Select(s => SfSetWriter.Write(FeatureExtractor.Extract(s, library).Set)).ToArray();
             var parallel = new string[styles.Length];
-            Parallel.For(0, styles.Length, i => parallel[i] = SfSetJson.Write(FeatureExtractor.Extract(styles[i], library).Set));
+            Parallel.For(0, styles.Length, i => parallel[i] = SfSetWriter.Write(FeatureExtractor.Extract(styles[i], library).Set));
             CollectionAssert.AreEqual(sequential, parallel);
             Assert.AreEqual(4, sequential.Distinct().Count(), "four styles, four different sets");
         }

@@ -1,5 +1,6 @@
 using System;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
@@ -109,13 +110,13 @@ namespace MotionStyle.Core.Tests.Features
             MotionClip Clip(string name) => BvhReader.ReadFile(TestData.SampleClip($"dataset-2_walk_{name}.bvh"));
             var library = new[] { Clip("normal_001") };
             var extracted = FeatureExtractor.Extract(Clip("feminine_001"), library, new ExtractionOptions { OmegaTolerance = 0.005 }).Set;
-            string text = SfSetJson.Write(extracted);
+            string text = SfSetWriter.Write(extracted);
             StringAssert.Contains("\"omegaTolerance\": 0.005", text);
             Assert.AreEqual(0.005, SfSetJson.Read(text, "t.sfset").Settings.OmegaTolerance, 0);
             extracted.Settings.OmegaTolerance = 0;
-            StringAssert.DoesNotContain("omegaTolerance", SfSetJson.Write(extracted));
+            StringAssert.DoesNotContain("omegaTolerance", SfSetWriter.Write(extracted));
             extracted.Settings.OmegaTolerance = 1.5;
-            var e = Assert.Throws<MotionStyle.Core.Serialization.JsonException>(() => SfSetJson.Read(SfSetJson.Write(extracted), "t.sfset"));
+            var e = Assert.Throws<MotionStyle.Core.Serialization.JsonException>(() => SfSetJson.Read(SfSetWriter.Write(extracted), "t.sfset"));
             StringAssert.Contains("omegaTolerance", e!.Message);
         }
     }

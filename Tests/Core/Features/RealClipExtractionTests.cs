@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
@@ -54,9 +55,9 @@ namespace MotionStyle.Core.Tests.Features
         public void SfSetJson_RoundTripsExactly()
         {
             SecondaryFeatureSet set = FeatureExtractor.Extract(Clip("active_001"), Neutrals.Value).Set;
-            string text = SfSetJson.Write(set);
+            string text = SfSetWriter.Write(set);
             SecondaryFeatureSet back = SfSetJson.Read(text, "set.sfset.json");
-            Assert.AreEqual(text, SfSetJson.Write(back), "write(read(write(x))) == write(x)");
+            Assert.AreEqual(text, SfSetWriter.Write(back), "write(read(write(x))) == write(x)");
             Assert.AreEqual(set.Temporal.Ratio, back.Temporal.Ratio);
             Assert.AreEqual(set.Timeline.Movement[17][5], back.Timeline.Movement[17][5]);
             Assert.AreEqual(set.Cycle!.Posture[3][2], back.Cycle!.Posture[3][2]);
@@ -67,7 +68,7 @@ namespace MotionStyle.Core.Tests.Features
         public void SfSetJson_IgnoresUnknownFields_AndRejectsBrokenOnes()
         {
             SecondaryFeatureSet set = FeatureExtractor.Extract(Clip("active_001"), Neutrals.Value).Set;
-            string text = SfSetJson.Write(set);
+            string text = SfSetWriter.Write(set);
             string future = text.Replace("\"format\":", "\"someFutureField\": {\"x\": [1, 2]},\n  \"format\":");
             Assert.AreEqual(set.Temporal.Ratio, SfSetJson.Read(future, "future.sfset.json").Temporal.Ratio);
             var e = Assert.Throws<JsonException>(() => SfSetJson.Read(text.Replace("\"temporal\":", "\"temporalX\":"), "bad.sfset.json"))!;

@@ -1,5 +1,7 @@
 using System;
 using System.Linq;
+using MotionStyle.Authoring.Feet;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;

@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;

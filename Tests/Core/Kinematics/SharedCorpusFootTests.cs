@@ -1,5 +1,6 @@
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

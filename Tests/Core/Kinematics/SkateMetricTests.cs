@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

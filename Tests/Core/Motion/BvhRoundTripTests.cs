@@ -1,5 +1,6 @@
 using System;
 using System.IO;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;
 

@@ -1,6 +1,7 @@
 using System;
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Motion;
 using NUnit.Framework;

@@ -1,4 +1,5 @@
 #nullable enable
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
@@ -103,9 +104,9 @@ namespace MotionStyle.Core.Tests.Playback
             string json = System.IO.File.ReadAllText(System.IO.Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", "walk_elderly.sfset"));
             SecondaryFeatureSet old = SfSetJson.Read(json, "walk_elderly.sfset");
             Assert.AreEqual(TravelDirection.Forward, old.Source.Travel, "a file without the field");
-            StringAssert.DoesNotContain("\"travel\"", SfSetJson.Write(old), "forward is left out");
+            StringAssert.DoesNotContain("\"travel\"", SfSetWriter.Write(old), "forward is left out");
             old.Source.Travel = TravelDirection.Backward;
-            string written = SfSetJson.Write(old);
+            string written = SfSetWriter.Write(old);
             Assert.AreEqual(TravelDirection.Backward, SfSetJson.Read(written, "back").Source.Travel);
             Assert.Throws<JsonException>(() => SfSetJson.Read(written.Replace("\"backward\"", "\"sideways\""), "bad"));
         }

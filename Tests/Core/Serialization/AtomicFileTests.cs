@@ -1,6 +1,6 @@
 using System;
 using System.IO;
-using MotionStyle.Core.Serialization;
+using MotionStyle.Authoring.Files;
 using NUnit.Framework;
 
 namespace MotionStyle.Core.Tests.Serialization

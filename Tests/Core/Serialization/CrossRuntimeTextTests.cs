@@ -2,6 +2,7 @@
 using System;
 using System.IO;
 using System.Text;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
@@ -42,9 +43,9 @@ namespace MotionStyle.Core.Tests.Serialization
             foreach (var (name, options) in new[] { ("compact", SfSetWriteOptions.Compact), ("full", SfSetWriteOptions.Full) })
             {
                 string file = Path.Combine(dir, $"walk_{style}.{name}.sfset");
-                SfSetJson.WriteFile(set, file, options);
+                SfSetWriter.WriteFile(set, file, options);
                 string text = File.ReadAllText(file);
-                Assert.AreEqual(text, SfSetJson.Write(SfSetJson.Read(text, file), options), $"{file} reads back to the same numbers");
+                Assert.AreEqual(text, SfSetWriter.Write(SfSetJson.Read(text, file), options), $"{file} reads back to the same numbers");
             }
         }
 

@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
 
@@ -15,35 +16,35 @@ namespace MotionStyle.Core.Tests.Serialization
         [TestCase(double.NegativeInfinity)]
         public void NonFiniteNumbersAreRejected(double d)
         {
-            Assert.Throws<ArgumentException>(() => JsonValue.From(d));
-            Assert.Throws<ArgumentException>(() => JsonValue.NewObject().Set("x", d));
-            Assert.Throws<ArgumentException>(() => JsonValue.NewObject().Set("x", new[] { 1.0, d }));
-            Assert.Throws<ArgumentException>(() => JsonValue.NewArray().Add(d));
+            Assert.Throws<ArgumentException>(() => JsonBuild.From(d));
+            Assert.Throws<ArgumentException>(() => JsonBuild.NewObject().Set("x", d));
+            Assert.Throws<ArgumentException>(() => JsonBuild.NewObject().Set("x", new[] { 1.0, d }));
+            Assert.Throws<ArgumentException>(() => JsonBuild.NewArray().Add(d));
         }
 
         [Test]
         public void FactoriesMakeTheRightKinds()
         {
-            Assert.AreEqual(JsonKind.Null, JsonValue.Null.Kind);
-            Assert.AreEqual(JsonKind.Bool, JsonValue.From(true).Kind);
-            Assert.AreEqual(JsonKind.Number, JsonValue.From(1.5).Kind);
-            Assert.AreEqual(JsonKind.String, JsonValue.From("s").Kind);
-            Assert.AreEqual(JsonKind.Array, JsonValue.Array(new[] { JsonValue.Null, JsonValue.From(2.0) }).Kind);
-            Assert.AreEqual(JsonKind.Object, JsonValue.NewObject().Kind);
-            Assert.That(JsonValue.Null, Is.Not.SameAs(JsonValue.Null));
-            Assert.Throws<ArgumentNullException>(() => JsonValue.From((string)null!));
+            Assert.AreEqual(JsonKind.Null, JsonBuild.Null.Kind);
+            Assert.AreEqual(JsonKind.Bool, JsonBuild.From(true).Kind);
+            Assert.AreEqual(JsonKind.Number, JsonBuild.From(1.5).Kind);
+            Assert.AreEqual(JsonKind.String, JsonBuild.From("s").Kind);
+            Assert.AreEqual(JsonKind.Array, JsonBuild.Array(new[] { JsonBuild.Null, JsonBuild.From(2.0) }).Kind);
+            Assert.AreEqual(JsonKind.Object, JsonBuild.NewObject().Kind);
+            Assert.That(JsonBuild.Null, Is.Not.SameAs(JsonBuild.Null));
+            Assert.Throws<ArgumentNullException>(() => JsonBuild.From((string)null!));
         }
 
         [Test]
         public void ObjectsKeepInsertionOrderAndReplaceInPlace()
         {
-            var o = JsonValue.NewObject()
+            var o = JsonBuild.NewObject()
                 .Set("version", 2)
                 .Set("name", "walk")
                 .Set("loop", true)
                 .Set("rate", 30.0)
                 .Set("weights", new[] { 1.0, 2.0 })
-                .Set("meta", JsonValue.NewObject());
+                .Set("meta", JsonBuild.NewObject());
             o.Set("name", "run");
             var keys = new List<string>();
             foreach (var p in o.Properties) keys.Add(p.Key);
@@ -57,7 +58,7 @@ namespace MotionStyle.Core.Tests.Serialization
         [Test]
         public void ArraysAddInOrder()
         {
-            var a = JsonValue.NewArray().Add(1.0).Add("two").Add(JsonValue.From(false));
+            var a = JsonBuild.NewArray().Add(1.0).Add("two").Add(JsonBuild.From(false));
             Assert.AreEqual(3, a.Items.Count);
             Assert.AreEqual("two", a.Items[1].AsString());
             Assert.AreEqual("$[2]", a.Items[2].Path);
@@ -67,7 +68,7 @@ namespace MotionStyle.Core.Tests.Serialization
         public void NumberArraysCanBeExtendedAndAreCopiedOut()
         {
             var source = new[] { 1.0, 2.0 };
-            var a = JsonValue.Array(source);
+            var a = JsonBuild.Array(source);
             source[0] = 99;
             var copy = a.AsDoubleArray();
             copy[1] = 99;
@@ -167,7 +168,7 @@ namespace MotionStyle.Core.Tests.Serialization
         public void BuiltMatricesRoundTrip()
         {
             var rows = new[] { new[] { 1.0, 2.0 }, new[] { 3.0, 4.5 } };
-            var o = JsonValue.NewObject().Set("m", rows);
+            var o = JsonBuild.NewObject().Set("m", rows);
             var back = Parse(JsonWriter.Write(o, true)).Get("m").AsDoubleMatrix();
             Assert.AreEqual(rows, back);
         }
@@ -184,8 +185,8 @@ namespace MotionStyle.Core.Tests.Serialization
         [Test]
         public void BuiltValuesTakeThePathOfTheirFirstContainer()
         {
-            var dof = JsonValue.NewObject().Set("omega", "fast");
-            var root = JsonValue.NewObject().Set("dofs", JsonValue.NewArray().Add(JsonValue.NewObject()).Add(dof));
+            var dof = JsonBuild.NewObject().Set("omega", "fast");
+            var root = JsonBuild.NewObject().Set("dofs", JsonBuild.NewArray().Add(JsonBuild.NewObject()).Add(dof));
             var e = AssertError(() => dof.Get("omega").AsDouble(), "$.dofs[1].omega", "expected a number but found a string \"fast\"");
             Assert.AreEqual(0, e.Line);
             Assert.AreEqual("$.dofs[1].omega: expected a number but found a string \"fast\"", e.Message);
@@ -195,8 +196,8 @@ namespace MotionStyle.Core.Tests.Serialization
         [Test]
         public void AValueCannotContainItself()
         {
-            var a = JsonValue.NewArray();
-            var inner = JsonValue.NewObject();
+            var a = JsonBuild.NewArray();
+            var inner = JsonBuild.NewObject();
             a.Add(inner);
             Assert.Throws<ArgumentException>(() => a.Add(a));
             Assert.Throws<ArgumentException>(() => inner.Set("loop", a));
@@ -215,7 +216,7 @@ namespace MotionStyle.Core.Tests.Serialization
         [Test]
         public void LongStringsAreShortenedInMessages()
         {
-            var e = Assert.Throws<JsonException>(() => JsonValue.From(new string('x', 1000)).AsDouble())!;
+            var e = Assert.Throws<JsonException>(() => JsonBuild.From(new string('x', 1000)).AsDouble())!;
             Assert.That(e.Message.Length, Is.LessThan(120));
             StringAssert.Contains("...", e.Message);
         }

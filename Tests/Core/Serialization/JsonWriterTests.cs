@@ -1,6 +1,7 @@
 using System;
 using System.Globalization;
 using System.Text;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
 
@@ -45,7 +46,7 @@ namespace MotionStyle.Core.Tests.Serialization
                 2.2250738585072009E-308, 0.1, 0.2, 0.30000000000000004, 1.0 / 3, 9007199254740993.0,
                 9007199254740992.0, 123456789012345680.0, 1e21, 1e22, 1e23, 5e-324, 1.7976931348623157e308, Math.PI,
             };
-            var doc = JsonValue.NewObject().Set("random", values).Set("extremes", extremes);
+            var doc = JsonBuild.NewObject().Set("random", values).Set("extremes", extremes);
             string text = JsonWriter.Write(doc, indented);
             var back = Parse(text);
             AssertBitwiseEqual(values, back.Get("random").AsDoubleArray());
@@ -60,11 +61,11 @@ namespace MotionStyle.Core.Tests.Serialization
             var rng = new Random(20261217);
             var values = new double[20_000];
             for (int i = 0; i < values.Length; i++) values[i] = (rng.NextDouble() - 0.5) * Math.Pow(10, rng.Next(-6, 5));
-            string text = JsonWriter.Write(JsonValue.NewObject().Set("m", new[] { values }, true), false);
+            string text = JsonWriter.Write(JsonBuild.NewObject().Set("m", new[] { values }, true), false);
             double[] back = Parse(text).Get("m").Items[0].AsDoubleArray();
             for (int i = 0; i < values.Length; i++)
                 Assert.AreEqual((float)values[i], (float)back[i], 0f, $"value {i}: {values[i]:R} became {back[i]:R}");
-            Assert.AreEqual("[[0.1,-8.035378,0,100]]", JsonWriter.Write(JsonValue.NewObject().Set("m", new[] { new[] { 0.1, -8.035378924585022, 0, 100 } }, true), false).Substring(5).TrimEnd('}'));
+            Assert.AreEqual("[[0.1,-8.035378,0,100]]", JsonWriter.Write(JsonBuild.NewObject().Set("m", new[] { new[] { 0.1, -8.035378924585022, 0, 100 } }, true), false).Substring(5).TrimEnd('}'));
             Assert.Less(text.Length, values.Length * 14, "at most 9 significant digits a number (plus sign, point, exponent)");
         }
 
@@ -77,7 +78,7 @@ namespace MotionStyle.Core.Tests.Serialization
         [TestCase(1.5e300, "1.5E+300")]
         public void NumbersAreShortAndInvariant(double d, string expected)
         {
-            Assert.AreEqual(expected, JsonWriter.Write(JsonValue.From(d), false));
+            Assert.AreEqual(expected, JsonWriter.Write(JsonBuild.From(d), false));
         }
 
         [Test]
@@ -90,7 +91,7 @@ namespace MotionStyle.Core.Tests.Serialization
             try
             {
                 CultureInfo.CurrentCulture = odd;
-                string text = JsonWriter.Write(JsonValue.NewArray().Add(1.5).Add(-2.25e-10), false);
+                string text = JsonWriter.Write(JsonBuild.NewArray().Add(1.5).Add(-2.25e-10), false);
                 Assert.AreEqual("[1.5,-2.25E-10]", text);
                 CollectionAssert.AreEqual(new[] { 1.5, -2.25e-10 }, Parse(text).AsDoubleArray());
             }
@@ -111,13 +112,13 @@ namespace MotionStyle.Core.Tests.Serialization
                 "\u007f\u0080\u2028\u2029\uFEFF", "lone \uD800 high", "lone \uDC00 low", "reversed \uDE00\uD83D",
                 "end high \uD83D",
             };
-            var array = JsonValue.NewArray();
+            var array = JsonBuild.NewArray();
             foreach (string s in samples) array.Add(s);
-            var obj = JsonValue.NewObject();
+            var obj = JsonBuild.NewObject();
             foreach (string s in samples) obj.Set(s, s);
             foreach (bool indented in new[] { false, true })
             {
-                var back = Parse(JsonWriter.Write(JsonValue.NewArray().Add(array).Add(obj), indented));
+                var back = Parse(JsonWriter.Write(JsonBuild.NewArray().Add(array).Add(obj), indented));
                 var items = back.Items[0].Items;
                 var props = back.Items[1].Properties;
                 for (int i = 0; i < samples.Length; i++)
@@ -133,17 +134,17 @@ namespace MotionStyle.Core.Tests.Serialization
         public void EscapesAreTheStandardOnes()
         {
             Assert.AreEqual("\"a\\\"b\\\\c\\n\\r\\t\\b\\f\\u0001\\u001F/😀\"",
-                JsonWriter.Write(JsonValue.From("a\"b\\c\n\r\t\b\f\u0001\u001f/😀"), false));
-            Assert.AreEqual("\"x\\uD800y\"", JsonWriter.Write(JsonValue.From("x\uD800y"), false));
+                JsonWriter.Write(JsonBuild.From("a\"b\\c\n\r\t\b\f\u0001\u001f/😀"), false));
+            Assert.AreEqual("\"x\\uD800y\"", JsonWriter.Write(JsonBuild.From("x\uD800y"), false));
         }
 
         [Test]
         public void CompactLayout()
         {
-            var doc = JsonValue.NewObject()
-                .Set("format", "sfset").Set("version", 1).Set("ok", true).Set("none", JsonValue.Null)
+            var doc = JsonBuild.NewObject()
+                .Set("format", "sfset").Set("version", 1).Set("ok", true).Set("none", JsonBuild.Null)
                 .Set("v", new[] { 1.0, -2.5 }).Set("m", new[] { new[] { 1.0 }, new[] { 2.0 } })
-                .Set("e", JsonValue.NewArray()).Set("o", JsonValue.NewObject());
+                .Set("e", JsonBuild.NewArray()).Set("o", JsonBuild.NewObject());
             Assert.AreEqual("{\"format\":\"sfset\",\"version\":1,\"ok\":true,\"none\":null,\"v\":[1,-2.5],\"m\":[[1],[2]],\"e\":[],\"o\":{}}",
                 JsonWriter.Write(doc, false));
         }
@@ -151,15 +152,15 @@ namespace MotionStyle.Core.Tests.Serialization
         [Test]
         public void IndentedLayoutKeepsNumberArraysOnOneLine()
         {
-            var doc = JsonValue.NewObject()
+            var doc = JsonBuild.NewObject()
                 .Set("format", "sfset")
                 .Set("version", 1)
                 .Set("matrix", new[] { new[] { 1.0, 2.0, 3.0 }, new[] { 4.0, 5.0, 6.0 } })
-                .Set("dofs", JsonValue.NewArray()
-                    .Add(JsonValue.NewObject().Set("name", "hip").Set("omega", 0.25))
-                    .Add(JsonValue.NewObject()))
-                .Set("mixed", JsonValue.NewArray().Add(1.0).Add("a"))
-                .Set("empty", JsonValue.NewArray());
+                .Set("dofs", JsonBuild.NewArray()
+                    .Add(JsonBuild.NewObject().Set("name", "hip").Set("omega", 0.25))
+                    .Add(JsonBuild.NewObject()))
+                .Set("mixed", JsonBuild.NewArray().Add(1.0).Add("a"))
+                .Set("empty", JsonBuild.NewArray());
             string expected =
                 "{\n" +
                 "  \"format\": \"sfset\",\n" +
@@ -198,8 +199,8 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             JsonValue Nest(int depth)
             {
-                var v = JsonValue.NewArray();
-                for (int i = 1; i < depth; i++) v = JsonValue.NewArray().Add(v);
+                var v = JsonBuild.NewArray();
+                for (int i = 1; i < depth; i++) v = JsonBuild.NewArray().Add(v);
                 return v;
             }
             Assert.DoesNotThrow(() => Parse(JsonWriter.Write(Nest(256), false)));

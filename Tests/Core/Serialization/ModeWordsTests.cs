@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.IO;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
@@ -64,7 +65,7 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             string path = Path.Combine(TestData.PackageRoot, "Samples~", "NpcWalkStyling", "Styles", $"walk_{style}.sfset");
             string text = File.ReadAllText(path);
-            Assert.AreEqual(text, SfSetJson.Write(SfSetJson.Read(text, path), SfSetWriteOptions.Compact));
+            Assert.AreEqual(text, SfSetWriter.Write(SfSetJson.Read(text, path), SfSetWriteOptions.Compact));
         }
 
         [Test]

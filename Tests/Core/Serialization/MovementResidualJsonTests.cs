@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
@@ -41,13 +42,13 @@ namespace MotionStyle.Core.Tests.Serialization
         public void Residual_RoundTripsExactly()
         {
             SecondaryFeatureSet set = WithResidual();
-            string text = SfSetJson.Write(set);
+            string text = SfSetWriter.Write(set);
             SecondaryFeatureSet back = SfSetJson.Read(text, "residual.sfset");
             Assert.IsNotNull(back.Residual);
             CollectionAssert.AreEqual(set.Residual!.Dofs, back.Residual!.Dofs);
             Assert.AreEqual(set.Residual.FrameCount, back.Residual.FrameCount);
             for (int f = 0; f < set.Residual.FrameCount; f++) CollectionAssert.AreEqual(set.Residual.Values[f], back.Residual.Values[f]);
-            Assert.AreEqual(text, SfSetJson.Write(back), "read and written again: the same text");
+            Assert.AreEqual(text, SfSetWriter.Write(back), "read and written again: the same text");
         }
 
         [Test]
@@ -79,7 +80,7 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             SecondaryFeatureSet set = WithResidual();
             edit(set);
-            string text = SfSetJson.Write(set);
+            string text = SfSetWriter.Write(set);
             var e = Assert.Throws<JsonException>(() => SfSetJson.Read(text, "hostile.sfset"))!;
             Assert.AreEqual(path, e.JsonPath, e.Message);
             StringAssert.StartsWith("hostile.sfset:", e.Message);

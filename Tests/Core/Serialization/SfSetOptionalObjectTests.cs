@@ -1,3 +1,4 @@
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;

@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Text;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
@@ -87,7 +88,7 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             SecondaryFeatureSet set = Sample();
             edit(set);
-            string text = SfSetJson.Write(set);
+            string text = SfSetWriter.Write(set);
             var e = Assert.Throws<JsonException>(() => SfSetJson.Read(text, "hostile.sfset.json"))!;
             Assert.AreEqual(path, e.JsonPath, e.Message);
             StringAssert.StartsWith("hostile.sfset.json:", e.Message);
@@ -132,7 +133,7 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             SecondaryFeatureSet full = Sample();
             Assert.AreEqual(1, full.Version, "the fixture is a version-1 file");
-            string text = SfSetJson.Write(full, SfSetWriteOptions.Compact);
+            string text = SfSetWriter.Write(full, SfSetWriteOptions.Compact);
             StringAssert.Contains("\"version\": 2,", text);
             foreach (string key in new[] { "\"movement\"", "\"posture\"", "\"warpPath\"", "\"neutralSignals\"", "\"omegaCurves\"" })
                 Assert.AreEqual(-1, text.IndexOf("\n  " + key, StringComparison.Ordinal), key + " is left out at the top level");
@@ -146,8 +147,8 @@ namespace MotionStyle.Core.Tests.Serialization
             // Float32 matrices: each value within half a float spacing (2^-24 relative) of the double.
             Assert.AreEqual((float)full.Cycle!.Posture[3][2], (float)back.Cycle!.Posture[3][2], 0f);
             Assert.AreEqual(full.Cycle.Movement[17][5], back.Cycle.Movement[17][5], Math.Abs(full.Cycle.Movement[17][5]) * 6e-8);
-            Assert.AreEqual(text, SfSetJson.Write(back, SfSetWriteOptions.Compact), "compact text is stable: write(read(x)) == x");
-            Assert.AreEqual(text, SfSetJson.Write(back), "and a full write of a compact set writes the same fields and digits");
+            Assert.AreEqual(text, SfSetWriter.Write(back, SfSetWriteOptions.Compact), "compact text is stable: write(read(x)) == x");
+            Assert.AreEqual(text, SfSetWriter.Write(back), "and a full write of a compact set writes the same fields and digits");
         }
 
         [Test]
@@ -155,7 +156,7 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             SecondaryFeatureSet set = Sample();
             for (int d = 0; d < set.DofCount; d++) set.Dofs[d] = new DofFeature(set.Dofs[d].Name, 0, set.Dofs[d].Omega);
-            SecondaryFeatureSet back = SfSetJson.Read(SfSetJson.Write(set), "weightless.sfset.json");
+            SecondaryFeatureSet back = SfSetJson.Read(SfSetWriter.Write(set), "weightless.sfset.json");
             Assert.AreEqual(0.0, back.Dofs[7].Weight, 0.0);
         }
 
@@ -166,7 +167,7 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             SecondaryFeatureSet set = Sample();
             set.Temporal.Ratio = ratio; set.Temporal.CycleRatio = ratio; set.Temporal.SpeedRatio = ratio;
-            Assert.AreEqual(ratio, SfSetJson.Read(SfSetJson.Write(set), "ratio.sfset.json").Temporal.SpeedRatio!.Value, 0.0);
+            Assert.AreEqual(ratio, SfSetJson.Read(SfSetWriter.Write(set), "ratio.sfset.json").Temporal.SpeedRatio!.Value, 0.0);
         }
 
         [Test]

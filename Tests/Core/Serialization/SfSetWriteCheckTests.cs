@@ -1,5 +1,6 @@
 using System;
 using System.IO;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
@@ -7,7 +8,7 @@ using NUnit.Framework;
 namespace MotionStyle.Core.Tests.Serialization
 {
     /// <summary>
-    /// Nothing we write may fail our own reader (issue 25): <see cref="SfSetJson.WriteFile(SecondaryFeatureSet, string)"/>
+    /// Nothing we write may fail our own reader (issue 25): <see cref="SfSetWriter.WriteFile(SecondaryFeatureSet, string)"/>
     /// runs the reader's checks first. Before, a set holding Infinity failed with "Infinity cannot be written: JSON has no
     /// NaN or Infinity. (Parameter 'value')", naming no file, and one holding 1e300 was written and then refused on read.
     /// </summary>
@@ -23,7 +24,7 @@ namespace MotionStyle.Core.Tests.Serialization
             SecondaryFeatureSet set = Sample();
             set.Timeline.Movement[5][3] = value;
             string path = Path.Combine(Path.GetTempPath(), $"ms-write-{Guid.NewGuid():N}.sfset");
-            var e = Assert.Throws<JsonException>(() => SfSetJson.WriteFile(set, path));
+            var e = Assert.Throws<JsonException>(() => SfSetWriter.WriteFile(set, path));
             StringAssert.StartsWith(path, e!.Message);
             Assert.AreEqual("$.movement[5][3]", e.JsonPath);
             StringAssert.Contains("not written", e.Message);
@@ -37,7 +38,7 @@ namespace MotionStyle.Core.Tests.Serialization
             string path = Path.Combine(Path.GetTempPath(), $"ms-write-{Guid.NewGuid():N}.sfset");
             try
             {
-                SfSetJson.WriteFile(Sample(), path);
+                SfSetWriter.WriteFile(Sample(), path);
                 Assert.AreEqual(Sample().Source.FrameCount, SfSetJson.ReadFile(path).Source.FrameCount);
             }
             finally { File.Delete(path); }

@@ -4,6 +4,7 @@ using System.IO;
 using System.IO.Compression;
 using System.Linq;
 using System.Text;
+using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;
 using NUnit.Framework;
@@ -33,21 +34,21 @@ namespace MotionStyle.Core.Tests.Serialization
         {
             string text = File.ReadAllText(path);
             SecondaryFeatureSet set = SfSetJson.Read(text, path);
-            Assert.AreEqual(text, SfSetJson.Write(set, SfSetWriteOptions.Compact));
+            Assert.AreEqual(text, SfSetWriter.Write(set, SfSetWriteOptions.Compact));
         }
 
         [Test]
         public void The_full_fixture_writes_back_full_to_its_own_bytes()
         {
             string text = Gunzip("walk_feminine_full.sfset.json.gz");
-            Assert.AreEqual(text, SfSetJson.Write(SfSetJson.Read(text, "walk_feminine_full.sfset.json")));
+            Assert.AreEqual(text, SfSetWriter.Write(SfSetJson.Read(text, "walk_feminine_full.sfset.json")));
         }
 
         [Test]
         public void The_version_1_fixture_writes_to_stable_bytes()
         {
-            string once = SfSetJson.Write(SfSetJson.Read(Gunzip("walk_feminine_v1.sfset.json.gz"), "walk_feminine_v1.sfset.json"));
-            Assert.AreEqual(once, SfSetJson.Write(SfSetJson.Read(once, "once.sfset.json")));
+            string once = SfSetWriter.Write(SfSetJson.Read(Gunzip("walk_feminine_v1.sfset.json.gz"), "walk_feminine_v1.sfset.json"));
+            Assert.AreEqual(once, SfSetWriter.Write(SfSetJson.Read(once, "once.sfset.json")));
         }
 
         static string Gunzip(string name)

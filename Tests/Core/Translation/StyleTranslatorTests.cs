@@ -1,6 +1,7 @@
 using System;
 using MotionStyle.Authoring.Alignment;
 using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Feet;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;

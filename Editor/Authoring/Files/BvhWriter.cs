@@ -4,9 +4,10 @@ using System.Globalization;
 using System.IO;
 using System.Text;
 using MotionStyle.Core.Mathematics;
+using MotionStyle.Core.Motion;
 using MotionStyle.Core.Serialization;
 
-namespace MotionStyle.Core.Motion
+namespace MotionStyle.Authoring.Files
 {
     /// <summary>Writes clips as BVH text.</summary>
     public static class BvhWriter

@@ -1,10 +1,11 @@
 #nullable enable
 using System;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 
-namespace MotionStyle.Core.Kinematics
+namespace MotionStyle.Authoring.Feet
 {
     /// <summary>
     /// Foot-plant cleanup of a whole clip: (1) the stance feet's skate is removed from the root's path (Etemad and
@@ -102,7 +103,7 @@ namespace MotionStyle.Core.Kinematics
 
         /// <summary>
         /// Contact weights per frame: 1 in contact, eased to 0 over <paramref name="blendIn"/> frames before each contact and
-        /// <paramref name="blendOut"/> after it (smoothstep, as <see cref="Playback.ContactTable"/> bakes them for the player).
+        /// <paramref name="blendOut"/> after it (smoothstep, as <see cref="MotionStyle.Core.Playback.ContactTable"/> bakes them for the player).
         /// </summary>
         internal static double[] EasedWeights(bool[] inContact, int blendIn, int blendOut)
         {

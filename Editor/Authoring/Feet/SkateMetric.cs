@@ -1,7 +1,8 @@
 using System;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 
-namespace MotionStyle.Core.Kinematics
+namespace MotionStyle.Authoring.Feet
 {
     /// <summary>
     /// Measures foot skate: how far a planted foot slides over the floor, and how deep it sinks below it.

@@ -1,11 +1,10 @@
 #nullable enable
-using System;
 using MotionStyle.Core.Features;
 
-namespace MotionStyle.Core.Serialization
+namespace MotionStyle.Authoring.Files
 {
     /// <summary>
-    /// How <see cref="SfSetJson"/> writes a set. <see cref="Compact"/> (what extraction writes) keeps everything
+    /// How <see cref="SfSetWriter"/> writes a set. <see cref="Compact"/> (what extraction writes) keeps everything
     /// application reads and leaves out the per-frame data a gait set's cycle form already carries; <see cref="Full"/>
     /// writes every field the set holds at double precision (the asset's round trip, research).
     /// </summary>
@@ -31,19 +30,7 @@ namespace MotionStyle.Core.Serialization
         /// <summary>What extraction writes: no redundant per-frame data, float32 matrices.</summary>
         public static SfSetWriteOptions Compact => new SfSetWriteOptions { KeepSignals = false, SinglePrecision = true };
 
-        /// <summary>Every field the set holds, every number at double precision (<see cref="SfSetJson.Write(SecondaryFeatureSet)"/>).</summary>
+        /// <summary>Every field the set holds, every number at double precision (<see cref="SfSetWriter.Write(SecondaryFeatureSet)"/>).</summary>
         public static SfSetWriteOptions Full => new SfSetWriteOptions { KeepSignals = true, SinglePrecision = false };
-
-        /// <summary>
-        /// True when application reads <paramref name="set"/>'s cycle form, not its per-frame features: a cycle form
-        /// not extracted by CoTW (the gait path of <c>StyleTable.Tabulate</c> and <c>BoundStyle</c>). Then per-frame
-        /// movement, posture, warp path and neutral signals may be absent.
-        /// </summary>
-        public static bool CycleFormCarries(SecondaryFeatureSet set)
-        {
-            if (set == null) throw new ArgumentNullException(nameof(set));
-            // Null-safe: validation asks before it has checked the cycle form of a set built in code.
-            return set.Cycle?.Movement != null && set.Cycle.Movement.Length > 0 && set.Settings.Alignment != AlignmentMode.Cotw;
-        }
     }
 }

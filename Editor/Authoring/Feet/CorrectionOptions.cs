@@ -1,6 +1,7 @@
 using System;
+using MotionStyle.Core.Kinematics;
 
-namespace MotionStyle.Core.Kinematics
+namespace MotionStyle.Authoring.Feet
 {
     /// <summary>Settings of <see cref="FootPlantCorrection"/>.</summary>
     public sealed class CorrectionOptions

@@ -3,7 +3,7 @@ using System;
 using System.IO;
 using System.Text;
 
-namespace MotionStyle.Core.Serialization
+namespace MotionStyle.Authoring.Files
 {
     /// <summary>Writes files so that a reader never sees a half-written one: a temporary file beside the target, then a rename.</summary>
     public static class AtomicFile

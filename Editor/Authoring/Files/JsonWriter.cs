@@ -1,9 +1,9 @@
 using System;
 using System.Collections.Generic;
-using System.Globalization;
 using System.Text;
+using MotionStyle.Core.Serialization;
 
-namespace MotionStyle.Core.Serialization
+namespace MotionStyle.Authoring.Files
 {
     /// <summary>
     /// Writes a <see cref="JsonValue"/> as JSON text that <see cref="JsonReader"/> reads back to the same values:
@@ -41,7 +41,7 @@ namespace MotionStyle.Core.Serialization
                 case JsonKind.Null: sb.Append("null"); return;
                 case JsonKind.Bool: sb.Append(value.RawNumber != 0 ? "true" : "false"); return;
                 case JsonKind.Number: AppendNumber(sb, value.RawNumber); return;
-                case JsonKind.String: AppendString(sb, (string)value.RawPayload!); return;
+                case JsonKind.String: JsonValue.AppendQuoted(sb, (string)value.RawPayload!); return;
                 case JsonKind.Array:
                     if (value.RawPayload is JsonValue.NumberArray packed) WriteNumbers(sb, packed.Values, indented, packed.Single);
                     else WriteArray(sb, (List<JsonValue>)value.RawPayload!, indented, depth + 1);
@@ -105,7 +105,7 @@ namespace MotionStyle.Core.Serialization
                     Indent(sb, depth);
                 }
                 else if (i > 0) sb.Append(',');
-                AppendString(sb, members[i].Key);
+                JsonValue.AppendQuoted(sb, members[i].Key);
                 sb.Append(indented ? ": " : ":");
                 WriteValue(sb, members[i].Value, indented, depth);
             }
@@ -133,7 +133,7 @@ namespace MotionStyle.Core.Serialization
         {
             if (d == 0) { sb.Append('0'); return; }
             if (double.IsNaN(d) || double.IsInfinity(d))
-                throw new InvalidOperationException("JSON has no NaN or Infinity."); // unreachable: JsonValue.From rejects them
+                throw new InvalidOperationException("JSON has no NaN or Infinity."); // unreachable: JsonBuild.From rejects them
             NumberText.Append(sb, d);
         }
 
@@ -148,36 +148,6 @@ namespace MotionStyle.Core.Serialization
             if (float.IsInfinity(f)) { AppendNumber(sb, d); return; }
             if (f == 0) { sb.Append('0'); return; }
             NumberText.Append(sb, f);
-        }
-
-        /// <summary>Appends <paramref name="s"/> as a quoted JSON string literal.</summary>
-        internal static void AppendString(StringBuilder sb, string s)
-        {
-            sb.Append('"');
-            int run = 0;
-            for (int i = 0; i < s.Length; i++)
-            {
-                char c = s[i];
-                if (c >= ' ' && c != '"' && c != '\\' && !char.IsSurrogate(c)) continue;
-                if (char.IsHighSurrogate(c) && i + 1 < s.Length && char.IsLowSurrogate(s[i + 1])) { i++; continue; }
-                sb.Append(s, run, i - run);
-                run = i + 1;
-                switch (c)
-                {
-                    case '"': sb.Append("\\\""); break;
-                    case '\\': sb.Append("\\\\"); break;
-                    case '\b': sb.Append("\\b"); break;
-                    case '\f': sb.Append("\\f"); break;
-                    case '\n': sb.Append("\\n"); break;
-                    case '\r': sb.Append("\\r"); break;
-                    case '\t': sb.Append("\\t"); break;
-                    default: // other control characters, and lone surrogates (which UTF-8 could not encode)
-                        sb.Append("\\u").Append(((int)c).ToString("X4", CultureInfo.InvariantCulture));
-                        break;
-                }
-            }
-            sb.Append(s, run, s.Length - run);
-            sb.Append('"');
         }
     }
 }

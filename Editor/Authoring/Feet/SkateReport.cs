@@ -1,6 +1,7 @@
 using System.Globalization;
+using MotionStyle.Core.Kinematics;
 
-namespace MotionStyle.Core.Kinematics
+namespace MotionStyle.Authoring.Feet
 {
     /// <summary>Foot skate of one foot (or of both, pooled) over a clip.</summary>
     public sealed class FootSkate
