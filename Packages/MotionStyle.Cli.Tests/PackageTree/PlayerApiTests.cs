@@ -49,6 +49,21 @@ public class PlayerApiTests
     }
 
     [Test]
+    public void TheOfflineTooling_IsNotPartOfThePlayerApi()
+    {
+        // Writing files, whole-clip foot correction and skate metrics run in the editor and the CLI only (Authoring's
+        // Files and Feet). Players read sets (SfSetJson.Read and the DOM it needs stay) but never write them.
+        string[] offline = { "BvhWriter", "AtomicFile", "JsonWriter", "JsonBuild", "SfSetWriter", "SfSetWriteOptions", "FootPlantCorrection",
+            "CorrectionOptions", "SkateMetric", "SkateReport", "FootSkate" };
+        string[] found = PlayerTypes().Select(t => t.Name).Intersect(offline).ToArray();
+        Assert.That(found, Is.Empty, "offline types exported by the player assemblies");
+        Assert.IsNull(typeof(MotionStyle.StyleFeatureSet).GetMethod("ToJson"), "the player's asset writes no .sfset text");
+        Assert.IsNull(typeof(Core.Serialization.SfSetJson).GetMethod("Write"), "Core's SfSetJson only reads");
+        Assert.That(typeof(Core.Serialization.JsonValue).GetMethods().Where(m => m.Name is "Set" or "Add" or "NewObject" or "From"),
+            Is.Empty, "players read the JSON DOM; building it is Authoring's JsonBuild");
+    }
+
+    [Test]
     public void TheModeWordTables_AreNotPartOfThePlayerApi()
     {
         // The string <-> enum tables serve the file format, the asset and the command lines, not game code.
