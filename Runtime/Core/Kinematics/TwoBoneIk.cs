@@ -177,11 +177,20 @@ namespace MotionStyle.Core.Kinematics
             if (weight < 1)
             {
                 // Blending the changes from identity (normalised lerp) keeps weight 0 exact and costs no trig;
-                // the weights come from smooth contact ramps, so nlerp's uneven speed is not visible.
-                newRootRotation = Nlerp(pw, px, py, pz, weight);
-                pw = newRootRotation.W; px = newRootRotation.X; py = newRootRotation.Y; pz = newRootRotation.Z;
-                newMidRotation = Nlerp(kw, kx, ky, kz, weight);
-                kw = newMidRotation.W; kx = newMidRotation.X; ky = newMidRotation.Y; kz = newMidRotation.Z;
+                // the weights come from smooth contact ramps, so nlerp's uneven speed is not visible. Each is
+                // new Quat(1 - t + t w, t x, t y, t z).Normalized() taken in q's hemisphere, written out on doubles in
+                // Quat.Normalized's order: a blend weight below 1 is most frames of a release, and on Mono the member
+                // form cost two calls and two struct returns per rotation.
+                if (pw < 0) { pw = -pw; px = -px; py = -py; pz = -pz; }
+                pw = 1 - weight + weight * pw; px = weight * px; py = weight * py; pz = weight * pz;
+                double n = Math.Sqrt(pw * pw + px * px + py * py + pz * pz);
+                if (n > 1e-300) { pw /= n; px /= n; py /= n; pz /= n; }
+                else { pw = 1; px = 0; py = 0; pz = 0; }
+                if (kw < 0) { kw = -kw; kx = -kx; ky = -ky; kz = -kz; }
+                kw = 1 - weight + weight * kw; kx = weight * kx; ky = weight * ky; kz = weight * kz;
+                n = Math.Sqrt(kw * kw + kx * kx + ky * ky + kz * kz);
+                if (n > 1e-300) { kw /= n; kx /= n; ky /= n; kz /= n; }
+                else { kw = 1; kx = 0; ky = 0; kz = 0; }
             }
 
             // Positions follow from the rotation changes applied to the input bone vectors, so lengths are exact.
@@ -223,7 +232,8 @@ namespace MotionStyle.Core.Kinematics
         {
             double reach = upperLength + lowerLength;
             double shortest = Math.Abs(upperLength - lowerLength);
-            double soft = softFraction > 0 ? Math.Min(softFraction, 1.0) * reach : 0;
+            // softFraction < 1 ? softFraction : 1 is Math.Min here (softFraction > 0, so not NaN): a call on Mono, per leg per frame.
+            double soft = softFraction > 0 ? (softFraction < 1.0 ? softFraction : 1.0) * reach : 0;
             double start = reach - soft;
             double d = distance;
             if (soft > 0 && d > start) d = reach - soft * Math.Exp(-(d - start) / soft);
@@ -260,11 +270,5 @@ namespace MotionStyle.Core.Kinematics
         // Double.IsFinite, which netstandard2.1's Mono profile lacks as an intrinsic: inf - inf and NaN - NaN are NaN.
         static bool Finite(double v) => v - v == 0;
 
-        // Normalised lerp from the identity to q (taken in q's hemisphere), t in [0, 1].
-        static Quat Nlerp(double w, double x, double y, double z, double t)
-        {
-            if (w < 0) { w = -w; x = -x; y = -y; z = -z; }
-            return new Quat(1 - t + t * w, t * x, t * y, t * z).Normalized();
-        }
     }
 }
