@@ -94,9 +94,11 @@ namespace MotionStyle.Core.Playback
             int count = slots.Length < weights.Length ? slots.Length : weights.Length;
             for (int i = 0; i < count; i++)
             {
-                ResidualSlot slot = slots[i];
+                // The weight first: a set at 0 (a posture-only table while walking forward) copies no slot.
                 float w = weights[i] * intensity;
-                if (w == 0f || slot.Samples < 1 || !(slot.PeriodSeconds > 0)) continue;
+                if (w == 0f) continue;
+                ResidualSlot slot = slots[i];
+                if (slot.Samples < 1 || !(slot.PeriodSeconds > 0)) continue;
                 TableSampling.Locate(seconds / slot.PeriodSeconds, slot.Samples, true, out int k0, out int k1, out double t);
                 int n = slot.ChannelCount, a = slot.Start + k0 * n, b = slot.Start + k1 * n;
                 float ft = (float)t;
