@@ -96,19 +96,12 @@ namespace MotionStyle.Core.Kinematics
             // which is (cos phi/2, sin phi/2 * axis) with one square root and no trig (Mono's square root goes through
             // x87 and memory, so each one counts); its norm is 0 only at phi = pi exactly, a half turn.
             double sin1 = Math.Sqrt(NonNegative(1 - cos1 * cos1));
-            double cosPhi = cos0 * cos1 + sin0 * sin1;
-            double sinPhi = sin0 * cos1 - cos0 * sin1;
-            double cw = 1 + cosPhi;
-            double bn = Math.Sqrt(cw * cw + sinPhi * sinPhi);
+            BendAngle(cos0, cos1, sin0, sin1, out double cw, out double sinPhi, out double bn);
             double bw, bs;
             if (bn > 1e-300) { double inverse = 1 / bn; bw = cw * inverse; bs = sinPhi * inverse / hingeLength; }
             else { bw = 0; bs = 1 / hingeLength; }
-            double bx = hx * bs, by = hy * bs, bz = hz * bs;
-            // ac1 = ab + bend.Rotate(bc)
-            double rx = 2 * (by * bcz - bz * bcy), ry = 2 * (bz * bcx - bx * bcz), rz = 2 * (bx * bcy - by * bcx);
-            double acx = abx + (bcx + bw * rx + (by * rz - bz * ry));
-            double acy = aby + (bcy + bw * ry + (bz * rx - bx * rz));
-            double acz = abz + (bcz + bw * rz + (bx * ry - by * rx));
+            Bend(bw, bs, hx, hy, hz, abx, aby, abz, bcx, bcy, bcz, out double bx, out double by, out double bz,
+                out double acx, out double acy, out double acz);
 
             // 2. Swing: rotate the whole chain about the root so the tip lies on the line to the target. The bent
             // chain's reach is the solved distance by construction, which saves normalising it. The swing stays
@@ -135,24 +128,14 @@ namespace MotionStyle.Core.Kinematics
             double pw = sw, px = sx, py = sy, pz = sz;
             if (poleWeight > 0)
             {
-                // o = s ab s*, |s|^2 times the swung ab (the sandwich product: s is not unit).
-                double su = sx * abx + sy * aby + sz * abz, ss = sw * sw - (sx * sx + sy * sy + sz * sz);
-                double ox = ss * abx + 2 * (su * sx + sw * (sy * abz - sz * aby));
-                double oy = ss * aby + 2 * (su * sy + sw * (sz * abx - sx * abz));
-                double oz = ss * abz + 2 * (su * sz + sw * (sx * aby - sy * abx));
-                double hintX = poleX - ax, hintY = poleY - ay, hintZ = poleZ - az;
-                double md = ox * dx + oy * dy + oz * dz, hd = hintX * dx + hintY * dy + hintZ * dz;
-                double mx = ox - dx * md, my = oy - dy * md, mz = oz - dz * md;
-                double qx = hintX - dx * hd, qy = hintY - dy * hd, qz = hintZ - dz * hd;
-                double mm = mx * mx + my * my + mz * mz, qq = qx * qx + qy * qy + qz * qz;
-                const double degenerateSq = Degenerate * Degenerate;
+                PoleSides(sw, sx, sy, sz, abx, aby, abz, poleX - ax, poleY - ay, poleZ - az, dx, dy, dz,
+                    out double mx, out double my, out double mz, out double qx, out double qy, out double qz,
+                    out double mm, out double qq, out double mmLimit, out double qqLimit);
                 double tw = 1, twx = 0, twy = 0, twz = 0;
-                if (mm > degenerateSq * (ox * ox + oy * oy + oz * oz) && qq > degenerateSq * (hintX * hintX + hintY * hintY + hintZ * hintZ))
+                if (mm > mmLimit && qq > qqLimit)
                 {
                     // |m||q| cos and |m||q| sin of the twist angle; the twist is (|m||q| + cos, dir * sin), unnormalised.
-                    double scale = Math.Sqrt(mm * qq);
-                    double cos = mx * qx + my * qy + mz * qz;
-                    double sin = (my * qz - mz * qy) * dx + (mz * qx - mx * qz) * dy + (mx * qy - my * qx) * dz;
+                    TwistAngle(mx, my, mz, qx, qy, qz, mm, qq, dx, dy, dz, out double scale, out double cos, out double sin);
                     double weightOfPole = poleWeight > 1.0 ? 1.0 : poleWeight;
                     if (weightOfPole >= 1 && cos > (-1 + 1e-12) * scale) { tw = scale + cos; twx = dx * sin; twy = dy * sin; twz = dz * sin; }
                     else
@@ -161,19 +144,13 @@ namespace MotionStyle.Core.Kinematics
                         tw = newMidRotation.W; twx = newMidRotation.X; twy = newMidRotation.Y; twz = newMidRotation.Z;
                     }
                 }
-                pw = tw * sw - twx * sx - twy * sy - twz * sz;
-                px = tw * sx + twx * sw + twy * sz - twz * sy;
-                py = tw * sy - twx * sz + twy * sw + twz * sx;
-                pz = tw * sz + twx * sy - twy * sx + twz * sw;
+                Product(tw, twx, twy, twz, sw, sx, sy, sz, out pw, out px, out py, out pz);
             }
             double pn = Math.Sqrt(pw * pw + px * px + py * py + pz * pz);
             if (pn > 1e-300) { double inverse = 1 / pn; pw *= inverse; px *= inverse; py *= inverse; pz *= inverse; }
             else { pw = 1; px = 0; py = 0; pz = 0; }
             // kneeDelta = hipDelta * bend
-            double kw = pw * bw - px * bx - py * by - pz * bz;
-            double kx = pw * bx + px * bw + py * bz - pz * by;
-            double ky = pw * by - px * bz + py * bw + pz * bx;
-            double kz = pw * bz + px * by - py * bx + pz * bw;
+            Product(pw, px, py, pz, bw, bx, by, bz, out double kw, out double kx, out double ky, out double kz);
             if (weight < 1)
             {
                 // Blending the changes from identity (normalised lerp) keeps weight 0 exact and costs no trig;
@@ -195,14 +172,8 @@ namespace MotionStyle.Core.Kinematics
 
             // Positions follow from the rotation changes applied to the input bone vectors, so lengths are exact.
             // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc).
-            rx = 2 * (py * abz - pz * aby); ry = 2 * (pz * abx - px * abz); rz = 2 * (px * aby - py * abx);
-            double jx = ax + (abx + pw * rx + (py * rz - pz * ry));
-            double jy = ay + (aby + pw * ry + (pz * rx - px * rz));
-            double jz = az + (abz + pw * rz + (px * ry - py * rx));
-            rx = 2 * (ky * bcz - kz * bcy); ry = 2 * (kz * bcx - kx * bcz); rz = 2 * (kx * bcy - ky * bcx);
-            double ex = jx + (bcx + kw * rx + (ky * rz - kz * ry));
-            double ey = jy + (bcy + kw * ry + (kz * rx - kx * rz));
-            double ez = jz + (bcz + kw * rz + (kx * ry - ky * rx));
+            Place(ax, ay, az, abx, aby, abz, bcx, bcy, bcz, pw, px, py, pz, kw, kx, ky, kz,
+                out double jx, out double jy, out double jz, out double ex, out double ey, out double ez);
             if (!(Finite(jx) && Finite(jy) && Finite(jz) && Finite(ex) && Finite(ey) && Finite(ez)))
             {
                 newRootRotation = rootRotation; newMidRotation = midRotation; newMid = mid; newTip = tip;
@@ -220,6 +191,100 @@ namespace MotionStyle.Core.Kinematics
                 kw * midRotation.Z + kx * midRotation.Y - ky * midRotation.X + kz * midRotation.W);
             newMid = new Vec3(jx, jy, jz);
             newTip = new Vec3(ex, ey, ez);
+        }
+
+        // The solver's branch-free stretches, each one basic block. Mono's JIT (Unity's) keeps a method's double locals
+        // in memory once the method has a branch, and every use of one is a store and a load on the dependency chain;
+        // inlined from a method without branches they stay in registers (a chain of 8 multiply-adds behind one branch:
+        // 40 ns against 20 ns). Each writes its outputs once, at its end. CoreCLR inlines them as the code they replace.
+
+        // cos phi = cos0 cos1 + sin0 sin1 and sin phi = sin0 cos1 - cos0 sin1; the bend is (1 + cos phi, sin phi * axis) / bn.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void BendAngle(double cos0, double cos1, double sin0, double sin1, out double cw, out double sinPhi, out double bn)
+        {
+            double cosPhi = cos0 * cos1 + sin0 * sin1;
+            double s = sin0 * cos1 - cos0 * sin1;
+            double w = 1 + cosPhi;
+            cw = w;
+            sinPhi = s;
+            bn = Math.Sqrt(w * w + s * s);
+        }
+
+        // The bend's vector part (b = h * bs) and ac1 = ab + bend.Rotate(bc).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Bend(double bw, double bs, double hx, double hy, double hz, double abx, double aby, double abz,
+            double bcx, double bcy, double bcz, out double bx, out double by, out double bz, out double acx, out double acy, out double acz)
+        {
+            double x = hx * bs, y = hy * bs, z = hz * bs;
+            double rx = 2 * (y * bcz - z * bcy), ry = 2 * (z * bcx - x * bcz), rz = 2 * (x * bcy - y * bcx);
+            double cx = abx + (bcx + bw * rx + (y * rz - z * ry));
+            double cy = aby + (bcy + bw * ry + (z * rx - x * rz));
+            double cz = abz + (bcz + bw * rz + (x * ry - y * rx));
+            bx = x; by = y; bz = z;
+            acx = cx; acy = cy; acz = cz;
+        }
+
+        // The mid joint's offset o = s ab s* (|s|^2 times the swung ab: s is not unit) and the pole hint, each less its
+        // part along dir (m, q), their squared lengths and the squared lengths below which each is on the axis.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void PoleSides(double sw, double sx, double sy, double sz, double abx, double aby, double abz,
+            double hintX, double hintY, double hintZ, double dx, double dy, double dz,
+            out double mx, out double my, out double mz, out double qx, out double qy, out double qz,
+            out double mm, out double qq, out double mmLimit, out double qqLimit)
+        {
+            double su = sx * abx + sy * aby + sz * abz, ss = sw * sw - (sx * sx + sy * sy + sz * sz);
+            double ox = ss * abx + 2 * (su * sx + sw * (sy * abz - sz * aby));
+            double oy = ss * aby + 2 * (su * sy + sw * (sz * abx - sx * abz));
+            double oz = ss * abz + 2 * (su * sz + sw * (sx * aby - sy * abx));
+            double md = ox * dx + oy * dy + oz * dz, hd = hintX * dx + hintY * dy + hintZ * dz;
+            double x = ox - dx * md, y = oy - dy * md, z = oz - dz * md;
+            double u = hintX - dx * hd, v = hintY - dy * hd, w = hintZ - dz * hd;
+            const double degenerateSq = Degenerate * Degenerate;
+            mm = x * x + y * y + z * z;
+            qq = u * u + v * v + w * w;
+            mmLimit = degenerateSq * (ox * ox + oy * oy + oz * oz);
+            qqLimit = degenerateSq * (hintX * hintX + hintY * hintY + hintZ * hintZ);
+            mx = x; my = y; mz = z;
+            qx = u; qy = v; qz = w;
+        }
+
+        // |m||q|, and |m||q| times the cosine and the sine of the angle from m to q about dir.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void TwistAngle(double mx, double my, double mz, double qx, double qy, double qz, double mm, double qq,
+            double dx, double dy, double dz, out double scale, out double cos, out double sin)
+        {
+            scale = Math.Sqrt(mm * qq);
+            cos = mx * qx + my * qy + mz * qz;
+            sin = (my * qz - mz * qy) * dx + (mz * qx - mx * qz) * dy + (mx * qy - my * qx) * dz;
+        }
+
+        // Hamilton product a * b, in Quat's operator order.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Product(double aw, double ax, double ay, double az, double bw, double bx, double by, double bz,
+            out double w, out double x, out double y, out double z)
+        {
+            double pw = aw * bw - ax * bx - ay * by - az * bz;
+            double px = aw * bx + ax * bw + ay * bz - az * by;
+            double py = aw * by - ax * bz + ay * bw + az * bx;
+            double pz = aw * bz + ax * by - ay * bx + az * bw;
+            w = pw; x = px; y = py; z = pz;
+        }
+
+        // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc) (Quat.Rotate's order).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Place(double ax, double ay, double az, double abx, double aby, double abz, double bcx, double bcy, double bcz,
+            double pw, double px, double py, double pz, double kw, double kx, double ky, double kz,
+            out double jx, out double jy, out double jz, out double ex, out double ey, out double ez)
+        {
+            double rx = 2 * (py * abz - pz * aby), ry = 2 * (pz * abx - px * abz), rz = 2 * (px * aby - py * abx);
+            double x = ax + (abx + pw * rx + (py * rz - pz * ry));
+            double y = ay + (aby + pw * ry + (pz * rx - px * rz));
+            double z = az + (abz + pw * rz + (px * ry - py * rx));
+            rx = 2 * (ky * bcz - kz * bcy); ry = 2 * (kz * bcx - kx * bcz); rz = 2 * (kx * bcy - ky * bcx);
+            ex = x + (bcx + kw * rx + (ky * rz - kz * ry));
+            ey = y + (bcy + kw * ry + (kz * rx - kx * rz));
+            ez = z + (bcz + kw * rz + (kx * ry - ky * rx));
+            jx = x; jy = y; jz = z;
         }
 
         /// <summary>
