@@ -92,8 +92,9 @@ namespace MotionStyle.Core.Playback
             // adding onto zeros (-0 becomes +0). The four read positions step with the channel.
             if (first)
             {
+                // Four channels a step here (the every-frame case: the blend's first pass).
                 int c = 0;
-                for (; c + 1 < channels; c += 2, a += 2, a2 += 2, b += 2, b2 += 2)
+                for (; c + 3 < channels; c += 4, a += 4, a2 += 4, b += 4, b2 += 4)
                 {
                     float xa = table[a], xb = table[b];
                     float o = 0f + weightA * (xa + (table[a2] - xa) * fa);
@@ -101,8 +102,14 @@ namespace MotionStyle.Core.Playback
                     xa = table[a + 1]; xb = table[b + 1];
                     o = 0f + weightA * (xa + (table[a2 + 1] - xa) * fa);
                     output[c + 1] = o + weightB * (xb + (table[b2 + 1] - xb) * fb);
+                    xa = table[a + 2]; xb = table[b + 2];
+                    o = 0f + weightA * (xa + (table[a2 + 2] - xa) * fa);
+                    output[c + 2] = o + weightB * (xb + (table[b2 + 2] - xb) * fb);
+                    xa = table[a + 3]; xb = table[b + 3];
+                    o = 0f + weightA * (xa + (table[a2 + 3] - xa) * fa);
+                    output[c + 3] = o + weightB * (xb + (table[b2 + 3] - xb) * fb);
                 }
-                if (c < channels)
+                for (; c < channels; c++, a++, a2++, b++, b2++)
                 {
                     float xa = table[a], xb = table[b];
                     float o = 0f + weightA * (xa + (table[a2] - xa) * fa);
