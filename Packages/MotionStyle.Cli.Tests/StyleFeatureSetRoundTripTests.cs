@@ -23,10 +23,23 @@ public class StyleFeatureSetRoundTripTests
     public void ShippedSet_JsonToAssetToJson_KeepsEveryValue(string style)
     {
         SecondaryFeatureSet set = SfSetJson.ReadFile(SampleSet(style));
-        Assert.IsNotNull(set.SpeedRatio, "the sample carries a speed ratio");
+        Assert.IsNotNull(set.Temporal.SpeedRatio, "the sample carries a speed ratio");
         Assert.IsNotEmpty(set.Skeleton.CoordinateFrame, "and a coordinate frame");
         Assert.IsNotNull(set.Residual, "and the movement residual: the asset must carry it through");
         AssertRoundTrip(set);
+    }
+
+    public static string[] ShippedSets() =>
+        Directory.GetFiles(Path.Combine(Repo.Root, "Samples~"), "*" + SfSetJson.FileExtension, SearchOption.AllDirectories).OrderBy(p => p, System.StringComparer.Ordinal).ToArray();
+
+    /// <summary>Every shipped file through the asset and written compact, as extraction wrote it: the file's own bytes.</summary>
+    [TestCaseSource(nameof(ShippedSets))]
+    public void ShippedFile_ThroughTheAsset_WritesItsOwnBytes(string path)
+    {
+        string text = File.ReadAllText(path);
+        var asset = new StyleFeatureSet();
+        asset.LoadJson(text, path);
+        Assert.AreEqual(text, SfSetJson.Write(asset.ToFeatureSet(), SfSetWriteOptions.Compact));
     }
 
     [Test]

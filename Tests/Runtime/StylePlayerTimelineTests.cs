@@ -35,18 +35,14 @@ namespace MotionStyle.Tests
             for (int f = 0; f < StyleFrames; f++) { posture[f] = new[] { 2.0 }; movement[f] = new[] { 0.0 }; }
             return new SecondaryFeatureSet
             {
-                FrameRate = Rate,
-                FrameCount = StyleFrames,
-                Temporal = Temporal,
-                TemporalSource = TemporalRatio.Length,
-                Dofs = new[] { new DofFeature { Name = "Hips.rx", Weight = 1, Omega = 4 } },
-                Movement = movement,
-                Posture = posture,
-                PostureAverage = new[] { 2.0 },
+                Source = { FrameRate = Rate, FrameCount = StyleFrames },
+                Temporal = { Ratio = Temporal, RatioSource = TemporalRatio.Length },
+                Dofs = new[] { new DofFeature("Hips.rx", 1, 4) },
+                Timeline = { Movement = movement, Posture = posture, PostureAverage = new[] { 2.0 } },
             };
         }
 
-        // The baked alignment (the clip's frame for each set frame): a square root, so the timeline is far from a uniform retiming.
+        // The measured alignment (the clip's frame for each set frame): a square root, so the timeline is far from a uniform retiming.
         static double[] Alignment()
         {
             var clipFrames = new double[StyleFrames];

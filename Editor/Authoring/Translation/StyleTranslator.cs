@@ -66,7 +66,7 @@ namespace MotionStyle.Authoring.Translation
             if (plant)
             {
                 // The runtime's plant (RuntimeFootPlant, FootLock), stepped over the output frames with the inputs the player
-                // gives it: the neutral under the same root, its baked contact weights at the pose shown, the IK's weight.
+                // gives it: the neutral under the same root, its tabulated contact weights at the pose shown, the IK's weight.
                 int frames = styled.FrameCount;
                 double[] recorded = recorder.PoseFrames, at = new double[frames], seconds = new double[frames], ik = new double[frames];
                 double influence = 0;
@@ -283,7 +283,7 @@ namespace MotionStyle.Authoring.Translation
                 own[j] = target.Skeleton.Joints[j].Offset;
             }
             if (ClipUnits.MismatchFactor(recorded, own) is double factor)
-                throw new MotionDataException(target.Name, $"is in another length unit than the SF set of '{set.StyleClip}': every bone is {ClipUnits.Words(factor)} times "
+                throw new MotionDataException(target.Name, $"is in another length unit than the SF set of '{set.Source.StyleClip}': every bone is {ClipUnits.Words(factor)} times "
                     + "as long as the set's skeleton, so its position features would be off by that factor. Re-extract the set against neutrals in this clip's unit, or convert the clip.");
         }
 

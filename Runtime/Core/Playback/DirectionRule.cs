@@ -22,7 +22,7 @@ namespace MotionStyle.Core.Playback
     /// <summary>
     /// The application model's one rule for the direction of travel (<see cref="TravelDirection"/>): what of a gait set
     /// extracted from a clip travelling one way is applied to a target travelling another, and what the result says
-    /// about it. Every caller bakes cycle forms through <see cref="StyleTable.FromCycle"/>, which applies it.
+    /// about it. Every caller tabulates cycle forms through <see cref="StyleTable.FromCycle"/>, which applies it.
     /// </summary>
     /// <remarks>
     /// Measured on the shared dataset-1 walks, body-frame error against the real styled take, each candidate a weight on
@@ -104,9 +104,9 @@ namespace MotionStyle.Core.Playback
         {
             if (set == null) throw new ArgumentNullException(nameof(set));
             if (set.Cycle == null) throw new ArgumentException("The SF set has no cycle form.", nameof(set));
-            DirectionTransfer transfer = For(set.Travel, target);
+            DirectionTransfer transfer = For(set.Source.Travel, target);
             var weights = new double[set.DofCount];
-            for (int d = 0; d < weights.Length; d++) weights[d] = PostureWeight(set.Travel, target, BodyParts.OfDof(set.Dofs[d].Name));
+            for (int d = 0; d < weights.Length; d++) weights[d] = PostureWeight(set.Source.Travel, target, BodyParts.OfDof(set.Dofs[d].Name));
             return Offsets(set.Cycle, transfer, movementScale, transfer == DirectionTransfer.PostureOnly ? weights : null);
         }
 
