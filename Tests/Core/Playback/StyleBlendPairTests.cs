@@ -12,9 +12,10 @@ namespace MotionStyle.Core.Tests.Playback
     public class StyleBlendPairTests
     {
         [Test]
-        public void Mix_IsOneSetAtATime_BitForBit([Values(1, 2, 3, 4, 5)] int sets)
+        public void Mix_IsOneSetAtATime_BitForBit([Values(1, 2, 3, 4, 5)] int sets, [Values(12, 13, 14, 15)] int channels)
         {
-            const int channels = 13, samples = 9;
+            // Every remainder of the first pass's four channels a step (12 + 0..3).
+            const int samples = 9;
             var random = new Random(sets);
             var slots = new StyleSlot[sets];
             var tables = new float[sets * samples * channels];
