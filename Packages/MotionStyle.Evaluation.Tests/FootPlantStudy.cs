@@ -55,13 +55,15 @@ namespace MotionStyle.Evaluation.Tests
             TranslationResult runtime = StyleTranslator.ApplyRuntime(sets, target, options, fps, 0.3, seed: 5);
             var frames = new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false };
             BodyFrameErrorResult e = BodyFrameError.Measure(runtime.Clip, offline.Clip, frames);
-            // The plant alone: offline without the root skate removal (the one thing apply does that the player cannot).
-            TranslationResult plantOnly = StyleTranslator.Apply(sets, target, new TranslationOptions { OutputFrameRate = fps, RemoveRootSkate = false });
+            // The plant alone: both without the root skate removal.
+            var plantOptions = new TranslationOptions { OutputFrameRate = fps, RemoveRootSkate = false };
+            TranslationResult plantOnly = StyleTranslator.Apply(sets, target, plantOptions);
+            TranslationResult plantOnlyRuntime = StyleTranslator.ApplyRuntime(sets, target, plantOptions, fps, 0.3, seed: 5);
             return new Row
             {
                 Pair = pair, Fps = fps, Offline = Figures.Of(offline), Runtime = Figures.Of(runtime),
                 RuntimeToOfflineCm = e.MeanCm, RuntimeToOfflineMaxCm = Max(e.PerFrameCm),
-                PlantOnlyToRuntimeCm = BodyFrameError.Measure(runtime.Clip, plantOnly.Clip, frames).MeanCm,
+                PlantOnlyToRuntimeCm = BodyFrameError.Measure(plantOnlyRuntime.Clip, plantOnly.Clip, frames).MeanCm,
             };
         }
 
@@ -113,7 +115,7 @@ namespace MotionStyle.Evaluation.Tests
         internal static string Table(IEnumerable<Row> rows)
         {
             var s = new StringBuilder();
-            s.AppendLine("| pair | fps | apply own mean/max | apply neutral's mean/max | apply deepest | runtime own mean/max | runtime neutral's mean/max | runtime deepest | runtime-offline mean/max cm | runtime-offline without root skate removal cm |");
+            s.AppendLine("| pair | fps | apply own mean/max | apply neutral's mean/max | apply deepest | runtime own mean/max | runtime neutral's mean/max | runtime deepest | runtime-offline mean/max cm | runtime-offline, both without root skate removal, cm |");
             s.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
             foreach (Row r in rows)
                 s.AppendLine(string.Format(CultureInfo.InvariantCulture,

@@ -1,3 +1,4 @@
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Internal;
 using UnityEngine;
 
@@ -14,7 +15,12 @@ namespace MotionStyle
         RootMotionPath m_RootMotion = RootMotionPath.AnimatorDelta;
         [SerializeField, Tooltip("Non-gait sets: Set Time Each Frame sets the clip to the style's target time; Speed To Target gives it the speed that reaches it (fallback).")]
         TimelineClipDrive m_TimelineClip = TimelineClipDrive.SetTimeEachFrame;
+        [SerializeField, Tooltip("With foot IK on the Animator Delta path, the root motion also takes the stance feet's skate out of the character's travel " +
+                                 "(the paper's root correction, as `motionstyle apply` does), one frame after the feet measured it. Off: the IK alone holds the feet.")]
+        bool m_RemoveRootSkate = true;
         bool m_DiscardRootMotion;
+
+        internal bool RemoveRootSkate { get => m_RemoveRootSkate; set => m_RemoveRootSkate = value; } // tests compare both
 
         internal RootMotionPath RootMotion { get => m_RootMotion; set => m_RootMotion = value; } // tests switch the fallback
         internal TimelineClipDrive TimelineClip { get => m_TimelineClip; set => m_TimelineClip = value; }
@@ -33,8 +39,23 @@ namespace MotionStyle
                 return;
             }
             float scale = m_Binder.Job.RootMotionScale > 0f ? m_Binder.Job.RootMotionScale : 1f;
-            transform.position += m_Animator.deltaPosition * scale;
+            Vector3 step = m_Animator.deltaPosition * scale;
+            transform.position += step + RootSkateStep(step);
             transform.rotation *= m_Animator.deltaRotation;
+        }
+
+        // The root's extra step against the stance feet's skate, decided by Core (RootSkateCorrection) from what the job
+        // measured on the poses before; off, the correction is forgotten so that switching it on starts from zero.
+        Vector3 RootSkateStep(Vector3 step)
+        {
+            Unity.Collections.NativeArray<RootSkateState> shared = m_Binder.RootSkate;
+            if (!shared.IsCreated) return Vector3.zero;
+            RootSkateState state = shared[0];
+            Vector3 change = Vector3.zero;
+            if (m_RemoveRootSkate) change = UnityConversions.ToUnity(RootSkateCorrection.Take(ref state, UnityConversions.ToCore(step), m_Binder.Job.DeltaSeconds));
+            else RootSkateCorrection.Reset(ref state);
+            shared[0] = state;
+            return change;
         }
     }
 }

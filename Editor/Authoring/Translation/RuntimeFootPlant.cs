@@ -10,7 +10,9 @@ namespace MotionStyle.Authoring.Translation
     /// The one foot plant of <c>apply</c> and <c>apply --runtime</c> on BVH frames, frame by frame in play order, as the Unity style job does on a generic rig
     /// (<c>StyleJob.PlantGenericLeg</c>): the neutral and styled ankle and toe at the same instant go through
     /// <see cref="FootLock.Step"/> with the neutral's contact weight, and the leg is solved by <see cref="FootPlantSolver"/>, the foot keeping its
-    /// world orientation turned by the plant's yaw. No look-ahead in the stance: each frame sees only the past.
+    /// world orientation turned by the plant's yaw. No look-ahead in the stance: each frame sees only the past. With the
+    /// root skate removal, each frame's root first takes what the stance feet's skate asked so far
+    /// (<see cref="RootSkateCorrection"/>, as the player's root motion does) and the locked feet's skate is measured after the plant.
     /// </summary>
     static class RuntimeFootPlant
     {
@@ -21,7 +23,8 @@ namespace MotionStyle.Authoring.Translation
         /// <param name="contactWeight">Per frame and foot (0 left, 1 right), the neutral's contact weight 0..1.</param>
         /// <param name="ikWeight">Per frame, the IK's overall weight 0..1 (the player's, faded with the style's influence).</param>
         /// <param name="seconds">Per frame, the time it is shown at, s (increasing): the plant's releases decay over time.</param>
-        public static void Apply(MotionClip styled, MotionClip neutral, LegRig legs, double[][] contactWeight, double[] ikWeight, double[] seconds)
+        /// <param name="removeRootSkate">Take the stance feet's skate out of the root's path too.</param>
+        public static void Apply(MotionClip styled, MotionClip neutral, LegRig legs, double[][] contactWeight, double[] ikWeight, double[] seconds, bool removeRootSkate)
         {
             Skeleton skeleton = styled.Skeleton;
             int joints = skeleton.JointCount;
@@ -32,10 +35,23 @@ namespace MotionStyle.Authoring.Translation
             var feet = new FootLockState[legs.Count];
             double legLength = legs.MeanLengthCm;
             FootPlantSettings settings = FootPlantSettings.Default;
+            int root = removeRootSkate ? MotionRoot.Find(styled) : -1;
+            var rootSkate = new RootSkateState();
+            Vec3 previousRoot = Vec3.Zero;
             for (int f = 0; f < styled.FrameCount; f++)
             {
                 ForwardKinematics.World(skeleton, neutral.Frame(f), np, nq);
                 ForwardKinematics.World(skeleton, styled.Frame(f), p, q);
+                if (root >= 0)
+                {
+                    // The root's uncorrected step (the player's root motion), then the offset asked so far (the neutral's feet
+                    // give the plant only their heights, which a horizontal offset leaves alone).
+                    Vec3 rootNow = p[root];
+                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? rootNow - previousRoot : Vec3.Zero, f > 0 ? seconds[f] - seconds[f - 1] : 0);
+                    previousRoot = rootNow;
+                    Vec3 offset = RootSkateCorrection.Offset(rootSkate);
+                    RootSkateCorrection.ShiftRoot(styled.Values, skeleton, f, root, offset, p, q);
+                }
                 for (int leg = 0; leg < legs.Count; leg++)
                 {
                     LegJoints j = legs[leg];
@@ -44,6 +60,7 @@ namespace MotionStyle.Authoring.Translation
                         f > 0 ? seconds[f] - seconds[f - 1] : 0, ikWeight[f], out double yaw);
                     FootPlantCorrection.SolveLegFrame(styled.Values, styled, f, j, goal, settings, p, q, yaw);
                 }
+                if (root >= 0) RootSkateCorrection.Measure(ref rootSkate, feet[0], feet[1], ikWeight[f]);
             }
         }
     }

@@ -59,7 +59,7 @@ namespace MotionStyle.Authoring.Translation
             }
             MotionClip styled = AtRate(recorder.Styled(rate), outRate, target);
             MotionClip? planted = null;
-            // The target's contacts on the output frames: the plant's root correction and the skate figures (Finish) both read them.
+            // The target's contacts on the output frames (the skate figures, Finish).
             FootContacts? mapped = legs != null
                 ? MapContacts(FootContactDetector.Detect(target, legs), recorder.PoseFrames, rate, target.FrameRate / p.Style.Target.FrameRate, styled.FrameCount, outRate)
                 : null;
@@ -77,10 +77,11 @@ namespace MotionStyle.Authoring.Translation
                     seconds[k] = k / outRate;
                     ik[k] = Math.Min(1.0, influence * p.Options.Weight);
                 }
-                // Offline only: the paper's root skate removal first, on the neutral's contacts (a run's stride can slide
-                // further in a stance than a lock holds); the player has no whole clip to take it from.
-                planted = (p.Options.RemoveRootSkate ? FootPlantCorrection.RootCorrected(styled, legs!, mapped!, new CorrectionOptions()) : styled).WithName(styled.Name);
-                RuntimeFootPlant.Apply(planted, AtRate(recorder.Neutral(rate), outRate, target), legs!, ContactWeights(p, legs!, Uniform(recorded, at)), ik, seconds);
+                // With the paper's root skate removal, frame by frame as the player's root motion takes it (a run's stride
+                // can slide further in a stance than a lock holds).
+                planted = styled.WithName(styled.Name);
+                RuntimeFootPlant.Apply(planted, AtRate(recorder.Neutral(rate), outRate, target), legs!, ContactWeights(p, legs!, Uniform(recorded, at)), ik, seconds,
+                    p.Options.RemoveRootSkate);
             }
             return Finish(p, styled, recorder.PoseFrames, rate, play.Rates, outRate, planted, play, mapped);
         }
@@ -193,7 +194,8 @@ namespace MotionStyle.Authoring.Translation
             {
                 // The job's foot plant, frame by frame at the played (jittered) instants, then captured on the uniform grid.
                 MotionClip feet = played.WithName(played.Name);
-                RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray(), times.ToArray());
+                RuntimeFootPlant.Apply(feet, recorder.Neutral(fps), legs!, ContactWeights(p, legs!, recorder.PoseFrames), ikWeights.ToArray(), times.ToArray(),
+                    p.Options.RemoveRootSkate);
                 planted = ResampleByTime(p, feet, captured, fps);
             }
             return Finish(p, ResampleByTime(p, played, captured, fps), poseFrames, fps, play.Rates, fps, planted, play);

@@ -30,8 +30,9 @@ namespace MotionStyle.Authoring.Translation
         /// <summary>Correct foot skate after translation (contacts from the target neutral).</summary>
         public bool FootCorrection { get; set; } = true;
         /// <summary>
-        /// Offline (<c>Apply</c>) only: with foot correction, first take the stance feet's skate out of the root's path (the
-        /// paper's correction) before the runtime's plant. False plants the feet exactly as the player does.
+        /// With foot correction, take the stance feet's skate out of the root's path too (the paper's correction, frame by
+        /// frame as the player's root motion takes it: <c>RootSkateCorrection</c>), in <c>Apply</c> and <c>ApplyRuntime</c>
+        /// alike. False leaves the root alone and plants the feet by the IK only.
         /// </summary>
         public bool RemoveRootSkate { get; set; } = true;
         /// <summary>Frame rate of the result, Hz; null keeps the target's rate.</summary>

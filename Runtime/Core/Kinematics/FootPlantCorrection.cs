@@ -7,10 +7,10 @@ using MotionStyle.Core.Playback;
 namespace MotionStyle.Core.Kinematics
 {
     /// <summary>
-    /// Foot-plant cleanup of a whole clip: (1) the stance feet's skate is removed from the root's path (Etemad and
-    /// Arya's correction), (2) each leg is planted by the runtime's own plant, <see cref="FootLock"/>, stepped frame by
-    /// frame over the clip (one implementation offline and at run time), and solved by two-bone IK. The result is written
-    /// back to the BVH channels.
+    /// Foot-plant cleanup of a whole clip, frame by frame with the runtime's own steps (one implementation offline and at
+    /// run time): (1) the root takes the stance feet's skate out of its path (Etemad and Arya's correction,
+    /// <see cref="RootSkateCorrection"/>), (2) each leg is planted by <see cref="FootLock"/> and solved by two-bone IK. The
+    /// result is written back to the BVH channels.
     /// </summary>
     /// <remarks>
     /// <para>The root is the first joint whose position channels vary (<see cref="MotionRoot.Find"/>). The contacts'
@@ -52,24 +52,33 @@ namespace MotionStyle.Core.Kinematics
                 RequireEuler(skeleton, legs[leg].Ankle);
             }
 
-            MotionClip rooted = options.CorrectRoot ? RootCorrected(clip, legs, contacts, options) : clip;
-            var values = (double[])rooted.Values.Clone();
-
+            var values = (double[])clip.Values.Clone();
             int blendIn = (int)Math.Round(options.BlendInSeconds * clip.FrameRate);
             int blendOut = (int)Math.Round(options.BlendOutSeconds * clip.FrameRate);
             var weights = new double[legs.Count][];
             for (int leg = 0; leg < legs.Count; leg++) weights[leg] = EasedWeights(contacts[leg].InContact, blendIn, blendOut);
 
-            // The runtime's plant (FootLock), stepped over the clip: the contacts' floors stand in for the neutral's feet.
+            // The runtime's plant (FootLock) and root correction (RootSkateCorrection), stepped over the clip: the contacts'
+            // floors stand in for the neutral's feet.
             var settings = new FootPlantSettings { SoftFraction = options.SoftFraction, KneeForwardBiasFraction = options.KneeForwardBiasFraction };
             var positions = new Vec3[skeleton.JointCount];
             var rotations = new Quat[skeleton.JointCount];
             var feet = new FootLockState[legs.Count];
+            var rootSkate = new RootSkateState();
+            int root = options.CorrectRoot ? MotionRoot.Find(clip) : -1;
+            Vec3 previousRoot = Vec3.Zero;
             double dt = 1.0 / clip.FrameRate, legLength = legs.MeanLengthCm;
             for (int f = 0; f < clip.FrameCount; f++)
             {
-                // This frame is still the root-corrected input here; only earlier frames hold output yet.
-                ForwardKinematics.World(skeleton, rooted.Frame(f), positions, rotations);
+                // This frame is still the input here; only earlier frames hold output yet.
+                ForwardKinematics.World(skeleton, clip.Frame(f), positions, rotations);
+                if (root >= 0)
+                {
+                    Vec3 rootNow = positions[root];
+                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? rootNow - previousRoot : Vec3.Zero, f > 0 ? dt : 0, options.RootOffsetDecaySeconds);
+                    previousRoot = rootNow;
+                    RootSkateCorrection.ShiftRoot(values, skeleton, f, root, RootSkateCorrection.Offset(rootSkate), positions, rotations);
+                }
                 for (int leg = 0; leg < legs.Count; leg++)
                 {
                     LegJoints j = legs[leg];
@@ -80,24 +89,9 @@ namespace MotionStyle.Core.Kinematics
                     // throughout and a foot's weight reaching 0 on one frame and not another changes nothing discretely.
                     SolveLegFrame(values, clip, f, j, goal, settings, positions, rotations, yaw);
                 }
+                if (root >= 0) RootSkateCorrection.Measure(ref rootSkate, feet[0], feet[1], options.RootCorrectionWeight);
             }
             return new MotionClip(clip.Name, skeleton, clip.FrameRate, clip.FrameCount, values);
-        }
-
-        /// <summary>
-        /// Step (1) alone: a copy of <paramref name="clip"/> with the stance feet's skate taken out of the root's path
-        /// (<see cref="RootSkateCorrection"/>), or the clip itself when it has no moving root. <c>apply</c> does this before
-        /// stepping the runtime's plant: a style whose stride does not match its speed (runs: up to 5 cm a frame) slides
-        /// further in a stance than a lock can hold.
-        /// </summary>
-        internal static MotionClip RootCorrected(MotionClip clip, LegRig legs, FootContacts contacts, CorrectionOptions options)
-        {
-            int root = MotionRoot.Find(clip);
-            if (root < 0) return clip;
-            var values = (double[])clip.Values.Clone();
-            RootSkateCorrection.Apply(values, clip, root, FootTrajectories.Compute(clip, legs, root), contacts,
-                options.RootCorrectionWeight, options.RootOffsetDecaySeconds);
-            return new MotionClip(clip.Name, clip.Skeleton, clip.FrameRate, clip.FrameCount, values);
         }
 
         /// <summary>

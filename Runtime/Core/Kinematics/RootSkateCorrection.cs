@@ -1,76 +1,110 @@
 using System;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
+using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Core.Kinematics
 {
+    /// <summary>The root skate correction between frames. Plain, blittable fields (a Unity job keeps it in a native array).</summary>
+    internal struct RootSkateState
+    {
+        /// <summary>World offset the stance feet's skate asks of the root (horizontal, accumulated).</summary>
+        internal Vec3 Desired;
+        /// <summary>World offset given to the root so far (Desired, less what the step limit holds back).</summary>
+        internal Vec3 Applied;
+        /// <summary>What was given since the last measure: the feet measured then moved by it as well as by their skate.</summary>
+        internal Vec3 Shown;
+        /// <summary>Squared largest speed of the uncorrected root so far (what a corrected root step may not exceed).</summary>
+        internal double MaxSpeedSquared;
+    }
+
     /// <summary>
-    /// Step 1 of <see cref="FootPlantCorrection"/>, Etemad and Arya's remedy: the skate trajectory of the stance
-    /// foot over its stance is subtracted from the root's horizontal path.
+    /// Etemad and Arya's footskate remedy, frame by frame and causal: the skate of the stance feet is subtracted from the
+    /// root's path. The one root correction of <c>apply</c>, <c>apply --runtime</c>, <see cref="FootPlantCorrection"/> and
+    /// the Unity player (whose root motion takes it in <c>OnAnimatorMove</c>). Allocation-free.
     /// </summary>
     /// <remarks>
-    /// The skate is taken frame by frame (the planted point's horizontal step) and accumulated, so within a stance
-    /// the root offset is minus that stance's skate trajectory and between stances it holds its last value: snapping
-    /// back to zero when a stance ends would put a jump in the root path (an optional decay lets the offset relax
-    /// toward the original path instead, see <see cref="CorrectionOptions.RootOffsetDecaySeconds"/>). Only steps
-    /// within a contact count; a touch-down frame's step is the landing. In double support the feet's steps are
-    /// averaged. Each frame's change is limited so that the corrected root never steps further in one frame than
-    /// the uncorrected root's largest step; what is held back is applied in the next frames.
+    /// Each frame has two calls. <see cref="Take"/>, where the root moves (the player's root motion, a BVH frame's root
+    /// channels), before the pose is planted: the root is given what the skate measured so far asks, limited so that a
+    /// corrected root step never outruns the uncorrected root's fastest step so far (what is held back follows in the next
+    /// frames). <see cref="Measure"/>, after <see cref="FootLock"/> has stepped both feet on the pose so moved: the step of
+    /// each locked foot's point in contact (heel, then toe), less what the root was given meanwhile, is that foot's skate,
+    /// averaged over the feet in double support and accumulated (so within a stance the root follows the skate and between
+    /// stances it holds, no jump back). A touch-down frame's step is the landing, not skate: a lock's first frame has none.
+    /// The skate measured in one frame is taken in the next: the player's root motion (<c>OnAnimatorMove</c>) comes before
+    /// the pose pass that plants the feet, so every path takes it one frame late, the same way (the lock holds what is left).
     /// </remarks>
     internal static class RootSkateCorrection
     {
-        /// <summary>Adds the root offsets to <paramref name="values"/> (the clip's channels, frame-major) in place.</summary>
-        public static void Apply(double[] values, MotionClip clip, int root, FootTrajectories paths, FootContacts contacts, double weight, double decaySeconds)
+        /// <summary>Forgets the correction (a rebind to another clip): the root's offset starts again from zero.</summary>
+        public static void Reset(ref RootSkateState state) => state = default;
+
+        /// <summary>
+        /// The root's extra step this frame, world units (horizontal), given the uncorrected root's own step
+        /// <paramref name="rootStep"/> over <paramref name="dt"/> seconds. <paramref name="decaySeconds"/> above 0 lets the
+        /// asked offset relax toward the uncorrected path with that time constant (<see cref="CorrectionOptions.RootOffsetDecaySeconds"/>).
+        /// </summary>
+        public static Vec3 Take(ref RootSkateState state, Vec3 rootStep, double dt, double decaySeconds = 0)
         {
-            int frames = clip.FrameCount;
-            if (frames < 2 || weight <= 0) return;
-            double maxStep = 0;
-            for (int f = 1; f < frames; f++) maxStep = Math.Max(maxStep, Vec3.Distance(paths.Root[f], paths.Root[f - 1]));
-
-            var offsets = new Vec3[frames];
-            Vec3 desired = Vec3.Zero, applied = Vec3.Zero;
-            double keep = decaySeconds > 0 ? Math.Exp(-1.0 / (decaySeconds * clip.FrameRate)) : 1.0;
-            for (int f = 1; f < frames; f++)
-            {
-                desired *= keep;
-                Vec3 sum = Vec3.Zero;
-                int planted = 0;
-                for (int leg = 0; leg < contacts.Count; leg++)
-                {
-                    bool[] on = contacts[leg].InContact;
-                    if (!on[f] || !on[f - 1]) continue;
-                    sum += paths.SlideStep(leg, f, contacts.AnkleFloorCm, contacts.ToeFloorCm);
-                    planted++;
-                }
-                if (planted > 0) desired -= sum * (weight / planted);
-                Vec3 wanted = desired - applied;
-                applied += wanted * StepShare(paths.Root[f] - paths.Root[f - 1], wanted, maxStep);
-                offsets[f] = applied;
-            }
-
-            Skeleton skeleton = clip.Skeleton;
-            int cx = skeleton.PositionChannel(root, 0), cy = skeleton.PositionChannel(root, 1), cz = skeleton.PositionChannel(root, 2);
-            int channels = skeleton.ChannelCount;
-            for (int f = 1; f < frames; f++)
-            {
-                // Offsets are world-space; the root's position channels live in its parent's frame. A component
-                // along an axis without a position channel cannot be expressed and is dropped.
-                Vec3 local = paths.RootParentRotation[f].Conjugate().Rotate(offsets[f]);
-                int b = f * channels;
-                if (cx >= 0) values[b + cx] += local.X;
-                if (cy >= 0) values[b + cy] += local.Y;
-                if (cz >= 0) values[b + cz] += local.Z;
-            }
+            if (!(dt > 0)) return Vec3.Zero;
+            double speedSquared = rootStep.LengthSquared / (dt * dt);
+            if (speedSquared > state.MaxSpeedSquared) state.MaxSpeedSquared = speedSquared;
+            if (decaySeconds > 0) state.Desired *= Math.Exp(-dt / decaySeconds);
+            Vec3 wanted = state.Desired - state.Applied;
+            if (wanted.X == 0 && wanted.Z == 0) return Vec3.Zero;
+            Vec3 change = wanted * StepShare(rootStep, wanted, state.MaxSpeedSquared * dt * dt);
+            state.Applied += change;
+            state.Shown += change;
+            return change;
         }
 
-        // Largest s in [0, 1] with |step + s * change| <= limit (given |step| <= limit): the share of the wanted
-        // change that keeps this frame's root step within the uncorrected path's largest.
-        static double StepShare(Vec3 step, Vec3 change, double limit)
+        /// <summary>
+        /// Accumulates this frame's skate of the locked feet (<see cref="FootLockState"/> after <see cref="FootLock.Step"/>),
+        /// scaled by <paramref name="weight"/> (0..1: the correction's share, times the IK's weight at run time).
+        /// </summary>
+        public static void Measure(ref RootSkateState state, in FootLockState left, in FootLockState right, double weight)
+        {
+            Vec3 shown = state.Shown;
+            state.Shown = Vec3.Zero;
+            int planted = left.HasContactStep + right.HasContactStep;
+            if (planted == 0 || !(weight > 0)) return;
+            Vec3 sum = Vec3.Zero;
+            if (left.HasContactStep != 0) sum += left.ContactStep;
+            if (right.HasContactStep != 0) sum += right.ContactStep;
+            // The feet were measured on a pose the root had moved by `shown`: their own skate is the rest.
+            Vec3 skate = sum * (1.0 / planted) - shown;
+            state.Desired -= new Vec3(skate.X, 0, skate.Z) * (weight < 1 ? weight : 1);
+        }
+
+        /// <summary>The root's offset so far, world units: what the BVH paths add to the root's channels each frame.</summary>
+        public static Vec3 Offset(in RootSkateState state) => state.Applied;
+
+        /// <summary>
+        /// Moves the root of frame <paramref name="f"/> by the world offset <paramref name="offset"/>: its position channels in
+        /// <paramref name="values"/> (expressed in the root's parent frame; an axis without a channel is dropped) and the
+        /// frame's world <paramref name="positions"/> (every joint under the root moves with it).
+        /// </summary>
+        public static void ShiftRoot(double[] values, Skeleton skeleton, int f, int root, Vec3 offset, Vec3[] positions, Quat[] rotations)
+        {
+            if (offset.X == 0 && offset.Y == 0 && offset.Z == 0) return;
+            int parent = skeleton.Joints[root].Parent;
+            Vec3 local = parent >= 0 ? rotations[parent].Conjugate().Rotate(offset) : offset;
+            int b = f * skeleton.ChannelCount;
+            int cx = skeleton.PositionChannel(root, 0), cy = skeleton.PositionChannel(root, 1), cz = skeleton.PositionChannel(root, 2);
+            if (cx >= 0) values[b + cx] += local.X;
+            if (cy >= 0) values[b + cy] += local.Y;
+            if (cz >= 0) values[b + cz] += local.Z;
+            for (int j = 0; j < positions.Length; j++) positions[j] += offset;
+        }
+
+        // Largest s in [0, 1] with |step + s * change|^2 <= limitSquared (given |step| within the limit): the share of the
+        // wanted change that keeps this frame's root step within the uncorrected root's fastest.
+        static double StepShare(Vec3 step, Vec3 change, double limitSquared)
         {
             double cc = change.LengthSquared;
-            if (cc == 0 || (step + change).LengthSquared <= limit * limit) return 1;
+            if (cc == 0 || (step + change).LengthSquared <= limitSquared) return 1;
             double sc = Vec3.Dot(step, change);
-            double disc = sc * sc - cc * (step.LengthSquared - limit * limit);
+            double disc = sc * sc - cc * (step.LengthSquared - limitSquared);
             double s = (-sc + Math.Sqrt(Math.Max(0, disc))) / cc;
             return s < 0 ? 0 : s > 1 ? 1 : s;
         }

@@ -24,6 +24,10 @@ namespace MotionStyle.Core.Playback
         // Floor levels of the ankle and toe: the neutral's lowest in its last full contact, and in the one under way.
         internal double LastAnkleFloor, LastToeFloor, StanceAnkleFloor, StanceToeFloor;
         internal int HasLastFloor, InFloorStance;
+        // This frame's horizontal step of the locked point in contact (none on a lock's first frame: that step is the
+        // landing): the skate the root correction (RootSkateCorrection.Measure) takes out of the root.
+        internal Vec3 ContactStep;
+        internal int HasContactStep;
     }
 
     /// <summary>
@@ -124,8 +128,11 @@ namespace MotionStyle.Core.Playback
                     state.ResidualYawVelocity = 0;
                     state.Locked = 1;
                 }
+                Vec3 slid = state.Stance.Slid;
+                state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
                     ankleFloor, toeFloor, toeDown, lift, out offset, out yaw);
+                state.ContactStep = state.Stance.Slid - slid;
                 offset += state.Base;
                 yaw += state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
@@ -139,6 +146,7 @@ namespace MotionStyle.Core.Playback
             }
             else
             {
+                state.HasContactStep = 0;
                 offset = new Vec3(state.Residual.X, lift, state.Residual.Z);
                 yaw = state.ResidualYaw;
             }

@@ -44,6 +44,7 @@ namespace MotionStyle.Internal
         public StyleSlot ContactSlot;
         public NativeArray<float> Contacts;
         public NativeArray<FootLockState> Feet;
+        public NativeArray<RootSkateState> RootSkate; // the root's skate correction: measured here, taken by StylePlayer.OnAnimatorMove
         public NativeArray<TransformStreamHandle> Legs;
         public FootPlantSettings PlantSettings;
 
@@ -96,6 +97,13 @@ namespace MotionStyle.Internal
                     new NativeBuffer<ResidualSlot>(ResidualSlots), new NativeBuffer<float>(ResidualValues), new NativeBuffer<int>(ResidualChannels), Seconds);
             if (Humanoid) ProcessHuman(stream);
             else ProcessGeneric(stream);
+            if (RootSkate.IsCreated && Feet.IsCreated)
+            {
+                // The locked feet's skate on this pose, for the root motion to take (Core's RootSkateCorrection).
+                RootSkateState root = RootSkate[0];
+                RootSkateCorrection.Measure(ref root, Feet[LegRig.LeftIndex], Feet[LegRig.RightIndex], FootIk ? FootIkWeight : 0);
+                RootSkate[0] = root;
+            }
         }
 
         void ProcessHuman(AnimationStream stream)

@@ -29,6 +29,7 @@ namespace MotionStyle.Internal
         NativeArray<int> m_BoneChannels;
         NativeArray<Quaternion> m_BoneReferences;
         NativeArray<FootLockState> m_Feet;
+        NativeArray<RootSkateState> m_RootSkate; // the root's skate correction, kept with the feet's plants
         string m_FeetClip; // the neutral clip the feet's plants were stepped on
         // One BindStreamTransform per transform per enable: the Animator keeps every stream binding until it is
         // rebound, so binding again on each rebuild would pile them up.
@@ -51,6 +52,8 @@ namespace MotionStyle.Internal
         public TravelDirection[] SetTravel { get; private set; } = Array.Empty<TravelDirection>();
         /// <summary>The root's velocity the job read from the stream last evaluation (element 0), m/s in the avatar's frame.</summary>
         public NativeArray<Vector3> TravelVelocity => m_TravelVelocity;
+        /// <summary>The root's skate correction (element 0): the job measures it, the player's root motion takes it.</summary>
+        public NativeArray<RootSkateState> RootSkate => m_RootSkate;
         /// <summary>
         /// Whether the binding plays the model's timeline path: one set, not played by gait phase (a non-gait set, or one
         /// extracted by CoTW), its table on the style's own timeline (uniform over its frames, open) as the CLI bakes it.
@@ -179,9 +182,11 @@ namespace MotionStyle.Internal
             m_Bones = Persistent(boneHandles);
             m_BoneChannels = Persistent(rig.BoneChannels);
             m_BoneReferences = Persistent(rig.BoneReferences);
+            if (!m_RootSkate.IsCreated) m_RootSkate = Persistent(new RootSkateState[1]);
             if (!m_Feet.IsCreated) m_Feet = Persistent(new FootLockState[2]);
             else if (clipName != m_FeetClip)
             {
+                m_RootSkate[0] = default; // RootSkateCorrection.Reset
                 // Another neutral clip: its feet stand elsewhere, so the plants (locks, residuals, floors) start afresh.
                 // A change of sets on the same clip keeps them, so a planted foot does not pop.
                 for (int foot = 0; foot < m_Feet.Length; foot++)
@@ -221,6 +226,7 @@ namespace MotionStyle.Internal
                 ContactSlot = contactSlot,
                 Contacts = m_Contacts,
                 Feet = m_Feet,
+                RootSkate = m_RootSkate,
                 Legs = m_Legs,
                 PlantSettings = FootPlantSettings.Default,
                 HeightChannel = rig.HeightChannel,
@@ -311,13 +317,14 @@ namespace MotionStyle.Internal
         {
             DisposeBinding();
             if (m_Feet.IsCreated) m_Feet.Dispose();
+            if (m_RootSkate.IsCreated) m_RootSkate.Dispose();
             m_StreamHandles.Clear();
             Job = default;
         }
 
         // The swap of Build: the current arrays live on in `previous` (the job data) while new ones are made. The
         // feet's state is not swapped: it carries over.
-        void DetachBinding() => AttachBinding(new StyleJob { Feet = m_Feet });
+        void DetachBinding() => AttachBinding(new StyleJob { Feet = m_Feet, RootSkate = m_RootSkate });
 
         void AttachBinding(StyleJob job)
         {

@@ -19,6 +19,8 @@ namespace MotionStyle.Core.Tests.Kinematics
         // within a contact drift: a touch-down frame's step is the landing, not skate, in the metric too.
         // LegSwayRotation: each thigh's channels get a 4 degree, 1.3 Hz sway, out of phase between the legs, so
         // each stance foot skates differently and the root alone cannot fix it.
+        const double DriftPerFrameCm = 0.4;
+
         static MotionClip Skating(MotionClip neutral, FootContacts contacts, Skate kind)
         {
             MotionClip clip = neutral.WithName(neutral.Name + "_skating_" + kind);
@@ -29,7 +31,7 @@ namespace MotionStyle.Core.Tests.Kinematics
                 double drift = 0;
                 for (int f = 0; f < clip.FrameCount; f++)
                 {
-                    if (f > 0 && (Held(contacts.Left, f) || Held(contacts.Right, f))) drift += 0.4;
+                    if (f > 0 && (Held(contacts.Left, f) || Held(contacts.Right, f))) drift += DriftPerFrameCm;
                     clip.Values[f * clip.ChannelCount + x] += drift;
                 }
             }
@@ -78,16 +80,23 @@ namespace MotionStyle.Core.Tests.Kinematics
         public void Apply_RootCorrection_TakesTheCommonDriftOutOfTheRoot()
         {
             // The drift moves the body with both feet; the legs cannot absorb a metre of it, the root must. So the
-            // corrected skating root follows the corrected neutral's root, whatever the drift added.
+            // corrected skating root follows the corrected neutral's root, whatever the drift added: within one frame's
+            // drift (the root takes the skate a frame after the feet measured it, as the player's root motion does), once
+            // the walk is under way. Before that (the take starts from standing: frames 26-32, 0.9-1.1 s) the root may not
+            // outrun the fastest step it has made so far, so part of the drift waits a few frames (2.4 cm at most here;
+            // without that limit the whole clip stays within the one frame).
             MotionClip neutral = KinematicsTestData.Clip(KinematicsTestData.Neutral);
             LegRig legs = LegDetection.Detect(neutral.Skeleton);
             FootContacts contacts = FootContactDetector.Detect(neutral, legs);
             MotionClip skating = Skating(neutral, contacts, Skate.HipsDrift);
             double drift = MaxRootShift(neutral, skating);
-            double residual = MaxRootShift(FootPlantCorrection.Apply(neutral, legs, contacts), FootPlantCorrection.Apply(skating, legs, contacts));
-            TestContext.WriteLine($"drift added to the root: up to {drift:F1} cm; corrected roots differ by up to {residual:F3} cm");
+            MotionClip a = FootPlantCorrection.Apply(neutral, legs, contacts), b = FootPlantCorrection.Apply(skating, legs, contacts);
+            int underWay = (int)Math.Round(1.5 * neutral.FrameRate);
+            double residual = MaxRootShift(a, b), residualUnderWay = MaxRootShift(a, b, underWay);
+            TestContext.WriteLine($"drift added to the root: up to {drift:F1} cm; corrected roots differ by up to {residual:F3} cm, after 1.5 s {residualUnderWay:F3} cm");
             Assert.That(drift, Is.GreaterThan(50));
-            Assert.That(residual, Is.LessThan(1));
+            Assert.That(residualUnderWay, Is.LessThan(DriftPerFrameCm + 0.05), "one frame's drift, the root's lag");
+            Assert.That(residual, Is.LessThan(3), "the start, held to the root's fastest step so far");
         }
 
         [Test]
@@ -248,12 +257,12 @@ namespace MotionStyle.Core.Tests.Kinematics
             return worst;
         }
 
-        static double MaxRootShift(MotionClip a, MotionClip b)
+        static double MaxRootShift(MotionClip a, MotionClip b, int fromFrame = 0)
         {
             int hips = a.Skeleton.IndexOf("Hips"), n = a.Skeleton.JointCount;
             Vec3[] pa = ForwardKinematics.WorldPositions(a), pb = ForwardKinematics.WorldPositions(b);
             double worst = 0;
-            for (int f = 0; f < a.FrameCount; f++) worst = Math.Max(worst, Vec3.Distance(pa[f * n + hips], pb[f * n + hips]));
+            for (int f = fromFrame; f < a.FrameCount; f++) worst = Math.Max(worst, Vec3.Distance(pa[f * n + hips], pb[f * n + hips]));
             return worst;
         }
     }
