@@ -34,6 +34,7 @@ namespace MotionStyle.Benchmarks
         LegPose[] _legs = null!;
         Vec3[] _neutralAnkle = null!;
         FootLockState[] _feet = null!;
+        RootSkateState _rootSkate;
         FootPlantSettings _settings;
         double _playTime;
 
@@ -171,6 +172,9 @@ namespace MotionStyle.Benchmarks
                 FootPlantSolver.Solve(pose, goal, _settings, out LegCorrection corrected);
                 sum += corrected.KneePosition.Z;
             }
+            // The root's skate correction: the job measures it after the plant, the root motion (OnAnimatorMove) takes it.
+            RootSkateCorrection.Measure(ref _rootSkate, _feet[0], _feet[1], 1);
+            sum += RootSkateCorrection.Take(ref _rootSkate, new Vec3(0, 0, 120 * Dt), Dt).Z;
             return sum;
         }
     }

@@ -40,6 +40,9 @@ namespace MotionStyle.Tests
             Animator.applyRootMotion = true;
             Player = Root.AddComponent<StylePlayer>();
             Player.NeutralClip = TestClipAssets.Load(TestClipAssets.HumanWalk);
+            // The test walk glides: its legs keep their rest pose while the body travels, so the root skate removal would
+            // take the travel out (StylePlayerRootSkateTests checks that); the travel tests measure the root motion alone.
+            Player.RemoveRootSkate = false;
         }
 
         Transform Bone(string name, Transform parent, Vector3 localPosition, string human)
