@@ -46,15 +46,27 @@ namespace MotionStyle.Core.Kinematics
         /// </summary>
         public static Vec3 Take(ref RootSkateState state, Vec3 rootStep, double dt, double decaySeconds = 0)
         {
+            // In scalars: Mono's JIT does not inline Vec3's operators (each is a call and a struct copy).
             if (!(dt > 0)) return Vec3.Zero;
-            double speedSquared = rootStep.LengthSquared / (dt * dt);
-            if (speedSquared > state.MaxSpeedSquared) state.MaxSpeedSquared = speedSquared;
+            double sx = rootStep.X, sy = rootStep.Y, sz = rootStep.Z;
+            double stepSquared = sx * sx + sy * sy + sz * sz, dt2 = dt * dt;
+            if (stepSquared > state.MaxSpeedSquared * dt2) state.MaxSpeedSquared = stepSquared / dt2;
             if (decaySeconds > 0) state.Desired *= Math.Exp(-dt / decaySeconds);
-            Vec3 wanted = state.Desired - state.Applied;
-            if (wanted.X == 0 && wanted.Z == 0) return Vec3.Zero;
-            Vec3 change = wanted * StepShare(rootStep, wanted, state.MaxSpeedSquared * dt * dt);
-            state.Applied += change;
-            state.Shown += change;
+            double wx = state.Desired.X - state.Applied.X, wz = state.Desired.Z - state.Applied.Z;
+            if (wx == 0 && wz == 0) return Vec3.Zero;
+            // The largest share s in [0, 1] of the wanted change with |step + s change| within the root's fastest step so far.
+            double limitSquared = state.MaxSpeedSquared * dt2, share = 1;
+            double ax = sx + wx, az = sz + wz;
+            if (ax * ax + sy * sy + az * az > limitSquared)
+            {
+                double cc = wx * wx + wz * wz, sc = sx * wx + sz * wz;
+                double disc = sc * sc - cc * (stepSquared - limitSquared);
+                share = (-sc + Math.Sqrt(disc > 0 ? disc : 0)) / cc;
+                share = share < 0 ? 0 : share > 1 ? 1 : share;
+            }
+            var change = new Vec3(wx * share, 0, wz * share);
+            state.Applied = new Vec3(state.Applied.X + change.X, state.Applied.Y, state.Applied.Z + change.Z);
+            state.Shown = new Vec3(state.Shown.X + change.X, state.Shown.Y, state.Shown.Z + change.Z);
             return change;
         }
 
@@ -64,16 +76,16 @@ namespace MotionStyle.Core.Kinematics
         /// </summary>
         public static void Measure(ref RootSkateState state, in FootLockState left, in FootLockState right, double weight)
         {
-            Vec3 shown = state.Shown;
+            double shownX = state.Shown.X, shownZ = state.Shown.Z;
             state.Shown = Vec3.Zero;
             int planted = left.HasContactStep + right.HasContactStep;
             if (planted == 0 || !(weight > 0)) return;
-            Vec3 sum = Vec3.Zero;
-            if (left.HasContactStep != 0) sum += left.ContactStep;
-            if (right.HasContactStep != 0) sum += right.ContactStep;
-            // The feet were measured on a pose the root had moved by `shown`: their own skate is the rest.
-            Vec3 skate = sum * (1.0 / planted) - shown;
-            state.Desired -= new Vec3(skate.X, 0, skate.Z) * (weight < 1 ? weight : 1);
+            double x = 0, z = 0;
+            if (left.HasContactStep != 0) { x += left.ContactStep.X; z += left.ContactStep.Z; }
+            if (right.HasContactStep != 0) { x += right.ContactStep.X; z += right.ContactStep.Z; }
+            // The feet were measured on a pose the root had moved by what was shown: their own skate is the rest.
+            double k = planted == 2 ? 0.5 : 1, share = weight < 1 ? weight : 1;
+            state.Desired = new Vec3(state.Desired.X - (x * k - shownX) * share, 0, state.Desired.Z - (z * k - shownZ) * share);
         }
 
         /// <summary>The root's offset so far, world units: what the BVH paths add to the root's channels each frame.</summary>
@@ -95,18 +107,6 @@ namespace MotionStyle.Core.Kinematics
             if (cy >= 0) values[b + cy] += local.Y;
             if (cz >= 0) values[b + cz] += local.Z;
             for (int j = 0; j < positions.Length; j++) positions[j] += offset;
-        }
-
-        // Largest s in [0, 1] with |step + s * change|^2 <= limitSquared (given |step| within the limit): the share of the
-        // wanted change that keeps this frame's root step within the uncorrected root's fastest.
-        static double StepShare(Vec3 step, Vec3 change, double limitSquared)
-        {
-            double cc = change.LengthSquared;
-            if (cc == 0 || (step + change).LengthSquared <= limitSquared) return 1;
-            double sc = Vec3.Dot(step, change);
-            double disc = sc * sc - cc * (step.LengthSquared - limitSquared);
-            double s = (-sc + Math.Sqrt(Math.Max(0, disc))) / cc;
-            return s < 0 ? 0 : s > 1 ? 1 : s;
         }
     }
 }
