@@ -174,7 +174,7 @@ namespace MotionStyle.Benchmarks
             }
             // The root's skate correction: the job measures it after the plant, the root motion (OnAnimatorMove) takes it.
             RootSkateCorrection.Measure(ref _rootSkate, _feet[0], _feet[1], 1);
-            sum += RootSkateCorrection.Take(ref _rootSkate, new Vec3(0, 0, 120 * Dt), Dt).Z;
+            sum += RootSkateCorrection.Take(ref _rootSkate, Dt).Z;
             return sum;
         }
     }

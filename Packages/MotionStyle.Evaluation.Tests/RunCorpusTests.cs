@@ -30,13 +30,13 @@ namespace MotionStyle.Evaluation.Tests
         // 11.94 cm, 13 of 14) and the walking speed smoothed without pulling the path's ends inward (WalkingSpeed: the
         // one-cycle neutral loop's speed was about halved, so the speed ratios were up to 1.7x too high): 11.42, 14 of 14.
         const int BeatsNeutralAtLeast = 14;
-        // The one foot plant (issue 21: apply steps the runtime's FootLock after the root skate removal): 11.36; the root
-        // skate removal taken frame by frame as the player takes it (RootSkateCorrection, issue 21): 11.31.
-        const double MeanMethodCm = 11.31, MeanNeutralCm = 14.10;
+        // In-sample pins. The one foot plant (issue 21: apply steps the runtime's FootLock after the root skate removal): 11.36; the root
+        // skate removal taken frame by frame as the player takes it (RootSkateCorrection, issue 21): 11.32.
+        const double MeanMethodCm = 11.32, MeanNeutralCm = 14.10;
         // The same outputs scored on every frame (no whole-cycle matching): the outputs last 0.6-1.3 s, and matching
         // scored `old` on 18 of its 31 frames (4.51 cm; 9.37 on all of them). Measured 2026-12-24, in sample too.
-        // After the one foot plant (issue 21): 11.71; with the per-frame root skate removal: 11.66.
-        const double MeanMethodAllFramesCm = 11.66;
+        // After the one foot plant (issue 21): 11.71; with the per-frame root skate removal: 11.67.
+        const double MeanMethodAllFramesCm = 11.67;
         // The means are printed to two decimals in the docs; half a unit of the last place.
         const double MeanTolerance = 0.005;
         // Skate after correction: every run holds its feet to under this (cm/frame); before MotionRootTravel angry slid 10.1.

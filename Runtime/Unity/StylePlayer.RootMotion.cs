@@ -40,19 +40,19 @@ namespace MotionStyle
             }
             float scale = m_Binder.Job.RootMotionScale > 0f ? m_Binder.Job.RootMotionScale : 1f;
             Vector3 step = m_Animator.deltaPosition * scale;
-            transform.position += step + RootSkateStep(step);
+            transform.position += step + RootSkateStep();
             transform.rotation *= m_Animator.deltaRotation;
         }
 
         // The root's extra step against the stance feet's skate, decided by Core (RootSkateCorrection) from what the job
         // measured on the poses before; off, the correction is forgotten so that switching it on starts from zero.
-        Vector3 RootSkateStep(Vector3 step)
+        Vector3 RootSkateStep()
         {
             Unity.Collections.NativeArray<RootSkateState> shared = m_Binder.RootSkate;
             if (!shared.IsCreated) return Vector3.zero;
             RootSkateState state = shared[0];
             Vector3 change = Vector3.zero;
-            if (m_RemoveRootSkate) change = UnityConversions.ToUnity(RootSkateCorrection.Take(ref state, UnityConversions.ToCore(step), m_Binder.Job.DeltaSeconds));
+            if (m_RemoveRootSkate) change = UnityConversions.ToUnity(RootSkateCorrection.Take(ref state, m_Binder.Job.DeltaSeconds));
             else RootSkateCorrection.Reset(ref state);
             shared[0] = state;
             return change;

@@ -37,20 +37,16 @@ namespace MotionStyle.Authoring.Translation
             FootPlantSettings settings = FootPlantSettings.Default;
             int root = removeRootSkate ? MotionRoot.Find(styled) : -1;
             var rootSkate = new RootSkateState();
-            Vec3 previousRoot = Vec3.Zero;
             for (int f = 0; f < styled.FrameCount; f++)
             {
                 ForwardKinematics.World(skeleton, neutral.Frame(f), np, nq);
                 ForwardKinematics.World(skeleton, styled.Frame(f), p, q);
                 if (root >= 0)
                 {
-                    // The root's uncorrected step (the player's root motion), then the offset asked so far (the neutral's feet
-                    // give the plant only their heights, which a horizontal offset leaves alone).
-                    Vec3 rootNow = p[root];
-                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? rootNow - previousRoot : Vec3.Zero, f > 0 ? seconds[f] - seconds[f - 1] : 0);
-                    previousRoot = rootNow;
-                    Vec3 offset = RootSkateCorrection.Offset(rootSkate);
-                    RootSkateCorrection.ShiftRoot(styled.Values, skeleton, f, root, offset, p, q);
+                    // The offset the skate asked so far, as the player's root motion takes it (the neutral's feet give the
+                    // plant only their heights, which a horizontal offset leaves alone).
+                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? seconds[f] - seconds[f - 1] : 0);
+                    RootSkateCorrection.ShiftRoot(styled.Values, skeleton, f, root, RootSkateCorrection.Offset(rootSkate), p, q);
                 }
                 for (int leg = 0; leg < legs.Count; leg++)
                 {

@@ -66,7 +66,6 @@ namespace MotionStyle.Core.Kinematics
             var feet = new FootLockState[legs.Count];
             var rootSkate = new RootSkateState();
             int root = options.CorrectRoot ? MotionRoot.Find(clip) : -1;
-            Vec3 previousRoot = Vec3.Zero;
             double dt = 1.0 / clip.FrameRate, legLength = legs.MeanLengthCm;
             for (int f = 0; f < clip.FrameCount; f++)
             {
@@ -74,9 +73,7 @@ namespace MotionStyle.Core.Kinematics
                 ForwardKinematics.World(skeleton, clip.Frame(f), positions, rotations);
                 if (root >= 0)
                 {
-                    Vec3 rootNow = positions[root];
-                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? rootNow - previousRoot : Vec3.Zero, f > 0 ? dt : 0, options.RootOffsetDecaySeconds);
-                    previousRoot = rootNow;
+                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? dt : 0, options.RootOffsetDecaySeconds);
                     RootSkateCorrection.ShiftRoot(values, skeleton, f, root, RootSkateCorrection.Offset(rootSkate), positions, rotations);
                 }
                 for (int leg = 0; leg < legs.Count; leg++)

@@ -10,12 +10,10 @@ namespace MotionStyle.Core.Kinematics
     {
         /// <summary>World offset the stance feet's skate asks of the root (horizontal, accumulated).</summary>
         internal Vec3 Desired;
-        /// <summary>World offset given to the root so far (Desired, less what the step limit holds back).</summary>
+        /// <summary>World offset given to the root so far (Desired as it was at the last take).</summary>
         internal Vec3 Applied;
         /// <summary>What was given since the last measure: the feet measured then moved by it as well as by their skate.</summary>
         internal Vec3 Shown;
-        /// <summary>Squared largest speed of the uncorrected root so far (what a corrected root step may not exceed).</summary>
-        internal double MaxSpeedSquared;
     }
 
     /// <summary>
@@ -25,14 +23,16 @@ namespace MotionStyle.Core.Kinematics
     /// </summary>
     /// <remarks>
     /// Each frame has two calls. <see cref="Take"/>, where the root moves (the player's root motion, a BVH frame's root
-    /// channels), before the pose is planted: the root is given what the skate measured so far asks, limited so that a
-    /// corrected root step never outruns the uncorrected root's fastest step so far (what is held back follows in the next
-    /// frames). <see cref="Measure"/>, after <see cref="FootLock"/> has stepped both feet on the pose so moved: the step of
-    /// each locked foot's point in contact (heel, then toe), less what the root was given meanwhile, is that foot's skate,
+    /// channels), before the pose is planted: the root is given what the skate measured so far asks. <see cref="Measure"/>,
+    /// after <see cref="FootLock"/> has stepped both feet on the pose so moved: the step of each locked foot's point in contact (heel, then toe), less what the root was given meanwhile, is that foot's skate,
     /// averaged over the feet in double support and accumulated (so within a stance the root follows the skate and between
     /// stances it holds, no jump back). A touch-down frame's step is the landing, not skate: a lock's first frame has none.
     /// The skate measured in one frame is taken in the next: the player's root motion (<c>OnAnimatorMove</c>) comes before
     /// the pose pass that plants the feet, so every path takes it one frame late, the same way (the lock holds what is left).
+    /// No step limit: the whole-clip correction kept a corrected root step within the clip's largest, which a causal step
+    /// only knows as the largest so far; held to that, a walk starting from standing kept part of its correction back
+    /// (dataset-2 corpus 2.46 -> 2.51 cm). A step that breaks a lock (beyond its unlock radius: a jump, not a slide) is not
+    /// measured (<see cref="FootLock"/>).
     /// </remarks>
     internal static class RootSkateCorrection
     {
@@ -40,34 +40,20 @@ namespace MotionStyle.Core.Kinematics
         public static void Reset(ref RootSkateState state) => state = default;
 
         /// <summary>
-        /// The root's extra step this frame, world units (horizontal), given the uncorrected root's own step
-        /// <paramref name="rootStep"/> over <paramref name="dt"/> seconds. <paramref name="decaySeconds"/> above 0 lets the
+        /// The root's extra step this frame, world units (horizontal), <paramref name="dt"/> seconds after the last.
+        /// <paramref name="decaySeconds"/> above 0 lets the
         /// asked offset relax toward the uncorrected path with that time constant (<see cref="CorrectionOptions.RootOffsetDecaySeconds"/>).
         /// </summary>
-        public static Vec3 Take(ref RootSkateState state, Vec3 rootStep, double dt, double decaySeconds = 0)
+        public static Vec3 Take(ref RootSkateState state, double dt, double decaySeconds = 0)
         {
             // In scalars: Mono's JIT does not inline Vec3's operators (each is a call and a struct copy).
             if (!(dt > 0)) return Vec3.Zero;
-            double sx = rootStep.X, sy = rootStep.Y, sz = rootStep.Z;
-            double stepSquared = sx * sx + sy * sy + sz * sz, dt2 = dt * dt;
-            if (stepSquared > state.MaxSpeedSquared * dt2) state.MaxSpeedSquared = stepSquared / dt2;
             if (decaySeconds > 0) state.Desired *= Math.Exp(-dt / decaySeconds);
             double wx = state.Desired.X - state.Applied.X, wz = state.Desired.Z - state.Applied.Z;
             if (wx == 0 && wz == 0) return Vec3.Zero;
-            // The largest share s in [0, 1] of the wanted change with |step + s change| within the root's fastest step so far.
-            double limitSquared = state.MaxSpeedSquared * dt2, share = 1;
-            double ax = sx + wx, az = sz + wz;
-            if (ax * ax + sy * sy + az * az > limitSquared)
-            {
-                double cc = wx * wx + wz * wz, sc = sx * wx + sz * wz;
-                double disc = sc * sc - cc * (stepSquared - limitSquared);
-                share = (-sc + Math.Sqrt(disc > 0 ? disc : 0)) / cc;
-                share = share < 0 ? 0 : share > 1 ? 1 : share;
-            }
-            var change = new Vec3(wx * share, 0, wz * share);
-            state.Applied = new Vec3(state.Applied.X + change.X, state.Applied.Y, state.Applied.Z + change.Z);
-            state.Shown = new Vec3(state.Shown.X + change.X, state.Shown.Y, state.Shown.Z + change.Z);
-            return change;
+            state.Applied = new Vec3(state.Desired.X, state.Applied.Y, state.Desired.Z);
+            state.Shown = new Vec3(state.Shown.X + wx, state.Shown.Y, state.Shown.Z + wz);
+            return new Vec3(wx, 0, wz);
         }
 
         /// <summary>

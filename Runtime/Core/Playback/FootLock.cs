@@ -132,14 +132,16 @@ namespace MotionStyle.Core.Playback
                 state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
                     ankleFloor, toeFloor, toeDown, lift, out offset, out yaw);
-                state.ContactStep = state.Stance.Slid - slid;
+                state.ContactStep = new Vec3(state.Stance.Slid.X - slid.X, 0, state.Stance.Slid.Z - slid.Z);
                 offset += state.Base;
                 yaw += state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
                 if (offset.X * offset.X + offset.Z * offset.Z > radius * radius)
                 {
-                    // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end.
+                    // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end;
+                    // a step that breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
                     state.Unlocked = 1;
+                    state.HasContactStep = 0;
                     Velocities(state, offset, yaw, step, out Vec3 v, out double yawRate);
                     Release(ref state, offset, yaw, v, yawRate);
                 }

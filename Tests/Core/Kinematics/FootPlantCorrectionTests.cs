@@ -71,9 +71,12 @@ namespace MotionStyle.Core.Tests.Kinematics
             Assert.That(after.Overall.MaxSlideCmPerFrame, Is.LessThanOrEqualTo(own.Overall.MaxSlideCmPerFrame));
 
             AssertBoneLengthsKept(corrected, legs);
+            // The root takes the stance feet's skate as it comes, one frame late and unlimited (RootSkateCorrection): a
+            // corrected root step exceeds the input's largest by at most the largest skate step it takes
+            // (LegSwayRotation: 5.86 -> 6.30 cm, its stance feet skating up to 2.24 cm a frame).
             double stepBefore = MaxRootStep(skating), stepAfter = MaxRootStep(corrected);
-            TestContext.WriteLine($"largest root step: {stepBefore:F3} cm before, {stepAfter:F3} cm after");
-            Assert.That(stepAfter, Is.LessThanOrEqualTo(stepBefore + Rounding));
+            TestContext.WriteLine($"largest root step: {stepBefore:F3} cm before, {stepAfter:F3} cm after; largest skate step {before.Overall.MaxSlideCmPerFrame:F3} cm");
+            Assert.That(stepAfter, Is.LessThanOrEqualTo(stepBefore + before.Overall.MaxSlideCmPerFrame + Rounding));
         }
 
         [Test]
@@ -81,22 +84,16 @@ namespace MotionStyle.Core.Tests.Kinematics
         {
             // The drift moves the body with both feet; the legs cannot absorb a metre of it, the root must. So the
             // corrected skating root follows the corrected neutral's root, whatever the drift added: within one frame's
-            // drift (the root takes the skate a frame after the feet measured it, as the player's root motion does), once
-            // the walk is under way. Before that (the take starts from standing: frames 26-32, 0.9-1.1 s) the root may not
-            // outrun the fastest step it has made so far, so part of the drift waits a few frames (2.4 cm at most here;
-            // without that limit the whole clip stays within the one frame).
+            // drift (the root takes the skate a frame after the feet measured it, as the player's root motion does).
             MotionClip neutral = KinematicsTestData.Clip(KinematicsTestData.Neutral);
             LegRig legs = LegDetection.Detect(neutral.Skeleton);
             FootContacts contacts = FootContactDetector.Detect(neutral, legs);
             MotionClip skating = Skating(neutral, contacts, Skate.HipsDrift);
             double drift = MaxRootShift(neutral, skating);
-            MotionClip a = FootPlantCorrection.Apply(neutral, legs, contacts), b = FootPlantCorrection.Apply(skating, legs, contacts);
-            int underWay = (int)Math.Round(1.5 * neutral.FrameRate);
-            double residual = MaxRootShift(a, b), residualUnderWay = MaxRootShift(a, b, underWay);
-            TestContext.WriteLine($"drift added to the root: up to {drift:F1} cm; corrected roots differ by up to {residual:F3} cm, after 1.5 s {residualUnderWay:F3} cm");
+            double residual = MaxRootShift(FootPlantCorrection.Apply(neutral, legs, contacts), FootPlantCorrection.Apply(skating, legs, contacts));
+            TestContext.WriteLine($"drift added to the root: up to {drift:F1} cm; corrected roots differ by up to {residual:F3} cm");
             Assert.That(drift, Is.GreaterThan(50));
-            Assert.That(residualUnderWay, Is.LessThan(DriftPerFrameCm + 0.05), "one frame's drift, the root's lag");
-            Assert.That(residual, Is.LessThan(3), "the start, held to the root's fastest step so far");
+            Assert.That(residual, Is.LessThan(DriftPerFrameCm + 0.05), "one frame's drift, the root's lag");
         }
 
         [Test]
@@ -257,12 +254,12 @@ namespace MotionStyle.Core.Tests.Kinematics
             return worst;
         }
 
-        static double MaxRootShift(MotionClip a, MotionClip b, int fromFrame = 0)
+        static double MaxRootShift(MotionClip a, MotionClip b)
         {
             int hips = a.Skeleton.IndexOf("Hips"), n = a.Skeleton.JointCount;
             Vec3[] pa = ForwardKinematics.WorldPositions(a), pb = ForwardKinematics.WorldPositions(b);
             double worst = 0;
-            for (int f = fromFrame; f < a.FrameCount; f++) worst = Math.Max(worst, Vec3.Distance(pa[f * n + hips], pb[f * n + hips]));
+            for (int f = 0; f < a.FrameCount; f++) worst = Math.Max(worst, Vec3.Distance(pa[f * n + hips], pb[f * n + hips]));
             return worst;
         }
     }
