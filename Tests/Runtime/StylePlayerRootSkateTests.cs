@@ -18,8 +18,8 @@ namespace MotionStyle.Tests
     public class StylePlayerRootSkateTests : FixedFrameTimeFixture
     {
         const int Frames = 120; // 2 s at 60 Hz
-        // One frame's travel at the clip's 1 m/s is 1.7 cm; the first frames (which update the first evaluation follows,
-        // the root's fastest step so far still growing) take a few more.
+        // One frame's travel at the clip's 1 m/s is 1.7 cm: the root takes the skate a frame late (or in the same frame,
+        // if Unity's passes run the other way), plus which update the first evaluation follows.
         const float HeldWithinMetres = 0.1f;
 
         StylePlayerTestRig m_Rig;
