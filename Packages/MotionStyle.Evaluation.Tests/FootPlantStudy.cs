@@ -93,13 +93,29 @@ namespace MotionStyle.Evaluation.Tests
             }
         }
 
+        static readonly string[] RealTakeNames = { "normal_004", "normal_005", "active_002", "feminine_002" };
+
+        /// <summary>The largest planted-foot step of the real takes (their own contacts) at <paramref name="fps"/> (30: as recorded; else resampled).</summary>
+        internal static double RealTakesMaxSlide(double fps)
+        {
+            double max = 0;
+            foreach (string name in RealTakeNames)
+            {
+                MotionClip clip = Shared(name);
+                if (Math.Abs(fps - clip.FrameRate) > 1e-9) clip = MotionStyle.Core.Dofs.ClipResampling.Resample(clip, fps);
+                LegRig legs = LegDetection.Detect(clip.Skeleton);
+                max = Math.Max(max, SkateMetric.Measure(clip, legs, FootContactDetector.Detect(clip, legs)).Overall.MaxSlideCmPerFrame);
+            }
+            return max;
+        }
+
         /// <summary>The real takes' own planted-foot slide (<c>evaluate --skate</c>), at their 30 fps and resampled to 60.</summary>
         internal static string RealTakes()
         {
             var s = new StringBuilder();
             s.AppendLine("| real take | 30 fps mean/max | 60 fps mean/max |");
             s.AppendLine("| --- | ---: | ---: |");
-            foreach (string name in new[] { "normal_004", "normal_005", "active_002", "feminine_002" })
+            foreach (string name in RealTakeNames)
             {
                 MotionClip clip = Shared(name);
                 LegRig legs = LegDetection.Detect(clip.Skeleton);

@@ -16,6 +16,12 @@ namespace MotionStyle.Evaluation.Tests
         // are the neutral's last stance, one ground for both feet: run time 0.05-0.16, offline 0.01-0.08.
         const double MaxDeepestCm = 0.2;
 
+        // The bound for the largest planted step (the output's own contacts, evaluate --skate): no larger than the
+        // real takes' largest at the same rate (normal 4-5, active 2, feminine 2: 1.30 cm/frame at 30 fps, 1.13 at 60).
+        // Before (locks held the foot where it was on the frame the contact weight reached 0.9): 1.05-2.26 offline and
+        // 0.88-1.69 at run time at 30 fps; since a lock begins where the weight crossed 0.9 between the frames: 0.45-1.14
+        // and 0.49-0.90 (60 fps: 0.51-0.99 and 0.69-0.92).
+
         [Test]
         public void HeldOutWalks_OnePlant_OfflineAndAtRunTime()
         {
@@ -25,8 +31,11 @@ namespace MotionStyle.Evaluation.Tests
                     rows.Add(FootPlantStudy.Measure(pair, sets, target, fps));
             TestContext.WriteLine(FootPlantStudy.Table(rows));
             TestContext.WriteLine(FootPlantStudy.RealTakes());
+            var realMax = new Dictionary<double, double> { [30.0] = FootPlantStudy.RealTakesMaxSlide(30), [60.0] = FootPlantStudy.RealTakesMaxSlide(60) };
             foreach (FootPlantStudy.Row r in rows)
             {
+                Assert.LessOrEqual(r.Offline.OwnMax, realMax[r.Fps], $"{r.Pair} at {r.Fps} fps: offline largest planted step against real takes', cm/frame");
+                Assert.LessOrEqual(r.Runtime.OwnMax, realMax[r.Fps], $"{r.Pair} at {r.Fps} fps: runtime largest planted step against real takes', cm/frame");
                 Assert.Less(r.RuntimeToOfflineCm, MaxRuntimeToOfflineCm, $"{r.Pair} at {r.Fps} fps: runtime against offline, cm");
                 Assert.Less(r.PlantOnlyToRuntimeCm, MaxRuntimeToOfflineCm, $"{r.Pair} at {r.Fps} fps: runtime against offline without the root correction, cm");
                 Assert.LessOrEqual(r.Offline.DeepestCm, MaxDeepestCm, $"{r.Pair} at {r.Fps} fps: offline depth, cm");

@@ -28,6 +28,8 @@ namespace MotionStyle.Core.Playback
         // landing): the skate the root correction (RootSkateCorrection.Measure) takes out of the root.
         internal Vec3 ContactStep;
         internal int HasContactStep;
+        // The contact weight of the frame before: where between the frames the weight reached LockWeight.
+        internal double PreviousWeight;
     }
 
     /// <summary>
@@ -117,10 +119,14 @@ namespace MotionStyle.Core.Playback
             {
                 if (state.Locked == 0)
                 {
-                    // A new lock holds the foot where it is now, what is left of the last release included: the foot stops
-                    // where it touches down (no velocity is carried into a lock).
+                    // A new lock holds the foot where it was when the weight reached LockWeight, between the frame before
+                    // and this one (linearly), what is left of the last release included: the foot stops where it touches
+                    // down (no velocity is carried into a lock), and where does not depend on where the frames fall. Held
+                    // where it is now, a styled foot still sliding when the neutral's contact began stepped 1-2 cm into the
+                    // lock's first frame (the largest planted steps left, 1.1-2.3 cm/frame at 30 fps on held-out walks).
                     state.Stance = new StanceState();
-                    state.Base = new Vec3(state.Residual.X, 0, state.Residual.Z);
+                    Vec3 back = LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor);
+                    state.Base = new Vec3(state.Residual.X - back.X, 0, state.Residual.Z - back.Z);
                     state.BaseYaw = state.ResidualYaw;
                     state.Residual = Vec3.Zero;
                     state.ResidualVelocity = Vec3.Zero;
@@ -179,6 +185,7 @@ namespace MotionStyle.Core.Playback
             state.HasPrevious = 1;
             state.PreviousOffset = offset;
             state.PreviousYaw = yaw;
+            state.PreviousWeight = w;
             state.Anchor = offset;
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
             footYaw = yaw * k;
@@ -202,6 +209,19 @@ namespace MotionStyle.Core.Playback
             state.ResidualYaw = yaw;
             state.ResidualYawVelocity = yawRate;
             state.Locked = 0;
+        }
+
+        // The part of the lower point's horizontal step since the frame before that came after the weight reached LockWeight
+        // (none on the first frame, or when the weight was already there: a lock let go by its radius does not relock).
+        static Vec3 LockStepBack(in FootLockState state, double w, Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor)
+        {
+            double before = state.PreviousWeight;
+            if (state.HasPrevious == 0 || !(before < LockWeight && w > before)) return Vec3.Zero;
+            double after = 1 - (LockWeight - before) / (w - before);
+            bool toeLower = toe.Y - toeFloor < ankle.Y - ankleFloor;
+            double dx = toeLower ? toe.X - state.PreviousToe.X : ankle.X - state.PreviousAnkle.X;
+            double dz = toeLower ? toe.Z - state.PreviousToe.Z : ankle.Z - state.PreviousAnkle.Z;
+            return new Vec3(dx * after, 0, dz * after);
         }
 
         static bool Moving(in FootLockState state, double settled) =>

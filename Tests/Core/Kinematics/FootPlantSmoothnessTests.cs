@@ -14,8 +14,11 @@ namespace MotionStyle.Core.Tests.Kinematics
         // the clip, releases inertialised): knee steps within 0.01 degree of the input's, thigh steps up to +0.51
         // (feminine_001: a released foot's offset still decaying in early swing); before (offset held, weight faded) within 0.1.
         const double PopAllowanceDegrees = 0.6;
-        // How far IK may bend a real walk's knee away from its animation to hold the feet (measured up to 3.0 deg).
-        const double MaxKneeEditDegrees = 5;
+        // How far IK may bend a real walk's knee away from its animation to hold the feet. Measured up to 3.0 deg; since a
+        // lock begins where the contact weight crossed FootLock.LockWeight between the frames (the foot held back by the part
+        // of its landing step after that instant, so a styled foot still sliding when the contact begins does not step into
+        // the lock: issue 21), up to 6.1 (feminine_001, active_001; the others 1.6-4.0), with no knee step added.
+        const double MaxKneeEditDegrees = 7;
 
         static IEnumerable<string> Clips() => KinematicsTestData.ShippedClips;
 
