@@ -8,7 +8,7 @@ namespace MotionStyle.Evaluation.Tests
     {
         // The bound for runtime against offline, mean body-frame distance (scored on these held-out pairs; nothing was
         // tuned on them). Before (offline: the paper's whole-clip root skate removal, then the plant; run time: the plant
-        // alone) 0.62-0.69 cm; now both take the root correction frame by frame (RootSkateCorrection): 0.05-0.22 cm, what
+        // alone) 0.62-0.69 cm; now both take the root correction frame by frame (RootSkateCorrection): 0.05-0.23 cm, what
         // is left being where the 30 % jittered frames fall. The plant alone (both without the root correction) stays within it too.
         const double MaxRuntimeToOfflineCm = 0.3;
         // Deepest contact frame below the neutral's floor (the neutral's contacts mapped onto the output). Before: run time
@@ -18,9 +18,9 @@ namespace MotionStyle.Evaluation.Tests
 
         // The bound for the largest planted step (the output's own contacts, evaluate --skate): no larger than the
         // real takes' largest at the same rate (normal 4-5, active 2, feminine 2: 1.30 cm/frame at 30 fps, 1.13 at 60).
-        // Before (locks held the foot where it was on the frame the contact weight reached 0.9): 1.05-2.26 offline and
-        // 0.88-1.69 at run time at 30 fps; since a lock begins where the weight crossed 0.9 between the frames: 0.45-1.14
-        // and 0.49-0.90 (60 fps: 0.51-0.99 and 0.69-0.92).
+        // Before (main at 58cf12f: locks held the foot where it was on the frame the contact weight reached 0.9, and the
+        // whole-clip root pass): 1.34-2.19 offline and 1.37-1.69 at run time at 30 fps; since a lock begins where the weight
+        // crossed 0.9 between the frames: 0.45-1.14 and 0.49-0.90 (60 fps: 0.51-0.99 and 0.69-0.92).
 
         [Test]
         public void HeldOutWalks_OnePlant_OfflineAndAtRunTime()

@@ -40,8 +40,8 @@ namespace MotionStyle.Core.Playback
     /// <list type="bullet">
     /// <item>Lock: while the neutral's contact weight is full, the point in contact (heel, then the toe once it carries
     /// the foot) is held where the foot was when the lock began, the foot turned about the pinned toe so a lowered heel
-    /// keeps its place (<see cref="StanceStep"/>). A lock begins where the foot is, what is left of the last release
-    /// included, and stops it there.</item>
+    /// keeps its place (<see cref="StanceStep"/>). A lock begins where the foot was when the weight reached the lock's
+    /// level between the frames, what is left of the last release included, and stops it there.</item>
     /// <item>Release: at the contact's end, or when the animation has moved beyond the unlock radius, the lock's offset is
     /// inertialised: it keeps its position and its velocity (the foot leaves from the lock's rest) and decays by a
     /// critically damped spring (<see cref="Inertialization"/>), the same curve in time at any frame rate.</item>
@@ -123,7 +123,7 @@ namespace MotionStyle.Core.Playback
                     // and this one (linearly), what is left of the last release included: the foot stops where it touches
                     // down (no velocity is carried into a lock), and where does not depend on where the frames fall. Held
                     // where it is now, a styled foot still sliding when the neutral's contact began stepped 1-2 cm into the
-                    // lock's first frame (the largest planted steps left, 1.1-2.3 cm/frame at 30 fps on held-out walks).
+                    // lock's first frame (the largest planted steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
                     state.Stance = new StanceState();
                     Vec3 back = LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor);
                     state.Base = new Vec3(state.Residual.X - back.X, 0, state.Residual.Z - back.Z);
