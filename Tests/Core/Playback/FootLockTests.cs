@@ -126,13 +126,45 @@ namespace MotionStyle.Core.Tests.Playback
             {
                 var ankle = new Vec3(2 * f, 9, 0); // 2 cm a frame: 22.5 cm (0.25 x 90) is passed after 12 frames
                 Step(ref state, 1, ankle, ankle + up);
-                if (state.Locked == 0 && unlockedAt < 0) unlockedAt = f;
+                if (state.Locked == 0 && unlockedAt < 0)
+                {
+                    unlockedAt = f;
+                    Assert.AreEqual(0, state.HasContactStep, "the step that breaks the lock is a jump, not skate for the root to follow");
+                }
+                else if (unlockedAt < 0 && f > 0)
+                {
+                    Assert.AreEqual(1, state.HasContactStep, $"frame {f}: the locked heel's step is measured");
+                    Assert.AreEqual(2.0, state.ContactStep.X, Tolerance, $"frame {f}: what the root correction reads");
+                }
             }
             Assert.AreEqual(12, unlockedAt, "let go on the first frame beyond the radius");
             Assert.AreEqual(0, state.Locked, "stays free while the same contact lasts");
             Step(ref state, 0, new Vec3(80, 9, 0), new Vec3(80, 9, 0) + up);
             Step(ref state, 1, new Vec3(81, 9, 0), new Vec3(81, 9, 0) + up);
             Assert.AreEqual(1, state.Locked, "a new contact locks");
+        }
+
+        // A heel still sliding 2 cm a frame as the contact weight goes 0.5, 0.84 (the eased frame before a stance at 30 fps),
+        // 1: the weight reached LockWeight (0.9) three eighths of the way into the last frame, so the lock holds the heel
+        // where it was then, 1.25 cm behind its animation, and keeps it there. Before, the lock held it where it was at the
+        // frame's end, after the whole step (the largest planted steps left on held-out walks, up to 2.2 cm/frame).
+        [Test]
+        public void Lock_BeginsWhereTheWeightCrossedItsLevel_BetweenTheFrames()
+        {
+            var state = new FootLockState();
+            var up = new Vec3(0, -2, 15); // heel 1 cm above its floor (8), toe 4 cm above its (3): the heel is the lower point
+            double[] weights = { 0.5, 0.84, 1, 1, 1 };
+            double heldX = 4 - (1 - (FootLock.LockWeight - 0.84) / (1 - 0.84)) * 2;
+            Assert.AreEqual(2.75, heldX, Tolerance, "the crossing's place: 0.375 of the way from x = 2 to x = 4");
+            for (int f = 0; f < weights.Length; f++)
+            {
+                var ankle = new Vec3(2 * f, 9, 0);
+                FootPlantGoal goal = Step(ref state, weights[f], ankle, ankle + up);
+                if (f < 2) { Assert.AreEqual(0, state.Locked, $"frame {f}: not yet locked"); continue; }
+                Assert.AreEqual(1, state.Locked, $"frame {f}");
+                Assert.AreEqual(heldX, goal.AnkleTarget.X, 1e-9, $"frame {f}: held where the weight crossed 0.9");
+                Assert.AreEqual(0.0, goal.AnkleTarget.Z, 1e-9, $"frame {f}");
+            }
         }
 
         // The floor follows the ground: after a stance on a 10 cm step up, a foot below the new level is lifted onto it
