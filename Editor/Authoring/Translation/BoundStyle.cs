@@ -13,15 +13,15 @@ namespace MotionStyle.Authoring.Translation
 {
     /// <summary>
     /// SF sets bound to one target's DOFs, once: the application model (<see cref="StyleApplication"/>: timing,
-    /// looping, alignment), the sets' baked offset tables (<see cref="StyleTable"/>, the same tables the Unity job
+    /// looping, alignment), the sets' tabulated offset tables (<see cref="StyleTable"/>, the same tables the Unity job
     /// reads) and the target sampled per instant. <see cref="Pose"/> is the per-frame step every caller runs, offline at
     /// the analysis rate or at run time at any frame rate; it allocates nothing. Each set has two tables, the full one and
-    /// the posture-only one (<see cref="StyleTable.BakeForDirections"/>), which a <see cref="DirectionFollower"/>
+    /// the posture-only one (<see cref="StyleTable.TabulateForDirections"/>), which a <see cref="DirectionFollower"/>
     /// (<see cref="NewFollower"/>) cross-fades as the target's direction of travel changes frame by frame.
     /// </summary>
     public sealed class BoundStyle
     {
-        readonly CubicFrames _target;
+        readonly CubicSignals _target;
         readonly float[] _offsets;
         readonly TravelDirection[] _setTravel;
         readonly TravelDirection _targetTravel;
@@ -39,7 +39,7 @@ namespace MotionStyle.Authoring.Translation
             Target = target;
             Shares = shares;
             UnstyledDofs = unstyled;
-            _target = new CubicFrames(target.Signals);
+            _target = new CubicSignals(target.Signals);
             _offsets = new float[target.DofCount];
         }
 
@@ -139,8 +139,8 @@ namespace MotionStyle.Authoring.Translation
                     SecondaryFeatureSet s = sets[i].Set;
                     cadence[i] = s.Temporal.Ratio;
                     speed[i] = gaitDuration == GaitDuration.Speed ? s.Temporal.SpeedRatio : null;
-                    StyleTable.BakeForDirections(s, channelOfDof, t.DofCount, false, null, movementScale, out tables[i], out tables[n + i]);
-                    residuals[i] = ResidualTable.Bake(s, channelOfDof, movementScale, s.Source.Travel);
+                    StyleTable.TabulateForDirections(s, channelOfDof, t.DofCount, false, null, movementScale, out tables[i], out tables[n + i]);
+                    residuals[i] = ResidualTable.Tabulate(s, channelOfDof, movementScale, s.Source.Travel);
                     setTravel[i] = s.Source.Travel;
                     string? note = DirectionRule.Note(s.Source.Travel, targetTravel);
                     if (note != null && !notes.Contains(note)) notes.Add(note);
@@ -235,7 +235,7 @@ namespace MotionStyle.Authoring.Translation
         static double[] PhaseAtRate(double[] phase, double targetRate, double rate, int frames)
         {
             var result = new double[frames];
-            var spline = new CubicFrames(new[] { phase });
+            var spline = new CubicSignals(new[] { phase });
             for (int i = 0; i < frames; i++) result[i] = spline.At(0, i * targetRate / rate);
             return result;
         }

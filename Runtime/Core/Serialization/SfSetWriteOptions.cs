@@ -22,7 +22,7 @@ namespace MotionStyle.Core.Serialization
 
         /// <summary>
         /// Write feature and signal matrices (movement, posture, cycle form, neutral signals, J(omega)) at float32
-        /// precision: the player bakes features to floats, so nothing it reads changes. Scalars, DOF omegas and weights,
+        /// precision: the player tabulates features as floats, so nothing it reads changes. Scalars, DOF omegas and weights,
         /// the skeleton and the warp path keep double precision: they drive timing, decoding and where on the timeline a
         /// frame falls (a float warp, 6e-5 frames coarse at frame 800, moved CoTW results by 1.4e-4 instead of 1e-5).
         /// </summary>
@@ -36,7 +36,7 @@ namespace MotionStyle.Core.Serialization
 
         /// <summary>
         /// True when application reads <paramref name="set"/>'s cycle form, not its per-frame features: a cycle form
-        /// not extracted by CoTW (the gait path of <c>StyleTable.Bake</c> and <c>BoundStyle</c>). Then per-frame
+        /// not extracted by CoTW (the gait path of <c>StyleTable.Tabulate</c> and <c>BoundStyle</c>). Then per-frame
         /// movement, posture, warp path and neutral signals may be absent.
         /// </summary>
         public static bool CycleFormCarries(SecondaryFeatureSet set)

@@ -16,8 +16,6 @@ namespace MotionStyle.Internal
     /// </summary>
     sealed class StyleJobBinder : IDisposable
     {
-        const double ContactBlendSeconds = 0.1; // as the offline correction's default blend
-
         NativeArray<StyleSlot> m_Slots;
         NativeArray<ResidualSlot> m_ResidualSlots;
         NativeArray<float> m_ResidualValues;
@@ -56,7 +54,7 @@ namespace MotionStyle.Internal
         public NativeArray<RootSkateState> RootSkate => m_RootSkate;
         /// <summary>
         /// Whether the binding plays the model's timeline path: one set, not played by gait phase (a non-gait set, or one
-        /// extracted by CoTW), its table on the style's own timeline (uniform over its frames, open) as the CLI bakes it.
+        /// extracted by CoTW), its table on the style's own timeline (uniform over its frames, open) as the CLI tabulates it.
         /// </summary>
         public bool Timeline { get; private set; }
         /// <summary>Timeline path: the set's frame count and analysis rate, Hz.</summary>
@@ -125,37 +123,24 @@ namespace MotionStyle.Internal
             var setTravel = new TravelDirection[n];
             bool anyCyclic = false;
             Timeline = false;
-            FootContacts referenceContacts = null;
-            double referenceRate = 0;
+            var contactOffers = new (string, bool, double)[n];
             for (int i = 0; i < sets.Count; i++)
             {
-                SecondaryFeatureSet core = sets[i].ToFeatureSet();
-                // Sets extracted from BVH are right-handed; the generic rig (imported mirrored in X) gets them mirrored once, here.
-                if (!humanoid && FrameMirror.IsBvhFrame(core)) core = FrameMirror.BvhToUnity(core);
+                SecondaryFeatureSet core = PlayerTables.InRigFrame(sets[i].ToFeatureSet(), humanoid);
                 var names = new string[core.DofCount];
                 for (int d = 0; d < names.Length; d++) names[d] = core.Dofs[d].Name;
-                // The one direction rule (DirectionRule, in the core): what of the set transfers to this neutral's direction.
                 int[] channelOfDof = DofNames.Map(names, rig.Names);
-                // One timeline set plays the model's timeline path (StyleApplication.ForTimelineOfClip, built by the player from
-                // the bound alignment): its table is the style's own open timeline, read at the model's progress, as BoundStyle
-                // bakes it. Several timeline sets (which the model refuses to blend) keep the clip-time tables of the alignment.
-                bool timeline = n == 1 && !StyleTable.PlaysByPhase(core);
+                // Core's PlayerTables decides the path and tabulates the set (the direction rule included); copied as they are.
+                bool timeline = PlayerTables.PlaysTimeline(n, core);
                 if (timeline) (Timeline, TimelineFrames, TimelineRate) = (true, core.Source.FrameCount, core.Source.FrameRate);
-                StyleTable.BakeForDirections(core, channelOfDof, channels, looped && !timeline, timeline ? null : PlayerModel.StyleFramesOfClipFrames(binding.AlignmentOf(sets[i])), 1,
-                    out tables[i], out tables[n + i]);
+                PlayerSetTables tabulated = PlayerTables.Of(core, timeline, channelOfDof, channels, looped, binding.AlignmentOf(sets[i]), binding.Travel);
+                (tables[i], tables[n + i], residuals[i]) = (tabulated.Full, tabulated.PostureOnly, tabulated.Residual);
+                if (tabulated.DirectionNote != null && !notes.Contains(tabulated.DirectionNote)) notes.Add(tabulated.DirectionNote);
                 setTravel[i] = core.Source.Travel;
-                string note = tables[i].Coordinate == TableCoordinate.GaitPhase ? DirectionRule.Note(core.Source.Travel, binding.Travel) : null;
-                if (note != null && !notes.Contains(note)) notes.Add(note);
-                // The residual plays beside a cycle form only (a timeline table already holds the whole movement), with the full table.
-                residuals[i] = tables[i].Coordinate == TableCoordinate.GaitPhase ? ResidualTable.Bake(core, channelOfDof, 1, core.Source.Travel) : null;
                 Cadence[i] = core.Temporal.Ratio;
                 Speed[i] = core.Temporal.SpeedRatio;
-                anyCyclic |= tables[i].Coordinate == TableCoordinate.GaitPhase;
-                if (referenceContacts == null && sets[i].HasNeutralContacts && sets[i].NeutralName == clipName)
-                {
-                    referenceContacts = sets[i].GetNeutralContacts();
-                    referenceRate = sets[i].FrameRate;
-                }
+                anyCyclic |= tabulated.PlaysByPhase;
+                contactOffers[i] = (sets[i].NeutralName, sets[i].HasNeutralContacts, sets[i].FrameRate);
             }
 
             DirectionNotes = notes.ToArray();
@@ -198,7 +183,12 @@ namespace MotionStyle.Internal
             }
             m_FeetClip = clipName;
 
-            StyleSlot contactSlot = BuildContacts(binding.Contacts(), referenceContacts, referenceRate, anyCyclic, looped, out bool hasContacts);
+            // Core's FootContactChoice decides where the contacts come from and builds their table; copied as it is.
+            int reference = FootContactChoice.ReferenceSet(contactOffers, clipName);
+            ContactSource = FootContactChoice.Choose(binding.Contacts(), reference >= 0 ? sets[reference].GetNeutralContacts() : null,
+                anyCyclic, looped, out float[] contactTable, out StyleSlot contactSlot);
+            m_Contacts = Persistent(contactTable ?? new float[ContactTable.Channels]);
+            bool hasContacts = ContactSource != FootContactSource.None;
             bool legs = humanoid ? BuildHumanLegs(animator) : BuildLegs(animator, left, right);
             if (!m_Legs.IsCreated) m_Legs = Persistent(new TransformStreamHandle[2 * StyleJob.JointsPerLeg]);
             Legs = FootPlantRig.Choose(humanoid, legs, hasContacts, out string legNote);
@@ -233,31 +223,6 @@ namespace MotionStyle.Internal
                 HeightBone = rig.HeightBone != null ? BindOnce(animator, rig.HeightBone) : default, // once per enable, as every bone
                 RootMotionScale = 1f,
             };
-        }
-
-        StyleSlot BuildContacts(FootContacts bound, FootContacts reference, double referenceRate, bool anyCyclic, bool looped, out bool hasContacts)
-        {
-            float[] table = null;
-            StyleSlot slot = default;
-            if (bound != null)
-            {
-                table = ContactTable.FromContacts(bound, ContactBlendSeconds, looped, out slot);
-                ContactSource = FootContactSource.BoundNeutral;
-            }
-            else if (reference != null && referenceRate > 0)
-            {
-                table = ContactTable.FromContacts(reference, ContactBlendSeconds, looped, out slot);
-                ContactSource = FootContactSource.ReferenceNeutral;
-            }
-            else if (anyCyclic)
-            {
-                table = ContactTable.FromGaitPhase(CycleForm.DefaultSamples, ContactTable.DefaultStanceFraction, ContactTable.DefaultBlendCycles, out slot);
-                ContactSource = FootContactSource.AssumedFromGaitPhase;
-            }
-            else ContactSource = FootContactSource.None;
-            hasContacts = table != null;
-            m_Contacts = Persistent(table ?? new float[ContactTable.Channels]);
-            return slot;
         }
 
         bool BuildLegs(Animator animator, LegBones left, LegBones right)
