@@ -32,27 +32,31 @@ namespace MotionStyle
             if (m_Animator == null) return;
             bool discard = m_DiscardRootMotion;
             m_DiscardRootMotion = false;
+            bool animatorDelta = !discard && m_Animator.applyRootMotion && m_RootMotion == RootMotionPath.AnimatorDelta && m_Binder != null;
+            Vector3 skate = RootSkateStep(animatorDelta && m_RemoveRootSkate);
             if (discard || !m_Animator.applyRootMotion) return;
-            if (m_RootMotion == RootMotionPath.StreamVelocity || m_Binder == null)
+            if (!animatorDelta)
             {
                 m_Animator.ApplyBuiltinRootMotion();
                 return;
             }
             float scale = m_Binder.Job.RootMotionScale > 0f ? m_Binder.Job.RootMotionScale : 1f;
-            Vector3 step = m_Animator.deltaPosition * scale;
-            transform.position += step + RootSkateStep();
+            transform.position += m_Animator.deltaPosition * scale + skate;
             transform.rotation *= m_Animator.deltaRotation;
         }
 
         // The root's extra step against the stance feet's skate, decided by Core (RootSkateCorrection) from what the job
-        // measured on the poses before; off, the correction is forgotten so that switching it on starts from zero.
-        Vector3 RootSkateStep()
+        // measured on the poses before. Whenever this frame's root motion does not take it (the switch off, Apply Root Motion
+        // off, the Stream Velocity path, a discarded evaluation) it is forgotten, so a correction never piles up unseen and
+        // lands later as a jump.
+        Vector3 RootSkateStep(bool take)
         {
+            if (m_Binder == null) return Vector3.zero;
             Unity.Collections.NativeArray<RootSkateState> shared = m_Binder.RootSkate;
             if (!shared.IsCreated) return Vector3.zero;
             RootSkateState state = shared[0];
             Vector3 change = Vector3.zero;
-            if (m_RemoveRootSkate) change = UnityConversions.ToUnity(RootSkateCorrection.Take(ref state, m_Binder.Job.DeltaSeconds));
+            if (take) change = UnityConversions.ToUnity(RootSkateCorrection.Take(ref state, m_Binder.Job.DeltaSeconds));
             else RootSkateCorrection.Reset(ref state);
             shared[0] = state;
             return change;
