@@ -85,13 +85,13 @@ namespace MotionStyle.Core.Kinematics
         static double YawFromTo(Vec3 a, Vec3 b)
         {
             double cross = a.Z * b.X - a.X * b.Z, dot = a.X * b.X + a.Z * b.Z;
-            return cross == 0 && dot == 0 ? 0 : Math.Atan2(cross, dot);
+            return cross == 0 && dot == 0 ? 0 : Trig.Atan2(cross, dot);
         }
 
         /// <summary>v turned by <paramref name="angle"/> radians about +Y (right-handed: +X goes to -Z at 90 degrees).</summary>
         public static Vec3 RotateAboutVertical(Vec3 v, double angle)
         {
-            double c = Math.Cos(angle), s = Math.Sin(angle);
+            Trig.SinCos(angle, out double s, out double c); // Trig: Mono's Math.Sin/Cos are x87 instructions (30-80 ns each)
             return new Vec3(v.X * c + v.Z * s, v.Y, -v.X * s + v.Z * c);
         }
 
