@@ -19,6 +19,8 @@ namespace MotionStyle.Core.Tests.Kinematics
         // within a contact drift: a touch-down frame's step is the landing, not skate, in the metric too.
         // LegSwayRotation: each thigh's channels get a 4 degree, 1.3 Hz sway, out of phase between the legs, so
         // each stance foot skates differently and the root alone cannot fix it.
+        const double DriftPerFrameCm = 0.4;
+
         static MotionClip Skating(MotionClip neutral, FootContacts contacts, Skate kind)
         {
             MotionClip clip = neutral.WithName(neutral.Name + "_skating_" + kind);
@@ -29,7 +31,7 @@ namespace MotionStyle.Core.Tests.Kinematics
                 double drift = 0;
                 for (int f = 0; f < clip.FrameCount; f++)
                 {
-                    if (f > 0 && (Held(contacts.Left, f) || Held(contacts.Right, f))) drift += 0.4;
+                    if (f > 0 && (Held(contacts.Left, f) || Held(contacts.Right, f))) drift += DriftPerFrameCm;
                     clip.Values[f * clip.ChannelCount + x] += drift;
                 }
             }
@@ -69,16 +71,20 @@ namespace MotionStyle.Core.Tests.Kinematics
             Assert.That(after.Overall.MaxSlideCmPerFrame, Is.LessThanOrEqualTo(own.Overall.MaxSlideCmPerFrame));
 
             AssertBoneLengthsKept(corrected, legs);
+            // The root takes the stance feet's skate as it comes, one frame late and unlimited (RootSkateCorrection): a
+            // corrected root step exceeds the input's largest by at most the largest skate step it takes
+            // (LegSwayRotation: 5.86 -> 6.30 cm, its stance feet skating up to 2.24 cm a frame).
             double stepBefore = MaxRootStep(skating), stepAfter = MaxRootStep(corrected);
-            TestContext.WriteLine($"largest root step: {stepBefore:F3} cm before, {stepAfter:F3} cm after");
-            Assert.That(stepAfter, Is.LessThanOrEqualTo(stepBefore + Rounding));
+            TestContext.WriteLine($"largest root step: {stepBefore:F3} cm before, {stepAfter:F3} cm after; largest skate step {before.Overall.MaxSlideCmPerFrame:F3} cm");
+            Assert.That(stepAfter, Is.LessThanOrEqualTo(stepBefore + before.Overall.MaxSlideCmPerFrame + Rounding));
         }
 
         [Test]
         public void Apply_RootCorrection_TakesTheCommonDriftOutOfTheRoot()
         {
             // The drift moves the body with both feet; the legs cannot absorb a metre of it, the root must. So the
-            // corrected skating root follows the corrected neutral's root, whatever the drift added.
+            // corrected skating root follows the corrected neutral's root, whatever the drift added: within one frame's
+            // drift (the root takes the skate a frame after the feet measured it, as the player's root motion does).
             MotionClip neutral = KinematicsTestData.Clip(KinematicsTestData.Neutral);
             LegRig legs = LegDetection.Detect(neutral.Skeleton);
             FootContacts contacts = FootContactDetector.Detect(neutral, legs);
@@ -87,7 +93,7 @@ namespace MotionStyle.Core.Tests.Kinematics
             double residual = MaxRootShift(FootPlantCorrection.Apply(neutral, legs, contacts), FootPlantCorrection.Apply(skating, legs, contacts));
             TestContext.WriteLine($"drift added to the root: up to {drift:F1} cm; corrected roots differ by up to {residual:F3} cm");
             Assert.That(drift, Is.GreaterThan(50));
-            Assert.That(residual, Is.LessThan(1));
+            Assert.That(residual, Is.LessThan(DriftPerFrameCm + 0.05), "one frame's drift, the root's lag");
         }
 
         [Test]
