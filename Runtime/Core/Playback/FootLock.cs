@@ -24,6 +24,12 @@ namespace MotionStyle.Core.Playback
         // Floor levels of the ankle and toe: the neutral's lowest in its last full contact, and in the one under way.
         internal double LastAnkleFloor, LastToeFloor, StanceAnkleFloor, StanceToeFloor;
         internal int HasLastFloor, InFloorStance;
+        // This frame's horizontal step of the locked point in contact (none on a lock's first frame: that step is the
+        // landing): the skate the root correction (RootSkateCorrection.Measure) takes out of the root.
+        internal Vec3 ContactStep;
+        internal int HasContactStep;
+        // The contact weight of the frame before: where between the frames the weight reached LockWeight.
+        internal double PreviousWeight;
     }
 
     /// <summary>
@@ -34,8 +40,8 @@ namespace MotionStyle.Core.Playback
     /// <list type="bullet">
     /// <item>Lock: while the neutral's contact weight is full, the point in contact (heel, then the toe once it carries
     /// the foot) is held where the foot was when the lock began, the foot turned about the pinned toe so a lowered heel
-    /// keeps its place (<see cref="StanceStep"/>). A lock begins where the foot is, what is left of the last release
-    /// included, and stops it there.</item>
+    /// keeps its place (<see cref="StanceStep"/>). A lock begins where the foot was when the weight reached the lock's
+    /// level between the frames, what is left of the last release included, and stops it there.</item>
     /// <item>Release: at the contact's end, or when the animation has moved beyond the unlock radius, the lock's offset is
     /// inertialised: it keeps its position and its velocity (the foot leaves from the lock's rest) and decays by a
     /// critically damped spring (<see cref="Inertialization"/>), the same curve in time at any frame rate.</item>
@@ -113,10 +119,14 @@ namespace MotionStyle.Core.Playback
             {
                 if (state.Locked == 0)
                 {
-                    // A new lock holds the foot where it is now, what is left of the last release included: the foot stops
-                    // where it touches down (no velocity is carried into a lock).
+                    // A new lock holds the foot where it was when the weight reached LockWeight, between the frame before
+                    // and this one (linearly), what is left of the last release included: the foot stops where it touches
+                    // down (no velocity is carried into a lock), and where does not depend on where the frames fall. Held
+                    // where it is now, a styled foot still sliding when the neutral's contact began stepped 1-2 cm into the
+                    // lock's first frame (the largest planted steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
                     state.Stance = new StanceState();
-                    state.Base = new Vec3(state.Residual.X, 0, state.Residual.Z);
+                    Vec3 back = LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor);
+                    state.Base = new Vec3(state.Residual.X - back.X, 0, state.Residual.Z - back.Z);
                     state.BaseYaw = state.ResidualYaw;
                     state.Residual = Vec3.Zero;
                     state.ResidualVelocity = Vec3.Zero;
@@ -124,21 +134,27 @@ namespace MotionStyle.Core.Playback
                     state.ResidualYawVelocity = 0;
                     state.Locked = 1;
                 }
+                Vec3 slid = state.Stance.Slid;
+                state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
                     ankleFloor, toeFloor, toeDown, lift, out offset, out yaw);
+                state.ContactStep = new Vec3(state.Stance.Slid.X - slid.X, 0, state.Stance.Slid.Z - slid.Z);
                 offset += state.Base;
                 yaw += state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
                 if (offset.X * offset.X + offset.Z * offset.Z > radius * radius)
                 {
-                    // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end.
+                    // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end;
+                    // a step that breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
                     state.Unlocked = 1;
+                    state.HasContactStep = 0;
                     Velocities(state, offset, yaw, step, out Vec3 v, out double yawRate);
                     Release(ref state, offset, yaw, v, yawRate);
                 }
             }
             else
             {
+                state.HasContactStep = 0;
                 offset = new Vec3(state.Residual.X, lift, state.Residual.Z);
                 yaw = state.ResidualYaw;
             }
@@ -169,6 +185,7 @@ namespace MotionStyle.Core.Playback
             state.HasPrevious = 1;
             state.PreviousOffset = offset;
             state.PreviousYaw = yaw;
+            state.PreviousWeight = w;
             state.Anchor = offset;
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
             footYaw = yaw * k;
@@ -192,6 +209,19 @@ namespace MotionStyle.Core.Playback
             state.ResidualYaw = yaw;
             state.ResidualYawVelocity = yawRate;
             state.Locked = 0;
+        }
+
+        // The part of the lower point's horizontal step since the frame before that came after the weight reached LockWeight
+        // (none on the first frame, or when the weight was already there: a lock let go by its radius does not relock).
+        static Vec3 LockStepBack(in FootLockState state, double w, Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor)
+        {
+            double before = state.PreviousWeight;
+            if (state.HasPrevious == 0 || !(before < LockWeight && w > before)) return Vec3.Zero;
+            double after = 1 - (LockWeight - before) / (w - before);
+            bool toeLower = toe.Y - toeFloor < ankle.Y - ankleFloor;
+            double dx = toeLower ? toe.X - state.PreviousToe.X : ankle.X - state.PreviousAnkle.X;
+            double dz = toeLower ? toe.Z - state.PreviousToe.Z : ankle.Z - state.PreviousAnkle.Z;
+            return new Vec3(dx * after, 0, dz * after);
         }
 
         static bool Moving(in FootLockState state, double settled) =>
