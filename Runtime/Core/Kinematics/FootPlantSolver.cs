@@ -101,7 +101,8 @@ namespace MotionStyle.Core.Kinematics
             if (axisSq > 0)
             {
                 double fx = pose.ToePosition.X - pose.AnklePosition.X, fy = pose.ToePosition.Y - pose.AnklePosition.Y, fz = pose.ToePosition.Z - pose.AnklePosition.Z;
-                double kneeT = (ux * hx + uy * hy + uz * hz) / axisSq, toesT = (fx * hx + fy * hy + fz * hz) / axisSq;
+                double inverseAxisSq = 1 / axisSq; // one division for both projections
+                double kneeT = (ux * hx + uy * hy + uz * hz) * inverseAxisSq, toesT = (fx * hx + fy * hy + fz * hz) * inverseAxisSq;
                 double ax = ux - hx * kneeT, ay = uy - hy * kneeT, az = uz - hz * kneeT;  // knee across the hip-ankle line
                 double tx = fx - hx * toesT, ty = fy - hy * toesT, tz = fz - hz * toesT;  // toes across it
                 double toesLength = Math.Sqrt(tx * tx + ty * ty + tz * tz);

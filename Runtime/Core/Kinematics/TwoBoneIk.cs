@@ -75,13 +75,14 @@ namespace MotionStyle.Core.Kinematics
             double solved = SoftDistance(distance, l1, l2, softFraction);
 
             // 1. Bend: turn the mid joint about its hinge from its interior angle to the law-of-cosines angle.
-            double l1l2 = l1 * l2;
-            double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) / l1l2);
-            double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) / (2 * l1l2));
+            // One reciprocal of l1 l2 for the two cosines and the sine (a division is several multiplications' time).
+            double l1l2 = l1 * l2, inverseL1L2 = 1 / l1l2;
+            double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) * inverseL1L2);
+            double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) * (0.5 * inverseL1L2));
             double hx = aby * bcz - abz * bcy, hy = abz * bcx - abx * bcz, hz = abx * bcy - aby * bcx;
             double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             // |ab x bc| = l1 l2 sin(interior angle): the sine without a square root of its own.
-            double sin0 = hingeLength / l1l2;
+            double sin0 = hingeLength * inverseL1L2;
             if (sin0 > 1) sin0 = 1;
             if (hingeLength <= Degenerate * l1l2)
             {
@@ -94,33 +95,36 @@ namespace MotionStyle.Core.Kinematics
             }
             // Quat about the unit hinge by phi = interior angle - solved angle: (1 + cos phi, sin phi * axis) normalised,
             // which is (cos phi/2, sin phi/2 * axis) with one square root and no trig (Mono's square root goes through
-            // x87 and memory, so each one counts); its norm is 0 only at phi = pi exactly, a half turn.
+            // x87 and memory, so each one counts); its norm is 0 only at phi = pi exactly, a half turn. The bent chain
+            // rotates bc by the unnormalised quaternion divided by its squared norm, so the square root is off the
+            // dependency chain the swing and twist wait on: only the knee's final rotation needs it.
             double sin1 = Math.Sqrt(NonNegative(1 - cos1 * cos1));
-            BendAngle(cos0, cos1, sin0, sin1, out double cw, out double sinPhi, out double bn);
-            double bw, bs;
-            if (bn > 1e-300) { double inverse = 1 / bn; bw = cw * inverse; bs = sinPhi * inverse / hingeLength; }
-            else { bw = 0; bs = 1 / hingeLength; }
-            Bend(bw, bs, hx, hy, hz, abx, aby, abz, bcx, bcy, bcz, out double bx, out double by, out double bz,
-                out double acx, out double acy, out double acz);
+            BendAngle(cos0, cos1, sin0, sin1, out double cw, out double sinPhi, out double bnSq);
+            double us, inverseBnSq, bw, bs;
+            if (bnSq > 1e-300)
+            {
+                inverseBnSq = 1 / bnSq; us = sinPhi / hingeLength;
+                double inverse = 1 / Math.Sqrt(bnSq);
+                bw = cw * inverse; bs = us * inverse;
+            }
+            else { cw = 0; us = 1 / hingeLength; inverseBnSq = 1; bw = 0; bs = us; }
+            Bend(cw, us, inverseBnSq, hx, hy, hz, abx, aby, abz, bcx, bcy, bcz, out double acx, out double acy, out double acz);
+            double bx = hx * bs, by = hy * bs, bz = hz * bs;
 
             // 2. Swing: rotate the whole chain about the root so the tip lies on the line to the target. The bent
-            // chain's reach is the solved distance by construction, which saves normalising it. The swing stays
-            // unnormalised, (1 + f.d, f x d): the twist below only needs directions, and hipDelta is normalised once.
-            double fx, fy, fz;
-            if (solved > 0) { double inverse = 1 / solved; fx = acx * inverse; fy = acy * inverse; fz = acz * inverse; }
+            // chain's reach is the solved distance by construction, which saves normalising it: the swing stays
+            // unnormalised, (|ac| + ac.d, ac x d) = solved (1 + f.d, f x d) for f = ac / solved; the twist below only
+            // needs directions, and hipDelta is normalised once.
+            double sw, sx, sy, sz;
+            double acd = acx * dx + acy * dy + acz * dz;
+            if (solved > 0 && acd >= (-1 + 1e-12) * solved) { sw = solved + acd; sx = acy * dz - acz * dy; sy = acz * dx - acx * dz; sz = acx * dy - acy * dx; }
             else
             {
-                newTip = new Vec3(acx, acy, acz).Normalized();
-                fx = newTip.X; fy = newTip.Y; fz = newTip.Z;
-            }
-            double sw, sx, sy, sz;
-            double fd = fx * dx + fy * dy + fz * dz;
-            if (fd < -1 + 1e-12)
-            {
-                newRootRotation = Quat.FromToUnit(new Vec3(fx, fy, fz), new Vec3(dx, dy, dz));
+                // Opposite directions (a half turn about any normal) or a zero solved distance: the member form.
+                newTip = solved > 0 ? new Vec3(acx / solved, acy / solved, acz / solved) : new Vec3(acx, acy, acz).Normalized();
+                newRootRotation = Quat.FromToUnit(newTip, new Vec3(dx, dy, dz));
                 sw = newRootRotation.W; sx = newRootRotation.X; sy = newRootRotation.Y; sz = newRootRotation.Z;
             }
-            else { sw = 1 + fd; sx = fy * dz - fz * dy; sy = fz * dx - fx * dz; sz = fx * dy - fy * dx; }
 
             // 3. Twist about the root-target line so the knee points at the pole hint: hipDelta = twist * swing, the
             // twist turning the mid joint's offset (swing.Rotate(ab)) to the pole's side, both seen in the plane
@@ -198,29 +202,30 @@ namespace MotionStyle.Core.Kinematics
         // inlined from a method without branches they stay in registers (a chain of 8 multiply-adds behind one branch:
         // 40 ns against 20 ns). Each writes its outputs once, at its end. CoreCLR inlines them as the code they replace.
 
-        // cos phi = cos0 cos1 + sin0 sin1 and sin phi = sin0 cos1 - cos0 sin1; the bend is (1 + cos phi, sin phi * axis) / bn.
+        // cos phi = cos0 cos1 + sin0 sin1 and sin phi = sin0 cos1 - cos0 sin1; the bend is (1 + cos phi, sin phi * axis)
+        // over its norm, whose square is bnSq.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static void BendAngle(double cos0, double cos1, double sin0, double sin1, out double cw, out double sinPhi, out double bn)
+        static void BendAngle(double cos0, double cos1, double sin0, double sin1, out double cw, out double sinPhi, out double bnSq)
         {
             double cosPhi = cos0 * cos1 + sin0 * sin1;
             double s = sin0 * cos1 - cos0 * sin1;
             double w = 1 + cosPhi;
             cw = w;
             sinPhi = s;
-            bn = Math.Sqrt(w * w + s * s);
+            bnSq = w * w + s * s;
         }
 
-        // The bend's vector part (b = h * bs) and ac1 = ab + bend.Rotate(bc).
+        // ac1 = ab + bend.Rotate(bc) for the unnormalised bend (w, h * us) of squared norm 1 / inverseNormSq:
+        // v + w t + u x t with t = 2 (u x v) / |q|^2, Quat.Rotate's form of q v q* / |q|^2.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static void Bend(double bw, double bs, double hx, double hy, double hz, double abx, double aby, double abz,
-            double bcx, double bcy, double bcz, out double bx, out double by, out double bz, out double acx, out double acy, out double acz)
+        static void Bend(double w, double us, double inverseNormSq, double hx, double hy, double hz, double abx, double aby, double abz,
+            double bcx, double bcy, double bcz, out double acx, out double acy, out double acz)
         {
-            double x = hx * bs, y = hy * bs, z = hz * bs;
-            double rx = 2 * (y * bcz - z * bcy), ry = 2 * (z * bcx - x * bcz), rz = 2 * (x * bcy - y * bcx);
-            double cx = abx + (bcx + bw * rx + (y * rz - z * ry));
-            double cy = aby + (bcy + bw * ry + (z * rx - x * rz));
-            double cz = abz + (bcz + bw * rz + (x * ry - y * rx));
-            bx = x; by = y; bz = z;
+            double x = hx * us, y = hy * us, z = hz * us, twice = 2 * inverseNormSq;
+            double rx = twice * (y * bcz - z * bcy), ry = twice * (z * bcx - x * bcz), rz = twice * (x * bcy - y * bcx);
+            double cx = abx + (bcx + w * rx + (y * rz - z * ry));
+            double cy = aby + (bcy + w * ry + (z * rx - x * rz));
+            double cz = abz + (bcz + w * rz + (x * ry - y * rx));
             acx = cx; acy = cy; acz = cz;
         }
 
