@@ -75,10 +75,11 @@ namespace MotionStyle.Core.Kinematics
             double solved = SoftDistance(distance, l1, l2, softFraction);
 
             // 1. Bend: turn the mid joint about its hinge from its interior angle to the law-of-cosines angle.
-            // One reciprocal of l1 l2 for the two cosines and the sine (a division is several multiplications' time).
+            // One reciprocal of l1 l2 for the interior angle's cosine and sine. The solved angle's cosine keeps its
+            // division: at full reach it is then -1 exactly, and the leg ends straight with no twist left to blend.
             double l1l2 = l1 * l2, inverseL1L2 = 1 / l1l2;
             double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) * inverseL1L2);
-            double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) * (0.5 * inverseL1L2));
+            double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) / (2 * l1l2));
             double hx = aby * bcz - abz * bcy, hy = abz * bcx - abx * bcz, hz = abx * bcy - aby * bcx;
             double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             // |ab x bc| = l1 l2 sin(interior angle): the sine without a square root of its own.
