@@ -167,7 +167,7 @@ namespace MotionStyle.Benchmarks
                 pose.ToePosition += drift;
                 double contact = TableSampling.Sample(_contactSlot, buffer, ContactTable.Channels, leg, phase);
                 FootPlantGoal goal = FootLock.Step(ref _feet[leg], _feet[1 - leg], contact, _neutralAnkle[leg], _legs[leg].ToePosition, pose.AnklePosition, pose.ToePosition, LegLengthCm, Dt, 1, out double yaw);
-                if (yaw != 0) pose.AnkleRotation = Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * pose.AnkleRotation;
+                if (yaw != 0) pose.AnkleRotation = Quat.TurnedAboutVertical(yaw, pose.AnkleRotation); // as the job (HumanFoot.Turned)
                 FootPlantSolver.Solve(pose, goal, _settings, out LegCorrection corrected);
                 sum += corrected.KneePosition.Z;
             }

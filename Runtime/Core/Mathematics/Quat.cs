@@ -31,6 +31,19 @@ namespace MotionStyle.Core.Mathematics
             return new Quat(Math.Cos(half), axis.X * s, axis.Y * s, axis.Z * s);
         }
 
+        /// <summary>
+        /// <paramref name="rotation"/> turned about the vertical (+Y) by <paramref name="yawRadians"/>:
+        /// <c>FromAxisAngle(Vec3.Up, yaw) * rotation</c> written out, its sine and cosine <see cref="Trig"/>'s. A foot
+        /// plant turns each planted foot every frame, and Mono's <see cref="Math.Sin"/> and <see cref="Math.Cos"/> are x87
+        /// code (30-80 ns each); Trig's give the same bits on every runtime, within 1 ulp of Math's.
+        /// </summary>
+        public static Quat TurnedAboutVertical(double yawRadians, in Quat rotation)
+        {
+            Trig.SinCos(0.5 * yawRadians, out double s, out double c);
+            return new Quat(c * rotation.W - s * rotation.Y, c * rotation.X + s * rotation.Z,
+                c * rotation.Y + s * rotation.W, c * rotation.Z - s * rotation.X);
+        }
+
         /// <summary>Hamilton product: applying <paramref name="b"/> first, then <paramref name="a"/>.</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static Quat operator *(Quat a, Quat b) => new Quat(

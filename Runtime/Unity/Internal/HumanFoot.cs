@@ -69,6 +69,6 @@ namespace MotionStyle.Internal
         public static double LengthOf(Vec3 hip, Vec3 knee, Vec3 ankle) => Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle);
 
         /// <summary>A foot rotation turned by <paramref name="yaw"/> radians about the world vertical.</summary>
-        public static Quat Turned(Quat foot, double yaw) => yaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), yaw) * foot : foot;
+        public static Quat Turned(Quat foot, double yaw) => yaw != 0 ? Quat.TurnedAboutVertical(yaw, foot) : foot;
     }
 }
