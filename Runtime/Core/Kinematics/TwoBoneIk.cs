@@ -151,13 +151,20 @@ namespace MotionStyle.Core.Kinematics
                 }
                 Product(tw, twx, twy, twz, sw, sx, sy, sz, out pw, out px, out py, out pz);
             }
-            double pn = Math.Sqrt(pw * pw + px * px + py * py + pz * pz);
-            if (pn > 1e-300) { double inverse = 1 / pn; pw *= inverse; px *= inverse; py *= inverse; pz *= inverse; }
-            else { pw = 1; px = 0; py = 0; pz = 0; }
+            // hipDelta stays unnormalised through the placement below, which divides by its squared norm (kneeDelta =
+            // hipDelta * bend has the same norm, the bend being unit); only the output rotations wait for the square root.
+            double pnSq = pw * pw + px * px + py * py + pz * pz;
+            if (!(pnSq > 1e-300)) { pw = 1; px = 0; py = 0; pz = 0; pnSq = 1; }
             // kneeDelta = hipDelta * bend
             Product(pw, px, py, pz, bw, bx, by, bz, out double kw, out double kx, out double ky, out double kz);
-            if (weight < 1)
+            double placeScale, outputScale;
+            if (weight >= 1) { placeScale = 1 / pnSq; outputScale = 1 / Math.Sqrt(pnSq); }
+            else
             {
+                double inverse = 1 / Math.Sqrt(pnSq);
+                pw *= inverse; px *= inverse; py *= inverse; pz *= inverse;
+                kw *= inverse; kx *= inverse; ky *= inverse; kz *= inverse;
+                placeScale = 1; outputScale = 1;
                 // Blending the changes from identity (normalised lerp) keeps weight 0 exact and costs no trig;
                 // the weights come from smooth contact ramps, so nlerp's uneven speed is not visible. Each is
                 // new Quat(1 - t + t w, t x, t y, t z).Normalized() taken in q's hemisphere, written out on doubles in
@@ -177,13 +184,15 @@ namespace MotionStyle.Core.Kinematics
 
             // Positions follow from the rotation changes applied to the input bone vectors, so lengths are exact.
             // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc).
-            Place(ax, ay, az, abx, aby, abz, bcx, bcy, bcz, pw, px, py, pz, kw, kx, ky, kz,
+            Place(ax, ay, az, abx, aby, abz, bcx, bcy, bcz, pw, px, py, pz, kw, kx, ky, kz, placeScale,
                 out double jx, out double jy, out double jz, out double ex, out double ey, out double ez);
             if (!(Finite(jx) && Finite(jy) && Finite(jz) && Finite(ex) && Finite(ey) && Finite(ez)))
             {
                 newRootRotation = rootRotation; newMidRotation = midRotation; newMid = mid; newTip = tip;
                 return;
             }
+            pw *= outputScale; px *= outputScale; py *= outputScale; pz *= outputScale;
+            kw *= outputScale; kx *= outputScale; ky *= outputScale; kz *= outputScale;
             newRootRotation = new Quat(
                 pw * rootRotation.W - px * rootRotation.X - py * rootRotation.Y - pz * rootRotation.Z,
                 pw * rootRotation.X + px * rootRotation.W + py * rootRotation.Z - pz * rootRotation.Y,
@@ -276,17 +285,19 @@ namespace MotionStyle.Core.Kinematics
             w = pw; x = px; y = py; z = pz;
         }
 
-        // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc) (Quat.Rotate's order).
+        // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc) (Quat.Rotate's order), for rotations of
+        // squared norm 1 / inverseNormSq: v + w t + u x t with t = 2 (u x v) / |q|^2.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static void Place(double ax, double ay, double az, double abx, double aby, double abz, double bcx, double bcy, double bcz,
-            double pw, double px, double py, double pz, double kw, double kx, double ky, double kz,
+            double pw, double px, double py, double pz, double kw, double kx, double ky, double kz, double inverseNormSq,
             out double jx, out double jy, out double jz, out double ex, out double ey, out double ez)
         {
-            double rx = 2 * (py * abz - pz * aby), ry = 2 * (pz * abx - px * abz), rz = 2 * (px * aby - py * abx);
+            double twice = 2 * inverseNormSq;
+            double rx = twice * (py * abz - pz * aby), ry = twice * (pz * abx - px * abz), rz = twice * (px * aby - py * abx);
             double x = ax + (abx + pw * rx + (py * rz - pz * ry));
             double y = ay + (aby + pw * ry + (pz * rx - px * rz));
             double z = az + (abz + pw * rz + (px * ry - py * rx));
-            rx = 2 * (ky * bcz - kz * bcy); ry = 2 * (kz * bcx - kx * bcz); rz = 2 * (kx * bcy - ky * bcx);
+            rx = twice * (ky * bcz - kz * bcy); ry = twice * (kz * bcx - kx * bcz); rz = twice * (kx * bcy - ky * bcx);
             ex = x + (bcx + kw * rx + (ky * rz - kz * ry));
             ey = y + (bcy + kw * ry + (kz * rx - kx * rz));
             ez = z + (bcz + kw * rz + (kx * ry - ky * rx));

@@ -37,7 +37,7 @@ namespace MotionStyle.Core.Mathematics
         /// plant turns each planted foot every frame, and Mono's <see cref="Math.Sin"/> and <see cref="Math.Cos"/> are x87
         /// code (30-80 ns each); Trig's give the same bits on every runtime, within 1 ulp of Math's.
         /// </summary>
-        public static Quat TurnedAboutVertical(double yawRadians, in Quat rotation)
+        internal static Quat TurnedAboutVertical(double yawRadians, in Quat rotation)
         {
             Trig.SinCos(0.5 * yawRadians, out double s, out double c);
             return new Quat(c * rotation.W - s * rotation.Y, c * rotation.X + s * rotation.Z,
