@@ -112,20 +112,35 @@ namespace MotionStyle.Core.Mathematics
             return S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
         }
 
+        // The *OfSquare functions below serve RotationOffset, one bone after another on one dependency chain: their
+        // polynomials are evaluated in Estrin's form (pairs, then pairs of pairs in z^2, z^4), about half the depth of
+        // Horner's, which they match to an ulp or two (RotationOffsetTests bound the composition).
+
         /// <summary>sin(x) / x from z = x^2 &lt;= (pi/4)^2, no square root: __kernel_sin's polynomial (1 at 0).</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        internal static double SinOverXOfSquare(double z) => 1 + z * (S1 + z * SinTail(z));
+        internal static double SinOverXOfSquare(double z)
+        {
+            double z2 = z * z;
+            return 1 + z * ((S1 + S2 * z) + z2 * (S3 + S4 * z) + z2 * z2 * (S5 + S6 * z));
+        }
 
         /// <summary>cos(x) from z = x^2 &lt;= (pi/4)^2, no square root: __kernel_cos without a tail.</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        internal static double CosOfSquare(double z) => KernelCos(z, 0);
+        internal static double CosOfSquare(double z)
+        {
+            double z2 = z * z;
+            double r = z * ((C1 + C2 * z) + z2 * C3) + z2 * z2 * ((C4 + C5 * z) + z2 * C6);
+            double hz = 0.5 * z, w = 1 - hz;
+            return w + (((1 - w) - hz) + z * r);
+        }
+
+        const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05;
+        const double C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
 
         // fdlibm __kernel_cos (FreeBSD's 2008 form) on [-pi/4, pi/4], from z = x^2 and x * y (x's tail y).
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static double KernelCos(double z, double xy)
         {
-            const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05;
-            const double C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
             double w = z * z;
             double r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
             double hz = 0.5 * z;
@@ -173,16 +188,24 @@ namespace MotionStyle.Core.Mathematics
 
         /// <summary>atan(x) / x from z = x^2 &lt; 0.4375^2, no square root or division: 1 - fdlibm's atan series.</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        internal static double AtanOverXOfSquare(double z) => 1 - AtanSeries(z);
+        internal static double AtanOverXOfSquare(double z)
+        {
+            // 1 - z (A0 + A1 z + ... + A10 z^10), Estrin's form (see SinOverXOfSquare).
+            double z2 = z * z, z4 = z2 * z2;
+            double low = (A0 + A1 * z) + z2 * (A2 + A3 * z), high = (A4 + A5 * z) + z2 * (A6 + A7 * z);
+            double top = (A8 + A9 * z) + z2 * A10;
+            return 1 - z * ((low + z4 * high) + z4 * z4 * top);
+        }
+
+        const double A0 = 3.33333333333329318027e-01, A1 = -1.99999999998764832476e-01, A2 = 1.42857142725034663711e-01;
+        const double A3 = -1.11111104054623557880e-01, A4 = 9.09088713343650656196e-02, A5 = -7.69187620504482999495e-02;
+        const double A6 = 6.66107313738753120669e-02, A7 = -5.83357013379057348645e-02, A8 = 4.97687799461593236017e-02;
+        const double A9 = -3.65315727442169155270e-02, A10 = 1.62858201153657823623e-02;
 
         // fdlibm's sum of aT[i] z^(i+1), i = 0..10, split in odd and even parts.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static double AtanSeries(double z)
         {
-            const double A0 = 3.33333333333329318027e-01, A1 = -1.99999999998764832476e-01, A2 = 1.42857142725034663711e-01;
-            const double A3 = -1.11111104054623557880e-01, A4 = 9.09088713343650656196e-02, A5 = -7.69187620504482999495e-02;
-            const double A6 = 6.66107313738753120669e-02, A7 = -5.83357013379057348645e-02, A8 = 4.97687799461593236017e-02;
-            const double A9 = -3.65315727442169155270e-02, A10 = 1.62858201153657823623e-02;
             double w = z * z;
             double s1 = z * (A0 + w * (A2 + w * (A4 + w * (A6 + w * (A8 + w * A10)))));
             double s2 = w * (A1 + w * (A3 + w * (A5 + w * (A7 + w * A9))));

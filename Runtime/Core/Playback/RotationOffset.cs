@@ -44,7 +44,7 @@ namespace MotionStyle.Core.Playback
             // when |e| < 2^-20 (Mono's square root is x87 through memory; a third of a bone's time without this).
             double e = ss + qw * qw - 1;
             double d = (e < 9.5367431640625e-7 && e > -9.5367431640625e-7 ? 1 + e * (0.5 - 0.125 * e) : System.Math.Sqrt(ss + qw * qw)) + qw;
-            double inverse = 1 / d, t2 = ss * inverse * inverse, k;
+            double inverse = 1 / d, t2 = ss / (d * d), k; // two divisions side by side: t2 is on the chain, inverse not yet
             if (t2 < 0.19140625) k = 4 * inverse * Trig.AtanOverXOfSquare(t2); // 0.4375^2
             else
             {
