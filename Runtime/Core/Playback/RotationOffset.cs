@@ -54,8 +54,12 @@ namespace MotionStyle.Core.Playback
             // u = v + offset in radians; e = Quat.Exp(u) = (cos(a / 2), u sin(a / 2) / a), a = |u|. Up to a = pi the
             // quarter angle g = a / 4 is in the sine and cosine kernels' range: sin(a / 2) / a = (sin g / g) cos g / 2 and
             // cos(a / 2) = 1 - 2 g^2 (sin g / g)^2, polynomials in g^2 = a^2 / 16 (no square root; exact at a = 0).
-            double ux = qx * k + offsetX * DegToRad, uy = qy * k + offsetY * DegToRad, uz = qz * k + offsetZ * DegToRad;
-            double angleSq = ux * ux + uy * uy + uz * uz, sinOver, ew;
+            // |u|^2 = k^2 |q.xyz|^2 + 2 k (q.xyz . o) + |o|^2, o the offset in radians: all but k known before k is, so
+            // the exponential's polynomials start one multiply-add after it rather than after u and its three squares.
+            double ox = offsetX * DegToRad, oy = offsetY * DegToRad, oz = offsetZ * DegToRad;
+            double qo = qx * ox + qy * oy + qz * oz, oo = ox * ox + oy * oy + oz * oz;
+            double ux = qx * k + ox, uy = qy * k + oy, uz = qz * k + oz;
+            double angleSq = k * (k * ss + 2 * qo) + oo, sinOver, ew;
             if (angleSq <= System.Math.PI * System.Math.PI)
             {
                 double g2 = 0.0625 * angleSq, sinc = Trig.SinOverXOfSquare(g2);
