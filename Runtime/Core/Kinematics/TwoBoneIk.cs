@@ -64,7 +64,7 @@ namespace MotionStyle.Core.Kinematics
             double reach = l1 + l2;
 
             double ttx = tx - ax, tty = ty - ay, ttz = tz - az;
-            double distanceSq = ttx * ttx + tty * tty + ttz * ttz, distance = Math.Sqrt(distanceSq);
+            double distance = Math.Sqrt(ttx * ttx + tty * tty + ttz * ttz);
             double dx, dy, dz;
             if (distance > Degenerate * reach) { double inverse = 1 / distance; dx = ttx * inverse; dy = tty * inverse; dz = ttz * inverse; }
             else
@@ -79,10 +79,7 @@ namespace MotionStyle.Core.Kinematics
             // division: at full reach it is then -1 exactly, and the leg ends straight with no twist left to blend.
             double l1l2 = l1 * l2, inverseL1L2 = 1 / l1l2;
             double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) * inverseL1L2);
-            // Where the solved distance is the target's own (reachable, short of the soft zone), its square is the
-            // target's squared distance: the law of cosines then need not wait for the square root.
-            double solvedSq = solved == distance ? distanceSq : solved * solved;
-            double cos1 = Clamp((l1 * l1 + l2 * l2 - solvedSq) / (2 * l1l2));
+            double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) / (2 * l1l2));
             double hx = aby * bcz - abz * bcy, hy = abz * bcx - abx * bcz, hz = abx * bcy - aby * bcx;
             double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             // |ab x bc| = l1 l2 sin(interior angle): the sine without a square root of its own.
