@@ -55,13 +55,15 @@ namespace MotionStyle.Evaluation.Tests
             TranslationResult runtime = StyleTranslator.ApplyRuntime(sets, target, options, fps, 0.3, seed: 5);
             var frames = new BodyFrameErrorOptions { Alignment = TimeAlignment.None, MatchCycles = false };
             BodyFrameErrorResult e = BodyFrameError.Measure(runtime.Clip, offline.Clip, frames);
-            // The plant alone: offline without the root skate removal (the one thing apply does that the player cannot).
-            TranslationResult plantOnly = StyleTranslator.Apply(sets, target, new TranslationOptions { OutputFrameRate = fps, RemoveRootSkate = false });
+            // The plant alone: both without the root skate removal.
+            var plantOptions = new TranslationOptions { OutputFrameRate = fps, RemoveRootSkate = false };
+            TranslationResult plantOnly = StyleTranslator.Apply(sets, target, plantOptions);
+            TranslationResult plantOnlyRuntime = StyleTranslator.ApplyRuntime(sets, target, plantOptions, fps, 0.3, seed: 5);
             return new Row
             {
                 Pair = pair, Fps = fps, Offline = Figures.Of(offline), Runtime = Figures.Of(runtime),
                 RuntimeToOfflineCm = e.MeanCm, RuntimeToOfflineMaxCm = Max(e.PerFrameCm),
-                PlantOnlyToRuntimeCm = BodyFrameError.Measure(runtime.Clip, plantOnly.Clip, frames).MeanCm,
+                PlantOnlyToRuntimeCm = BodyFrameError.Measure(plantOnlyRuntime.Clip, plantOnly.Clip, frames).MeanCm,
             };
         }
 
@@ -91,13 +93,29 @@ namespace MotionStyle.Evaluation.Tests
             }
         }
 
+        static readonly string[] RealTakeNames = { "normal_004", "normal_005", "active_002", "feminine_002" };
+
+        /// <summary>The largest planted-foot step of the real takes (their own contacts) at <paramref name="fps"/> (30: as recorded; else resampled).</summary>
+        internal static double RealTakesMaxSlide(double fps)
+        {
+            double max = 0;
+            foreach (string name in RealTakeNames)
+            {
+                MotionClip clip = Shared(name);
+                if (Math.Abs(fps - clip.FrameRate) > 1e-9) clip = MotionStyle.Core.Dofs.ClipResampling.Resample(clip, fps);
+                LegRig legs = LegDetection.Detect(clip.Skeleton);
+                max = Math.Max(max, SkateMetric.Measure(clip, legs, FootContactDetector.Detect(clip, legs)).Overall.MaxSlideCmPerFrame);
+            }
+            return max;
+        }
+
         /// <summary>The real takes' own planted-foot slide (<c>evaluate --skate</c>), at their 30 fps and resampled to 60.</summary>
         internal static string RealTakes()
         {
             var s = new StringBuilder();
             s.AppendLine("| real take | 30 fps mean/max | 60 fps mean/max |");
             s.AppendLine("| --- | ---: | ---: |");
-            foreach (string name in new[] { "normal_004", "normal_005", "active_002", "feminine_002" })
+            foreach (string name in RealTakeNames)
             {
                 MotionClip clip = Shared(name);
                 LegRig legs = LegDetection.Detect(clip.Skeleton);
@@ -113,7 +131,7 @@ namespace MotionStyle.Evaluation.Tests
         internal static string Table(IEnumerable<Row> rows)
         {
             var s = new StringBuilder();
-            s.AppendLine("| pair | fps | apply own mean/max | apply neutral's mean/max | apply deepest | runtime own mean/max | runtime neutral's mean/max | runtime deepest | runtime-offline mean/max cm | runtime-offline without root skate removal cm |");
+            s.AppendLine("| pair | fps | apply own mean/max | apply neutral's mean/max | apply deepest | runtime own mean/max | runtime neutral's mean/max | runtime deepest | runtime-offline mean/max cm | runtime-offline, both without root skate removal, cm |");
             s.AppendLine("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
             foreach (Row r in rows)
                 s.AppendLine(string.Format(CultureInfo.InvariantCulture,
