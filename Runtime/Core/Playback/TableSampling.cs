@@ -93,21 +93,18 @@ namespace MotionStyle.Core.Playback
             if (first)
             {
                 // Four channels a step here (the every-frame case: the blend's first pass).
+                // The first term is rounded to float by its cast (the bits a float local gave) and added in place.
                 int c = 0;
                 for (; c + 3 < channels; c += 4, a += 4, a2 += 4, b += 4, b2 += 4)
                 {
                     float xa = table[a], xb = table[b];
-                    float o = 0f + weightA * (xa + (table[a2] - xa) * fa);
-                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
+                    output[c] = (float)(0f + weightA * (xa + (table[a2] - xa) * fa)) + weightB * (xb + (table[b2] - xb) * fb);
                     xa = table[a + 1]; xb = table[b + 1];
-                    o = 0f + weightA * (xa + (table[a2 + 1] - xa) * fa);
-                    output[c + 1] = o + weightB * (xb + (table[b2 + 1] - xb) * fb);
+                    output[c + 1] = (float)(0f + weightA * (xa + (table[a2 + 1] - xa) * fa)) + weightB * (xb + (table[b2 + 1] - xb) * fb);
                     xa = table[a + 2]; xb = table[b + 2];
-                    o = 0f + weightA * (xa + (table[a2 + 2] - xa) * fa);
-                    output[c + 2] = o + weightB * (xb + (table[b2 + 2] - xb) * fb);
+                    output[c + 2] = (float)(0f + weightA * (xa + (table[a2 + 2] - xa) * fa)) + weightB * (xb + (table[b2 + 2] - xb) * fb);
                     xa = table[a + 3]; xb = table[b + 3];
-                    o = 0f + weightA * (xa + (table[a2 + 3] - xa) * fa);
-                    output[c + 3] = o + weightB * (xb + (table[b2 + 3] - xb) * fb);
+                    output[c + 3] = (float)(0f + weightA * (xa + (table[a2 + 3] - xa) * fa)) + weightB * (xb + (table[b2 + 3] - xb) * fb);
                 }
                 for (; c < channels; c++, a++, a2++, b++, b2++)
                 {
