@@ -310,7 +310,6 @@ namespace MotionStyle.Core.Kinematics
         /// <paramref name="softFraction"/> of full reach eased exponentially toward full reach so it is never reached
         /// (the "soft IK" trick): its slope is continuous, so the knee angle has no kink as the target crosses.
         /// </summary>
-        [MethodImpl(MethodImplOptions.AggressiveInlining)] // per leg per frame: a call on Mono otherwise
         public static double SoftDistance(double distance, double upperLength, double lowerLength, double softFraction)
         {
             double reach = upperLength + lowerLength;
