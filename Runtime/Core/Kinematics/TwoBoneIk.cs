@@ -75,13 +75,15 @@ namespace MotionStyle.Core.Kinematics
             double solved = SoftDistance(distance, l1, l2, softFraction);
 
             // 1. Bend: turn the mid joint about its hinge from its interior angle to the law-of-cosines angle.
-            double l1l2 = l1 * l2;
-            double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) / l1l2);
+            // One reciprocal of l1 l2 for the interior angle's cosine and sine. The solved angle's cosine keeps its
+            // division: at full reach it is then -1 exactly, and the leg ends straight with no twist left to blend.
+            double l1l2 = l1 * l2, inverseL1L2 = 1 / l1l2;
+            double cos0 = Clamp(-(abx * bcx + aby * bcy + abz * bcz) * inverseL1L2);
             double cos1 = Clamp((l1 * l1 + l2 * l2 - solved * solved) / (2 * l1l2));
             double hx = aby * bcz - abz * bcy, hy = abz * bcx - abx * bcz, hz = abx * bcy - aby * bcx;
             double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             // |ab x bc| = l1 l2 sin(interior angle): the sine without a square root of its own.
-            double sin0 = hingeLength / l1l2;
+            double sin0 = hingeLength * inverseL1L2;
             if (sin0 > 1) sin0 = 1;
             if (hingeLength <= Degenerate * l1l2)
             {
@@ -94,33 +96,36 @@ namespace MotionStyle.Core.Kinematics
             }
             // Quat about the unit hinge by phi = interior angle - solved angle: (1 + cos phi, sin phi * axis) normalised,
             // which is (cos phi/2, sin phi/2 * axis) with one square root and no trig (Mono's square root goes through
-            // x87 and memory, so each one counts); its norm is 0 only at phi = pi exactly, a half turn.
+            // x87 and memory, so each one counts); its norm is 0 only at phi = pi exactly, a half turn. The bent chain
+            // rotates bc by the unnormalised quaternion divided by its squared norm, so the square root is off the
+            // dependency chain the swing and twist wait on: only the knee's final rotation needs it.
             double sin1 = Math.Sqrt(NonNegative(1 - cos1 * cos1));
-            BendAngle(cos0, cos1, sin0, sin1, out double cw, out double sinPhi, out double bn);
-            double bw, bs;
-            if (bn > 1e-300) { double inverse = 1 / bn; bw = cw * inverse; bs = sinPhi * inverse / hingeLength; }
-            else { bw = 0; bs = 1 / hingeLength; }
-            Bend(bw, bs, hx, hy, hz, abx, aby, abz, bcx, bcy, bcz, out double bx, out double by, out double bz,
-                out double acx, out double acy, out double acz);
+            BendAngle(cos0, cos1, sin0, sin1, out double cw, out double sinPhi, out double bnSq);
+            double us, inverseBnSq, bw, bs;
+            if (bnSq > 1e-300)
+            {
+                inverseBnSq = 1 / bnSq; us = sinPhi / hingeLength;
+                double inverse = 1 / Math.Sqrt(bnSq);
+                bw = cw * inverse; bs = us * inverse;
+            }
+            else { cw = 0; us = 1 / hingeLength; inverseBnSq = 1; bw = 0; bs = us; }
+            Bend(cw, us, inverseBnSq, hx, hy, hz, abx, aby, abz, bcx, bcy, bcz, out double acx, out double acy, out double acz);
+            double bx = hx * bs, by = hy * bs, bz = hz * bs;
 
             // 2. Swing: rotate the whole chain about the root so the tip lies on the line to the target. The bent
-            // chain's reach is the solved distance by construction, which saves normalising it. The swing stays
-            // unnormalised, (1 + f.d, f x d): the twist below only needs directions, and hipDelta is normalised once.
-            double fx, fy, fz;
-            if (solved > 0) { double inverse = 1 / solved; fx = acx * inverse; fy = acy * inverse; fz = acz * inverse; }
+            // chain's reach is the solved distance by construction, which saves normalising it: the swing stays
+            // unnormalised, (|ac| + ac.d, ac x d) = solved (1 + f.d, f x d) for f = ac / solved; the twist below only
+            // needs directions, and hipDelta is normalised once.
+            double sw, sx, sy, sz;
+            double acd = acx * dx + acy * dy + acz * dz;
+            if (solved > 0 && acd >= (-1 + 1e-12) * solved) { sw = solved + acd; sx = acy * dz - acz * dy; sy = acz * dx - acx * dz; sz = acx * dy - acy * dx; }
             else
             {
-                newTip = new Vec3(acx, acy, acz).Normalized();
-                fx = newTip.X; fy = newTip.Y; fz = newTip.Z;
-            }
-            double sw, sx, sy, sz;
-            double fd = fx * dx + fy * dy + fz * dz;
-            if (fd < -1 + 1e-12)
-            {
-                newRootRotation = Quat.FromToUnit(new Vec3(fx, fy, fz), new Vec3(dx, dy, dz));
+                // Opposite directions (a half turn about any normal) or a zero solved distance: the member form.
+                newTip = solved > 0 ? new Vec3(acx / solved, acy / solved, acz / solved) : new Vec3(acx, acy, acz).Normalized();
+                newRootRotation = Quat.FromToUnit(newTip, new Vec3(dx, dy, dz));
                 sw = newRootRotation.W; sx = newRootRotation.X; sy = newRootRotation.Y; sz = newRootRotation.Z;
             }
-            else { sw = 1 + fd; sx = fy * dz - fz * dy; sy = fz * dx - fx * dz; sz = fx * dy - fy * dx; }
 
             // 3. Twist about the root-target line so the knee points at the pole hint: hipDelta = twist * swing, the
             // twist turning the mid joint's offset (swing.Rotate(ab)) to the pole's side, both seen in the plane
@@ -146,13 +151,20 @@ namespace MotionStyle.Core.Kinematics
                 }
                 Product(tw, twx, twy, twz, sw, sx, sy, sz, out pw, out px, out py, out pz);
             }
-            double pn = Math.Sqrt(pw * pw + px * px + py * py + pz * pz);
-            if (pn > 1e-300) { double inverse = 1 / pn; pw *= inverse; px *= inverse; py *= inverse; pz *= inverse; }
-            else { pw = 1; px = 0; py = 0; pz = 0; }
+            // hipDelta stays unnormalised through the placement below, which divides by its squared norm (kneeDelta =
+            // hipDelta * bend has the same norm, the bend being unit); only the output rotations wait for the square root.
+            double pnSq = pw * pw + px * px + py * py + pz * pz;
+            if (!(pnSq > 1e-300)) { pw = 1; px = 0; py = 0; pz = 0; pnSq = 1; }
             // kneeDelta = hipDelta * bend
             Product(pw, px, py, pz, bw, bx, by, bz, out double kw, out double kx, out double ky, out double kz);
-            if (weight < 1)
+            double placeScale, outputScale;
+            if (weight >= 1) { placeScale = 1 / pnSq; outputScale = 1 / Math.Sqrt(pnSq); }
+            else
             {
+                double inverse = 1 / Math.Sqrt(pnSq);
+                pw *= inverse; px *= inverse; py *= inverse; pz *= inverse;
+                kw *= inverse; kx *= inverse; ky *= inverse; kz *= inverse;
+                placeScale = 1; outputScale = 1;
                 // Blending the changes from identity (normalised lerp) keeps weight 0 exact and costs no trig;
                 // the weights come from smooth contact ramps, so nlerp's uneven speed is not visible. Each is
                 // new Quat(1 - t + t w, t x, t y, t z).Normalized() taken in q's hemisphere, written out on doubles in
@@ -172,13 +184,15 @@ namespace MotionStyle.Core.Kinematics
 
             // Positions follow from the rotation changes applied to the input bone vectors, so lengths are exact.
             // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc).
-            Place(ax, ay, az, abx, aby, abz, bcx, bcy, bcz, pw, px, py, pz, kw, kx, ky, kz,
+            Place(ax, ay, az, abx, aby, abz, bcx, bcy, bcz, pw, px, py, pz, kw, kx, ky, kz, placeScale,
                 out double jx, out double jy, out double jz, out double ex, out double ey, out double ez);
             if (!(Finite(jx) && Finite(jy) && Finite(jz) && Finite(ex) && Finite(ey) && Finite(ez)))
             {
                 newRootRotation = rootRotation; newMidRotation = midRotation; newMid = mid; newTip = tip;
                 return;
             }
+            pw *= outputScale; px *= outputScale; py *= outputScale; pz *= outputScale;
+            kw *= outputScale; kx *= outputScale; ky *= outputScale; kz *= outputScale;
             newRootRotation = new Quat(
                 pw * rootRotation.W - px * rootRotation.X - py * rootRotation.Y - pz * rootRotation.Z,
                 pw * rootRotation.X + px * rootRotation.W + py * rootRotation.Z - pz * rootRotation.Y,
@@ -198,29 +212,30 @@ namespace MotionStyle.Core.Kinematics
         // inlined from a method without branches they stay in registers (a chain of 8 multiply-adds behind one branch:
         // 40 ns against 20 ns). Each writes its outputs once, at its end. CoreCLR inlines them as the code they replace.
 
-        // cos phi = cos0 cos1 + sin0 sin1 and sin phi = sin0 cos1 - cos0 sin1; the bend is (1 + cos phi, sin phi * axis) / bn.
+        // cos phi = cos0 cos1 + sin0 sin1 and sin phi = sin0 cos1 - cos0 sin1; the bend is (1 + cos phi, sin phi * axis)
+        // over its norm, whose square is bnSq.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static void BendAngle(double cos0, double cos1, double sin0, double sin1, out double cw, out double sinPhi, out double bn)
+        static void BendAngle(double cos0, double cos1, double sin0, double sin1, out double cw, out double sinPhi, out double bnSq)
         {
             double cosPhi = cos0 * cos1 + sin0 * sin1;
             double s = sin0 * cos1 - cos0 * sin1;
             double w = 1 + cosPhi;
             cw = w;
             sinPhi = s;
-            bn = Math.Sqrt(w * w + s * s);
+            bnSq = w * w + s * s;
         }
 
-        // The bend's vector part (b = h * bs) and ac1 = ab + bend.Rotate(bc).
+        // ac1 = ab + bend.Rotate(bc) for the unnormalised bend (w, h * us) of squared norm 1 / inverseNormSq:
+        // v + w t + u x t with t = 2 (u x v) / |q|^2, Quat.Rotate's form of q v q* / |q|^2.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static void Bend(double bw, double bs, double hx, double hy, double hz, double abx, double aby, double abz,
-            double bcx, double bcy, double bcz, out double bx, out double by, out double bz, out double acx, out double acy, out double acz)
+        static void Bend(double w, double us, double inverseNormSq, double hx, double hy, double hz, double abx, double aby, double abz,
+            double bcx, double bcy, double bcz, out double acx, out double acy, out double acz)
         {
-            double x = hx * bs, y = hy * bs, z = hz * bs;
-            double rx = 2 * (y * bcz - z * bcy), ry = 2 * (z * bcx - x * bcz), rz = 2 * (x * bcy - y * bcx);
-            double cx = abx + (bcx + bw * rx + (y * rz - z * ry));
-            double cy = aby + (bcy + bw * ry + (z * rx - x * rz));
-            double cz = abz + (bcz + bw * rz + (x * ry - y * rx));
-            bx = x; by = y; bz = z;
+            double x = hx * us, y = hy * us, z = hz * us, twice = 2 * inverseNormSq;
+            double rx = twice * (y * bcz - z * bcy), ry = twice * (z * bcx - x * bcz), rz = twice * (x * bcy - y * bcx);
+            double cx = abx + (bcx + w * rx + (y * rz - z * ry));
+            double cy = aby + (bcy + w * ry + (z * rx - x * rz));
+            double cz = abz + (bcz + w * rz + (x * ry - y * rx));
             acx = cx; acy = cy; acz = cz;
         }
 
@@ -270,17 +285,19 @@ namespace MotionStyle.Core.Kinematics
             w = pw; x = px; y = py; z = pz;
         }
 
-        // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc) (Quat.Rotate's order).
+        // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc) (Quat.Rotate's order), for rotations of
+        // squared norm 1 / inverseNormSq: v + w t + u x t with t = 2 (u x v) / |q|^2.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static void Place(double ax, double ay, double az, double abx, double aby, double abz, double bcx, double bcy, double bcz,
-            double pw, double px, double py, double pz, double kw, double kx, double ky, double kz,
+            double pw, double px, double py, double pz, double kw, double kx, double ky, double kz, double inverseNormSq,
             out double jx, out double jy, out double jz, out double ex, out double ey, out double ez)
         {
-            double rx = 2 * (py * abz - pz * aby), ry = 2 * (pz * abx - px * abz), rz = 2 * (px * aby - py * abx);
+            double twice = 2 * inverseNormSq;
+            double rx = twice * (py * abz - pz * aby), ry = twice * (pz * abx - px * abz), rz = twice * (px * aby - py * abx);
             double x = ax + (abx + pw * rx + (py * rz - pz * ry));
             double y = ay + (aby + pw * ry + (pz * rx - px * rz));
             double z = az + (abz + pw * rz + (px * ry - py * rx));
-            rx = 2 * (ky * bcz - kz * bcy); ry = 2 * (kz * bcx - kx * bcz); rz = 2 * (kx * bcy - ky * bcx);
+            rx = twice * (ky * bcz - kz * bcy); ry = twice * (kz * bcx - kx * bcz); rz = twice * (kx * bcy - ky * bcx);
             ex = x + (bcx + kw * rx + (ky * rz - kz * ry));
             ey = y + (bcy + kw * ry + (kz * rx - kx * rz));
             ez = z + (bcz + kw * rz + (kx * ry - ky * rx));
