@@ -62,32 +62,20 @@ namespace MotionStyle.Authoring.Feet
             // The runtime's plant (FootLock) and root correction (RootSkateCorrection), stepped over the clip: the contacts'
             // floors stand in for the neutral's feet.
             var settings = new FootPlantSettings { SoftFraction = options.SoftFraction, KneeForwardBiasFraction = options.KneeForwardBiasFraction };
+            var plant = new BvhFootPlant(legs, settings, options.CorrectRoot ? MotionRoot.Find(clip) : -1, options.RootCorrectionWeight, options.RootOffsetDecaySeconds);
             var positions = new Vec3[skeleton.JointCount];
             var rotations = new Quat[skeleton.JointCount];
-            var feet = new FootLockState[legs.Count];
-            var rootSkate = new RootSkateState();
-            int root = options.CorrectRoot ? MotionRoot.Find(clip) : -1;
-            double dt = 1.0 / clip.FrameRate, legLength = legs.MeanLengthCm;
+            var ankleFloor = new double[legs.Count];
+            var toeFloor = new double[legs.Count];
+            var weightNow = new double[legs.Count];
+            for (int leg = 0; leg < legs.Count; leg++) { ankleFloor[leg] = contacts.AnkleFloorCm; toeFloor[leg] = contacts.ToeFloorCm; }
+            double dt = 1.0 / clip.FrameRate;
             for (int f = 0; f < clip.FrameCount; f++)
             {
                 // This frame is still the input here; only earlier frames hold output yet.
                 ForwardKinematics.World(skeleton, clip.Frame(f), positions, rotations);
-                if (root >= 0)
-                {
-                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? dt : 0, options.RootOffsetDecaySeconds);
-                    RootSkateCorrection.ShiftRoot(values, skeleton, f, root, RootSkateCorrection.Offset(rootSkate), positions, rotations);
-                }
-                for (int leg = 0; leg < legs.Count; leg++)
-                {
-                    LegJoints j = legs[leg];
-                    Vec3 ankle = positions[j.Ankle], toe = j.HasToe ? positions[j.Toe] : ankle;
-                    FootPlantGoal goal = FootLock.Step(ref feet[leg], feet[1 - leg], weights[leg][f], new Vec3(ankle.X, contacts.AnkleFloorCm, ankle.Z), new Vec3(toe.X, contacts.ToeFloorCm, toe.Z),
-                        ankle, toe, legLength, f > 0 ? dt : 0, 1, out double yaw);
-                    // Every frame is decoded (a free foot's solve is its animation), so the channels come out unwrapped
-                    // throughout and a foot's weight reaching 0 on one frame and not another changes nothing discretely.
-                    SolveLegFrame(values, clip, f, j, goal, settings, positions, rotations, yaw);
-                }
-                if (root >= 0) RootSkateCorrection.Measure(ref rootSkate, feet[0], feet[1], options.RootCorrectionWeight);
+                for (int leg = 0; leg < legs.Count; leg++) weightNow[leg] = weights[leg][f];
+                plant.Step(values, clip, f, positions, rotations, weightNow, ankleFloor, toeFloor, f > 0 ? dt : 0, 1);
             }
             return new MotionClip(clip.Name, skeleton, clip.FrameRate, clip.FrameCount, values);
         }
@@ -123,7 +111,8 @@ namespace MotionStyle.Authoring.Feet
         internal static void SolveLegFrame(double[] values, MotionClip clip, int f, LegJoints leg, in FootPlantGoal goal, in FootPlantSettings settings,
             Vec3[] positions, Quat[] rotations, double footYaw = 0)
         {
-            Quat footRotation = footYaw != 0 ? Quat.FromAxisAngle(new Vec3(0, 1, 0), footYaw) * rotations[leg.Ankle] : rotations[leg.Ankle];
+            // The player turns the planted foot the same way (HumanFoot.Turned, StyleJob).
+            Quat footRotation = footYaw != 0 ? Quat.TurnedAboutVertical(footYaw, rotations[leg.Ankle]) : rotations[leg.Ankle];
             var pose = new LegPose
             {
                 HipPosition = positions[leg.Hip],

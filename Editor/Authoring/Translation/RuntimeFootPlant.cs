@@ -33,31 +33,21 @@ namespace MotionStyle.Authoring.Translation
             var q = new Quat[joints];
             var np = new Vec3[joints];
             var nq = new Quat[joints];
-            var feet = new FootLockState[legs.Count];
-            double legLength = legs.MeanLengthCm;
-            FootPlantSettings settings = FootPlantSettings.Default;
-            int root = removeRootSkate ? MotionRoot.Find(styled) : -1;
-            var rootSkate = new RootSkateState();
+            var ankleHeight = new double[legs.Count];
+            var toeHeight = new double[legs.Count];
+            var plant = new BvhFootPlant(legs, FootPlantSettings.Default, removeRootSkate ? MotionRoot.Find(styled) : -1, 1, 0);
             for (int f = 0; f < styled.FrameCount; f++)
             {
                 ForwardKinematics.World(skeleton, neutral.Frame(f), np, nq);
                 ForwardKinematics.World(skeleton, styled.Frame(f), p, q);
-                if (root >= 0)
-                {
-                    // The offset the skate asked so far, as the player's root motion takes it (the neutral's feet give the
-                    // plant only their heights, which a horizontal offset leaves alone).
-                    RootSkateCorrection.Take(ref rootSkate, f > 0 ? seconds[f] - seconds[f - 1] : 0);
-                    RootSkateCorrection.ShiftRoot(styled.Values, skeleton, f, root, RootSkateCorrection.Offset(rootSkate), p, q);
-                }
                 for (int leg = 0; leg < legs.Count; leg++)
                 {
                     LegJoints j = legs[leg];
-                    int toe = j.HasToe ? j.Toe : j.Ankle;
-                    FootPlantGoal goal = FootLock.Step(ref feet[leg], feet[1 - leg], contactWeight[f][leg], np[j.Ankle], np[toe], p[j.Ankle], p[toe], legLength,
-                        f > 0 ? seconds[f] - seconds[f - 1] : 0, ikWeight[f], out double yaw);
-                    FootPlantCorrection.SolveLegFrame(styled.Values, styled, f, j, goal, settings, p, q, yaw);
+                    ankleHeight[leg] = np[j.Ankle].Y;
+                    toeHeight[leg] = np[j.HasToe ? j.Toe : j.Ankle].Y;
                 }
-                if (root >= 0) RootSkateCorrection.Measure(ref rootSkate, feet[0], feet[1], ikWeight[f]);
+                // The root takes the offset the skate asked so far, as the player's root motion does.
+                plant.Step(styled.Values, styled, f, p, q, contactWeight[f], ankleHeight, toeHeight, f > 0 ? seconds[f] - seconds[f - 1] : 0, ikWeight[f]);
             }
         }
     }
