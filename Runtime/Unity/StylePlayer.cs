@@ -255,7 +255,7 @@ namespace MotionStyle
             // (+Z facing, +X right), in centimetres per second towards the facing and the left for Core.
             Vector3 velocity = m_Binder.TravelVelocity[0];
             TravelDirection before = m_Direction.Direction;
-            StylePlayback.Step(m_Model, m_Fader, m_Direction, 100.0 * velocity.z, -100.0 * velocity.x, ref m_Clock, deltaSeconds,
+            StylePlayback.Step(m_Model, m_Fader, m_Direction, RigScale.CentimetresPerUnityUnit * velocity.z, -RigScale.CentimetresPerUnityUnit * velocity.x, ref m_Clock, deltaSeconds,
                 m_ApplyTemporal ? m_Intensity : 0f, new NativeBuffer<float>(m_Binder.SetWeights), new NativeBuffer<float>(m_Binder.Weights),
                 out m_Rates, out StyleFrame frame);
             if (m_Direction.Direction != before) WarnAboutDirection(m_Direction.Direction);
