@@ -1,4 +1,4 @@
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.Options;
 using UnityEngine;
 using MotionStyle.Core.Dofs;
 

@@ -2,8 +2,10 @@ using System;
 using System.Collections.Generic;
 using System.Diagnostics;
 using System.IO;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
 using MotionStyle.Authoring.Files;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Reports;
 using UnityEditor;
 using UnityEngine;
 using Debug = UnityEngine.Debug;
@@ -115,7 +117,7 @@ namespace MotionStyle.Editor
                 StyleSetAssets.Write(r.Set, path, request.RegisterUndo, request.Settings.Choices.KeepSignals);
                 entry.Output = path;
             }
-            catch (Exception e) when (e is ArgumentException || e is Authoring.Features.MotionDataException || e is InvalidOperationException || e is FormatException || e is ArithmeticException)
+            catch (Exception e) when (e is ArgumentException || e is Authoring.Extraction.MotionDataException || e is InvalidOperationException || e is FormatException || e is ArithmeticException)
             {
                 // A broken clip (no curves, too short, constant, another rig ...) is reported and skipped.
                 entry.Error = e.Message;

@@ -1,8 +1,10 @@
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
-using MotionStyle.Authoring;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Rigs;
+using MotionStyle.Authoring.Sampling;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 using UnityEngine;

@@ -1,6 +1,8 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Rigs;
+using MotionStyle.Authoring.Sampling;
 using MotionStyle.Core.Mathematics;
 using UnityEngine;
 
@@ -8,7 +10,7 @@ namespace MotionStyle.Editor
 {
     /// <summary>
     /// The Unity neutral clips of one extraction run, sampled once into DOF matrices (per rig) and reused for every
-    /// stylistic clip; the Unity side of what <c>MotionStyle.Authoring.Features.NeutralLibrary</c> is for BVH clips. It
+    /// stylistic clip; the Unity side of what <c>MotionStyle.Authoring.Extraction.NeutralLibrary</c> is for BVH clips. It
     /// is not built on that type because what it holds differs in kind: an <c>AnimationClip</c> is sampled by the
     /// engine into DOFs (no skeleton for forward kinematics), while the core library prepares a BVH clip's gait phase and
     /// joint rotations from its skeleton. Extraction itself is Core's in both (<c>FeatureExtractor.Extract</c>). Generic neutrals share one reference
@@ -68,11 +70,11 @@ namespace MotionStyle.Editor
                     {
                         var notes = new List<string>();
                         BoneRotationSet rotations = ClipSampler.SampleBoneRotations(clip, settings.AnalysisRateHz, settings.IncludeRootHeight, notes);
-                        Authoring.Features.FeatureExtractor.CheckDuration(clip.name, (rotations.FrameCount - 1) / settings.AnalysisRateHz, rotations.FrameCount, settings.AnalysisRateHz);
+                        Authoring.Extraction.FeatureExtractor.CheckDuration(clip.name, (rotations.FrameCount - 1) / settings.AnalysisRateHz, rotations.FrameCount, settings.AnalysisRateHz);
                         genericRotations.Add((clip, rotations, notes));
                     }
                 }
-                catch (Exception e) when (e is ArgumentException || e is Authoring.Features.MotionDataException)
+                catch (Exception e) when (e is ArgumentException || e is Authoring.Extraction.MotionDataException)
                 {
                     errors?.Add($"Neutral '{clip.name}' left out: {e.Message}");
                 }

@@ -1,6 +1,6 @@
 using System;
 using System.IO;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
 using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;

@@ -1,6 +1,6 @@
 using System;
 using System.IO;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
 using UnityEditor.AssetImporters;
 
 namespace MotionStyle.Editor

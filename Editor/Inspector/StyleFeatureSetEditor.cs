@@ -1,8 +1,9 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
 using MotionStyle.Authoring.Files;
+using MotionStyle.Authoring.Reports;
 using MotionStyle.Core.Features;
 using UnityEditor;
 using UnityEngine;

@@ -1,7 +1,9 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Rigs;
+using MotionStyle.Authoring.Sampling;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;

@@ -1,6 +1,7 @@
 using System.Collections.Generic;
-using MotionStyle.Authoring;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Rigs;
 using MotionStyle.Core.Motion;
 using UnityEngine;
 

@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
 using UnityEngine;
 
 namespace MotionStyle.Editor

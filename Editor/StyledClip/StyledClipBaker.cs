@@ -1,6 +1,8 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Rigs;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Mathematics;

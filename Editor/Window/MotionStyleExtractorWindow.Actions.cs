@@ -1,7 +1,8 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Reports;
 using MotionStyle.Core.Features;
 using UnityEditor;
 using UnityEngine;

@@ -1,4 +1,4 @@
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.Reports;
 using UnityEngine;
 
 namespace MotionStyle.Editor

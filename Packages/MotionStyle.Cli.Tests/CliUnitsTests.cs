@@ -2,7 +2,7 @@ using System;
 using System.IO;
 using System.Linq;
 using System.Text.Json.Nodes;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Files;
 using MotionStyle.Cli.Commands;
 using MotionStyle.Core.Motion;

@@ -6,7 +6,7 @@ using System.Linq;
 using System.Reflection;
 using System.Text;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Files;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;

@@ -1,8 +1,8 @@
 using System;
 using System.CommandLine;
 using System.Linq;
-using MotionStyle.Authoring;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Options;
 using MotionStyle.Cli.Commands;
 using NUnit.Framework;
 

@@ -1,6 +1,6 @@
 using System.IO;
 using System.Linq;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Files;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;

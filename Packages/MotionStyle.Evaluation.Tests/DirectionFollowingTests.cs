@@ -2,13 +2,13 @@
 using System;
 using System.IO;
 using System.Linq;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Tests;
-using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
 using NUnit.Framework;
 

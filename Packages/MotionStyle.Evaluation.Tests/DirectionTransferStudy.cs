@@ -5,13 +5,13 @@ using System.IO;
 using System.Linq;
 using System.Reflection;
 using System.Threading.Tasks;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Tests;
-using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
 
 namespace MotionStyle.Evaluation.Tests

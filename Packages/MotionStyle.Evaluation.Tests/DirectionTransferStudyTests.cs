@@ -6,7 +6,6 @@ using System.Linq;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Tests;
-using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Translation;
 using NUnit.Framework;
 using Candidate = MotionStyle.Evaluation.Tests.DirectionTransferStudy.Candidate;

@@ -3,7 +3,7 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
 using System.Text;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Feet;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;

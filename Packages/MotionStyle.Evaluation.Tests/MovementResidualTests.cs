@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;

@@ -1,7 +1,7 @@
 #nullable enable
 using System.IO;
 using System.Threading.Tasks;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;

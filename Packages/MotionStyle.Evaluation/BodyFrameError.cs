@@ -1,8 +1,8 @@
 #nullable enable
 using System;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Features;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Numerics;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;

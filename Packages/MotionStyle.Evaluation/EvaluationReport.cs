@@ -3,8 +3,8 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
 using MotionStyle.Authoring.Files;
+using MotionStyle.Authoring.Options;
 using MotionStyle.Core.Serialization;
-using MotionStyle.Authoring;
 
 namespace MotionStyle.Evaluation
 {

@@ -1,8 +1,8 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring.Features;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Numerics;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;

@@ -1,7 +1,6 @@
 using System;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Features;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;

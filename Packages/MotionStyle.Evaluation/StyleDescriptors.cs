@@ -1,7 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;

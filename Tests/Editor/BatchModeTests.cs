@@ -1,4 +1,5 @@
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Reports;
 using MotionStyle.Editor;
 using NUnit.Framework;
 using UnityEditor;

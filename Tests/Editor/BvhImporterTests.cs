@@ -1,5 +1,5 @@
 using System.IO;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
 using MotionStyle.Core.Motion;
 using MotionStyle.Editor;
 using NUnit.Framework;

@@ -1,4 +1,3 @@
-using MotionStyle.Authoring;
 using MotionStyle.Editor;
 using NUnit.Framework;
 using UnityEditor;

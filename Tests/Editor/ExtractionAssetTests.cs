@@ -1,5 +1,6 @@
 using System.Collections.Generic;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.AssetWriting;
+using MotionStyle.Authoring.Options;
 using MotionStyle.Editor;
 using NUnit.Framework;
 using UnityEditor;

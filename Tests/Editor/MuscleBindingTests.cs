@@ -1,6 +1,6 @@
 using System.Collections.Generic;
 using System.Linq;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.Rigs;
 using MotionStyle.Internal;
 using NUnit.Framework;
 using UnityEngine;

@@ -1,6 +1,6 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring;
+using MotionStyle.Authoring.Sampling;
 using MotionStyle.Core.Features;
 using MotionStyle.Editor;
 using NUnit.Framework;

@@ -1,7 +1,6 @@
 using System;
-using MotionStyle.Authoring.Features;
 using MotionStyle.Authoring.Files;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;

@@ -1,6 +1,5 @@
 #nullable enable
 using System;
-using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Authoring.Alignment

@@ -1,7 +1,7 @@
 using System;
 using System.Numerics;
 using System.Runtime.InteropServices;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 
 namespace MotionStyle.Authoring.Alignment
 {

@@ -1,6 +1,5 @@
 using System;
-using MotionStyle.Authoring.Features;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 using MotionStyle.Core.Signal;
 
 namespace MotionStyle.Authoring.Alignment

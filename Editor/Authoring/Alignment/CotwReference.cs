@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 
 namespace MotionStyle.Authoring.Alignment
 {

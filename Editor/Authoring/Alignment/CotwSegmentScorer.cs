@@ -1,6 +1,6 @@
 #nullable enable
 using System;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 
 namespace MotionStyle.Authoring.Alignment
 {

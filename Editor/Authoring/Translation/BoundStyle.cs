@@ -2,7 +2,6 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;

@@ -1,7 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;

@@ -1,7 +1,7 @@
 #nullable enable
 using System;
 using System.Globalization;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Authoring.Translation

@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Playback;
 using MotionStyle.Core.Signal;

@@ -2,7 +2,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Feet;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;

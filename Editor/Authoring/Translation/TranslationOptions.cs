@@ -1,5 +1,4 @@
 using System;
-using MotionStyle.Authoring.Features;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Motion;
 

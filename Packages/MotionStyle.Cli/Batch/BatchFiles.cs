@@ -5,15 +5,16 @@ using System.IO;
 using System.Linq;
 using System.Text.Json;
 using MotionStyle.Authoring.Files;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Reports;
 using MotionStyle.Core.Features;
-using MotionStyle.Authoring;
 
 namespace MotionStyle.Cli.Batch;
 
 /// <summary>
 /// The files a batch leaves beside its results: <c>summary.md</c> and <c>summary.json</c> (what was made, no times, so
 /// the same inputs give the same bytes however the batch was split; the one batch report format,
-/// <see cref="MotionStyle.Authoring.BatchSummary"/>, which the Unity batch writes too), <c>timings.json</c> (milliseconds per clip and per stage), and
+/// <see cref="MotionStyle.Authoring.Reports.BatchSummary"/>, which the Unity batch writes too), <c>timings.json</c> (milliseconds per clip and per stage), and
 /// for one shard of a batch <c>shard-K-of-N.json</c> (its rows with their places in the whole batch) instead of the
 /// summaries, which <c>batch-merge</c> writes once every shard is done.
 /// </summary>
@@ -21,14 +22,14 @@ public static class BatchFiles
 {
     static readonly JsonSerializerOptions Indented = new() { WriteIndented = true };
 
-    /// <summary>The summary as a markdown table (<see cref="MotionStyle.Authoring.BatchSummary.ResultsMarkdown"/>).</summary>
-    public static string Markdown(IReadOnlyList<BatchRow> rows) => MotionStyle.Authoring.BatchSummary.ResultsMarkdown(rows.Select(Entry));
+    /// <summary>The summary as a markdown table (<see cref="MotionStyle.Authoring.Reports.BatchSummary.ResultsMarkdown"/>).</summary>
+    public static string Markdown(IReadOnlyList<BatchRow> rows) => MotionStyle.Authoring.Reports.BatchSummary.ResultsMarkdown(rows.Select(Entry));
 
-    /// <summary>summary.json: every row's <see cref="MotionStyle.Authoring.BatchSummary.EntryJson"/>, in order.</summary>
+    /// <summary>summary.json: every row's <see cref="MotionStyle.Authoring.Reports.BatchSummary.EntryJson"/>, in order.</summary>
     public static string Json(IReadOnlyList<BatchRow> rows)
     {
         var array = JsonBuild.NewArray();
-        foreach (BatchRow r in rows) array.Add(MotionStyle.Authoring.BatchSummary.EntryJson(Entry(r)));
+        foreach (BatchRow r in rows) array.Add(MotionStyle.Authoring.Reports.BatchSummary.EntryJson(Entry(r)));
         return JsonWriter.Write(array, true); // with its final newline
     }
 

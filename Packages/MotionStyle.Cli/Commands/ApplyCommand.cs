@@ -1,9 +1,10 @@
 using System;
 using System.CommandLine;
 using System.Linq;
-using MotionStyle.Authoring;
 using MotionStyle.Authoring.Feet;
 using MotionStyle.Authoring.Files;
+using MotionStyle.Authoring.Options;
+using MotionStyle.Authoring.Reports;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Kinematics;

@@ -1,7 +1,7 @@
 using System.Collections.Generic;
 using System.Linq;
-using MotionStyle.Authoring;
 using MotionStyle.Authoring.Files;
+using MotionStyle.Authoring.Reports;
 using MotionStyle.Core.Serialization;
 
 namespace MotionStyle.Cli.Commands;

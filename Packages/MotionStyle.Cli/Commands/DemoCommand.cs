@@ -1,7 +1,7 @@
 using System;
 using System.CommandLine;
 using System.IO;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 
 namespace MotionStyle.Cli.Commands;
 

@@ -5,7 +5,7 @@ namespace MotionStyle.Core.Playback
 {
     /// <summary>
     /// Converts an SF set extracted from BVH (right-handed, Y up) to a rig mirrored in X, as Unity's left-handed frame
-    /// imports it (<c>MotionStyle.Authoring.BvhClipConversion</c>, Editor-only): rotations (w, x, y, z) become (w, x, -y, -z), rotation
+    /// imports it (<c>MotionStyle.Authoring.AssetWriting.BvhClipConversion</c>, Editor-only): rotations (w, x, y, z) become (w, x, -y, -z), rotation
     /// vectors (x, y, z) become (x, -y, -z), Y and Z Euler angles and X translations change sign. The mirror respects
     /// composition, so a set converted once plays on the mirrored rig exactly as the original plays in BVH's frame.
     /// </summary>

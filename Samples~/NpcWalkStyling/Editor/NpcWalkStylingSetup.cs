@@ -1,6 +1,6 @@
 using System;
 using System.IO;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Motion;
 using UnityEditor;

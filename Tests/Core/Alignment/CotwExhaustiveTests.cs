@@ -1,6 +1,6 @@
 using System;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
 

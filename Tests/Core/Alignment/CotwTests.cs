@@ -1,7 +1,7 @@
 using System;
 using System.Collections.Generic;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Signal;
+using MotionStyle.Authoring.Numerics;
 using MotionStyle.Core.Signal;
 using NUnit.Framework;
 

@@ -1,5 +1,5 @@
 using System;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;

@@ -4,7 +4,6 @@ using System.Collections.Generic;
 using System.IO;
 using System.Text;
 using MotionStyle.Authoring.Files;
-using MotionStyle.Authoring.Signal;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Serialization;

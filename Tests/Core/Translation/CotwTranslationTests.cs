@@ -1,7 +1,7 @@
 using System;
 using System.Linq;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;

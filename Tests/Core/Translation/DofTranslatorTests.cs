@@ -1,6 +1,6 @@
 using System;
-using MotionStyle.Authoring;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
+using MotionStyle.Authoring.Rigs;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
@@ -37,7 +37,7 @@ namespace MotionStyle.Core.Tests.Translation
 
         static SecondaryFeatureSet GaitSet(double temporal, double posture)
         {
-            SecondaryFeatureSet set = Authoring.SfSetReportTests.ValidSet(10, 2);
+            SecondaryFeatureSet set = Reports.SfSetReportTests.ValidSet(10, 2);
             set.Temporal.Ratio = temporal;
             var cyclePosture = new double[64][];
             var cycleMovement = new double[64][];
@@ -86,7 +86,7 @@ namespace MotionStyle.Core.Tests.Translation
         public void CotwPath_AlignsToTheSetsNeutral_AndAddsPosture()
         {
             DofMatrix target = Target(121);
-            SecondaryFeatureSet set = Authoring.SfSetReportTests.ValidSet(121, 2);
+            SecondaryFeatureSet set = Reports.SfSetReportTests.ValidSet(121, 2);
             set.Temporal.Ratio = 1;
             for (int f = 0; f < 121; f++)
             {

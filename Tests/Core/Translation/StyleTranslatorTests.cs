@@ -1,6 +1,6 @@
 using System;
 using MotionStyle.Authoring.Alignment;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Feet;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Features;

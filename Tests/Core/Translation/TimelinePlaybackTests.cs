@@ -1,6 +1,6 @@
 using System;
 using System.Collections.Generic;
-using MotionStyle.Authoring.Features;
+using MotionStyle.Authoring.Extraction;
 using MotionStyle.Authoring.Translation;
 using MotionStyle.Core.Dofs;
 using MotionStyle.Core.Features;
