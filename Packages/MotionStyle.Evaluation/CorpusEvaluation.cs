@@ -13,40 +13,6 @@ using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Evaluation
 {
-    /// <summary>Settings of <see cref="CorpusEvaluation"/>.</summary>
-    public sealed class CorpusEvaluationOptions
-    {
-        /// <summary>Styles to evaluate (null: every non-neutral style of the corpus).</summary>
-        public IReadOnlyList<string>? Styles { get; set; }
-        /// <summary>At most this many ordered pairs per style (null: all); see <see cref="CorpusEvaluation"/> for the order.</summary>
-        public int? MaxPairsPerStyle { get; set; }
-        /// <summary>Pairs evaluated at once (at least 1).</summary>
-        public int MaxDegreeOfParallelism { get; set; } = Math.Max(1, Environment.ProcessorCount);
-        /// <summary>Extraction settings.</summary>
-        public ExtractionOptions Extraction { get; set; } = new ExtractionOptions();
-        /// <summary>Translation settings (foot correction on by default).</summary>
-        public TranslationOptions Translation { get; set; } = new TranslationOptions();
-        /// <summary>Error metric settings.</summary>
-        public BodyFrameErrorOptions Error { get; set; } = new BodyFrameErrorOptions();
-        /// <summary>Also measure every styled take's temporal ratios against the whole neutral library (Table 2).</summary>
-        public bool TemporalSurvey { get; set; } = true;
-        /// <summary>Keep each pair's clips in <see cref="PairEvaluation.Clips"/> (for figures and the report).</summary>
-        public bool KeepClips { get; set; }
-        /// <summary>Called with a line of progress after each pair (from worker threads).</summary>
-        public Action<string>? Progress { get; set; }
-
-        /// <summary>Throws <see cref="ArgumentOutOfRangeException"/> naming the first absurd setting.</summary>
-        public void Validate()
-        {
-            if (MaxPairsPerStyle.HasValue && MaxPairsPerStyle.Value < 1)
-                throw new ArgumentOutOfRangeException(nameof(MaxPairsPerStyle), MaxPairsPerStyle, "At least 1 pair per style.");
-            if (MaxDegreeOfParallelism < 1)
-                throw new ArgumentOutOfRangeException(nameof(MaxDegreeOfParallelism), MaxDegreeOfParallelism, "At least 1.");
-            Extraction.Validate();
-            Translation.Validate();
-        }
-    }
-
     /// <summary>
     /// Style translation measured on a corpus of real takes (file names <c>{prefix}_{content}_{style}_{take}.bvh</c>,
     /// <c>normal</c> the neutral style): for each style and each ordered pair of different takes A, B of it, the style
@@ -74,7 +40,7 @@ namespace MotionStyle.Evaluation
     /// parallelism.</item>
     /// </list>
     /// </remarks>
-    public static class CorpusEvaluation
+    public static partial class CorpusEvaluation
     {
         /// <summary>Evaluates the corpus in <paramref name="folder"/>.</summary>
         /// <exception cref="DirectoryNotFoundException">The folder does not exist.</exception>
@@ -337,53 +303,6 @@ namespace MotionStyle.Evaluation
                 RecognisedShare = (double)hit / n,
                 RecognisedShareHeldOut = (double)hitHeldOut / n,
             };
-        }
-
-        /// <summary>
-        /// The temporal-ratio survey alone (the paper's Table 2): every styled take of <paramref name="styles"/> (null: all)
-        /// extracted against every neutral take of its content.
-        /// </summary>
-        public static List<TemporalRow> TemporalSurvey(Corpus corpus, IReadOnlyList<string>? styles = null, CorpusEvaluationOptions? options = null)
-        {
-            if (corpus == null) throw new ArgumentNullException(nameof(corpus));
-            options ??= new CorpusEvaluationOptions();
-            options.Validate();
-            var list = new List<string>(styles ?? corpus.Styles());
-            var clips = new Dictionary<string, MotionClip>(StringComparer.Ordinal);
-            foreach (CorpusTake t in corpus.Takes)
-                if (t.IsNeutral || list.Contains(t.Style)) clips[t.Name] = BvhReader.ReadFile(t.Path);
-            return Temporal(corpus, list, clips, options, new ParallelOptions { MaxDegreeOfParallelism = options.MaxDegreeOfParallelism });
-        }
-
-        static List<TemporalRow> Temporal(Corpus corpus, List<string> styles, Dictionary<string, MotionClip> clips, CorpusEvaluationOptions options, ParallelOptions parallel)
-        {
-            var jobs = new List<(string style, CorpusTake take, List<MotionClip> neutrals)>();
-            foreach (string content in corpus.Contents())
-            {
-                var neutrals = new List<MotionClip>();
-                foreach (CorpusTake t in corpus.Neutrals(content)) neutrals.Add(clips[t.Name]);
-                if (neutrals.Count == 0) continue;
-                foreach (string style in styles)
-                    foreach (CorpusTake t in corpus.TakesOf(content, style)) jobs.Add((style, t, neutrals));
-            }
-            var measured = new TemporalTake[jobs.Count];
-            Parallel.For(0, jobs.Count, parallel, i =>
-            {
-                SecondaryFeatureSet set = FeatureExtractor.Extract(clips[jobs[i].take.Name], jobs[i].neutrals, options.Extraction).Set;
-                measured[i] = new TemporalTake { Take = jobs[i].take.Name, Neutral = set.Neutral.Name, Length = set.Temporal.LengthRatio, Cycle = set.Temporal.CycleRatio ?? double.NaN };
-            });
-            var rows = new List<TemporalRow>();
-            foreach (string style in styles)
-            {
-                var row = new TemporalRow { Style = style };
-                for (int i = 0; i < jobs.Count; i++) if (jobs[i].style == style) row.PerTake.Add(measured[i]);
-                if (row.PerTake.Count == 0) continue;
-                row.Takes = row.PerTake.Count;
-                (row.LengthMean, row.LengthSd) = MeanSd(row.PerTake.ConvertAll(t => t.Length));
-                (row.CycleMean, row.CycleSd) = MeanSd(row.PerTake.FindAll(t => !double.IsNaN(t.Cycle)).ConvertAll(t => t.Cycle));
-                rows.Add(row);
-            }
-            return rows;
         }
 
         static (double mean, double sd) MeanSd(List<double> values)
