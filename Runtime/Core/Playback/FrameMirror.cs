@@ -56,7 +56,9 @@ namespace MotionStyle.Core.Playback
             for (int d = 0; d < sign.Length; d++) sign[d] = SignOf(set.Dofs[d].Name) * UnitOf(set.Dofs[d].Name);
             var copy = new SecondaryFeatureSet(set.Version)
             {
-                Source = { StyleClip = set.Source.StyleClip, NeutralClips = set.Source.NeutralClips, FrameRate = set.Source.FrameRate, FrameCount = set.Source.FrameCount },
+                // Travel is relative to the body's facing, and the mirror carries the rig with the motion (the body's left stays
+                // its left), so every direction keeps its word.
+                Source = { StyleClip = set.Source.StyleClip, NeutralClips = set.Source.NeutralClips, FrameRate = set.Source.FrameRate, FrameCount = set.Source.FrameCount, Travel = set.Source.Travel },
                 Temporal =
                 {
                     Ratio = set.Temporal.Ratio, RatioSource = set.Temporal.RatioSource, LengthRatio = set.Temporal.LengthRatio,

@@ -1,6 +1,7 @@
 using System;
 using MotionStyle.Authoring.Extraction;
 using MotionStyle.Core.Features;
+using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Motion;
 using MotionStyle.Core.Playback;
@@ -46,6 +47,20 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.AreEqual(set.Skeleton.Reference[spine][1], mirrored.Skeleton.Reference[spine][1]);
             Assert.AreEqual(-set.Skeleton.Reference[spine][2], mirrored.Skeleton.Reference[spine][2]);
             Assert.AreEqual(set.Cycle.Posture[7][ry], FrameMirror.BvhToUnity(set).Cycle!.Posture[7][ry] * -1, "the original is untouched");
+        }
+
+        [Test]
+        public void BvhToUnity_KeepsTheDirectionOfTravel()
+        {
+            // It used to be dropped: every mirrored set read as forward, so a backward BVH set on a generic rig got the
+            // direction rule of a forward one (its full cycle form on a backward clip, posture only on a forward one).
+            MotionClip walk = BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_active_001.bvh"));
+            SecondaryFeatureSet set = FeatureExtractor.Extract(walk, new[] { BvhReader.ReadFile(TestData.SampleClip("dataset-2_walk_normal_001.bvh")) }).Set;
+            foreach (TravelDirection travel in (TravelDirection[])Enum.GetValues(typeof(TravelDirection)))
+            {
+                set.Source.Travel = travel;
+                Assert.AreEqual(travel, FrameMirror.BvhToUnity(set).Source.Travel, travel.ToString());
+            }
         }
     }
 }
