@@ -54,6 +54,17 @@ public class StyleFeatureSetRoundTripTests
         AssertRoundTrip(set);
     }
 
+    [Test]
+    public void SetExtractedWithAnOmegaTolerance_ThroughTheAsset_KeepsIt()
+    {
+        // The asset used to drop the setting (a set read back from Unity said it stopped at the first maximum).
+        MotionClip style = BvhReader.ReadFile(Repo.SampleClip("dataset-2_walk_masculine_001.bvh"));
+        MotionClip[] neutrals = { BvhReader.ReadFile(Repo.SampleClip("dataset-2_walk_normal_001.bvh")) };
+        SecondaryFeatureSet set = FeatureExtractor.Extract(style, neutrals, new ExtractionOptions { OmegaTolerance = 0.005 }).Set;
+        Assert.AreEqual(0.005, set.Settings.OmegaTolerance);
+        AssertRoundTrip(set);
+    }
+
     static void AssertRoundTrip(SecondaryFeatureSet set)
     {
         string json = SfSetWriter.Write(set);

@@ -15,6 +15,8 @@ namespace MotionStyle.Internal
     {
         [SerializeField, Tooltip("\"perDof\" (J) or \"sequence\" (J_seq).")]
         string m_OmegaMode = SetModeWords.Omega.Word(OmegaMode.PerDof);
+        [SerializeField, Tooltip("Where omega stopped on J: 0 at the first maximum, else the paper's \"as soon as\" within this correlation difference, 0..1.")]
+        double m_OmegaTolerance;
         [SerializeField, Tooltip("\"leastSquares\" or \"interpolating\" (the paper).")]
         string m_CueFit = SetModeWords.CueFit.Word(CueFit.LeastSquares);
         [SerializeField, Tooltip("CoTW reference segment length, frames at the analysis rate.")]
@@ -42,6 +44,7 @@ namespace MotionStyle.Internal
         {
             ExtractionSettings s = set.Settings;
             m_OmegaMode = SetModeWords.Omega.Word(s.OmegaMode);
+            m_OmegaTolerance = s.OmegaTolerance;
             m_CueFit = SetModeWords.CueFit.Word(s.CueFit);
             m_CotwSegmentFrames = s.CotwSegmentFrames;
             m_CotwSlackFrames = s.CotwSlackFrames;
@@ -59,6 +62,8 @@ namespace MotionStyle.Internal
         {
             ExtractionSettings s = set.Settings;
             s.OmegaMode = SetModeWords.Omega.ParseOr(m_OmegaMode, OmegaMode.PerDof);
+            // Assets saved before the field existed read 0, the default (the first maximum), as files without it do.
+            s.OmegaTolerance = m_OmegaTolerance;
             s.CueFit = SetModeWords.CueFit.ParseOr(m_CueFit, CueFit.LeastSquares);
             s.CotwSegmentFrames = m_CotwSegmentFrames;
             s.CotwSlackFrames = m_CotwSlackFrames;
