@@ -1,5 +1,6 @@
 using System;
 using MotionStyle.Core.Kinematics;
+using MotionStyle.Core.Playback;
 
 namespace MotionStyle.Authoring.Feet
 {
@@ -17,9 +18,9 @@ namespace MotionStyle.Authoring.Feet
         /// </summary>
         public double RootOffsetDecaySeconds { get; set; }
         /// <summary>Time over which the IK fades in before a contact starts, seconds (0.1 s is 3 frames at 30 fps).</summary>
-        public double BlendInSeconds { get; set; } = 0.1;
+        public double BlendInSeconds { get; set; } = ContactTable.DefaultBlendSeconds;
         /// <summary>Time over which the IK fades out after a contact ends, seconds: the lifted foot catches up with its animation.</summary>
-        public double BlendOutSeconds { get; set; } = 0.1;
+        public double BlendOutSeconds { get; set; } = ContactTable.DefaultBlendSeconds;
         /// <summary>Soft IK zone as a fraction of leg length (<see cref="TwoBoneIkInput.SoftFraction"/>); 0 clamps hard.</summary>
         public double SoftFraction { get; set; } = 0.01;
         /// <summary>Knee pole bias toward the toes as a fraction of leg length (<see cref="FootPlantSettings.KneeForwardBiasFraction"/>).</summary>

@@ -218,8 +218,8 @@ namespace MotionStyle.Authoring.Translation
             return result;
         }
 
-        /// <summary>Ease time of the runtime's contact weights, seconds: the player's (StyleJobBinder) and the offline correction's default.</summary>
-        const double RuntimeContactBlendSeconds = 0.1;
+        /// <summary>Ease time of the runtime's contact weights, seconds: the player's.</summary>
+        const double RuntimeContactBlendSeconds = ContactTable.DefaultBlendSeconds;
 
         // A clip played at increasing (jittered) times, captured on frames k / fps: DOFs and root resampled linearly.
         static MotionClip ResampleByTime(Prepared p, MotionClip played, double[] captured, double fps)

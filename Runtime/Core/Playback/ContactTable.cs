@@ -17,6 +17,11 @@ namespace MotionStyle.Core.Playback
         public const double DefaultStanceFraction = 0.6;
         /// <summary>Blend on each side of a stance, in cycles, when contacts are assumed from the phase.</summary>
         public const double DefaultBlendCycles = 0.05;
+        /// <summary>
+        /// Ease time of measured contacts' weights before and after each stance, seconds (3 frames at 30 fps): the one value
+        /// the player (<see cref="FootContactChoice"/>), <c>apply --runtime</c> and the offline correction's defaults use.
+        /// </summary>
+        internal const double DefaultBlendSeconds = 0.1;
 
         /// <summary>
         /// Weights from measured contacts, one sample per frame on the neutral clip's normalised time. For a looped
@@ -24,7 +29,7 @@ namespace MotionStyle.Core.Playback
         /// the seam.
         /// </summary>
         /// <param name="contacts">The neutral clip's contacts.</param>
-        /// <param name="blendSeconds">Ease time before and after each stance, seconds (0.1 s in the offline correction).</param>
+        /// <param name="blendSeconds">Ease time before and after each stance, seconds (<see cref="DefaultBlendSeconds"/> everywhere the package calls it).</param>
         /// <param name="looped">Whether the clip loops.</param>
         /// <param name="slot">Receives the table's slot (start 0, coordinate clip time).</param>
         /// <exception cref="ArgumentException">Fewer than 2 frames.</exception>

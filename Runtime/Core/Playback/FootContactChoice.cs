@@ -15,8 +15,8 @@ namespace MotionStyle.Core.Playback
     /// </summary>
     internal static class FootContactChoice
     {
-        /// <summary>Ease time of the contact weights before and after each stance, seconds: the offline correction's default blend.</summary>
-        public const double BlendSeconds = 0.1;
+        /// <summary>Ease time of the contact weights before and after each stance, seconds.</summary>
+        public const double BlendSeconds = ContactTable.DefaultBlendSeconds;
 
         /// <summary>
         /// The first set whose kept neutral contacts are of <paramref name="clipName"/>, or -1: the one a player may
