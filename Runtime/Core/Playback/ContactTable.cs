@@ -101,7 +101,7 @@ namespace MotionStyle.Core.Playback
             return d > 0.5 ? 1.0 - d : d;
         }
 
-        // Smoothstep: zero slope at both ends, as in the offline plant schedule.
-        static double Ease(double t) => t <= 0 ? 0 : t >= 1 ? 1 : t * t * (3 - 2 * t);
+        // The plant's one smoothstep (zero slope at both ends), as the offline correction eases its contacts.
+        static double Ease(double t) => StanceStep.Ease(t);
     }
 }
