@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Kinematics
@@ -89,15 +90,24 @@ namespace MotionStyle.Core.Kinematics
             // The pole is a direction, not the knee point itself: a point that close to the hip-target line would
             // fall on its far side as soon as the target moves a little forward. So it is placed a leg's length out
             // from the knee, across the hip-ankle line, toward where the knee points (biased toward the toes).
-            // On doubles, each operation in its Vec3 member's order (the same bits; Mono's JIT does not inline the members),
-            // read in place from the pose: a struct copy is a memory copy on Mono.
+            double upper = Distance(pose.HipPosition, pose.KneePosition), lower = Distance(pose.KneePosition, pose.AnklePosition);
+            if (!CommonPole(pose, settings.KneeForwardBiasFraction, upper + lower, out double poleX, out double poleY, out double poleZ))
+                Pole(pose, settings.KneeForwardBiasFraction, upper + lower, out poleX, out poleY, out poleZ);
+            TwoBoneIk.Solve(pose.HipPosition, pose.KneePosition, pose.AnklePosition, pose.HipRotation, pose.KneeRotation, goal.AnkleTarget,
+                poleX, poleY, poleZ, 1, goal.ContactWeight, settings.SoftFraction, upper, lower,
+                out result.HipRotation, out result.KneeRotation, out result.KneePosition, out result.AnklePosition);
+            result.AnkleRotation = pose.AnkleRotation;
+        }
+
+        // The pole on any leg: PoleAcross's offset where it is defined, else the knee itself (a leg folded onto the
+        // hip-ankle line, a toe on it). Each operation in its Vec3 member's order (the same bits; Mono's JIT does not
+        // inline the members), read in place from the pose: a struct copy is a memory copy on Mono.
+        static void Pole(in LegPose pose, double kneeForwardBias, double length, out double poleX, out double poleY, out double poleZ)
+        {
             double hx = pose.AnklePosition.X - pose.HipPosition.X, hy = pose.AnklePosition.Y - pose.HipPosition.Y, hz = pose.AnklePosition.Z - pose.HipPosition.Z;
             double ux = pose.KneePosition.X - pose.HipPosition.X, uy = pose.KneePosition.Y - pose.HipPosition.Y, uz = pose.KneePosition.Z - pose.HipPosition.Z;
-            double lx = pose.AnklePosition.X - pose.KneePosition.X, ly = pose.AnklePosition.Y - pose.KneePosition.Y, lz = pose.AnklePosition.Z - pose.KneePosition.Z;
-            double upper = Math.Sqrt(ux * ux + uy * uy + uz * uz), lower = Math.Sqrt(lx * lx + ly * ly + lz * lz);
-            double length = upper + lower;
             double axisSq = hx * hx + hy * hy + hz * hz;
-            double poleX = pose.KneePosition.X, poleY = pose.KneePosition.Y, poleZ = pose.KneePosition.Z;
+            poleX = pose.KneePosition.X; poleY = pose.KneePosition.Y; poleZ = pose.KneePosition.Z;
             if (axisSq > 0)
             {
                 double fx = pose.ToePosition.X - pose.AnklePosition.X, fy = pose.ToePosition.Y - pose.AnklePosition.Y, fz = pose.ToePosition.Z - pose.AnklePosition.Z;
@@ -108,7 +118,7 @@ namespace MotionStyle.Core.Kinematics
                 double toesLength = Math.Sqrt(tx * tx + ty * ty + tz * tz);
                 if (toesLength > 1e-9 * length)
                 {
-                    double bias = settings.KneeForwardBiasFraction * length / toesLength;
+                    double bias = kneeForwardBias * length / toesLength;
                     ax += tx * bias; ay += ty * bias; az += tz * bias;
                 }
                 double acrossLength = Math.Sqrt(ax * ax + ay * ay + az * az);
@@ -118,11 +128,35 @@ namespace MotionStyle.Core.Kinematics
                     poleX += ax * reach; poleY += ay * reach; poleZ += az * reach;
                 }
             }
+        }
 
-            TwoBoneIk.Solve(pose.HipPosition, pose.KneePosition, pose.AnklePosition, pose.HipRotation, pose.KneeRotation, goal.AnkleTarget,
-                poleX, poleY, poleZ, 1, goal.ContactWeight, settings.SoftFraction, upper, lower,
-                out result.HipRotation, out result.KneeRotation, out result.KneePosition, out result.AnklePosition);
-            result.AnkleRotation = pose.AnkleRotation;
+        // Pole's common path (a bent knee or a toe off the hip-ankle line, both offsets defined) as one block with no
+        // branch, and whether it holds; Mono keeps the doubles of a method that branches in memory.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static bool CommonPole(in LegPose pose, double kneeForwardBias, double length, out double poleX, out double poleY, out double poleZ)
+        {
+            double hx = pose.AnklePosition.X - pose.HipPosition.X, hy = pose.AnklePosition.Y - pose.HipPosition.Y, hz = pose.AnklePosition.Z - pose.HipPosition.Z;
+            double ux = pose.KneePosition.X - pose.HipPosition.X, uy = pose.KneePosition.Y - pose.HipPosition.Y, uz = pose.KneePosition.Z - pose.HipPosition.Z;
+            double axisSq = hx * hx + hy * hy + hz * hz;
+            double fx = pose.ToePosition.X - pose.AnklePosition.X, fy = pose.ToePosition.Y - pose.AnklePosition.Y, fz = pose.ToePosition.Z - pose.AnklePosition.Z;
+            double inverseAxisSq = 1 / axisSq;
+            double kneeT = (ux * hx + uy * hy + uz * hz) * inverseAxisSq, toesT = (fx * hx + fy * hy + fz * hz) * inverseAxisSq;
+            double tx = fx - hx * toesT, ty = fy - hy * toesT, tz = fz - hz * toesT;
+            double toesLength = Math.Sqrt(tx * tx + ty * ty + tz * tz);
+            double bias = kneeForwardBias * length / toesLength;
+            double ax = ux - hx * kneeT + tx * bias, ay = uy - hy * kneeT + ty * bias, az = uz - hz * kneeT + tz * bias;
+            double acrossLength = Math.Sqrt(ax * ax + ay * ay + az * az);
+            double reach = length / acrossLength;
+            poleX = pose.KneePosition.X + ax * reach; poleY = pose.KneePosition.Y + ay * reach; poleZ = pose.KneePosition.Z + az * reach;
+            return (axisSq > 0) & (toesLength > 1e-9 * length) & (acrossLength > 1e-9 * length);
+        }
+
+        // |b - a| as Vec3.Distance has it (the same bits), on the fields in place.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double Distance(in Vec3 a, in Vec3 b)
+        {
+            double x = b.X - a.X, y = b.Y - a.Y, z = b.Z - a.Z;
+            return Math.Sqrt(x * x + y * y + z * z);
         }
 
         /// <summary>A joint's local rotation from its parent's and its own world rotations.</summary>
