@@ -127,10 +127,10 @@ namespace MotionStyle.Core.Kinematics
             double pw, double px, double py, double pz, double kw, double kx, double ky, double kz, double pnSq,
             out Quat newRootRotation, out Quat newMidRotation, out Vec3 newMid, out Vec3 newTip)
         {
-            double ax = root.X, ay = root.Y, az = root.Z;
-            Place(ax, ay, az, mid.X - ax, mid.Y - ay, mid.Z - az, tip.X - mid.X, tip.Y - mid.Y, tip.Z - mid.Z,
-                pw, px, py, pz, kw, kx, ky, kz, 1 / pnSq, out double jx, out double jy, out double jz, out double ex, out double ey, out double ez);
+            double twice = 2 * (1 / pnSq); // Place's factor
+            Moved(root.X, root.Y, root.Z, mid.X - root.X, mid.Y - root.Y, mid.Z - root.Z, pw, px, py, pz, twice, out double jx, out double jy, out double jz);
             newMid = new Vec3(jx, jy, jz);
+            Moved(jx, jy, jz, tip.X - mid.X, tip.Y - mid.Y, tip.Z - mid.Z, kw, kx, ky, kz, twice, out double ex, out double ey, out double ez);
             newTip = new Vec3(ex, ey, ez);
             // The test splits the method here: the rotations after it are a block of their own (fewer doubles live at once).
             if (!Finite(jx + jy + jz + ex + ey + ez)) { newRootRotation = newMidRotation = default; return false; }
@@ -158,10 +158,9 @@ namespace MotionStyle.Core.Kinematics
             n = Math.Sqrt(kw * kw + kx * kx + ky * ky + kz * kz);
             kw /= n; kx /= n; ky /= n; kz /= n;
             if (!common) { newRootRotation = newMidRotation = default; newMid = newTip = default; return false; }
-            double ax = root.X, ay = root.Y, az = root.Z;
-            Place(ax, ay, az, mid.X - ax, mid.Y - ay, mid.Z - az, tip.X - mid.X, tip.Y - mid.Y, tip.Z - mid.Z,
-                pw, px, py, pz, kw, kx, ky, kz, 1, out double jx, out double jy, out double jz, out double ex, out double ey, out double ez);
+            Moved(root.X, root.Y, root.Z, mid.X - root.X, mid.Y - root.Y, mid.Z - root.Z, pw, px, py, pz, 2, out double jx, out double jy, out double jz);
             newMid = new Vec3(jx, jy, jz);
+            Moved(jx, jy, jz, tip.X - mid.X, tip.Y - mid.Y, tip.Z - mid.Z, kw, kx, ky, kz, 2, out double ex, out double ey, out double ez);
             newTip = new Vec3(ex, ey, ez);
             if (!Finite(jx + jy + jz + ex + ey + ez)) { newRootRotation = newMidRotation = default; return false; }
             Turned(pw, px, py, pz, rootRotation, out newRootRotation);
@@ -248,22 +247,29 @@ namespace MotionStyle.Core.Kinematics
         }
 
         // mid = a + hipDelta.Rotate(ab); tip = mid + kneeDelta.Rotate(bc) (Quat.Rotate's order), for rotations of
-        // squared norm 1 / inverseNormSq: v + w t + u x t with t = 2 (u x v) / |q|^2.
+        // squared norm 1 / inverseNormSq.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static void Place(double ax, double ay, double az, double abx, double aby, double abz, double bcx, double bcy, double bcz,
             double pw, double px, double py, double pz, double kw, double kx, double ky, double kz, double inverseNormSq,
             out double jx, out double jy, out double jz, out double ex, out double ey, out double ez)
         {
             double twice = 2 * inverseNormSq;
-            double rx = twice * (py * abz - pz * aby), ry = twice * (pz * abx - px * abz), rz = twice * (px * aby - py * abx);
-            double x = ax + (abx + pw * rx + (py * rz - pz * ry));
-            double y = ay + (aby + pw * ry + (pz * rx - px * rz));
-            double z = az + (abz + pw * rz + (px * ry - py * rx));
-            rx = twice * (ky * bcz - kz * bcy); ry = twice * (kz * bcx - kx * bcz); rz = twice * (kx * bcy - ky * bcx);
-            ex = x + (bcx + kw * rx + (ky * rz - kz * ry));
-            ey = y + (bcy + kw * ry + (kz * rx - kx * rz));
-            ez = z + (bcz + kw * rz + (kx * ry - ky * rx));
+            Moved(ax, ay, az, abx, aby, abz, pw, px, py, pz, twice, out double x, out double y, out double z);
+            Moved(x, y, z, bcx, bcy, bcz, kw, kx, ky, kz, twice, out ex, out ey, out ez);
             jx = x; jy = y; jz = z;
+        }
+
+        // o + q.Rotate(v) for q of squared norm 2 / twice: v + w t + u x t with t = twice (u x v), Quat.Rotate's form of
+        // q v q* / |q|^2. The placement's two steps, each its own short block (fewer doubles live at once on Mono).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Moved(double ox, double oy, double oz, double vx, double vy, double vz, double w, double x, double y, double z, double twice,
+            out double mx, out double my, out double mz)
+        {
+            double rx = twice * (y * vz - z * vy), ry = twice * (z * vx - x * vz), rz = twice * (x * vy - y * vx);
+            double cx = ox + (vx + w * rx + (y * rz - z * ry));
+            double cy = oy + (vy + w * ry + (z * rx - x * rz));
+            double cz = oz + (vz + w * rz + (x * ry - y * rx));
+            mx = cx; my = cy; mz = cz;
         }
 
         // The rotation change (w, x, y, z) applied to a world rotation: (w, x, y, z) * q in Quat's operator order.
