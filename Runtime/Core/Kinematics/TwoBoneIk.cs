@@ -148,15 +148,9 @@ namespace MotionStyle.Core.Kinematics
             out Quat newRootRotation, out Quat newMidRotation, out Vec3 newMid, out Vec3 newTip)
         {
             double inverse = 1 / Math.Sqrt(pnSq);
-            pw *= inverse; px *= inverse; py *= inverse; pz *= inverse;
-            kw *= inverse; kx *= inverse; ky *= inverse; kz *= inverse;
-            bool common = (weight > 0) & (pw >= 0) & (kw >= 0);
-            pw = 1 - weight + weight * pw; px = weight * px; py = weight * py; pz = weight * pz;
-            double n = Math.Sqrt(pw * pw + px * px + py * py + pz * pz);
-            pw /= n; px /= n; py /= n; pz /= n;
-            kw = 1 - weight + weight * kw; kx = weight * kx; ky = weight * ky; kz = weight * kz;
-            n = Math.Sqrt(kw * kw + kx * kx + ky * ky + kz * kz);
-            kw /= n; kx /= n; ky /= n; kz /= n;
+            FromIdentity(weight, inverse, pw, px, py, pz, out pw, out px, out py, out pz, out bool hipPositive);
+            FromIdentity(weight, inverse, kw, kx, ky, kz, out kw, out kx, out ky, out kz, out bool kneePositive);
+            bool common = (weight > 0) & hipPositive & kneePositive;
             if (!common) { newRootRotation = newMidRotation = default; newMid = newTip = default; return false; }
             Moved(root.X, root.Y, root.Z, mid.X - root.X, mid.Y - root.Y, mid.Z - root.Z, pw, px, py, pz, 2, out double jx, out double jy, out double jz);
             newMid = new Vec3(jx, jy, jz);
@@ -270,6 +264,20 @@ namespace MotionStyle.Core.Kinematics
             double cy = oy + (vy + w * ry + (z * rx - x * rz));
             double cz = oz + (vz + w * rz + (x * ry - y * rx));
             mx = cx; my = cy; mz = cz;
+        }
+
+        // SolveGeneral's blend of one change from identity where the change (normalised by inverse) has w >= 0, which
+        // is then no flip: new Quat(1 - t + t w, t x, t y, t z).Normalized() in Quat.Normalized's order, whose norm is
+        // at least 1 - t. One block per rotation (fewer doubles live at once on Mono).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void FromIdentity(double weight, double inverse, double w, double x, double y, double z,
+            out double bw, out double bx, out double by, out double bz, out bool positive)
+        {
+            w *= inverse; x *= inverse; y *= inverse; z *= inverse;
+            positive = w >= 0;
+            w = 1 - weight + weight * w; x = weight * x; y = weight * y; z = weight * z;
+            double n = Math.Sqrt(w * w + x * x + y * y + z * z);
+            bw = w / n; bx = x / n; by = y / n; bz = z / n;
         }
 
         // The rotation change (w, x, y, z) applied to a world rotation: (w, x, y, z) * q in Quat's operator order.
