@@ -80,23 +80,47 @@ namespace MotionStyle.Core.Kinematics
             if (!(goal.ContactWeight > 0))
             {
                 // A free foot, the common case at run time: skip the pole as well as the solve.
-                result.HipRotation = pose.HipRotation;
-                result.KneeRotation = pose.KneeRotation;
-                result.AnkleRotation = pose.AnkleRotation;
-                result.KneePosition = pose.KneePosition;
-                result.AnklePosition = pose.AnklePosition;
+                Unchanged(pose, out result);
                 return;
             }
+            Planted(pose, goal, settings, Distance(pose.HipPosition, pose.KneePosition), Distance(pose.KneePosition, pose.AnklePosition), out result);
+        }
+
+        /// <summary>
+        /// <see cref="Solve(in LegPose, in FootPlantGoal, in FootPlantSettings, out LegCorrection)"/> with the leg's bone
+        /// lengths as the caller has them already, <paramref name="upperLength"/> = |knee - hip| and
+        /// <paramref name="lowerLength"/> = |ankle - knee| as <see cref="Vec3.Distance"/> gives them (the player's job
+        /// measures the leg for its foot lock): the same bits, two square roots fewer per leg.
+        /// </summary>
+        internal static void Solve(in LegPose pose, in FootPlantGoal goal, in FootPlantSettings settings, double upperLength, double lowerLength,
+            out LegCorrection result)
+        {
+            if (!(goal.ContactWeight > 0)) { Unchanged(pose, out result); return; }
+            Planted(pose, goal, settings, upperLength, lowerLength, out result);
+        }
+
+        // The solve proper, inlined into both entries (on Mono a call passes its arguments through memory).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Planted(in LegPose pose, in FootPlantGoal goal, in FootPlantSettings settings, double upper, double lower, out LegCorrection result)
+        {
             // The pole is a direction, not the knee point itself: a point that close to the hip-target line would
             // fall on its far side as soon as the target moves a little forward. So it is placed a leg's length out
             // from the knee, across the hip-ankle line, toward where the knee points (biased toward the toes).
-            double upper = Distance(pose.HipPosition, pose.KneePosition), lower = Distance(pose.KneePosition, pose.AnklePosition);
             if (!CommonPole(pose, settings.KneeForwardBiasFraction, upper + lower, out double poleX, out double poleY, out double poleZ))
                 Pole(pose, settings.KneeForwardBiasFraction, upper + lower, out poleX, out poleY, out poleZ);
             TwoBoneIk.Solve(pose.HipPosition, pose.KneePosition, pose.AnklePosition, pose.HipRotation, pose.KneeRotation, goal.AnkleTarget,
                 poleX, poleY, poleZ, 1, goal.ContactWeight, settings.SoftFraction, upper, lower,
                 out result.HipRotation, out result.KneeRotation, out result.KneePosition, out result.AnklePosition);
             result.AnkleRotation = pose.AnkleRotation;
+        }
+
+        static void Unchanged(in LegPose pose, out LegCorrection result)
+        {
+            result.HipRotation = pose.HipRotation;
+            result.KneeRotation = pose.KneeRotation;
+            result.AnkleRotation = pose.AnkleRotation;
+            result.KneePosition = pose.KneePosition;
+            result.AnklePosition = pose.AnklePosition;
         }
 
         // The pole on any leg: PoleAcross's offset where it is defined, else the knee itself (a leg folded onto the

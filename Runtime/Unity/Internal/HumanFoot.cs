@@ -66,7 +66,15 @@ namespace MotionStyle.Internal
         }
 
         /// <summary>The leg's length in the rig's units, from its joints' positions.</summary>
-        public static double LengthOf(Vec3 hip, Vec3 knee, Vec3 ankle) => Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle);
+        public static double LengthOf(Vec3 hip, Vec3 knee, Vec3 ankle) => LengthOf(hip, knee, ankle, out _, out _);
+
+        /// <summary>The leg's length and its two bones' (the foot plant's solve takes them: no square roots of its own).</summary>
+        public static double LengthOf(Vec3 hip, Vec3 knee, Vec3 ankle, out double upper, out double lower)
+        {
+            upper = Vec3.Distance(hip, knee);
+            lower = Vec3.Distance(knee, ankle);
+            return upper + lower;
+        }
 
         /// <summary>A foot rotation turned by <paramref name="yaw"/> radians about the world vertical.</summary>
         public static Quat Turned(Quat foot, double yaw) => yaw != 0 ? Quat.TurnedAboutVertical(yaw, foot) : foot;

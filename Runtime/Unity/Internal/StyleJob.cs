@@ -215,13 +215,13 @@ namespace MotionStyle.Internal
                 AnkleRotation = UnityConversions.ToCore(ankleRotation),
             };
             FootLockState state = Feet[leg];
-            double legLength = HumanFoot.LengthOf(pose.HipPosition, pose.KneePosition, pose.AnklePosition);
+            double legLength = HumanFoot.LengthOf(pose.HipPosition, pose.KneePosition, pose.AnklePosition, out double upper, out double lower);
             FootPlantGoal goal = FootLock.Step(ref state, Feet[1 - leg], ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), UnityConversions.ToCore(neutralToe),
                 pose.AnklePosition, pose.ToePosition, legLength, DeltaSeconds, FootIkWeight, out double yaw);
             Feet[leg] = state;
             if (!(goal.ContactWeight > 0)) return;
             pose.AnkleRotation = HumanFoot.Turned(pose.AnkleRotation, yaw);
-            FootPlantSolver.Solve(pose, goal, PlantSettings, out LegCorrection corrected);
+            FootPlantSolver.Solve(pose, goal, PlantSettings, upper, lower, out LegCorrection corrected);
             hip.SetRotation(stream, UnityConversions.ToUnity(corrected.HipRotation));
             knee.SetRotation(stream, UnityConversions.ToUnity(corrected.KneeRotation));
             // Hip and knee moved the ankle's parent: restore the foot's animated world orientation (turned by the plant's yaw).
