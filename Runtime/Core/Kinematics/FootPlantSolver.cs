@@ -126,7 +126,7 @@ namespace MotionStyle.Core.Kinematics
         // The pole on any leg: PoleAcross's offset where it is defined, else the knee itself (a leg folded onto the
         // hip-ankle line, a toe on it). Each operation in its Vec3 member's order (the same bits; Mono's JIT does not
         // inline the members), read in place from the pose: a struct copy is a memory copy on Mono.
-        static void Pole(in LegPose pose, double kneeForwardBias, double length, out double poleX, out double poleY, out double poleZ)
+        internal static void Pole(in LegPose pose, double kneeForwardBias, double length, out double poleX, out double poleY, out double poleZ)
         {
             double hx = pose.AnklePosition.X - pose.HipPosition.X, hy = pose.AnklePosition.Y - pose.HipPosition.Y, hz = pose.AnklePosition.Z - pose.HipPosition.Z;
             double ux = pose.KneePosition.X - pose.HipPosition.X, uy = pose.KneePosition.Y - pose.HipPosition.Y, uz = pose.KneePosition.Z - pose.HipPosition.Z;
@@ -157,7 +157,7 @@ namespace MotionStyle.Core.Kinematics
         // Pole's common path (a bent knee or a toe off the hip-ankle line, both offsets defined) as one block with no
         // branch, and whether it holds; Mono keeps the doubles of a method that branches in memory.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static bool CommonPole(in LegPose pose, double kneeForwardBias, double length, out double poleX, out double poleY, out double poleZ)
+        internal static bool CommonPole(in LegPose pose, double kneeForwardBias, double length, out double poleX, out double poleY, out double poleZ)
         {
             double hx = pose.AnklePosition.X - pose.HipPosition.X, hy = pose.AnklePosition.Y - pose.HipPosition.Y, hz = pose.AnklePosition.Z - pose.HipPosition.Z;
             double ux = pose.KneePosition.X - pose.HipPosition.X, uy = pose.KneePosition.Y - pose.HipPosition.Y, uz = pose.KneePosition.Z - pose.HipPosition.Z;

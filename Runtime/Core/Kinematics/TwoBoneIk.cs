@@ -71,7 +71,7 @@ namespace MotionStyle.Core.Kinematics
         // The common path up to the two rotation changes, hipDelta (p, unnormalised, squared norm pnSq) and kneeDelta
         // (k = p * bend): SolveGeneral's operations with its rare branches not taken, and whether that is right here.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static bool CommonChanges(in Vec3 root, in Vec3 mid, in Vec3 tip, in Vec3 target, double poleX, double poleY, double poleZ,
+        internal static bool CommonChanges(in Vec3 root, in Vec3 mid, in Vec3 tip, in Vec3 target, double poleX, double poleY, double poleZ,
             double poleWeight, double softFraction, double l1, double l2,
             out double pw, out double px, out double py, out double pz, out double kw, out double kx, out double ky, out double kz, out double pnSq)
         {

@@ -18,7 +18,7 @@ namespace MotionStyle.Core.Kinematics
         /// <c>SolverReferenceTests</c> checks it against the member form (to 1e-7: the member form's sqrt(1 - cos^2) near a
         /// straight knee), and that the common path gives its bits.
         /// </remarks>
-        static void SolveGeneral(in Vec3 root, in Vec3 mid, in Vec3 tip, in Quat rootRotation, in Quat midRotation, in Vec3 target,
+        internal static void SolveGeneral(in Vec3 root, in Vec3 mid, in Vec3 tip, in Quat rootRotation, in Quat midRotation, in Vec3 target,
             double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction, double l1, double l2,
             out Quat newRootRotation, out Quat newMidRotation, out Vec3 newMid, out Vec3 newTip)
         {
