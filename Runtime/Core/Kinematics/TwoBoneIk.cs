@@ -44,13 +44,16 @@ namespace MotionStyle.Core.Kinematics
         /// eight square roots instead of the member form's eleven (the bend's sine from the hinge's length, the bend by
         /// one half-angle normalisation, swing and twist normalised once as their product).
         /// The common path (a bent limb, a target inside the reach short of the soft zone, a full pole, the rotation
-        /// changes in their own hemisphere: nearly every frame of a walk) runs as two one-block stretches and one test:
+        /// changes in their own hemisphere: nearly every frame of a walk) runs as branch-free stretches and one test:
         /// Mono keeps a method's doubles in memory once it branches, so each branch the general path takes on the way
-        /// (clamps, the soft zone, the degenerate cases, a call to <see cref="SoftDistance"/>) cost stores and loads on
-        /// the dependency chain. The stretches compute what <see cref="SolveGeneral"/> computes where its rare branches
-        /// are not taken, and the test is those branches' conditions (a non-finite check on a sum, which only sends an
-        /// overflowing finite sum the long way); anything else runs <see cref="SolveGeneral"/>, so the bits are its bits
-        /// either way (<c>SolverReferenceTests</c>).
+        /// (clamps, the soft zone, the degenerate cases, a call to <see cref="SoftDistance"/>) cost stores and loads.
+        /// The test is split in a few parts, each ending a stretch: one block with every double of the solve live in it
+        /// measured slower than the branchy form (Mono's local register allocator spills a value per store and load
+        /// when more than its 16 registers are live; 308 against 247 ns a leg), cut in five it measured 217.
+        /// The stretches compute what <see cref="SolveGeneral"/> computes where its rare branches are not taken, and the
+        /// test is those branches' conditions (a non-finite check on a sum, which only sends an overflowing finite sum
+        /// the long way); anything else runs <see cref="SolveGeneral"/>, so the bits are its bits either way
+        /// (<c>CommonPathTests</c>).
         /// </remarks>
         internal static void Solve(in Vec3 root, in Vec3 mid, in Vec3 tip, in Quat rootRotation, in Quat midRotation, in Vec3 target,
             double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction, double l1, double l2,
