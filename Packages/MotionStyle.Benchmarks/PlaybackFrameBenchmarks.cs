@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using BenchmarkDotNet.Attributes;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
@@ -37,6 +38,12 @@ namespace MotionStyle.Benchmarks
         RootSkateState _rootSkate;
         FootPlantSettings _settings;
         double _playTime;
+        // The humanoid frame's own state: muscles in and out, foot goals, lock states.
+        float[] _muscles = null!, _muscleOut = null!, _humanGoal = null!;
+        HumanStreamLeg[] _humanLegs = null!;
+        Quat[] _humanGoalRotation = null!;
+        FootLockState[] _humanFeet = null!;
+        RootSkateState _humanRootSkate;
 
         [GlobalSetup]
         public void Setup()
@@ -74,6 +81,16 @@ namespace MotionStyle.Benchmarks
             _neutralAnkle = new[] { _legs[0].AnklePosition, _legs[1].AnklePosition };
             _feet = new FootLockState[2];
             _settings = FootPlantSettings.Default;
+            _muscles = new float[Dofs];
+            for (int d = 0; d < Dofs; d++) _muscles[d] = (float)(random.NextDouble() * 2 - 1);
+            _muscleOut = new float[Dofs];
+            _humanGoal = new float[14];
+            // The goal sits at the ankle bone (its bottom-of-foot offset is Unity's business); the right foot toes out a little.
+            _humanLegs = new HumanStreamLeg[2];
+            for (int leg = 0; leg < 2; leg++)
+                _humanLegs[leg] = new HumanStreamLeg { Goal = _legs[leg].AnklePosition, Hip = _legs[leg].HipPosition, Knee = _legs[leg].KneePosition, Ankle = _legs[leg].AnklePosition, Toe = _legs[leg].ToePosition };
+            _humanGoalRotation = new[] { Quat.FromAxisAngle(Vec3.Up, -0.05), Quat.FromAxisAngle(Vec3.Up, 0.1) };
+            _humanFeet = new FootLockState[2];
         }
 
         static StyleTable RandomTable(Random random)
@@ -126,6 +143,70 @@ namespace MotionStyle.Benchmarks
             for (int b = 0; b < Bones; b++)
                 _styledLocal[b] = RotationOffset.Apply(_reference[b], _local[b], new Vec3(_offsets[3 * b], _offsets[3 * b + 1], _offsets[3 * b + 2]));
             return _styledLocal[3].W + PlantFeet(phase);
+        }
+
+        /// <summary>
+        /// A humanoid's frame as StylePlayer and the style job run it (StyleJob.ProcessHuman): the main thread's step,
+        /// the blend, each foot read before the muscles change (Core's HumanoidFoot.Neutral, as the job's HumanFoot
+        /// calls it), the offsets added to 60 muscles, and per foot the lock on the styled foot goal
+        /// (HumanoidFoot.Plant, as the job's PlantHumanFoot calls it), then the root's skate. A humanoid's legs are
+        /// solved by Unity's own IK (AnimationHumanStream.SolveIK), native code this harness cannot run: the frame stops
+        /// where the goals are set. Unity's stream accessors are native calls and not in it either; their values enter
+        /// as Unity's floats widened to doubles (UnityConversions.ToCore) and leave narrowed back (ToUnity).
+        /// </summary>
+        [Benchmark]
+        public double HumanoidFrame()
+        {
+            double phase = MainThread(out double clipTime);
+            _mixer.Evaluate(phase, clipTime, _slots, 1f, _offsets);
+            HumanoidFoot left = NeutralFoot(0), right = NeutralFoot(1);
+            for (int c = 0; c < Dofs; c++)
+            {
+                float offset = _offsets[c];
+                if (offset == 0f) continue; // the job also skips the height channel, which this table has not
+                _muscleOut[c] = _muscles[c] + offset; // human.SetMuscle(muscle, human.GetMuscle(muscle) + offset)
+            }
+            // The style moves the foot goal a little around the neutral's: what the lock takes out.
+            double drift = 1.5 * Math.Sin(2 * Math.PI * phase);
+            double sum = _muscleOut[7] + PlantHumanFoot(0, left, phase, drift) + PlantHumanFoot(1, right, phase, drift);
+            RootSkateCorrection.Measure(ref _humanRootSkate, _humanFeet[0], _humanFeet[1], 1);
+            return sum + RootSkateCorrection.Take(ref _humanRootSkate, Dt).Z;
+        }
+
+        // HumanFoot.Neutral: the foot goal's place, the toe and the leg's bones, as Unity's floats.
+        HumanoidFoot NeutralFoot(int leg)
+        {
+            ref HumanStreamLeg bones = ref _humanLegs[leg]; // read in place, as the job reads its handles
+            return HumanoidFoot.Neutral(Widen(bones.Goal), _humanGoalRotation[leg], Widen(bones.Toe), Widen(bones.Hip), Widen(bones.Knee), Widen(bones.Ankle));
+        }
+
+        // StyleJob.PlantHumanFoot: the styled goal (the neutral's moved by the style), the plant, and the goal written back.
+        double PlantHumanFoot(int leg, in HumanoidFoot neutral, double phase, double drift)
+        {
+            ref HumanStreamLeg bones = ref _humanLegs[leg];
+            Vec3 styled = Widen(new Vec3(bones.Goal.X + drift, bones.Goal.Y + 0.5, bones.Goal.Z));
+            double contact = TableSampling.Sample(_contactSlot, new ArrayBuffer<float>(_contacts), ContactTable.Channels, leg, phase);
+            FootPlantGoal plant = HumanoidFoot.Plant(ref _humanFeet[leg], _humanFeet[1 - leg], contact, neutral, styled, _humanGoalRotation[leg],
+                Dt, 1, out Quat goalRotation);
+            float weight = (float)plant.ContactWeight;
+            _humanGoal[7 * leg] = (float)plant.AnkleTarget.X;
+            _humanGoal[7 * leg + 1] = (float)plant.AnkleTarget.Y;
+            _humanGoal[7 * leg + 2] = (float)plant.AnkleTarget.Z;
+            _humanGoal[7 * leg + 3] = (float)goalRotation.X;
+            _humanGoal[7 * leg + 4] = (float)goalRotation.Y;
+            _humanGoal[7 * leg + 5] = (float)goalRotation.Z;
+            _humanGoal[7 * leg + 6] = (float)goalRotation.W;
+            return weight + _humanGoal[7 * leg + 6];
+        }
+
+        // A stream value as the job reads it: Unity's float, widened to Core's double (UnityConversions.ToCore, inlined as there).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static Vec3 Widen(Vec3 v) => new Vec3((float)v.X, (float)v.Y, (float)v.Z);
+
+        // What the humanoid job reads of one leg: the foot goal's position and the hip, knee, ankle and toe bones.
+        struct HumanStreamLeg
+        {
+            public Vec3 Goal, Hip, Knee, Ankle, Toe;
         }
 
         /// <summary>Only the sample-and-blend of two sets into 60 offsets.</summary>

@@ -1,14 +1,15 @@
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
+using MotionStyle.Core.Playback;
 using UnityEngine;
 using UnityEngine.Animations;
 
 namespace MotionStyle.Internal
 {
     /// <summary>
-    /// One humanoid foot in the neutral pose, read before the style changes the stream: the foot goal, the toe bone
-    /// through a <see cref="TransformStreamHandle"/> bound to the avatar's toe (Animator.GetBoneTransform), and the
-    /// toe's place in the foot goal's frame, which the styled foot carries rigidly.
+    /// Reads one humanoid foot in the neutral pose, before the style changes the stream, into Core's
+    /// <see cref="HumanoidFoot"/> (which does the arithmetic): the foot goal, the toe bone through a
+    /// <see cref="TransformStreamHandle"/> bound to the avatar's toe (Animator.GetBoneTransform), and the leg's bones.
     /// </summary>
     /// <remarks>
     /// A humanoid's bones can be read through stream handles in a job: Animation Rigging's constraints bind
@@ -23,47 +24,23 @@ namespace MotionStyle.Internal
     /// yaw. The toe is read before the muscles change because whether the stream re-derives bone transforms after
     /// SetMuscle within the same job is not documented.
     /// </remarks>
-    struct HumanFoot
+    static class HumanFoot
     {
-        public Vec3 Ankle;
-        public Vec3 Toe;
-        /// <summary>Toe minus foot goal, in the foot goal's frame.</summary>
-        public Vec3 ToeInFoot;
-        /// <summary>Hip to knee to ankle, world units (the foot plant's distances are fractions of it).</summary>
-        public double LegLength;
-
         /// <summary>The neutral foot; <paramref name="legs"/> holds upper leg, lower leg, foot, toe per leg.</summary>
-        public static HumanFoot Neutral(AnimationStream stream, AnimationHumanStream human, AvatarIKGoal goal, Unity.Collections.NativeArray<TransformStreamHandle> legs, int leg)
+        public static HumanoidFoot Neutral(AnimationStream stream, AnimationHumanStream human, AvatarIKGoal goal, Unity.Collections.NativeArray<TransformStreamHandle> legs, int leg)
         {
             int at = leg * StyleJob.JointsPerLeg;
-            Vec3 ankle = UnityConversions.ToCore(human.GetGoalPositionFromPose(goal));
-            Quat rotation = UnityConversions.ToCore(human.GetGoalRotationFromPose(goal));
-            Vec3 toe = UnityConversions.ToCore(legs[at + 3].GetPosition(stream));
-            return new HumanFoot
-            {
-                Ankle = ankle,
-                Toe = toe,
-                ToeInFoot = rotation.Conjugate().Rotate(toe - ankle),
-                LegLength = LengthOf(UnityConversions.ToCore(legs[at].GetPosition(stream)), UnityConversions.ToCore(legs[at + 1].GetPosition(stream)),
-                    UnityConversions.ToCore(legs[at + 2].GetPosition(stream))),
-            };
+            return HumanoidFoot.Neutral(UnityConversions.ToCore(human.GetGoalPositionFromPose(goal)), UnityConversions.ToCore(human.GetGoalRotationFromPose(goal)),
+                UnityConversions.ToCore(legs[at + 3].GetPosition(stream)), UnityConversions.ToCore(legs[at].GetPosition(stream)),
+                UnityConversions.ToCore(legs[at + 1].GetPosition(stream)), UnityConversions.ToCore(legs[at + 2].GetPosition(stream)));
         }
 
         /// <summary>
         /// The neutral foot from its IK goal alone (a humanoid without bone Transforms, Core's <c>LegSource.HumanGoals</c>):
         /// the toe is taken at the ankle (no toe pivot) and the leg as long as the human scale gives.
         /// </summary>
-        public static HumanFoot FromGoal(AnimationHumanStream human, AvatarIKGoal goal)
-        {
-            Vec3 ankle = UnityConversions.ToCore(human.GetGoalPositionFromPose(goal));
-            return new HumanFoot
-            {
-                Ankle = ankle,
-                Toe = ankle,
-                ToeInFoot = default,
-                LegLength = MotionStyle.Core.Playback.FootPlantRig.GoalsLegLength(human.humanScale),
-            };
-        }
+        public static HumanoidFoot FromGoal(AnimationHumanStream human, AvatarIKGoal goal) =>
+            HumanoidFoot.FromGoal(UnityConversions.ToCore(human.GetGoalPositionFromPose(goal)), FootPlantRig.GoalsLegLength(human.humanScale));
 
         /// <summary>The leg's length in the rig's units, from its joints' positions.</summary>
         public static double LengthOf(Vec3 hip, Vec3 knee, Vec3 ankle) => Vec3.Distance(hip, knee) + Vec3.Distance(knee, ankle);

@@ -110,7 +110,7 @@ namespace MotionStyle.Internal
         {
             AnimationHumanStream human = stream.AsHuman();
             bool ik = FootIk && FootIkWeight > 0;
-            HumanFoot left = default, right = default;
+            HumanoidFoot left = default, right = default;
             if (ik)
             {
                 left = HumanLegsFromGoals ? HumanFoot.FromGoal(human, AvatarIKGoal.LeftFoot) : HumanFoot.Neutral(stream, human, AvatarIKGoal.LeftFoot, Legs, LegRig.LeftIndex);
@@ -141,21 +141,19 @@ namespace MotionStyle.Internal
         // TransformStreamHandle.GetPosition: "in world space", Unity scripting reference), so FootLock's world-space hold
         // pins a stance foot while scaled root motion moves the character. The styled toe is the neutral's, carried
         // rigidly with the foot goal (the foot is one bone), so the toe is read only from the unmodified stream.
-        void PlantHumanFoot(AnimationHumanStream human, AvatarIKGoal goal, int foot, in HumanFoot neutral)
+        void PlantHumanFoot(AnimationHumanStream human, AvatarIKGoal goal, int foot, in HumanoidFoot neutral)
         {
-            Vec3 styled = UnityConversions.ToCore(human.GetGoalPositionFromPose(goal));
-            Quat styledRotation = UnityConversions.ToCore(human.GetGoalRotationFromPose(goal));
-            Vec3 styledToe = styled + styledRotation.Rotate(neutral.ToeInFoot);
             FootLockState state = Feet[foot];
-            FootPlantGoal plant = FootLock.Step(ref state, Feet[1 - foot], ContactWeight(foot), neutral.Ankle, neutral.Toe, styled, styledToe,
-                neutral.LegLength, DeltaSeconds, FootIkWeight, out double yaw);
+            FootPlantGoal plant = HumanoidFoot.Plant(ref state, Feet[1 - foot], ContactWeight(foot), neutral,
+                UnityConversions.ToCore(human.GetGoalPositionFromPose(goal)), UnityConversions.ToCore(human.GetGoalRotationFromPose(goal)),
+                DeltaSeconds, FootIkWeight, out Quat goalRotation);
             Feet[foot] = state;
             float w = (float)plant.ContactWeight;
             human.SetGoalPosition(goal, UnityConversions.ToUnity(plant.AnkleTarget));
             human.SetGoalWeightPosition(goal, w);
             // The styled foot's orientation turned by the plant's yaw (heel held while the toe carries): the solver
             // would otherwise turn it toward the clip's goal.
-            human.SetGoalRotation(goal, UnityConversions.ToUnity(HumanFoot.Turned(styledRotation, yaw)));
+            human.SetGoalRotation(goal, UnityConversions.ToUnity(goalRotation));
             human.SetGoalWeightRotation(goal, w);
         }
 
