@@ -9,11 +9,20 @@ namespace MotionStyle.Benchmarks
 {
     /// <summary>
     /// The per-frame work of one styled character, as the Unity style job and StylePlayer do it: advance a cross-fade
-    /// between two SF sets, blend their cadence and speed, advance the application model's clock and sample its phase, sample and blend the two sets'
-    /// tabulated cycle forms (60 DOFs, 64 phase samples each), add the offsets to a 60-DOF pose, and plant both feet
-    /// (contact weight lookup, foot lock, analytic two-bone IK), following the direction of travel (each set also has its
-    /// posture-only table, weight 0 while the body walks forward). Target: under 1 microsecond on Mono (Unity's runtime) as
-    /// on CoreCLR, no allocation; the README gives both runtimes.
+    /// between two SF sets, blend their cadence and speed, advance the application model's clock and sample its phase,
+    /// sample and blend the two sets' tabulated cycle forms (60 DOFs, 64 phase samples each; each set also has its
+    /// posture-only table, weight 0 while the body walks forward), apply the offsets, and plant both feet. How the offsets
+    /// and the feet are applied depends on the rig, as in the job:
+    /// <list type="bullet">
+    /// <item><see cref="HumanoidFrame"/>: a humanoid (StyleJob.ProcessHuman): 60 muscles, each foot locked on its styled
+    /// foot goal, the goals handed to Unity's own IK (native, not measured here).</item>
+    /// <item><see cref="CharacterFrameGenericRig"/>: a generic rig (ProcessGeneric): 20 bones' log-map rotations, the
+    /// lock, and Core's analytic two-bone IK per planted leg.</item>
+    /// <item><see cref="CharacterFrame"/>: the 60-DOF pose add with Core's two-leg IK, the frame the Mono budget was first
+    /// stated for (issue 22); no rig runs exactly this (a humanoid's IK is Unity's, a generic rig adds rotations).</item>
+    /// </list>
+    /// Budget on Mono (Unity's runtime): a character frame under 1 microsecond, a generic rig's under 3, no allocation;
+    /// CoreCLR no slower. <c>Packages/scripts/playback-bench.sh</c> runs them on both runtimes; the README gives both.
     /// </summary>
     [MemoryDiagnoser]
     public class PlaybackFrameBenchmarks
