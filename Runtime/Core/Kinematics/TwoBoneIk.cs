@@ -99,7 +99,8 @@ namespace MotionStyle.Core.Kinematics
             double hx = aby * bcz - abz * bcy, hy = abz * bcx - abx * bcz, hz = abx * bcy - aby * bcx;
             double hingeLength = Math.Sqrt(hx * hx + hy * hy + hz * hz);
             double sin0 = hingeLength * inverseL1L2;
-            common &= (cos0 >= -1) & (cos0 <= 1) & (cos1 >= -1) & (cos1 <= 1) & (sin0 <= 1) & (hingeLength > Degenerate * l1l2);
+            // |cos| <= 1 as cos^2 <= 1: the square of the next double above 1 rounds above 1, and NaN fails either way.
+            common &= (cos0 * cos0 <= 1) & (cos1 * cos1 <= 1) & (sin0 <= 1) & (hingeLength > Degenerate * l1l2);
             double sin1 = Math.Sqrt(1 - cos1 * cos1); // |cos1| <= 1, so its square rounds to at most 1
             BendAngle(cos0, cos1, sin0, sin1, out double cw, out double sinPhi, out double bnSq);
             common &= bnSq > 1e-300;
