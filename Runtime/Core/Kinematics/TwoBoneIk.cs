@@ -43,13 +43,15 @@ namespace MotionStyle.Core.Kinematics
         /// without the struct calls, copies and zeroed struct locals Mono's JIT (Unity's) does not optimise away, and with
         /// eight square roots instead of the member form's eleven (the bend's sine from the hinge's length, the bend by
         /// one half-angle normalisation, swing and twist normalised once as their product).
-        /// The common path (a bent limb, a target inside the reach short of the soft zone, a full pole, the rotation
-        /// changes in their own hemisphere: nearly every frame of a walk) runs as branch-free stretches and one test:
-        /// Mono keeps a method's doubles in memory once it branches, so each branch the general path takes on the way
-        /// (clamps, the soft zone, the degenerate cases, a call to <see cref="SoftDistance"/>) cost stores and loads.
-        /// The test is split in a few parts, each ending a stretch: one block with every double of the solve live in it
-        /// measured slower than the branchy form (Mono's local register allocator spills a value per store and load
-        /// when more than its 16 registers are live; 308 against 247 ns a leg), cut in five it measured 217.
+        /// The common path (a bent limb, a target inside the reach or in its soft zone, a full pole, the rotation changes
+        /// in their own hemisphere: nearly every frame of a walk) runs as branch-free stretches and one test: Mono keeps
+        /// a method's doubles in memory once it branches, so each branch the general path takes on the way (clamps, the
+        /// degenerate cases) cost stores and loads. The test is split in a few parts, each ending a stretch: one block with
+        /// every double of the solve live in it measured slower than the branchy form (Mono's local register allocator
+        /// spills a value per store and load when more than its 16 registers are live; 308 against 247 ns a leg), cut in
+        /// five it measured 215. The soft zone's branch (and its exponential) before the first stretch costs 15 ns of that
+        /// on every frame, but leaving the zone to the general path cost its frames 70 ns (a wasted first stretch): 16 to
+        /// 20 % of the frames of the feminine sample walk are in the zone, and a straighter gait more.
         /// The stretches compute what <see cref="SolveGeneral"/> computes where its rare branches are not taken, and the
         /// test is those branches' conditions (a non-finite check on a sum, which only sends an overflowing finite sum
         /// the long way); anything else runs <see cref="SolveGeneral"/>, so the bits are its bits either way
@@ -78,21 +80,23 @@ namespace MotionStyle.Core.Kinematics
             double poleWeight, double softFraction, double l1, double l2,
             out double pw, out double px, out double py, out double pz, out double kw, out double kx, out double ky, out double kz, out double pnSq)
         {
+            // SoftDistance is the distance itself short of the soft zone (softFraction in [0, 1]) and above |l1 - l2|;
+            // in the zone (a leg near straight: some frames of most strides) its own value, the one branch here, taken
+            // before anything else is computed (only the distance is carried across it, in memory).
+            double distance = Distance(root, target), solved = distance;
+            if (distance > l1 + l2 - softFraction * (l1 + l2)) solved = SoftDistance(distance, l1, l2, softFraction);
             double ax = root.X, ay = root.Y, az = root.Z;
-            double abx = mid.X - ax, aby = mid.Y - ay, abz = mid.Z - az;
-            double bcx = tip.X - mid.X, bcy = tip.Y - mid.Y, bcz = tip.Z - mid.Z;
             double tx = target.X, ty = target.Y, tz = target.Z;
-            double reach = l1 + l2;
             double ttx = tx - ax, tty = ty - ay, ttz = tz - az;
-            double distance = Math.Sqrt(ttx * ttx + tty * tty + ttz * ttz);
+            double reach = l1 + l2;
             // SolveGeneral's branches, each the way the common path goes, tested as their values come (fewer doubles live
             // at once: Mono's register allocator spills them all otherwise) and joined by & (no branch in between).
-            // SoftDistance is the distance itself short of the soft zone (softFraction in [0, 1]) and above |l1 - l2|.
-            double softStart = reach - softFraction * reach, solved = distance;
             bool common = (l1 > 0) & (l2 > 0) & Finite(tx + ty + tz) & (distance > Degenerate * reach) & (poleWeight >= 1)
-                & (softFraction >= 0) & (softFraction <= 1) & (distance <= softStart) & (distance >= l1 - l2) & (distance >= l2 - l1);
+                & (softFraction >= 0) & (softFraction <= 1) & (solved > 0) & (distance >= l1 - l2) & (distance >= l2 - l1);
             double inverse = 1 / distance;
             double dx = ttx * inverse, dy = tty * inverse, dz = ttz * inverse;
+            double abx = mid.X - ax, aby = mid.Y - ay, abz = mid.Z - az;
+            double bcx = tip.X - mid.X, bcy = tip.Y - mid.Y, bcz = tip.Z - mid.Z;
             double l1l2 = l1 * l2, inverseL1L2 = 1 / l1l2;
             double cos0 = -(abx * bcx + aby * bcy + abz * bcz) * inverseL1L2;
             double cos1 = (l1 * l1 + l2 * l2 - solved * solved) / (2 * l1l2);
@@ -282,6 +286,14 @@ namespace MotionStyle.Core.Kinematics
             w = 1 - weight + weight * w; x = weight * x; y = weight * y; z = weight * z;
             double n = Math.Sqrt(w * w + x * x + y * y + z * z);
             bw = w / n; bx = x / n; by = y / n; bz = z / n;
+        }
+
+        // |target - root| in SolveGeneral's order.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double Distance(in Vec3 root, in Vec3 target)
+        {
+            double x = target.X - root.X, y = target.Y - root.Y, z = target.Z - root.Z;
+            return Math.Sqrt(x * x + y * y + z * z);
         }
 
         // The rotation change (w, x, y, z) applied to a world rotation: (w, x, y, z) * q in Quat's operator order.

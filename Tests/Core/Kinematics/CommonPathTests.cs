@@ -21,7 +21,7 @@ namespace MotionStyle.Core.Tests.Kinematics
             for (int i = 0; i < Cases; i++)
             {
                 LegPose leg = WalkingLeg(random);
-                // Inside the reach, at its edge, in the soft zone and beyond; a pole on the knee's side or anywhere.
+                // Inside the reach, at its edge, in the soft zone and beyond (one in five far out); a pole on the knee's side or anywhere.
                 Vec3 target = leg.AnklePosition + RandomVector(random, i % 5 == 0 ? 40 : 3);
                 Vec3 pole = i % 7 == 0 ? leg.HipPosition + RandomVector(random, 60) : leg.KneePosition + new Vec3(0, 0, 80) + RandomVector(random, 10);
                 double weight = new[] { 1, 0.37, 0.999, 0.02, 1.5 }[i % 5], poleWeight = i % 11 == 0 ? 0.5 : 1, soft = i % 3 == 0 ? 0 : 0.02;
@@ -40,9 +40,9 @@ namespace MotionStyle.Core.Tests.Kinematics
                     common++;
             }
             TestContext.WriteLine($"{common} of {Cases} on the common path");
-            // About 2/3 by the mix above (targets beyond the soft zone's start, partial poles and poles behind the leg go the general way);
-            // 1/2 is the bar: a common-path test that rejects most walking legs is a regression even when the bits agree.
-            Assert.That(common, Is.GreaterThan(Cases / 2), "common path");
+            // 87 % by the mix above (targets far out of reach, partial poles and poles behind the leg go the general way);
+            // 3/4 is the bar: a common-path test that rejects many walking legs is a regression even when the bits agree.
+            Assert.That(common, Is.GreaterThan(Cases * 3 / 4), "common path");
             Assert.That(common, Is.LessThan(Cases), "general path");
         }
 
