@@ -49,7 +49,7 @@ namespace MotionStyle.Core.Kinematics
         /// degenerate cases) cost stores and loads. The test is split in a few parts, each ending a stretch: one block with
         /// every double of the solve live in it measured slower than the branchy form (Mono's local register allocator
         /// spills a value per store and load when more than its 16 registers are live; 308 against 247 ns a leg), cut in
-        /// five it measured 215. The soft zone's branch (and its exponential) before the first stretch costs 15 ns of that
+        /// five it measured 215. The soft zone's branch (and its exponential) before the first stretch costs 6 ns of that
         /// on every frame, but leaving the zone to the general path cost its frames 70 ns (a wasted first stretch): 16 to
         /// 20 % of the frames of the feminine sample walk are in the zone, and a straighter gait more.
         /// The stretches compute what <see cref="SolveGeneral"/> computes where its rare branches are not taken, and the
@@ -61,7 +61,12 @@ namespace MotionStyle.Core.Kinematics
             double poleX, double poleY, double poleZ, double poleWeight, double weight, double softFraction, double l1, double l2,
             out Quat newRootRotation, out Quat newMidRotation, out Vec3 newMid, out Vec3 newTip)
         {
-            if (CommonChanges(root, mid, tip, target, poleX, poleY, poleZ, poleWeight, softFraction, l1, l2,
+            // SoftDistance is the distance itself short of the soft zone (softFraction in [0, 1]) and above |l1 - l2|;
+            // in the zone (a leg near straight: some frames of most strides) its own value: the one branch before the
+            // stretches, taken here so that CommonChanges' inputs are each used in its first stretch only (in registers).
+            double distance = Distance(root, target), solved = distance;
+            if (distance > l1 + l2 - softFraction * (l1 + l2)) solved = SoftDistance(distance, l1, l2, softFraction);
+            if (CommonChanges(root, mid, tip, target, poleX, poleY, poleZ, poleWeight, softFraction, l1, l2, distance, solved,
                     out double pw, out double px, out double py, out double pz, out double kw, out double kx, out double ky, out double kz, out double pnSq)
                 && (weight >= 1
                     ? PlaceFull(root, mid, tip, rootRotation, midRotation, pw, px, py, pz, kw, kx, ky, kz, pnSq,
@@ -74,17 +79,13 @@ namespace MotionStyle.Core.Kinematics
         }
 
         // The common path up to the two rotation changes, hipDelta (p, unnormalised, squared norm pnSq) and kneeDelta
-        // (k = p * bend): SolveGeneral's operations with its rare branches not taken, and whether that is right here.
+        // (k = p * bend): SolveGeneral's operations with its rare branches not taken, and whether that is right here;
+        // distance = |target - root| and solved = SoftDistance(distance, ...), as Solve has them.
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         internal static bool CommonChanges(in Vec3 root, in Vec3 mid, in Vec3 tip, in Vec3 target, double poleX, double poleY, double poleZ,
-            double poleWeight, double softFraction, double l1, double l2,
+            double poleWeight, double softFraction, double l1, double l2, double distance, double solved,
             out double pw, out double px, out double py, out double pz, out double kw, out double kx, out double ky, out double kz, out double pnSq)
         {
-            // SoftDistance is the distance itself short of the soft zone (softFraction in [0, 1]) and above |l1 - l2|;
-            // in the zone (a leg near straight: some frames of most strides) its own value, the one branch here, taken
-            // before anything else is computed (only the distance is carried across it, in memory).
-            double distance = Distance(root, target), solved = distance;
-            if (distance > l1 + l2 - softFraction * (l1 + l2)) solved = SoftDistance(distance, l1, l2, softFraction);
             double ax = root.X, ay = root.Y, az = root.Z;
             double tx = target.X, ty = target.Y, tz = target.Z;
             double ttx = tx - ax, tty = ty - ay, ttz = tz - az;

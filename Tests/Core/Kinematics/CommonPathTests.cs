@@ -35,8 +35,9 @@ namespace MotionStyle.Core.Tests.Kinematics
                 AssertSameBits(midGeneral, mid, where);
                 AssertSameBits(kneeGeneral, knee, where);
                 AssertSameBits(ankleGeneral, ankle, where);
+                double distance = Vec3.Distance(target, leg.HipPosition);
                 if (TwoBoneIk.CommonChanges(leg.HipPosition, leg.KneePosition, leg.AnklePosition, target, pole.X, pole.Y, pole.Z, poleWeight, soft, l1, l2,
-                        out _, out _, out _, out _, out _, out _, out _, out _, out _))
+                        distance, TwoBoneIk.SoftDistance(distance, l1, l2, soft), out _, out _, out _, out _, out _, out _, out _, out _, out _))
                     common++;
             }
             TestContext.WriteLine($"{common} of {Cases} on the common path");
