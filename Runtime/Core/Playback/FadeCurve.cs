@@ -1,3 +1,5 @@
+using System.Runtime.CompilerServices;
+
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
@@ -51,11 +53,44 @@ namespace MotionStyle.Core.Playback
                 velocity = startVelocity;
                 return;
             }
-            double s = elapsedSeconds / durationSeconds, delta = target - start, m = startVelocity * durationSeconds;
-            double s2 = s * s, s3 = s2 * s;
-            // Hermite basis with end slope 0: h01 = 3s^2 - 2s^3, h10 = s - 2s^2 + s^3.
-            value = start + delta * (3 * s2 - 2 * s3) + m * (s - 2 * s2 + s3);
-            velocity = (delta * (6 * s - 6 * s2) + m * (1 - 4 * s + 3 * s2)) / durationSeconds;
+            At(elapsedSeconds / durationSeconds, out Basis basis);
+            double delta = target - start, slope = startVelocity * durationSeconds;
+            value = Value(basis, start, delta, slope);
+            velocity = Velocity(basis, delta, slope, durationSeconds);
         }
+
+        /// <summary>
+        /// The cubic's basis at one fraction of a fade (0..1, exclusive): the same for every weight of a
+        /// fader, which all fade in step, so <see cref="WeightFader"/> computes it once per frame.
+        /// </summary>
+        public struct Basis
+        {
+            /// <summary>Hermite basis with end slope 0: h01 = 3s^2 - 2s^3 (on the change), h10 = s - 2s^2 + s^3 (on the start slope).</summary>
+            public double H01, H10;
+            /// <summary>Their derivatives in s: 6s - 6s^2 and 1 - 4s + 3s^2.</summary>
+            public double D01, D10;
+        }
+
+        /// <summary>The basis at fraction <paramref name="s"/> of the fade.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static void At(double s, out Basis basis)
+        {
+            double s2 = s * s, s3 = s2 * s;
+            basis.H01 = 3 * s2 - 2 * s3;
+            basis.H10 = s - 2 * s2 + s3;
+            basis.D01 = 6 * s - 6 * s2;
+            basis.D10 = 1 - 4 * s + 3 * s2;
+        }
+
+        // Branch-free, so Mono's JIT keeps their doubles in registers where they are inlined (see TwoBoneIk).
+
+        /// <summary>The value of a fade from <paramref name="start"/> by <paramref name="delta"/> (target - start) with start slope <paramref name="slope"/> (start velocity times the duration).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static double Value(in Basis basis, double start, double delta, double slope) => start + delta * basis.H01 + slope * basis.H10;
+
+        /// <summary>The velocity (per second) of that fade, <paramref name="durationSeconds"/> long.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static double Velocity(in Basis basis, double delta, double slope, double durationSeconds) =>
+            (delta * basis.D01 + slope * basis.D10) / durationSeconds;
     }
 }

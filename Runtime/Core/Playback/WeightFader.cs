@@ -10,8 +10,16 @@ namespace MotionStyle.Core.Playback
     /// </summary>
     public sealed class WeightFader
     {
-        double[] _start = Array.Empty<double>(), _startVelocity = Array.Empty<double>(), _target = Array.Empty<double>();
-        double[] _value = Array.Empty<double>(), _velocity = Array.Empty<double>();
+        // One record per weight (one bounds check per weight and frame on Mono, where five arrays were five). The change
+        // (target - start) and the start slope (start velocity times the duration) are fixed for a fade, so they are
+        // kept with it rather than recomputed every frame; the values are the same bits.
+        struct Channel
+        {
+            public double Start, StartVelocity, Target, Value, Velocity;
+            public double Delta, Slope;
+        }
+
+        Channel[] _channels = Array.Empty<Channel>();
         double _elapsed, _duration;
         const double EndToleranceSeconds = 1e-9;
 
@@ -25,11 +33,11 @@ namespace MotionStyle.Core.Playback
         /// <summary>Seconds left until the current fade ends (0 when none is under way).</summary>
         public double RemainingSeconds => IsFading ? _duration - _elapsed : 0;
         /// <summary>Weight <paramref name="index"/> now.</summary>
-        public double this[int index] => _value[index];
+        public double this[int index] => _channels[index].Value;
         /// <summary>Weight <paramref name="index"/>'s velocity now, per second.</summary>
-        public double Velocity(int index) => _velocity[index];
+        public double Velocity(int index) => _channels[index].Velocity;
         /// <summary>The weight <paramref name="index"/> is fading to.</summary>
-        public double Target(int index) => _target[index];
+        public double Target(int index) => _channels[index].Target;
 
         /// <summary>
         /// Sets the number of weights; new weights are 0 and at rest, removed ones are dropped. Allocates only
@@ -38,16 +46,8 @@ namespace MotionStyle.Core.Playback
         public void Resize(int count)
         {
             if (count < 0) throw new ArgumentOutOfRangeException(nameof(count), count, "The weight count must be non-negative.");
-            if (count > _value.Length)
-            {
-                int capacity = Math.Max(count, 2 * _value.Length);
-                Array.Resize(ref _start, capacity);
-                Array.Resize(ref _startVelocity, capacity);
-                Array.Resize(ref _target, capacity);
-                Array.Resize(ref _value, capacity);
-                Array.Resize(ref _velocity, capacity);
-            }
-            for (int i = count; i < Count; i++) Clear(i);
+            if (count > _channels.Length) Array.Resize(ref _channels, Math.Max(count, 2 * _channels.Length));
+            for (int i = count; i < Count; i++) _channels[i] = default;
             Count = count;
         }
 
@@ -57,12 +57,8 @@ namespace MotionStyle.Core.Playback
         public void RemoveAt(int index)
         {
             if (index < 0 || index >= Count) throw new ArgumentOutOfRangeException(nameof(index));
-            for (int i = index; i < Count - 1; i++)
-            {
-                _start[i] = _start[i + 1]; _startVelocity[i] = _startVelocity[i + 1]; _target[i] = _target[i + 1];
-                _value[i] = _value[i + 1]; _velocity[i] = _velocity[i + 1];
-            }
-            Clear(Count - 1);
+            for (int i = index; i < Count - 1; i++) _channels[i] = _channels[i + 1];
+            _channels[Count - 1] = default;
             Count--;
         }
 
@@ -71,7 +67,9 @@ namespace MotionStyle.Core.Playback
         {
             if (index < 0 || index >= Count) throw new ArgumentOutOfRangeException(nameof(index));
             if (double.IsNaN(target) || double.IsInfinity(target)) throw new ArgumentException($"Weight targets must be finite, got {target}.", nameof(target));
-            _target[index] = target;
+            ref Channel c = ref _channels[index];
+            c.Target = target;
+            c.Delta = target - c.Start;
         }
 
         /// <summary>
@@ -83,9 +81,12 @@ namespace MotionStyle.Core.Playback
             double duration = durationSeconds > 0 && !double.IsInfinity(durationSeconds) ? durationSeconds : 0;
             for (int i = 0; i < Count; i++)
             {
-                _start[i] = _value[i];
-                _startVelocity[i] = FadeCurve.ClampStartVelocity(_value[i], _target[i], _velocity[i], duration);
-                if (duration == 0) { _value[i] = _target[i]; _velocity[i] = 0; }
+                ref Channel c = ref _channels[i];
+                c.Start = c.Value;
+                c.StartVelocity = FadeCurve.ClampStartVelocity(c.Value, c.Target, c.Velocity, duration);
+                c.Delta = c.Target - c.Start;
+                c.Slope = c.StartVelocity * duration;
+                if (duration == 0) { c.Value = c.Target; c.Velocity = 0; }
             }
             _elapsed = 0;
             _duration = duration;
@@ -98,19 +99,35 @@ namespace MotionStyle.Core.Playback
             if (deltaSeconds > 0 && !double.IsInfinity(deltaSeconds)) _elapsed += deltaSeconds;
             // Frame times summed in floating point land a hair short of the duration; a nanosecond left is done.
             if (_elapsed >= _duration - EndToleranceSeconds) _elapsed = _duration;
-            for (int i = 0; i < Count; i++)
-                FadeCurve.Evaluate(_start[i], _startVelocity[i], _target[i], _duration, _elapsed, out _value[i], out _velocity[i]);
+            // FadeCurve.Evaluate per weight, its ends decided once for all of them (the fade is under way, so the
+            // duration is positive) and its basis computed once: the weights fade in step.
+            int count = Count;
+            if (_elapsed >= _duration)
+            {
+                for (int i = 0; i < count; i++) { ref Channel c = ref _channels[i]; c.Value = c.Target; c.Velocity = 0; }
+                return;
+            }
+            if (!(_elapsed > 0))
+            {
+                for (int i = 0; i < count; i++) { ref Channel c = ref _channels[i]; c.Value = c.Start; c.Velocity = c.StartVelocity; }
+                return;
+            }
+            FadeCurve.At(_elapsed / _duration, out FadeCurve.Basis basis);
+            double duration = _duration;
+            for (int i = 0; i < count; i++)
+            {
+                ref Channel c = ref _channels[i];
+                c.Value = FadeCurve.Value(basis, c.Start, c.Delta, c.Slope);
+                c.Velocity = FadeCurve.Velocity(basis, c.Delta, c.Slope, duration);
+            }
         }
 
         /// <summary>Copies the current weights to <paramref name="destination"/>[0..Count) as floats.</summary>
         public void CopyTo<TFloats>(TFloats destination) where TFloats : struct, IBuffer<float>
         {
-            for (int i = 0; i < Count; i++) destination[i] = (float)_value[i];
-        }
-
-        void Clear(int i)
-        {
-            _start[i] = 0; _startVelocity[i] = 0; _target[i] = 0; _value[i] = 0; _velocity[i] = 0;
+            Channel[] channels = _channels;
+            int count = Count;
+            for (int i = 0; i < count; i++) destination[i] = (float)channels[i].Value;
         }
     }
 }
