@@ -32,6 +32,14 @@ namespace MotionStyle.Core.Kinematics
         double _forward, _left;
         bool _primed;
         readonly double _rigScale;
+        // The smoothing factor of the last step's length: frames of one length (a fixed frame rate) reuse it rather
+        // than take an exp each (a call into libm on Mono).
+        double _smoothingDelta, _smoothingFactor;
+
+        // Tangents of the angles a little (a relative 1e-9, far beyond the rounding of atan2 and of the degrees) inside
+        // a sector's edges: a velocity within them is certainly in that sector (see KeepsDirection).
+        static readonly double InsideForwardTan = Math.Tan(TravelDirections.SectorHalfWidthDegrees * Math.PI / 180) * (1 - 1e-9);
+        static readonly double InsideSidewaysTan = Math.Tan((90 - TravelDirections.SectorHalfWidthDegrees) * Math.PI / 180) * (1 - 1e-9);
 
         /// <summary>
         /// Starts travelling <paramref name="initial"/> (the whole clip's direction, measured at bind time) on a rig of
@@ -56,7 +64,9 @@ namespace MotionStyle.Core.Kinematics
         /// </summary>
         public TravelDirection Step(double deltaSeconds, double forwardCmPerSecond, double leftCmPerSecond)
         {
-            if (!(deltaSeconds > 0) || double.IsInfinity(deltaSeconds) || !IsFinite(forwardCmPerSecond) || !IsFinite(leftCmPerSecond)) return Direction;
+            // x - x is 0 for a finite x and NaN otherwise: a subtraction and a compare where IsNaN/IsInfinity are calls on Mono.
+            if (!(deltaSeconds > 0) || !(deltaSeconds - deltaSeconds == 0) || !(forwardCmPerSecond - forwardCmPerSecond == 0)
+                || !(leftCmPerSecond - leftCmPerSecond == 0)) return Direction;
             if (!_primed)
             {
                 _forward = forwardCmPerSecond;
@@ -65,16 +75,37 @@ namespace MotionStyle.Core.Kinematics
             }
             else
             {
-                double a = 1 - Math.Exp(-deltaSeconds / SmoothingSeconds);
+                if (deltaSeconds != _smoothingDelta)
+                {
+                    _smoothingDelta = deltaSeconds;
+                    _smoothingFactor = 1 - Math.Exp(-deltaSeconds / SmoothingSeconds);
+                }
+                double a = _smoothingFactor;
                 _forward += a * (forwardCmPerSecond - _forward);
                 _left += a * (leftCmPerSecond - _left);
             }
+            if (KeepsDirection(Direction, _forward, _left)) return Direction;
             double speed = Math.Sqrt(_forward * _forward + _left * _left) / _rigScale;
             double angle = Math.Atan2(_left, _forward) * 180 / Math.PI;
             Direction = TravelDirections.FromAngle(angle, speed, Direction, HysteresisDegrees, MinimumCmPerSecond);
             return Direction;
         }
 
-        static bool IsFinite(double x) => !double.IsNaN(x) && !double.IsInfinity(x);
+        // True when the hysteresis classification certainly keeps `direction`: the velocity lies inside its sector (then
+        // it is the candidate sector, and it is kept at any speed: below the minimum the last direction stays). What a body
+        // walking one way meets every frame, decided without the square root and the atan2 (Mono: an x87 fsqrt and a
+        // libm call) and the same answer; anything near an edge, and the in-place start, takes the full classification.
+        static bool KeepsDirection(TravelDirection direction, double forward, double left)
+        {
+            double k;
+            switch (direction)
+            {
+                case TravelDirection.Forward: k = forward * InsideForwardTan; return left <= k && -left <= k;
+                case TravelDirection.Backward: k = -forward * InsideForwardTan; return left <= k && -left <= k;
+                case TravelDirection.Left: k = left * InsideSidewaysTan; return forward <= k && -forward <= k;
+                case TravelDirection.Right: k = -left * InsideSidewaysTan; return forward <= k && -forward <= k;
+                default: return false;
+            }
+        }
     }
 }

@@ -75,15 +75,12 @@ namespace MotionStyle.Core.Playback
         public void Locate(double poseFrame, bool loops, out PoseSample sample)
         {
             double raw = poseFrame > 0 && !double.IsInfinity(poseFrame) ? poseFrame : 0;
-            sample = default;
             if (_looped != null)
             {
-                double plays = _last > 0 ? raw / _last : 0;
-                double frame = (plays - Math.Floor(plays)) * _last;
-                sample.FrameA = sample.FrameB = frame;
-                sample.PhaseCycles = _looped.PhaseAt(plays);
+                LocateLooped(raw, out sample);
                 return;
             }
+            sample = default;
             loops &= _lap >= 1;
             if (raw <= _last || !loops)
             {
@@ -100,6 +97,17 @@ namespace MotionStyle.Core.Playback
             sample.FrameA = sample.FrameB = LinearInterpolation.FrameOf(_phase, inLap);
             sample.PhaseCycles = unwrapped;
             if (inLap > _hi - SeamCycles) Seam(inLap, ref sample);
+        }
+
+        // An authored loop wraps. Its own small method: Mono's JIT gives a method one stack frame for all its paths
+        // and keeps its doubles there, so the common path of a player on a looped clip pays for none of the open path's.
+        void LocateLooped(double raw, out PoseSample sample)
+        {
+            double plays = raw / _last; // _last >= 1: a target has at least 2 frames
+            double frame = (plays - Math.Floor(plays)) * _last;
+            sample.FrameA = sample.FrameB = frame;
+            sample.BlendB = 0;
+            sample.PhaseCycles = _looped!.PhaseAt(plays);
         }
 
         void Seam(double inLap, ref PoseSample sample)

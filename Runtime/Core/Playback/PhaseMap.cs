@@ -10,17 +10,19 @@ namespace MotionStyle.Core.Playback
     internal sealed class PhaseMap
     {
         readonly double[] _phase;
+        readonly double _cyclesPerPlay;
 
         PhaseMap(double[] phase, bool looped)
         {
             _phase = phase;
             Looped = looped;
+            _cyclesPerPlay = phase[phase.Length - 1] - phase[0];
         }
 
         /// <summary>Whether the clip loops.</summary>
         public bool Looped { get; }
         /// <summary>Gait cycles in one play of the clip (a whole number for looped clips).</summary>
-        public double CyclesPerPlay => _phase[_phase.Length - 1] - _phase[0];
+        public double CyclesPerPlay => _cyclesPerPlay;
         /// <summary>Number of samples.</summary>
         public int Samples => _phase.Length;
 
@@ -78,7 +80,8 @@ namespace MotionStyle.Core.Playback
             else if (u < 0) u = 0;
             else if (u > 1) u = 1;
             TableSampling.Locate(u, _phase.Length, false, out int k, out int next, out double t);
-            return plays * CyclesPerPlay + _phase[k] + (_phase[next] - _phase[k]) * t;
+            double[] phase = _phase;
+            return plays * _cyclesPerPlay + phase[k] + (phase[next] - phase[k]) * t;
         }
     }
 }

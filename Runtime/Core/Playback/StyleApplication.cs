@@ -155,7 +155,7 @@ namespace MotionStyle.Core.Playback
         {
             int last = TargetFrames - 1;
             double progress = clock.Progress < 0 ? 0 : clock.Progress > 1 ? 1 : clock.Progress;
-            frame = default;
+            // Every field is written on each path (no zeroing of the whole frame first: on Mono that is a memset).
             frame.Seconds = clock.Seconds;
             frame.Progress = progress;
             if (_loop != null)
@@ -169,6 +169,8 @@ namespace MotionStyle.Core.Playback
             double y = progress * (map.Length - 1);
             double tau = Signal.LinearInterpolation.At(map, y);
             frame.Pose.FrameA = frame.Pose.FrameB = tau;
+            frame.Pose.BlendB = 0;
+            frame.Pose.PhaseCycles = 0;
             frame.PathFrame = tau;
             frame.TargetSeconds = tau / FrameRate;
         }

@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Playback
 {
@@ -60,7 +61,8 @@ namespace MotionStyle.Core.Playback
         // A tiny margin so a set at exactly the bound (ratio 1/20 at weight 1) stays in range whatever the rounding of ln.
         static bool InRange(double log) => log >= LogMin - 1e-12 && log <= LogMax + 1e-12;
 
-        // exp of the clamped log rate; a non-finite one (NaN weights) is the neutral's 1.
+        // exp of the clamped log rate; a non-finite one (NaN weights) is the neutral's 1. Inlined: a call per rate on Mono.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static double Rate(double log) => double.IsNaN(log) ? 1 : Math.Exp(log < LogMin ? LogMin : log > LogMax ? LogMax : log);
 
         /// <summary>
