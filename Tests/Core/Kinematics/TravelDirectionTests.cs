@@ -108,6 +108,42 @@ namespace MotionStyle.Core.Tests.Kinematics
             Assert.AreEqual(angle, Math.Atan2(l, f) * 180 / Math.PI, 1e-9);
         }
 
+        // The tracker decides without the angle while the velocity is certainly inside its direction's sector; frame by
+        // frame it must give what the documented steps give (smooth, then classify the angle with hysteresis): a velocity
+        // turning slowly round and lingering on every sector edge (within 1e-13 to 1 degree of it), at speeds on both sides
+        // of the 25 cm/s minimum, with steps of two lengths.
+        [Test]
+        public void Tracker_DecidesAsTheSmoothedAngleDoes_FrameByFrame()
+        {
+            var random = new Random(20261224);
+            var tracker = new TravelTracker(TravelDirection.Forward, 1.5);
+            TravelDirection expected = TravelDirection.Forward;
+            double forward = 0, left = 0;
+            int changes = 0, edgeFrames = 0;
+            for (int f = 0; f < 20000; f++)
+            {
+                double dt = f % 7 == 0 ? 1 / 30.0 : 1 / 60.0;
+                // Turning at 0.06 degrees a frame; every other 1000 frames held on the nearest sector edge, off by up to 1e-13..1 degree.
+                double turning = 0.06 * f, nearestEdge = 45 + 90 * Math.Round((turning - 45) / 90);
+                double angle = (f / 1000) % 2 == 0 ? turning : nearestEdge + Math.Pow(10, -random.Next(14)) * (random.NextDouble() - 0.5);
+                double speed = 1.5 * ((f / 300) % 3 == 2 ? 15 + 20 * random.NextDouble() : 100); // also below and near the minimum
+                double vf = speed * Math.Cos(angle * Math.PI / 180), vl = speed * Math.Sin(angle * Math.PI / 180);
+                double a = f == 0 ? 1 : 1 - Math.Exp(-dt / TravelTracker.SmoothingSeconds);
+                forward = f == 0 ? vf : forward + a * (vf - forward);
+                left = f == 0 ? vl : left + a * (vl - left);
+                double smoothedAngle = Math.Atan2(left, forward) * 180 / Math.PI;
+                if (Math.Abs(Math.Abs(smoothedAngle) - 45) < 1 || Math.Abs(Math.Abs(smoothedAngle) - 135) < 1) edgeFrames++;
+                TravelDirection before = expected;
+                expected = TravelDirections.FromAngle(smoothedAngle, Math.Sqrt(forward * forward + left * left) / 1.5, expected,
+                    TravelTracker.HysteresisDegrees, TravelTracker.MinimumCmPerSecond);
+                if (expected != before) changes++;
+                Assert.AreEqual(expected, tracker.Step(dt, vf, vl), $"frame {f}");
+            }
+            TestContext.WriteLine($"{changes} changes, {edgeFrames} frames within a degree of an edge");
+            Assert.Greater(changes, 10, "the walk changes direction");
+            Assert.Greater(edgeFrames, 1000, "the walk lingers on the edges");
+        }
+
         // Hysteresis: 50 degrees is past the 45-degree edge but not by the 10-degree margin, so a forward body stays
         // forward; 56 degrees turns it left; under 25 cm/s nothing changes; from in place any sector is taken at once.
         [TestCase(50, 100, TravelDirection.Forward, TravelDirection.Forward)]
