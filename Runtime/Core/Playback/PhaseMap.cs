@@ -70,7 +70,7 @@ namespace MotionStyle.Core.Playback
         /// </summary>
         public double PhaseAt(double playTime)
         {
-            if (double.IsNaN(playTime) || double.IsInfinity(playTime)) return _phase[0];
+            if (!(playTime - playTime == 0)) return _phase[0]; // NaN or infinite: x - x is NaN (IsNaN/IsInfinity are calls on Mono)
             double plays = 0, u = playTime;
             if (Looped)
             {
@@ -79,8 +79,16 @@ namespace MotionStyle.Core.Playback
             }
             else if (u < 0) u = 0;
             else if (u > 1) u = 1;
-            TableSampling.Locate(u, _phase.Length, false, out int k, out int next, out double t);
+            // The samples' position, as TableSampling.Locate finds it on an open table, written out: u is in 0..1, so
+            // x - k is too, and only u = 1 (an open clip's end) needs k held at the last pair. The player reads this
+            // every frame, and on Mono the call with its three out parameters cost more than the rest of the lookup.
             double[] phase = _phase;
+            int last = phase.Length - 1;
+            double x = u * last;
+            int k = (int)x;
+            if (k >= last) k = last - 1;
+            double t = x - k;
+            int next = k + 1;
             return plays * _cyclesPerPlay + phase[k] + (phase[next] - phase[k]) * t;
         }
     }
