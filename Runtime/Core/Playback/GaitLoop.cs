@@ -104,10 +104,11 @@ namespace MotionStyle.Core.Playback
         void LocateLooped(double raw, out PoseSample sample)
         {
             double plays = raw / _last; // _last >= 1: a target has at least 2 frames
-            double frame = (plays - Math.Floor(plays)) * _last;
+            double whole = Math.Floor(plays);
+            double frame = (plays - whole) * _last;
             sample.FrameA = sample.FrameB = frame;
             sample.BlendB = 0;
-            sample.PhaseCycles = _looped!.PhaseAt(plays);
+            sample.PhaseCycles = _looped!.PhaseAtSample(whole, frame); // PhaseAt(plays): the map's samples are the target's frames
         }
 
         void Seam(double inLap, ref PoseSample sample)

@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Playback
 {
@@ -79,17 +80,27 @@ namespace MotionStyle.Core.Playback
             }
             else if (u < 0) u = 0;
             else if (u > 1) u = 1;
-            // The samples' position, as TableSampling.Locate finds it on an open table, written out: u is in 0..1, so
-            // x - k is too, and only u = 1 (an open clip's end) needs k held at the last pair. The player reads this
-            // every frame, and on Mono the call with its three out parameters cost more than the rest of the lookup.
+            return PhaseAtSample(plays, u * (_phase.Length - 1));
+        }
+
+        /// <summary>
+        /// The phase at fractional sample <paramref name="sample"/> (0..<see cref="Samples"/> - 1) of the play after
+        /// <paramref name="wholePlays"/> whole ones (0 for an open clip): <see cref="PhaseAt"/> at
+        /// <c>wholePlays + sample / (Samples - 1)</c>, for a caller that has split the time already (<see cref="GaitLoop"/>).
+        /// </summary>
+        /// <remarks>
+        /// The sample pair found as TableSampling.Locate finds it on an open table, written out: the sample is in range, so
+        /// its fraction is in 0..1, and only the last sample (an open clip's end) needs the pair held at the last two. The
+        /// player reads this every frame, and on Mono the call with its three out parameters cost more than the lookup.
+        /// </remarks>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        internal double PhaseAtSample(double wholePlays, double sample)
+        {
             double[] phase = _phase;
             int last = phase.Length - 1;
-            double x = u * last;
-            int k = (int)x;
+            int k = (int)sample;
             if (k >= last) k = last - 1;
-            double t = x - k;
-            int next = k + 1;
-            return plays * _cyclesPerPlay + phase[k] + (phase[next] - phase[k]) * t;
+            return wholePlays * _cyclesPerPlay + phase[k] + (phase[k + 1] - phase[k]) * (sample - k);
         }
     }
 }
