@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Motion;
 
 namespace MotionStyle.Core.Kinematics
@@ -95,6 +96,7 @@ namespace MotionStyle.Core.Kinematics
         // it is the candidate sector, and it is kept at any speed: below the minimum the last direction stays). What a body
         // walking one way meets every frame, decided without the square root and the atan2 (Mono: an x87 fsqrt and a
         // libm call) and the same answer; anything near an edge, and the in-place start, takes the full classification.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static bool KeepsDirection(TravelDirection direction, double forward, double left)
         {
             double k;

@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Signal;
 
@@ -72,19 +73,23 @@ namespace MotionStyle.Core.Playback
         /// is looped only when <paramref name="loops"/> (the result needs more steps than the target holds); otherwise it
         /// plays as it is, so a result as long as the target is the target itself.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // into the player's Sample: a call fewer per frame on Mono
         public void Locate(double poseFrame, bool loops, out PoseSample sample)
         {
             double raw = poseFrame > 0 && !double.IsInfinity(poseFrame) ? poseFrame : 0;
-            if (_looped != null)
-            {
-                LocateLooped(raw, out sample);
-                return;
-            }
+            if (_looped != null) LocateLooped(raw, out sample);
+            else LocateOpen(raw, loops, out sample);
+        }
+
+        // Each path its own small method: Mono's JIT gives a method one stack frame for all its paths and keeps its
+        // doubles there, so the common path of a player on a looped clip pays for none of the open path's.
+        void LocateOpen(double raw, bool loops, out PoseSample sample)
+        {
             sample = default;
             loops &= _lap >= 1;
             if (raw <= _last || !loops)
             {
-                double frame = Math.Min(raw, _last);
+                double frame = raw <= _last ? raw : _last; // Math.Min, a call on Mono (raw is not NaN)
                 double p = raw <= _last ? LinearInterpolation.At(_phase, frame) : _hi + (raw - _last) * _cyclesPerFrame;
                 sample.FrameA = sample.FrameB = frame;
                 sample.PhaseCycles = p;
@@ -99,8 +104,7 @@ namespace MotionStyle.Core.Playback
             if (inLap > _hi - SeamCycles) Seam(inLap, ref sample);
         }
 
-        // An authored loop wraps. Its own small method: Mono's JIT gives a method one stack frame for all its paths
-        // and keeps its doubles there, so the common path of a player on a looped clip pays for none of the open path's.
+        // An authored loop wraps.
         void LocateLooped(double raw, out PoseSample sample)
         {
             double plays = raw / _last; // _last >= 1: a target has at least 2 frames

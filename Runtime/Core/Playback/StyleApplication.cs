@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Playback
 {
@@ -118,6 +119,7 @@ namespace MotionStyle.Core.Playback
         }
 
         /// <summary>The rates of the first <see cref="SetCount"/> weights at <paramref name="intensity"/> (see <see cref="StyleTiming"/>).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // a call fewer per frame on Mono
         public StyleRates Rates<TFloats>(TFloats weights, double intensity) where TFloats : struct, IBuffer<float> =>
             StyleTiming.Blend(weights, _logCadence, _logSpeed, SetCount, intensity);
 

@@ -1,3 +1,5 @@
+using System.Runtime.CompilerServices;
+
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
@@ -17,6 +19,7 @@ namespace MotionStyle.Core.Playback
         /// <param name="weights">Receives the current weights (what the job reads).</param>
         /// <param name="rates">The rates used for this step.</param>
         /// <param name="frame">What the model shows after the step.</param>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // into the direction-following overload: a call fewer on Mono
         public static void Step<TFloats>(StyleApplication model, WeightFader fader, ref StyleClock clock, double deltaSeconds, double intensity,
             TFloats weights, out StyleRates rates, out StyleFrame frame) where TFloats : struct, IBuffer<float>
         {
