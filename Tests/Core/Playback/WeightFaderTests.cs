@@ -142,6 +142,29 @@ namespace MotionStyle.Core.Tests.Playback
             Assert.AreEqual(1.0, fader[1], 0.0);
         }
 
+        // A target set mid-fade without Begin bends the running fade there (the same start, start slope and clock) and a
+        // weight added mid-fade fades from rest: the fader keeps each fade's change and slope with it, and must keep them
+        // in step. Reference: FadeCurve.Evaluate on the fade as it stands, bit for bit.
+        [Test]
+        public void TargetSetMidFade_OrWeightAdded_FollowTheCurveExactly()
+        {
+            var fader = new WeightFader(1);
+            fader.SetTarget(0, 1);
+            fader.Begin(1);
+            fader.Step(0.25);
+            fader.SetTarget(0, 0.5);
+            fader.Resize(2);
+            fader.SetTarget(1, 0.8);
+            fader.Step(0.25);
+            FadeCurve.Evaluate(0, 0, 0.5, 1, 0.5, out double value, out double velocity);
+            Assert.AreEqual(0.25, value, 1e-15, "0.5 * smoothstep(0.5)");
+            Assert.AreEqual(value, fader[0], 0.0);
+            Assert.AreEqual(velocity, fader.Velocity(0), 0.0);
+            FadeCurve.Evaluate(0, 0, 0.8, 1, 0.5, out value, out velocity);
+            Assert.AreEqual(value, fader[1], 0.0);
+            Assert.AreEqual(velocity, fader.Velocity(1), 0.0);
+        }
+
         [TestCase(0.0, 0.0, 1.0, 0.5)]
         [TestCase(0.0, 0.0, 1.0, 0.0)]
         [TestCase(0.2, 0.0, -1.0, 1.0)]
