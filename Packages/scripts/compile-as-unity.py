@@ -101,7 +101,7 @@ def discover():
     return found
 
 
-def compile_assembly(csc, name, sources, refs, defines, nowarn=(), warnings_as_errors=False, folder=""):
+def compile_assembly(csc, name, sources, refs, defines, nowarn=(), warnings_as_errors=False, folder="", unsafe=False):
     """Runs csc once; returns (ok, diagnostic lines, output path)."""
     out_dir = os.path.join(OUT, folder)
     os.makedirs(out_dir, exist_ok=True)
@@ -116,6 +116,8 @@ def compile_assembly(csc, name, sources, refs, defines, nowarn=(), warnings_as_e
         args.append("-nowarn:" + ",".join(nowarn))
     if warnings_as_errors:
         args.append("-warnaserror+")
+    if unsafe:  # the asmdef's allowUnsafeCode, which Unity passes to the compiler as -unsafe
+        args.append("-unsafe+")
     args += ["-r:" + r for r in refs] + sources
     with open(rsp, "w") as fh:
         fh.write("\n".join('"%s"' % a if " " in a else a for a in args))
@@ -147,10 +149,10 @@ def compile_all(report):
     project_mathnet = nuget_dll("MathNet.Numerics", "MathNet.Numerics.dll")
     failed, results, built, built_player = 0, [], {}, {}
 
-    def run(name, sources, refs, defines, player=False):
+    def run(name, sources, refs, defines, player=False, unsafe=False):
         nonlocal failed
         ok, lines, out = compile_assembly(csc, name, sources, base + refs, defines, warnings_as_errors=not report,
-                                          folder="player" if player else "")
+                                          folder="player" if player else "", unsafe=unsafe)
         name = name + " (player)" if player else name
         warnings = sorted({l for l in lines if re.search(r"\bwarning CS\d+", l)})
         errors = sorted({l for l in lines if re.search(r"\berror CS\d+", l)})
@@ -165,9 +167,9 @@ def compile_all(report):
     # The stand-ins first: the same sources and suppressions as their csproj files (they only declare signatures).
     standin_dir = os.path.join(ROOT, "Packages", "UnityStandIn")
     standin_src = sources_under(os.path.join(standin_dir, "Runtime"), set()) + sources_under(os.path.join(standin_dir, "Editor"), set())
-    ok1, lines, engine = compile_assembly(csc, "UnityEngine", standin_src, base, ["UNITY_EDITOR"], STANDIN_NOWARN)
+    ok1, lines, engine = compile_assembly(csc, "UnityEngine", standin_src, base, ["UNITY_EDITOR"], STANDIN_NOWARN, unsafe=True)
     ok0, lines0, engine_player = compile_assembly(csc, "UnityEngine", sources_under(os.path.join(standin_dir, "Runtime"), set()),
-                                                  base, [], STANDIN_NOWARN, folder="player")
+                                                  base, [], STANDIN_NOWARN, folder="player", unsafe=True)
     tf_src = sources_under(os.path.join(ROOT, "Packages", "UnityTestFrameworkStandIn"), set())
     ok2, lines2, runner = compile_assembly(csc, "UnityEngine.TestRunner", tf_src, base + [engine, known["nunit.framework.dll"]], [], ("1591",))
     if not (ok0 and ok1 and ok2):
@@ -205,12 +207,13 @@ def compile_all(report):
         tests = [c for c in d.get("defineConstraints", []) if c == "UNITY_INCLUDE_TESTS"]
         engine_refs = [] if d.get("noEngineReferences", False) else [engine]
         print(f"{name} ({a['asmdef']})")
-        run(name, a["sources"], refs + engine_refs, EDITOR_DEFINES + tests)
+        unsafe = d.get("allowUnsafeCode", False)
+        run(name, a["sources"], refs + engine_refs, EDITOR_DEFINES + tests, unsafe=unsafe)
         # Engine-free assemblies cannot reach UnityEditor: for them a player pass would only repeat the compile.
         if d.get("includePlatforms") != ["Editor"] and not d.get("noEngineReferences", False):
             # The player builds of referenced package assemblies (engine-free ones have only their one build).
             player_refs = [built_player.get(os.path.basename(r)[:-4], r) for r in refs]
-            run(name, a["sources"], player_refs + [engine_player], PLAYER_DEFINES + tests, player=True)
+            run(name, a["sources"], player_refs + [engine_player], PLAYER_DEFINES + tests, player=True, unsafe=unsafe)
 
     # Samples~: imported under Assets/Samples/, so compiled into the predefined assemblies, which reference every
     # auto-referenced asmdef (editor-only ones from Assembly-CSharp-Editor only) and auto-referenced plugins (MathNet).

@@ -20,10 +20,9 @@ namespace MotionStyle.Core.Playback
         /// <param name="clipTime">Normalised time of the neutral clip now, 0..1 (read by <see cref="TableCoordinate.ClipTime"/> slots).</param>
         /// <param name="intensity">0 = neutral, 1 = as extracted, above 1 exaggerates.</param>
         /// <param name="output">Receives the offsets.</param>
-        public static void Mix<TSlots, TFloats>(TSlots slots, TFloats tables, TFloats weights, int channels,
-            double phaseCycles, double clipTime, float intensity, TFloats output)
+        public static void Mix<TSlots>(TSlots slots, PinnedFloats tables, PinnedFloats weights, int channels,
+            double phaseCycles, double clipTime, float intensity, PinnedFloats output)
             where TSlots : struct, IBuffer<StyleSlot>
-            where TFloats : struct, IBuffer<float>
         {
             // Live sets in pairs, each pair in one pass over the output (TableSampling.AccumulatePair); the first pass
             // writes onto zeros rather than zeroing first. Same operations in the same order as one set at a time.
@@ -51,8 +50,7 @@ namespace MotionStyle.Core.Playback
         }
 
         // The first set at or after start whose weight times intensity is not exactly 0 (count when none), and that product.
-        static int NextLive<TFloats>(TFloats weights, float intensity, int start, int count, out float weight)
-            where TFloats : struct, IBuffer<float>
+        static int NextLive(PinnedFloats weights, float intensity, int start, int count, out float weight)
         {
             for (int i = start; i < count; i++)
             {
@@ -64,16 +62,38 @@ namespace MotionStyle.Core.Playback
         }
 
         /// <summary>
-        /// <see cref="Mix{TSlots, TFloats}"/>, then each set's movement residual at output time <paramref name="seconds"/>
+        /// <see cref="Mix{TSlots}"/> over managed arrays, pinned for the call (<see cref="StyleMixer"/>; the native
+        /// player pins its native arrays instead).
+        /// </summary>
+        public static unsafe void Mix(StyleSlot[] slots, float[] tables, float[] weights, int channels,
+            double phaseCycles, double clipTime, float intensity, float[] output)
+        {
+            fixed (float* t = tables, w = weights, o = output)
+                Mix(new ArrayBuffer<StyleSlot>(slots), new PinnedFloats(t, tables.Length), new PinnedFloats(w, weights.Length), channels,
+                    phaseCycles, clipTime, intensity, new PinnedFloats(o, output.Length));
+        }
+
+        /// <summary>The residual form of <see cref="Mix(StyleSlot[], float[], float[], int, double, double, float, float[])"/>.</summary>
+        public static unsafe void Mix(StyleSlot[] slots, float[] tables, float[] weights, int channels,
+            double phaseCycles, double clipTime, float intensity, float[] output,
+            ResidualSlot[] residualSlots, float[] residualValues, int[] residualChannels, double seconds)
+        {
+            fixed (float* t = tables, w = weights, o = output, r = residualValues)
+                Mix(new ArrayBuffer<StyleSlot>(slots), new PinnedFloats(t, tables.Length), new PinnedFloats(w, weights.Length), channels,
+                    phaseCycles, clipTime, intensity, new PinnedFloats(o, output.Length),
+                    new ArrayBuffer<ResidualSlot>(residualSlots), new PinnedFloats(r, residualValues.Length), new ArrayBuffer<int>(residualChannels), seconds);
+        }
+
+        /// <summary>
+        /// <see cref="Mix{TSlots}"/>, then each set's movement residual at output time <paramref name="seconds"/>
         /// (<see cref="AddResidual"/>): the full per-frame offset every player writes. The residual slots are per set, in
         /// the order of <paramref name="weights"/>.
         /// </summary>
-        public static void Mix<TSlots, TResiduals, TFloats, TInts>(TSlots slots, TFloats tables, TFloats weights, int channels,
-            double phaseCycles, double clipTime, float intensity, TFloats output,
-            TResiduals residualSlots, TFloats residualValues, TInts residualChannels, double seconds)
+        public static void Mix<TSlots, TResiduals, TInts>(TSlots slots, PinnedFloats tables, PinnedFloats weights, int channels,
+            double phaseCycles, double clipTime, float intensity, PinnedFloats output,
+            TResiduals residualSlots, PinnedFloats residualValues, TInts residualChannels, double seconds)
             where TSlots : struct, IBuffer<StyleSlot>
             where TResiduals : struct, IBuffer<ResidualSlot>
-            where TFloats : struct, IBuffer<float>
             where TInts : struct, IBuffer<int>
         {
             Mix(slots, tables, weights, channels, phaseCycles, clipTime, intensity, output);
@@ -85,10 +105,9 @@ namespace MotionStyle.Core.Playback
         /// periodic in output time (tiled over a long output), read by linear interpolation. Slots without samples and
         /// sets of weight times intensity exactly 0 add nothing. Allocation-free.
         /// </summary>
-        public static void AddResidual<TResiduals, TFloats, TInts>(TResiduals slots, TFloats values, TInts channelOf, TFloats weights,
-            double seconds, float intensity, TFloats output)
+        public static void AddResidual<TResiduals, TInts>(TResiduals slots, PinnedFloats values, TInts channelOf, PinnedFloats weights,
+            double seconds, float intensity, PinnedFloats output)
             where TResiduals : struct, IBuffer<ResidualSlot>
-            where TFloats : struct, IBuffer<float>
             where TInts : struct, IBuffer<int>
         {
             int count = slots.Length < weights.Length ? slots.Length : weights.Length;

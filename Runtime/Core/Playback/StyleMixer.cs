@@ -5,7 +5,7 @@ using System.Collections.Generic;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// Several tabulated SF sets side by side in one flat table, ready for <see cref="StyleBlend.Mix{TSlots, TFloats}"/>:
+    /// Several tabulated SF sets side by side in one flat table, ready for <see cref="StyleBlend.Mix{TSlots}"/>:
     /// the managed form of what the Unity style job holds in native arrays (and what the benchmark measures).
     /// Building allocates; <see cref="Evaluate(double, double, double, float[], float, float[])"/> does not.
     /// </summary>
@@ -112,9 +112,8 @@ namespace MotionStyle.Core.Playback
             if (output == null) throw new ArgumentNullException(nameof(output));
             if (weights.Length < Count) throw new ArgumentException($"{weights.Length} weights for {Count} sets.", nameof(weights));
             if (output.Length < Channels) throw new ArgumentException($"The output holds {output.Length} values, {Channels} are needed.", nameof(output));
-            StyleBlend.Mix(new ArrayBuffer<StyleSlot>(_slots), new ArrayBuffer<float>(_tables), new ArrayBuffer<float>(weights), Channels,
-                phaseCycles, clipTime, intensity, new ArrayBuffer<float>(output),
-                new ArrayBuffer<ResidualSlot>(_residualSlots), new ArrayBuffer<float>(_residualValues), new ArrayBuffer<int>(_residualChannels), seconds);
+            StyleBlend.Mix(_slots, _tables, weights, Channels, phaseCycles, clipTime, intensity, output,
+                _residualSlots, _residualValues, _residualChannels, seconds);
         }
     }
 }

@@ -43,24 +43,16 @@ namespace MotionStyle.Core.Playback
                 if (k0 >= samples - 1) k0 = samples - 2;
                 k1 = k0 + 1;
             }
+            // x - k0 is exact and already in [0, 1]: x lies in [0, samples] (periodic) or [0, samples - 1] (open), and
+            // k0 is its integer part except at the top end, where x is that end and the fraction 1.
             fraction = x - k0;
-            if (fraction < 0) fraction = 0;
-            else if (fraction > 1) fraction = 1;
         }
 
         /// <summary>
         /// Adds <paramref name="weight"/> times the table of <paramref name="slot"/> at <paramref name="coordinate"/>
-        /// to <paramref name="output"/>[0..channels).
+        /// to <paramref name="output"/>[0..channels). The reference the blend's pointer loops are tested against.
         /// </summary>
         public static void Accumulate<TFloats>(in StyleSlot slot, TFloats table, int channels, double coordinate, float weight, TFloats output)
-            where TFloats : struct, IBuffer<float> =>
-            Accumulate(slot, coordinate, weight, table, channels, false, output);
-
-        /// <summary>
-        /// <see cref="Accumulate{TFloats}(in StyleSlot, TFloats, int, double, float, TFloats)"/>; when
-        /// <paramref name="first"/>, onto zeros instead of the output's values (0 + x: the bits of zeroing it first).
-        /// </summary>
-        internal static void Accumulate<TFloats>(in StyleSlot slot, double coordinate, float weight, TFloats table, int channels, bool first, TFloats output)
             where TFloats : struct, IBuffer<float>
         {
             Locate(coordinate, slot.Samples, slot.Periodic != 0, out int k0, out int k1, out double t);
@@ -69,69 +61,69 @@ namespace MotionStyle.Core.Playback
             for (int c = 0; c < channels; c++)
             {
                 float x0 = table[a + c];
-                output[c] = (first ? 0f : output[c]) + weight * (x0 + (table[b + c] - x0) * ft);
+                output[c] += weight * (x0 + (table[b + c] - x0) * ft);
             }
         }
 
         /// <summary>
-        /// Two slots' <see cref="Accumulate{TFloats}(in StyleSlot, double, float, TFloats, int, bool, TFloats)"/> in one
-        /// pass over the output, the first slot's term added first (the same operations, so the same bits): per-element
-        /// buffer access is the cost on Mono's JIT (a call-free but bounds-checked load or store each), and a blend of two
-        /// sets reads and writes each output once instead of twice.
+        /// <see cref="Accumulate{TFloats}(in StyleSlot, TFloats, int, double, float, TFloats)"/> by pointer, each row
+        /// checked once (<see cref="PinnedFloats.Row"/>); when <paramref name="first"/>, onto zeros instead of the
+        /// output's values (0 + x: the bits of zeroing it first).
         /// </summary>
-        internal static void AccumulatePair<TFloats>(in StyleSlot slotA, double coordinateA, float weightA,
-            in StyleSlot slotB, double coordinateB, float weightB, TFloats table, int channels, bool first, TFloats output)
-            where TFloats : struct, IBuffer<float>
+        internal static unsafe void Accumulate(in StyleSlot slot, double coordinate, float weight, PinnedFloats table, int channels, bool first, PinnedFloats output)
+        {
+            Locate(coordinate, slot.Samples, slot.Periodic != 0, out int k0, out int k1, out double t);
+            float* a = table.Row(slot.Start + k0 * channels, channels), b = table.Row(slot.Start + k1 * channels, channels);
+            float* o = output.Row(0, channels), end = o + channels;
+            float ft = (float)t;
+            if (first)
+                for (; o < end; o++, a++, b++) *o = 0f + weight * (*a + (*b - *a) * ft);
+            else
+                for (; o < end; o++, a++, b++) *o += weight * (*a + (*b - *a) * ft);
+        }
+
+        /// <summary>
+        /// Two slots' <see cref="Accumulate(in StyleSlot, double, float, PinnedFloats, int, bool, PinnedFloats)"/> in one
+        /// pass over the output, the first slot's term added first (the same operations, so the same bits): a blend of
+        /// two sets reads and writes each output once instead of twice.
+        /// </summary>
+        internal static unsafe void AccumulatePair(in StyleSlot slotA, double coordinateA, float weightA,
+            in StyleSlot slotB, double coordinateB, float weightB, PinnedFloats table, int channels, bool first, PinnedFloats output)
         {
             Locate(coordinateA, slotA.Samples, slotA.Periodic != 0, out int a0, out int a1, out double ta);
             Locate(coordinateB, slotB.Samples, slotB.Periodic != 0, out int b0, out int b1, out double tb);
-            int a = slotA.Start + a0 * channels, a2 = slotA.Start + a1 * channels;
-            int b = slotB.Start + b0 * channels, b2 = slotB.Start + b1 * channels;
+            float* a = table.Row(slotA.Start + a0 * channels, channels), a2 = table.Row(slotA.Start + a1 * channels, channels);
+            float* b = table.Row(slotB.Start + b0 * channels, channels), b2 = table.Row(slotB.Start + b1 * channels, channels);
+            float* o = output.Row(0, channels), end = o + channels;
             float fa = (float)ta, fb = (float)tb;
-            // Two loops rather than a test per element (Mono's JIT does not unswitch); 0f + x keeps the bits of
-            // adding onto zeros (-0 becomes +0). The four read positions step with the channel.
+            // For Mono's JIT: four channels a step (a quarter of the loop's bookkeeping and GC polls, paid per iteration),
+            // two loops rather than a test of first per element (it does not unswitch), and no named float locals in the
+            // loop (each would be stored to and reloaded from the stack; an element read twice is two loads instead).
+            // The first term is rounded to float by its cast (the bits a float local gave); 0f + x keeps the bits of
+            // adding onto zeros (-0 becomes +0).
             if (first)
             {
-                // Four channels a step here (the every-frame case: the blend's first pass).
-                // The first term is rounded to float by its cast (the bits a float local gave) and added in place.
-                int c = 0;
-                for (; c + 3 < channels; c += 4, a += 4, a2 += 4, b += 4, b2 += 4)
+                for (; o + 3 < end; o += 4, a += 4, a2 += 4, b += 4, b2 += 4)
                 {
-                    float xa = table[a], xb = table[b];
-                    output[c] = (float)(0f + weightA * (xa + (table[a2] - xa) * fa)) + weightB * (xb + (table[b2] - xb) * fb);
-                    xa = table[a + 1]; xb = table[b + 1];
-                    output[c + 1] = (float)(0f + weightA * (xa + (table[a2 + 1] - xa) * fa)) + weightB * (xb + (table[b2 + 1] - xb) * fb);
-                    xa = table[a + 2]; xb = table[b + 2];
-                    output[c + 2] = (float)(0f + weightA * (xa + (table[a2 + 2] - xa) * fa)) + weightB * (xb + (table[b2 + 2] - xb) * fb);
-                    xa = table[a + 3]; xb = table[b + 3];
-                    output[c + 3] = (float)(0f + weightA * (xa + (table[a2 + 3] - xa) * fa)) + weightB * (xb + (table[b2 + 3] - xb) * fb);
+                    o[0] = (float)(0f + weightA * (a[0] + (a2[0] - a[0]) * fa)) + weightB * (b[0] + (b2[0] - b[0]) * fb);
+                    o[1] = (float)(0f + weightA * (a[1] + (a2[1] - a[1]) * fa)) + weightB * (b[1] + (b2[1] - b[1]) * fb);
+                    o[2] = (float)(0f + weightA * (a[2] + (a2[2] - a[2]) * fa)) + weightB * (b[2] + (b2[2] - b[2]) * fb);
+                    o[3] = (float)(0f + weightA * (a[3] + (a2[3] - a[3]) * fa)) + weightB * (b[3] + (b2[3] - b[3]) * fb);
                 }
-                for (; c < channels; c++, a++, a2++, b++, b2++)
-                {
-                    float xa = table[a], xb = table[b];
-                    float o = 0f + weightA * (xa + (table[a2] - xa) * fa);
-                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
-                }
+                for (; o < end; o++, a++, a2++, b++, b2++)
+                    *o = (float)(0f + weightA * (*a + (*a2 - *a) * fa)) + weightB * (*b + (*b2 - *b) * fb);
             }
             else
             {
-                // Two channels a step: half the loop's bookkeeping and GC poll, which Mono's JIT pays per iteration.
-                int c = 0;
-                for (; c + 1 < channels; c += 2, a += 2, a2 += 2, b += 2, b2 += 2)
+                for (; o + 3 < end; o += 4, a += 4, a2 += 4, b += 4, b2 += 4)
                 {
-                    float xa = table[a], xb = table[b];
-                    float o = output[c] + weightA * (xa + (table[a2] - xa) * fa);
-                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
-                    xa = table[a + 1]; xb = table[b + 1];
-                    o = output[c + 1] + weightA * (xa + (table[a2 + 1] - xa) * fa);
-                    output[c + 1] = o + weightB * (xb + (table[b2 + 1] - xb) * fb);
+                    o[0] = (float)(o[0] + weightA * (a[0] + (a2[0] - a[0]) * fa)) + weightB * (b[0] + (b2[0] - b[0]) * fb);
+                    o[1] = (float)(o[1] + weightA * (a[1] + (a2[1] - a[1]) * fa)) + weightB * (b[1] + (b2[1] - b[1]) * fb);
+                    o[2] = (float)(o[2] + weightA * (a[2] + (a2[2] - a[2]) * fa)) + weightB * (b[2] + (b2[2] - b[2]) * fb);
+                    o[3] = (float)(o[3] + weightA * (a[3] + (a2[3] - a[3]) * fa)) + weightB * (b[3] + (b2[3] - b[3]) * fb);
                 }
-                if (c < channels)
-                {
-                    float xa = table[a], xb = table[b];
-                    float o = output[c] + weightA * (xa + (table[a2] - xa) * fa);
-                    output[c] = o + weightB * (xb + (table[b2] - xb) * fb);
-                }
+                for (; o < end; o++, a++, a2++, b++, b2++)
+                    *o = (float)(*o + weightA * (*a + (*a2 - *a) * fa)) + weightB * (*b + (*b2 - *b) * fb);
             }
         }
 

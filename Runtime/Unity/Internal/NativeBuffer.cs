@@ -1,5 +1,6 @@
 using MotionStyle.Core.Playback;
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 
 namespace MotionStyle.Internal
 {
@@ -24,5 +25,21 @@ namespace MotionStyle.Internal
                 array[index] = value;
             }
         }
+    }
+
+    /// <summary>
+    /// The job's float arrays as Core's <see cref="PinnedFloats"/>, which the blend reads a checked row at a time by
+    /// pointer: on Mono (the editor, Mono players) each <see cref="NativeArray{T}"/> element access pays the editor's
+    /// safety check and an indexer call, 300 a frame for two sets of 60 channels. The address is taken with the job
+    /// system's own check (read or write access, once per frame) and used only within the job's
+    /// <c>ProcessAnimation</c>, while the arrays are alive (a native array's memory does not move).
+    /// </summary>
+    static class NativeFloats
+    {
+        public static unsafe PinnedFloats ForReading(NativeArray<float> array) =>
+            new PinnedFloats((float*)array.GetUnsafeReadOnlyPtr(), array.Length);
+
+        public static unsafe PinnedFloats ForWriting(NativeArray<float> array) =>
+            new PinnedFloats((float*)array.GetUnsafePtr(), array.Length);
     }
 }

@@ -92,9 +92,9 @@ namespace MotionStyle.Internal
         public void ProcessAnimation(AnimationStream stream)
         {
             if (Channels > 0)
-                StyleBlend.Mix(new NativeBuffer<StyleSlot>(Slots), new NativeBuffer<float>(Tables), new NativeBuffer<float>(Weights), Channels,
-                    Phase, ClipTime, Intensity, new NativeBuffer<float>(Offsets),
-                    new NativeBuffer<ResidualSlot>(ResidualSlots), new NativeBuffer<float>(ResidualValues), new NativeBuffer<int>(ResidualChannels), Seconds);
+                StyleBlend.Mix(new NativeBuffer<StyleSlot>(Slots), NativeFloats.ForReading(Tables), NativeFloats.ForReading(Weights), Channels,
+                    Phase, ClipTime, Intensity, NativeFloats.ForWriting(Offsets),
+                    new NativeBuffer<ResidualSlot>(ResidualSlots), NativeFloats.ForReading(ResidualValues), new NativeBuffer<int>(ResidualChannels), Seconds);
             if (Humanoid) ProcessHuman(stream);
             else ProcessGeneric(stream);
             if (RootSkate.IsCreated && Feet.IsCreated)

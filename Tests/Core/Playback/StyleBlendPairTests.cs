@@ -5,9 +5,10 @@ using NUnit.Framework;
 namespace MotionStyle.Core.Tests.Playback
 {
     /// <summary>
-    /// StyleBlend.Mix reads the live sets two at a time in one pass over the output, onto zeros at first (for Mono's
-    /// JIT, where each buffer access costs); it must give the bits of zeroing the output and adding one set at a time
-    /// with <see cref="TableSampling.Accumulate{TFloats}(in StyleSlot, TFloats, int, double, float, TFloats)"/>.
+    /// StyleBlend.Mix reads the live sets two at a time in one pass over the output, onto zeros at first, by pointer over
+    /// pinned rows (for Mono's JIT, where each buffer access costs); it must give the bits of zeroing the output and
+    /// adding one set at a time through the bounds-checked indexer path,
+    /// <see cref="TableSampling.Accumulate{TFloats}(in StyleSlot, TFloats, int, double, float, TFloats)"/>.
     /// </summary>
     public class StyleBlendPairTests
     {
@@ -32,8 +33,7 @@ namespace MotionStyle.Core.Tests.Playback
                 float intensity = trial % 10 == 0 ? 0f : (float)(random.NextDouble() * 2);
                 var output = new float[channels];
                 for (int c = 0; c < channels; c++) output[c] = float.NaN; // Mix must overwrite every channel
-                StyleBlend.Mix(new ArrayBuffer<StyleSlot>(slots), new ArrayBuffer<float>(tables), new ArrayBuffer<float>(weights), channels,
-                    phase, clipTime, intensity, new ArrayBuffer<float>(output));
+                StyleBlend.Mix(slots, tables, weights, channels, phase, clipTime, intensity, output);
 
                 var expected = new float[channels];
                 for (int s = 0; s < sets; s++)
@@ -48,6 +48,22 @@ namespace MotionStyle.Core.Tests.Playback
                 compared++;
             }
             Assert.AreEqual(200, compared);
+        }
+
+        [Test]
+        public void Mix_ARowOutsideTheTables_Throws_AndReadsNothingOutside()
+        {
+            // The pointer loops check each row once instead of each element: a slot whose last sample would run past the
+            // table (8 samples x 4 channels declared over 31 floats), or an output shorter than the channels, must throw
+            // as the indexer did, never read or write outside.
+            var tables = new float[31];
+            var slots = new[] { new StyleSlot(0, 8, false, TableCoordinate.ClipTime) };
+            var output = new float[4];
+            Assert.Throws<IndexOutOfRangeException>(() => StyleBlend.Mix(slots, tables, new[] { 1f }, 4, 0, 1.0, 1f, output));
+            Assert.DoesNotThrow(() => StyleBlend.Mix(slots, new float[32], new[] { 1f }, 4, 0, 1.0, 1f, output));
+            Assert.Throws<IndexOutOfRangeException>(() => StyleBlend.Mix(slots, new float[32], new[] { 1f }, 4, 0, 1.0, 1f, new float[3]));
+            var pair = new[] { slots[0], new StyleSlot(-4, 8, true, TableCoordinate.GaitPhase) };
+            Assert.Throws<IndexOutOfRangeException>(() => StyleBlend.Mix(pair, new float[32], new[] { 1f, 1f }, 4, 0, 0.5, 1f, output));
         }
     }
 }
