@@ -53,9 +53,10 @@ namespace MotionStyle.Core.Playback
 
         /// <summary>Wraps <paramref name="length"/> floats at <paramref name="address"/> (null only when the length is 0).</summary>
         /// <exception cref="ArgumentOutOfRangeException">A negative length, or a null address with a positive one.</exception>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public PinnedFloats(float* address, int length)
         {
-            if (length < 0 || (address == null && length > 0)) throw new ArgumentOutOfRangeException(nameof(length), length, "Pinned floats need an address and a length of at least 0.");
+            if (length < 0 || (address == null && length > 0)) ThrowNoStorage(length);
             _address = address;
             _length = length;
         }
@@ -88,6 +89,11 @@ namespace MotionStyle.Core.Playback
             if (start < 0 || count < 0 || start > _length - count) ThrowOutside(start, count, _length);
             return _address + start;
         }
+
+        // Out of line: a throw in the constructor or the accessors would keep Mono's JIT from inlining them.
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        static void ThrowNoStorage(int length) =>
+            throw new ArgumentOutOfRangeException(nameof(length), length, "Pinned floats need an address and a length of at least 0.");
 
         // Out of line: a throw in the accessors would keep Mono's JIT from inlining them.
         [MethodImpl(MethodImplOptions.NoInlining)]

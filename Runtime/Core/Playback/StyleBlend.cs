@@ -1,3 +1,5 @@
+using System.Runtime.CompilerServices;
+
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
@@ -50,6 +52,8 @@ namespace MotionStyle.Core.Playback
         }
 
         // The first set at or after start whose weight times intensity is not exactly 0 (count when none), and that product.
+        // Inlined: Mono's JIT does not inline a method with a loop by itself, and the call is a third of its cost.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static int NextLive(PinnedFloats weights, float intensity, int start, int count, out float weight)
         {
             for (int i = start; i < count; i++)
@@ -110,6 +114,9 @@ namespace MotionStyle.Core.Playback
             where TResiduals : struct, IBuffer<ResidualSlot>
             where TInts : struct, IBuffer<int>
         {
+            // No residual values: no slot can add anything (a slot with samples and channels would read some), and the
+            // loop below would copy every live set's slot to find that out.
+            if (values.Length == 0) return;
             int count = slots.Length < weights.Length ? slots.Length : weights.Length;
             for (int i = 0; i < count; i++)
             {
