@@ -27,25 +27,30 @@ namespace MotionStyle.Core.Playback
                 k0 = 0; k1 = 0; fraction = 0;
                 return;
             }
+            // In locals, the outs written once at the end: each read of an out is a load through its pointer on Mono.
             double x;
+            int k, next;
             if (periodic)
             {
                 x = (coordinate - Math.Floor(coordinate)) * samples;
-                k0 = (int)x;
-                if (k0 >= samples) k0 = samples - 1; // coordinate a hair below an integer rounds up to 1.0
-                k1 = k0 + 1 == samples ? 0 : k0 + 1;
+                k = (int)x;
+                if (k >= samples) k = samples - 1; // coordinate a hair below an integer rounds up to 1.0
+                next = k + 1;
+                if (next == samples) next = 0;
             }
             else
             {
                 double c = coordinate < 0 ? 0 : coordinate > 1 ? 1 : coordinate;
                 x = c * (samples - 1);
-                k0 = (int)x;
-                if (k0 >= samples - 1) k0 = samples - 2;
-                k1 = k0 + 1;
+                k = (int)x;
+                if (k >= samples - 1) k = samples - 2;
+                next = k + 1;
             }
-            // x - k0 is exact and already in [0, 1]: x lies in [0, samples] (periodic) or [0, samples - 1] (open), and
-            // k0 is its integer part except at the top end, where x is that end and the fraction 1.
-            fraction = x - k0;
+            k0 = k;
+            k1 = next;
+            // x - k is exact and already in [0, 1]: x lies in [0, samples] (periodic) or [0, samples - 1] (open), and
+            // k is its integer part except at the top end, where x is that end and the fraction 1.
+            fraction = x - k;
         }
 
         /// <summary>
