@@ -82,10 +82,16 @@ namespace MotionStyle.Core.Playback
             double phaseCycles, double clipTime, float intensity, float[] output,
             ResidualSlot[] residualSlots, float[] residualValues, int[] residualChannels, double seconds)
         {
+            // The two steps of the residual Mix called here rather than through it: one call fewer, each copying a dozen
+            // arguments on Mono.
             fixed (float* t = tables, w = weights, o = output, r = residualValues)
-                Mix(new ArrayBuffer<StyleSlot>(slots), new PinnedFloats(t, tables.Length), new PinnedFloats(w, weights.Length), channels,
-                    phaseCycles, clipTime, intensity, new PinnedFloats(o, output.Length),
-                    new ArrayBuffer<ResidualSlot>(residualSlots), new PinnedFloats(r, residualValues.Length), new ArrayBuffer<int>(residualChannels), seconds);
+            {
+                var pinnedWeights = new PinnedFloats(w, weights.Length);
+                var pinnedOutput = new PinnedFloats(o, output.Length);
+                Mix(new ArrayBuffer<StyleSlot>(slots), new PinnedFloats(t, tables.Length), pinnedWeights, channels, phaseCycles, clipTime, intensity, pinnedOutput);
+                AddResidual(new ArrayBuffer<ResidualSlot>(residualSlots), new PinnedFloats(r, residualValues.Length), new ArrayBuffer<int>(residualChannels),
+                    pinnedWeights, seconds, intensity, pinnedOutput);
+            }
         }
 
         /// <summary>
