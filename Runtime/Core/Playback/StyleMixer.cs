@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Playback
 {
@@ -99,6 +100,7 @@ namespace MotionStyle.Core.Playback
         /// Writes the blended offset per channel to <paramref name="output"/> (at least <see cref="Channels"/> long)
         /// for the weights given (at least <see cref="Count"/>), the residuals read at output time 0.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // a per-frame call: Mono's JIT inlines only what is asked for
         public void Evaluate(double phaseCycles, double clipTime, float[] weights, float intensity, float[] output) =>
             Evaluate(phaseCycles, clipTime, 0, weights, intensity, output);
 
@@ -106,6 +108,7 @@ namespace MotionStyle.Core.Playback
         /// Writes the blended offset per channel (tables at <paramref name="phaseCycles"/> or <paramref name="clipTime"/>,
         /// residuals at output time <paramref name="seconds"/>) to <paramref name="output"/>.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public void Evaluate(double phaseCycles, double clipTime, double seconds, float[] weights, float intensity, float[] output)
         {
             if (weights == null) throw new ArgumentNullException(nameof(weights));
