@@ -91,10 +91,7 @@ namespace MotionStyle.Internal
 
         public void ProcessAnimation(AnimationStream stream)
         {
-            if (Channels > 0)
-                StyleBlend.Mix(new NativeBuffer<StyleSlot>(Slots), NativeFloats.ForReading(Tables), NativeFloats.ForReading(Weights), Channels,
-                    Phase, ClipTime, Intensity, NativeFloats.ForWriting(Offsets),
-                    new NativeBuffer<ResidualSlot>(ResidualSlots), NativeFloats.ForReading(ResidualValues), new NativeBuffer<int>(ResidualChannels), Seconds);
+            if (Channels > 0) MixOffsets();
             if (Humanoid) ProcessHuman(stream);
             else ProcessGeneric(stream);
             if (RootSkate.IsCreated && Feet.IsCreated)
@@ -105,6 +102,12 @@ namespace MotionStyle.Internal
                 RootSkate[0] = root;
             }
         }
+
+        // This frame's blended offsets into Offsets (Core's StyleBlend, the float arrays read by address: NativeFloats).
+        public void MixOffsets() =>
+            StyleBlend.Mix(new NativeBuffer<StyleSlot>(Slots), NativeFloats.ForReading(Tables), NativeFloats.ForReading(Weights), Channels,
+                Phase, ClipTime, Intensity, NativeFloats.ForWriting(Offsets),
+                new NativeBuffer<ResidualSlot>(ResidualSlots), NativeFloats.ForReading(ResidualValues), new NativeBuffer<int>(ResidualChannels), Seconds);
 
         void ProcessHuman(AnimationStream stream)
         {
