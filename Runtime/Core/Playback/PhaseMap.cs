@@ -89,17 +89,15 @@ namespace MotionStyle.Core.Playback
         /// <c>wholePlays + sample / (Samples - 1)</c>, for a caller that has split the time already (<see cref="GaitLoop"/>).
         /// </summary>
         /// <remarks>
-        /// The sample pair found as TableSampling.Locate finds it on an open table, written out: the sample is in range, so
-        /// its fraction is in 0..1, and only the last sample (an open clip's end) needs the pair held at the last two. The
-        /// player reads this every frame, and on Mono the call with its three out parameters cost more than the lookup.
+        /// The sample pair is TableSampling.Locate's on an open table (<see cref="TableSampling.OpenPairStart"/>), without
+        /// Locate's call: the player reads this every frame, and on Mono the call with its three out parameters cost more
+        /// than the lookup.
         /// </remarks>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         internal double PhaseAtSample(double wholePlays, double sample)
         {
             double[] phase = _phase;
-            int last = phase.Length - 1;
-            int k = (int)sample;
-            if (k >= last) k = last - 1;
+            int k = TableSampling.OpenPairStart(sample, phase.Length);
             return wholePlays * _cyclesPerPlay + phase[k] + (phase[k + 1] - phase[k]) * (sample - k);
         }
     }

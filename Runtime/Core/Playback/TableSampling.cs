@@ -42,8 +42,7 @@ namespace MotionStyle.Core.Playback
             {
                 double c = coordinate < 0 ? 0 : coordinate > 1 ? 1 : coordinate;
                 x = c * (samples - 1);
-                k = (int)x;
-                if (k >= samples - 1) k = samples - 2;
+                k = OpenPairStart(x, samples);
                 next = k + 1;
             }
             k0 = k;
@@ -51,6 +50,19 @@ namespace MotionStyle.Core.Playback
             // x - k is exact and already in [0, 1]: x lies in [0, samples] (periodic) or [0, samples - 1] (open), and
             // k is its integer part except at the top end, where x is that end and the fraction 1.
             fraction = x - k;
+        }
+
+        /// <summary>
+        /// The first sample of the pair an open table interpolates at fractional sample <paramref name="x"/>
+        /// (0..<paramref name="samples"/> - 1): its integer part, held at the last pair at the table's end. The
+        /// fraction is <c>x - start</c>. <see cref="Locate"/> and <see cref="PhaseMap"/> (which splits its time itself)
+        /// both take the pair from here.
+        /// </summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static int OpenPairStart(double x, int samples)
+        {
+            int k = (int)x;
+            return k >= samples - 1 ? samples - 2 : k;
         }
 
         /// <summary>
