@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Features;
 using MotionStyle.Core.Signal;
 
@@ -72,22 +73,23 @@ namespace MotionStyle.Core.Playback
         /// is looped only when <paramref name="loops"/> (the result needs more steps than the target holds); otherwise it
         /// plays as it is, so a result as long as the target is the target itself.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // into the player's Sample: a call fewer per frame on Mono
         public void Locate(double poseFrame, bool loops, out PoseSample sample)
         {
             double raw = poseFrame > 0 && !double.IsInfinity(poseFrame) ? poseFrame : 0;
+            if (_looped != null) LocateLooped(raw, out sample);
+            else LocateOpen(raw, loops, out sample);
+        }
+
+        // Each path its own small method: Mono's JIT gives a method one stack frame for all its paths and keeps its
+        // doubles there, so the common path of a player on a looped clip pays for none of the open path's.
+        void LocateOpen(double raw, bool loops, out PoseSample sample)
+        {
             sample = default;
-            if (_looped != null)
-            {
-                double plays = _last > 0 ? raw / _last : 0;
-                double frame = (plays - Math.Floor(plays)) * _last;
-                sample.FrameA = sample.FrameB = frame;
-                sample.PhaseCycles = _looped.PhaseAt(plays);
-                return;
-            }
             loops &= _lap >= 1;
             if (raw <= _last || !loops)
             {
-                double frame = Math.Min(raw, _last);
+                double frame = raw <= _last ? raw : _last; // Math.Min, a call on Mono (raw is not NaN)
                 double p = raw <= _last ? LinearInterpolation.At(_phase, frame) : _hi + (raw - _last) * _cyclesPerFrame;
                 sample.FrameA = sample.FrameB = frame;
                 sample.PhaseCycles = p;
@@ -100,6 +102,17 @@ namespace MotionStyle.Core.Playback
             sample.FrameA = sample.FrameB = LinearInterpolation.FrameOf(_phase, inLap);
             sample.PhaseCycles = unwrapped;
             if (inLap > _hi - SeamCycles) Seam(inLap, ref sample);
+        }
+
+        // An authored loop wraps.
+        void LocateLooped(double raw, out PoseSample sample)
+        {
+            double plays = raw / _last; // _last >= 1: a target has at least 2 frames
+            double whole = Math.Floor(plays);
+            double frame = (plays - whole) * _last;
+            sample.FrameA = sample.FrameB = frame;
+            sample.BlendB = 0;
+            sample.PhaseCycles = _looped!.PhaseAtSample(whole, frame); // PhaseAt(plays): the map's samples are the target's frames
         }
 
         void Seam(double inLap, ref PoseSample sample)

@@ -1,11 +1,12 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Playback
 {
     /// <summary>
-    /// Several tabulated SF sets side by side in one flat table, ready for <see cref="StyleBlend.Mix{TSlots, TFloats}"/>:
+    /// Several tabulated SF sets side by side in one flat table, ready for <see cref="StyleBlend.Mix{TSlots}"/>:
     /// the managed form of what the Unity style job holds in native arrays (and what the benchmark measures).
     /// Building allocates; <see cref="Evaluate(double, double, double, float[], float, float[])"/> does not.
     /// </summary>
@@ -99,6 +100,7 @@ namespace MotionStyle.Core.Playback
         /// Writes the blended offset per channel to <paramref name="output"/> (at least <see cref="Channels"/> long)
         /// for the weights given (at least <see cref="Count"/>), the residuals read at output time 0.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // a per-frame call: Mono's JIT inlines only what is asked for
         public void Evaluate(double phaseCycles, double clipTime, float[] weights, float intensity, float[] output) =>
             Evaluate(phaseCycles, clipTime, 0, weights, intensity, output);
 
@@ -106,15 +108,15 @@ namespace MotionStyle.Core.Playback
         /// Writes the blended offset per channel (tables at <paramref name="phaseCycles"/> or <paramref name="clipTime"/>,
         /// residuals at output time <paramref name="seconds"/>) to <paramref name="output"/>.
         /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public void Evaluate(double phaseCycles, double clipTime, double seconds, float[] weights, float intensity, float[] output)
         {
             if (weights == null) throw new ArgumentNullException(nameof(weights));
             if (output == null) throw new ArgumentNullException(nameof(output));
             if (weights.Length < Count) throw new ArgumentException($"{weights.Length} weights for {Count} sets.", nameof(weights));
             if (output.Length < Channels) throw new ArgumentException($"The output holds {output.Length} values, {Channels} are needed.", nameof(output));
-            StyleBlend.Mix(new ArrayBuffer<StyleSlot>(_slots), new ArrayBuffer<float>(_tables), new ArrayBuffer<float>(weights), Channels,
-                phaseCycles, clipTime, intensity, new ArrayBuffer<float>(output),
-                new ArrayBuffer<ResidualSlot>(_residualSlots), new ArrayBuffer<float>(_residualValues), new ArrayBuffer<int>(_residualChannels), seconds);
+            StyleBlend.Mix(_slots, _tables, weights, Channels, phaseCycles, clipTime, intensity, output,
+                _residualSlots, _residualValues, _residualChannels, seconds);
         }
     }
 }
