@@ -33,9 +33,11 @@ namespace MotionStyle.Core.Kinematics
         /// animated ankle (its Y is <paramref name="lift"/>), and <paramref name="yaw"/>, the foot's turn about the world
         /// vertical, radians; <paramref name="s"/> carries the stance to the next frame.
         /// </summary>
-        public static void Step(ref StanceState s, Vec3 ankle, Vec3 toe, Vec3 previousAnkle, Vec3 previousToe, bool hasPrevious,
+        public static void Step(ref StanceState s, in Vec3 ankle, in Vec3 toe, in Vec3 previousAnkle, in Vec3 previousToe, bool hasPrevious,
             double ankleFloor, double toeFloor, double toeDown, double lift, out Vec3 offset, out double yaw)
         {
+            // In scalars, the points passed by reference: Mono's JIT (Unity's editor and Mono players) copies every Vec3
+            // argument and temporary through memory and zeroes each temporary on entry.
             // Once the toe carries the foot it carries it to the contact's end: a styled ankle dipping back below
             // the toe's level (a shuffling foot rocks) handed the foot back to the heel for a frame or two, and the
             // foot's turn about the toe snapped back, swinging the heel at 25 cm/s (elderly on dataset-2 neutrals).
@@ -43,27 +45,34 @@ namespace MotionStyle.Core.Kinematics
             bool toeCarries = s.ToeCarries != 0;
             if (s.Started != 0 && hasPrevious)
             {
-                Vec3 d = toeCarries ? toe - previousToe : ankle - previousAnkle;
-                s.Slid += new Vec3(d.X, 0, d.Z);
+                double dx = toeCarries ? toe.X - previousToe.X : ankle.X - previousAnkle.X;
+                double dz = toeCarries ? toe.Z - previousToe.Z : ankle.Z - previousAnkle.Z;
+                s.Slid = new Vec3(s.Slid.X + dx, 0, s.Slid.Z + dz);
             }
             s.Started = 1;
-            Vec3 slid = s.Slid;
-            offset = new Vec3(-slid.X, lift, -slid.Z);
-            yaw = 0;
+            double slidX = s.Slid.X, slidZ = s.Slid.Z;
             double heelDown = toeCarries ? HeelDownWeight(ankle.Y - ankleFloor, toeDown) : 0;
-            if (heelDown <= 0) { s.HeelPinned = 0; return; }
+            if (heelDown <= 0)
+            {
+                s.HeelPinned = 0;
+                offset = new Vec3(-slidX, lift, -slidZ);
+                yaw = 0;
+                return;
+            }
             // Both points down, the toe carrying: turn the foot about the pinned toe so the heel keeps its place.
-            Vec3 footVector = toe - ankle;
-            Vec3 pinnedToe = toe + new Vec3(-slid.X, 0, -slid.Z);
-            if (s.HeelPinned == 0) { s.HeelPin = ankle + new Vec3(-slid.X, 0, -slid.Z); s.HeelPinned = 1; }
-            double turn = heelDown * YawFromTo(footVector, pinnedToe - s.HeelPin);
-            Vec3 target = pinnedToe - RotateAboutVertical(footVector, turn);
-            offset = new Vec3(target.X - ankle.X, lift, target.Z - ankle.Z);
+            double footX = toe.X - ankle.X, footZ = toe.Z - ankle.Z;
+            double pinnedToeX = toe.X - slidX, pinnedToeZ = toe.Z - slidZ;
+            if (s.HeelPinned == 0) { s.HeelPin = new Vec3(ankle.X - slidX, ankle.Y, ankle.Z - slidZ); s.HeelPinned = 1; }
+            double turn = heelDown * YawFromTo(footX, footZ, pinnedToeX - s.HeelPin.X, pinnedToeZ - s.HeelPin.Z);
+            Trig.SinCos(turn, out double sin, out double cos); // Trig: Mono's Math.Sin/Cos are x87 instructions (30-80 ns each)
+            // The target ankle: the pinned toe less the foot vector turned by the yaw about +Y (right-handed: +X goes
+            // to -Z at 90 degrees).
+            offset = new Vec3(pinnedToeX - (footX * cos + footZ * sin) - ankle.X, lift, pinnedToeZ - (-footX * sin + footZ * cos) - ankle.Z);
             yaw = turn;
         }
 
         /// <summary>True when the toe rather than the ankle is the point in contact (see <see cref="FootTrajectories"/>).</summary>
-        public static bool ToeIsLower(Vec3 ankle, Vec3 toe, Vec3 previousToe, bool hasPrevious, double ankleFloor, double toeFloor, double toeDown)
+        public static bool ToeIsLower(in Vec3 ankle, in Vec3 toe, in Vec3 previousToe, bool hasPrevious, double ankleFloor, double toeFloor, double toeDown)
         {
             double toeHeight = toe.Y - toeFloor;
             if (toeHeight < ankle.Y - ankleFloor) return true;
@@ -73,26 +82,23 @@ namespace MotionStyle.Core.Kinematics
         }
 
         /// <summary>How far the foot's lower point is below its floor level (0 when above).</summary>
-        public static double Penetration(Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor) =>
-            Math.Max(0, Math.Max(ankleFloor - ankle.Y, toeFloor - toe.Y));
+        public static double Penetration(in Vec3 ankle, in Vec3 toe, double ankleFloor, double toeFloor)
+        {
+            // Not Math.Max: a call on Mono. Equal to Math.Max(0, Math.Max(a, t)) for non-NaN heights, +0 when not below.
+            double a = ankleFloor - ankle.Y, t = toeFloor - toe.Y, deeper = a > t ? a : t;
+            return deeper > 0 ? deeper : 0;
+        }
 
         // 1 while the heel is within the toe's "down" height of its floor, easing to 0 at twice that: the turn fades in
         // as the heel lands and out as it lifts, so the foot never jumps between pinning one point and both.
         static double HeelDownWeight(double heelHeight, double downHeight) =>
             downHeight > 0 ? Ease(2 - heelHeight / downHeight) : 0;
 
-        // Signed angle (radians) about +Y turning the horizontal part of a onto that of b; 0 when either is vertical.
-        static double YawFromTo(Vec3 a, Vec3 b)
+        // Signed angle (radians) about +Y turning the horizontal vector (ax, az) onto (bx, bz); 0 when either is zero.
+        static double YawFromTo(double ax, double az, double bx, double bz)
         {
-            double cross = a.Z * b.X - a.X * b.Z, dot = a.X * b.X + a.Z * b.Z;
+            double cross = az * bx - ax * bz, dot = ax * bx + az * bz;
             return cross == 0 && dot == 0 ? 0 : Trig.Atan2(cross, dot);
-        }
-
-        /// <summary>v turned by <paramref name="angle"/> radians about +Y (right-handed: +X goes to -Z at 90 degrees).</summary>
-        public static Vec3 RotateAboutVertical(Vec3 v, double angle)
-        {
-            Trig.SinCos(angle, out double s, out double c); // Trig: Mono's Math.Sin/Cos are x87 instructions (30-80 ns each)
-            return new Vec3(v.X * c + v.Z * s, v.Y, -v.X * s + v.Z * c);
         }
 
         /// <summary>Smoothstep: zero slope at both ends, so the IK's influence starts and stops without a kink.</summary>

@@ -88,14 +88,16 @@ namespace MotionStyle.Core.Playback
         /// <param name="dt">Seconds since the frame before (0 on the first).</param>
         /// <param name="ikWeight">Overall weight of the correction, 0..1.</param>
         /// <param name="footYaw">Turn of the foot about the world vertical, radians, scaled by <paramref name="ikWeight"/>.</param>
-        public static FootPlantGoal Step(ref FootLockState state, in FootLockState otherFoot, double contactWeight, Vec3 neutralAnkle, Vec3 neutralToe, Vec3 ankle, Vec3 toe,
-            double legLength, double dt, double ikWeight, out double footYaw)
+        public static FootPlantGoal Step(ref FootLockState state, in FootLockState otherFoot, double contactWeight, in Vec3 neutralAnkle, in Vec3 neutralToe,
+            in Vec3 ankle, in Vec3 toe, double legLength, double dt, double ikWeight, out double footYaw)
         {
+            // In scalars, the points passed by reference: Mono's JIT (Unity's editor and Mono players) copies every Vec3
+            // argument and temporary through memory and zeroes each temporary on entry; Math.Max is a call there.
             double w = contactWeight > 0 ? (contactWeight < 1 ? contactWeight : 1) : 0;
             double step = dt > 0 ? dt : 0;
             bool full = w >= LockWeight;
             if (!(w > 0)) state.Unlocked = 0;
-            bool hasFloor = Floors(ref state, full, neutralAnkle, neutralToe, out double ankleFloor, out double toeFloor);
+            bool hasFloor = Floors(ref state, full, neutralAnkle.Y, neutralToe.Y, out double ankleFloor, out double toeFloor);
             if (hasFloor && otherFoot.HasLastFloor != 0)
             {
                 // One ground for both feet where they stood within a hundredth of the leg of each other (a rig's feet differ
@@ -108,13 +110,13 @@ namespace MotionStyle.Core.Playback
             double lift = hasFloor ? StanceStep.Penetration(ankle, toe, ankleFloor, toeFloor) : 0;
             double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
             bool lockNow = full && state.Unlocked == 0;
-            if (state.Locked != 0 && !lockNow) Release(ref state, state.PreviousOffset, state.PreviousYaw, state.OffsetVelocity, state.YawVelocity);
+            if (state.Locked != 0 && !lockNow)
+                Release(ref state, state.PreviousOffset.X, state.PreviousOffset.Z, state.PreviousYaw, state.OffsetVelocity.X, state.OffsetVelocity.Z, state.YawVelocity);
             if (state.Locked == 0 && Moving(state, 0))
             {
                 Inertialization.Decay(ref state.Residual, ref state.ResidualVelocity, ref state.ResidualYaw, ref state.ResidualYawVelocity, ReleaseRate, step);
             }
-            Vec3 offset;
-            double yaw;
+            double offsetX, offsetY, offsetZ, yaw;
             if (lockNow)
             {
                 if (state.Locked == 0)
@@ -124,88 +126,104 @@ namespace MotionStyle.Core.Playback
                     // down (no velocity is carried into a lock), and where does not depend on where the frames fall. Held
                     // where it is now, a styled foot still sliding when the neutral's contact began stepped 1-2 cm into the
                     // lock's first frame (the largest planted steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
-                    state.Stance = new StanceState();
-                    Vec3 back = LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor);
-                    state.Base = new Vec3(state.Residual.X - back.X, 0, state.Residual.Z - back.Z);
+                    state.Stance = default;
+                    LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor, out double backX, out double backZ);
+                    state.Base = new Vec3(state.Residual.X - backX, 0, state.Residual.Z - backZ);
                     state.BaseYaw = state.ResidualYaw;
-                    state.Residual = Vec3.Zero;
-                    state.ResidualVelocity = Vec3.Zero;
+                    state.Residual = default;
+                    state.ResidualVelocity = default;
                     state.ResidualYaw = 0;
                     state.ResidualYawVelocity = 0;
                     state.Locked = 1;
                 }
-                Vec3 slid = state.Stance.Slid;
+                double slidX = state.Stance.Slid.X, slidZ = state.Stance.Slid.Z;
                 state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
-                    ankleFloor, toeFloor, toeDown, lift, out offset, out yaw);
-                state.ContactStep = new Vec3(state.Stance.Slid.X - slid.X, 0, state.Stance.Slid.Z - slid.Z);
-                offset += state.Base;
-                yaw += state.BaseYaw;
+                    ankleFloor, toeFloor, toeDown, lift, out Vec3 stanceOffset, out double stanceYaw);
+                state.ContactStep = new Vec3(state.Stance.Slid.X - slidX, 0, state.Stance.Slid.Z - slidZ);
+                offsetX = stanceOffset.X + state.Base.X;
+                offsetY = stanceOffset.Y + state.Base.Y;
+                offsetZ = stanceOffset.Z + state.Base.Z;
+                yaw = stanceYaw + state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
-                if (offset.X * offset.X + offset.Z * offset.Z > radius * radius)
+                if (offsetX * offsetX + offsetZ * offsetZ > radius * radius)
                 {
                     // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end;
                     // a step that breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
                     state.Unlocked = 1;
                     state.HasContactStep = 0;
-                    Velocities(state, offset, yaw, step, out Vec3 v, out double yawRate);
-                    Release(ref state, offset, yaw, v, yawRate);
+                    Velocities(state, offsetX, offsetZ, yaw, step, out double vx, out double vz, out double yawRate);
+                    Release(ref state, offsetX, offsetZ, yaw, vx, vz, yawRate);
                 }
             }
             else
             {
                 state.HasContactStep = 0;
-                offset = new Vec3(state.Residual.X, lift, state.Residual.Z);
+                offsetX = state.Residual.X;
+                offsetY = lift;
+                offsetZ = state.Residual.Z;
                 yaw = state.ResidualYaw;
             }
             if (state.Locked == 0 && !Moving(state, SettledFraction * legLength))
             {
                 // Decayed below SettledFraction of the leg: done (an exponential never reaches zero by itself).
-                state.Residual = Vec3.Zero;
-                state.ResidualVelocity = Vec3.Zero;
+                state.Residual = default;
+                state.ResidualVelocity = default;
                 state.ResidualYaw = 0;
                 state.ResidualYawVelocity = 0;
-                offset = new Vec3(0, lift, 0);
+                offsetX = 0;
+                offsetY = lift;
+                offsetZ = 0;
                 yaw = 0;
             }
-            Vec3 target = offset;
+            double targetX = offsetX, targetY = offsetY, targetZ = offsetZ;
             double weight = 1;
             if (state.Locked == 0 && !(lift > 0))
             {
                 // A decaying residual: the IK blends rotations, so a small offset is reached by a weight that shrinks with
                 // it toward a target at most the toe's down height away (where that blend is nearly linear), and the
                 // correction fades out with the residual instead of switching off.
-                double reach = System.Math.Sqrt(offset.X * offset.X + offset.Z * offset.Z) / toeDown;
-                weight = System.Math.Max(w, reach < 1 ? reach : 1);
-                target = weight > 0 ? offset * (1 / weight) : Vec3.Zero;
+                double reach = System.Math.Sqrt(offsetX * offsetX + offsetZ * offsetZ) / toeDown;
+                double reachWeight = reach < 1 ? reach : 1;
+                weight = w > reachWeight ? w : reachWeight; // Math.Max(w, reachWeight): both >= 0 (or the reach NaN)
+                if (weight > 0)
+                {
+                    double scale = 1 / weight;
+                    targetX = offsetX * scale;
+                    targetY = offsetY * scale;
+                    targetZ = offsetZ * scale;
+                }
+                else targetX = targetY = targetZ = 0;
             }
-            Velocities(state, offset, yaw, step, out state.OffsetVelocity, out state.YawVelocity);
+            Velocities(state, offsetX, offsetZ, yaw, step, out double velocityX, out double velocityZ, out state.YawVelocity);
+            state.OffsetVelocity = new Vec3(velocityX, 0, velocityZ);
             state.PreviousAnkle = ankle;
             state.PreviousToe = toe;
             state.HasPrevious = 1;
-            state.PreviousOffset = offset;
+            state.PreviousOffset = new Vec3(offsetX, offsetY, offsetZ);
             state.PreviousYaw = yaw;
             state.PreviousWeight = w;
-            state.Anchor = offset;
+            state.Anchor = state.PreviousOffset;
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
             footYaw = yaw * k;
-            return new FootPlantGoal { AnkleTarget = ankle + target, ContactWeight = weight * k };
+            return new FootPlantGoal { AnkleTarget = new Vec3(ankle.X + targetX, ankle.Y + targetY, ankle.Z + targetZ), ContactWeight = weight * k };
         }
 
         // The applied offset's horizontal velocity and the turn's rate since the frame before (0 on the first frame).
-        static void Velocities(in FootLockState state, Vec3 offset, double yaw, double step, out Vec3 velocity, out double yawRate)
+        static void Velocities(in FootLockState state, double offsetX, double offsetZ, double yaw, double step, out double vx, out double vz, out double yawRate)
         {
-            if (state.HasPrevious == 0 || !(step > 0)) { velocity = Vec3.Zero; yawRate = 0; return; }
-            velocity = new Vec3((offset.X - state.PreviousOffset.X) / step, 0, (offset.Z - state.PreviousOffset.Z) / step);
+            if (state.HasPrevious == 0 || !(step > 0)) { vx = 0; vz = 0; yawRate = 0; return; }
+            vx = (offsetX - state.PreviousOffset.X) / step;
+            vz = (offsetZ - state.PreviousOffset.Z) / step;
             yawRate = (yaw - state.PreviousYaw) / step;
         }
 
         // The lock's offset and turn become the residual, with the lock's own velocities: the foot leaves from where, and
         // as fast as (at rest, bar the roll), the lock held it, and the residual's decay carries it onto its animation.
-        static void Release(ref FootLockState state, Vec3 offset, double yaw, Vec3 velocity, double yawRate)
+        static void Release(ref FootLockState state, double offsetX, double offsetZ, double yaw, double vx, double vz, double yawRate)
         {
-            state.Residual = new Vec3(offset.X, 0, offset.Z);
-            state.ResidualVelocity = velocity;
+            state.Residual = new Vec3(offsetX, 0, offsetZ);
+            state.ResidualVelocity = new Vec3(vx, 0, vz);
             state.ResidualYaw = yaw;
             state.ResidualYawVelocity = yawRate;
             state.Locked = 0;
@@ -213,15 +231,16 @@ namespace MotionStyle.Core.Playback
 
         // The part of the lower point's horizontal step since the frame before that came after the weight reached LockWeight
         // (none on the first frame, or when the weight was already there: a lock let go by its radius does not relock).
-        static Vec3 LockStepBack(in FootLockState state, double w, Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor)
+        static void LockStepBack(in FootLockState state, double w, in Vec3 ankle, in Vec3 toe, double ankleFloor, double toeFloor, out double backX, out double backZ)
         {
             double before = state.PreviousWeight;
-            if (state.HasPrevious == 0 || !(before < LockWeight && w > before)) return Vec3.Zero;
+            if (state.HasPrevious == 0 || !(before < LockWeight && w > before)) { backX = 0; backZ = 0; return; }
             double after = 1 - (LockWeight - before) / (w - before);
             bool toeLower = toe.Y - toeFloor < ankle.Y - ankleFloor;
             double dx = toeLower ? toe.X - state.PreviousToe.X : ankle.X - state.PreviousAnkle.X;
             double dz = toeLower ? toe.Z - state.PreviousToe.Z : ankle.Z - state.PreviousAnkle.Z;
-            return new Vec3(dx * after, 0, dz * after);
+            backX = dx * after;
+            backZ = dz * after;
         }
 
         static bool Moving(in FootLockState state, double settled) =>
@@ -232,20 +251,20 @@ namespace MotionStyle.Core.Playback
         // follows the ground up as well as down; during a contact, the lower of that and this contact's lowest so far.
         // The job's world heights carry the character's placement and the rig's units; the neutral's own stance is
         // comparable in any units, so no threshold is needed here.
-        static bool Floors(ref FootLockState state, bool full, Vec3 neutralAnkle, Vec3 neutralToe, out double ankleFloor, out double toeFloor)
+        static bool Floors(ref FootLockState state, bool full, double neutralAnkleY, double neutralToeY, out double ankleFloor, out double toeFloor)
         {
             if (full)
             {
                 if (state.InFloorStance == 0)
                 {
-                    state.StanceAnkleFloor = neutralAnkle.Y;
-                    state.StanceToeFloor = neutralToe.Y;
+                    state.StanceAnkleFloor = neutralAnkleY;
+                    state.StanceToeFloor = neutralToeY;
                     state.InFloorStance = 1;
                 }
                 else
                 {
-                    if (neutralAnkle.Y < state.StanceAnkleFloor) state.StanceAnkleFloor = neutralAnkle.Y;
-                    if (neutralToe.Y < state.StanceToeFloor) state.StanceToeFloor = neutralToe.Y;
+                    if (neutralAnkleY < state.StanceAnkleFloor) state.StanceAnkleFloor = neutralAnkleY;
+                    if (neutralToeY < state.StanceToeFloor) state.StanceToeFloor = neutralToeY;
                 }
             }
             else if (state.InFloorStance != 0)
