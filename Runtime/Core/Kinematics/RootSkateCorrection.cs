@@ -6,14 +6,16 @@ using MotionStyle.Core.Playback;
 namespace MotionStyle.Core.Kinematics
 {
     /// <summary>The root skate correction between frames. Plain, blittable fields (a Unity job keeps it in a native array).</summary>
+    /// <remarks>Horizontal offsets as X and Z scalars: Mono's JIT (Unity's) builds, zeroes and copies a Vec3 temporary for
+    /// each whole-vector assignment.</remarks>
     internal struct RootSkateState
     {
         /// <summary>World offset the stance feet's skate asks of the root (horizontal, accumulated).</summary>
-        internal Vec3 Desired;
+        internal double DesiredX, DesiredZ;
         /// <summary>World offset given to the root so far (Desired as it was at the last take).</summary>
-        internal Vec3 Applied;
+        internal double AppliedX, AppliedZ;
         /// <summary>What was given since the last measure: the feet measured then moved by it as well as by their skate.</summary>
-        internal Vec3 Shown;
+        internal double ShownX, ShownZ;
     }
 
     /// <summary>
@@ -46,13 +48,19 @@ namespace MotionStyle.Core.Kinematics
         /// </summary>
         public static Vec3 Take(ref RootSkateState state, double dt, double decaySeconds = 0)
         {
-            // In scalars: Mono's JIT does not inline Vec3's operators (each is a call and a struct copy).
-            if (!(dt > 0)) return Vec3.Zero;
-            if (decaySeconds > 0) state.Desired *= Math.Exp(-dt / decaySeconds);
-            double wx = state.Desired.X - state.Applied.X, wz = state.Desired.Z - state.Applied.Z;
-            if (wx == 0 && wz == 0) return Vec3.Zero;
-            state.Applied = new Vec3(state.Desired.X, state.Applied.Y, state.Desired.Z);
-            state.Shown = new Vec3(state.Shown.X + wx, state.Shown.Y, state.Shown.Z + wz);
+            if (!(dt > 0)) return default;
+            if (decaySeconds > 0)
+            {
+                double decay = Math.Exp(-dt / decaySeconds);
+                state.DesiredX *= decay;
+                state.DesiredZ *= decay;
+            }
+            double wx = state.DesiredX - state.AppliedX, wz = state.DesiredZ - state.AppliedZ;
+            if (wx == 0 && wz == 0) return default;
+            state.AppliedX = state.DesiredX;
+            state.AppliedZ = state.DesiredZ;
+            state.ShownX += wx;
+            state.ShownZ += wz;
             return new Vec3(wx, 0, wz);
         }
 
@@ -62,8 +70,9 @@ namespace MotionStyle.Core.Kinematics
         /// </summary>
         public static void Measure(ref RootSkateState state, in FootLockState left, in FootLockState right, double weight)
         {
-            double shownX = state.Shown.X, shownZ = state.Shown.Z;
-            state.Shown = Vec3.Zero;
+            double shownX = state.ShownX, shownZ = state.ShownZ;
+            state.ShownX = 0;
+            state.ShownZ = 0;
             int planted = left.HasContactStep + right.HasContactStep;
             if (planted == 0 || !(weight > 0)) return;
             double x = 0, z = 0;
@@ -71,11 +80,12 @@ namespace MotionStyle.Core.Kinematics
             if (right.HasContactStep != 0) { x += right.ContactStep.X; z += right.ContactStep.Z; }
             // The feet were measured on a pose the root had moved by what was shown: their own skate is the rest.
             double k = planted == 2 ? 0.5 : 1, share = weight < 1 ? weight : 1;
-            state.Desired = new Vec3(state.Desired.X - (x * k - shownX) * share, 0, state.Desired.Z - (z * k - shownZ) * share);
+            state.DesiredX -= (x * k - shownX) * share;
+            state.DesiredZ -= (z * k - shownZ) * share;
         }
 
         /// <summary>The root's offset so far, world units: what the BVH paths add to the root's channels each frame.</summary>
-        public static Vec3 Offset(in RootSkateState state) => state.Applied;
+        public static Vec3 Offset(in RootSkateState state) => new Vec3(state.AppliedX, 0, state.AppliedZ);
 
         /// <summary>
         /// Moves the root of frame <paramref name="f"/> by the world offset <paramref name="offset"/>: its position channels in

@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Kinematics
@@ -82,6 +83,7 @@ namespace MotionStyle.Core.Kinematics
         }
 
         /// <summary>How far the foot's lower point is below its floor level (0 when above).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static double Penetration(in Vec3 ankle, in Vec3 toe, double ankleFloor, double toeFloor)
         {
             // Not Math.Max: a call on Mono. Equal to Math.Max(0, Math.Max(a, t)) for non-NaN heights, +0 when not below.
@@ -91,10 +93,12 @@ namespace MotionStyle.Core.Kinematics
 
         // 1 while the heel is within the toe's "down" height of its floor, easing to 0 at twice that: the turn fades in
         // as the heel lands and out as it lifts, so the foot never jumps between pinning one point and both.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static double HeelDownWeight(double heelHeight, double downHeight) =>
             downHeight > 0 ? Ease(2 - heelHeight / downHeight) : 0;
 
         // Signed angle (radians) about +Y turning the horizontal vector (ax, az) onto (bx, bz); 0 when either is zero.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static double YawFromTo(double ax, double az, double bx, double bz)
         {
             double cross = az * bx - ax * bz, dot = ax * bx + az * bz;
@@ -102,6 +106,7 @@ namespace MotionStyle.Core.Kinematics
         }
 
         /// <summary>Smoothstep: zero slope at both ends, so the IK's influence starts and stops without a kink.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static double Ease(double t) => t <= 0 ? 0 : t >= 1 ? 1 : t * t * (3 - 2 * t);
     }
 }

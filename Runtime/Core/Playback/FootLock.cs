@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 
@@ -93,8 +94,11 @@ namespace MotionStyle.Core.Playback
         {
             // In scalars, the points passed by reference: Mono's JIT (Unity's editor and Mono players) copies every Vec3
             // argument and temporary through memory and zeroes each temporary on entry; Math.Max is a call there.
-            double w = contactWeight > 0 ? (contactWeight < 1 ? contactWeight : 1) : 0;
-            double step = dt > 0 ? dt : 0;
+            // The clamps as statements: a conditional expression costs Mono one more store and load of its result.
+            double w = contactWeight, step = dt;
+            if (!(w > 0)) w = 0;
+            else if (w > 1) w = 1;
+            if (!(step > 0)) step = 0;
             bool full = w >= LockWeight;
             if (!(w > 0)) state.Unlocked = 0;
             bool hasFloor = Floors(ref state, full, neutralAnkle.Y, neutralToe.Y, out double ankleFloor, out double toeFloor);
@@ -183,9 +187,10 @@ namespace MotionStyle.Core.Playback
                 // A decaying residual: the IK blends rotations, so a small offset is reached by a weight that shrinks with
                 // it toward a target at most the toe's down height away (where that blend is nearly linear), and the
                 // correction fades out with the residual instead of switching off.
-                double reach = System.Math.Sqrt(offsetX * offsetX + offsetZ * offsetZ) / toeDown;
-                double reachWeight = reach < 1 ? reach : 1;
-                weight = w > reachWeight ? w : reachWeight; // Math.Max(w, reachWeight): both >= 0 (or the reach NaN)
+                // weight = Math.Max(w, Math.Min(reach, 1)) in statements (both are calls on Mono); w is not NaN.
+                weight = System.Math.Sqrt(offsetX * offsetX + offsetZ * offsetZ) / toeDown;
+                if (!(weight < 1)) weight = 1;
+                if (w > weight) weight = w;
                 if (weight > 0)
                 {
                     double scale = 1 / weight;
@@ -210,6 +215,7 @@ namespace MotionStyle.Core.Playback
         }
 
         // The applied offset's horizontal velocity and the turn's rate since the frame before (0 on the first frame).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static void Velocities(in FootLockState state, double offsetX, double offsetZ, double yaw, double step, out double vx, out double vz, out double yawRate)
         {
             if (state.HasPrevious == 0 || !(step > 0)) { vx = 0; vz = 0; yawRate = 0; return; }
@@ -243,6 +249,7 @@ namespace MotionStyle.Core.Playback
             backZ = dz * after;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static bool Moving(in FootLockState state, double settled) =>
             state.Residual.X * state.Residual.X + state.Residual.Z * state.Residual.Z > settled * settled
             || System.Math.Abs(state.ResidualYaw) > (settled > 0 ? 1e-4 : 0);
@@ -251,6 +258,7 @@ namespace MotionStyle.Core.Playback
         // follows the ground up as well as down; during a contact, the lower of that and this contact's lowest so far.
         // The job's world heights carry the character's placement and the rig's units; the neutral's own stance is
         // comparable in any units, so no threshold is needed here.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static bool Floors(ref FootLockState state, bool full, double neutralAnkleY, double neutralToeY, out double ankleFloor, out double toeFloor)
         {
             if (full)
