@@ -1,5 +1,4 @@
 using System;
-using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Kinematics
 {
@@ -17,15 +16,19 @@ namespace MotionStyle.Core.Kinematics
         const double Ln2 = 0.69314718055994531;
 
         /// <summary>
-        /// Advances an offset <paramref name="x"/> with velocity <paramref name="v"/>, and a turn <paramref name="a"/> with
-        /// rate <paramref name="w"/>, by <paramref name="dt"/> seconds at decay rate <paramref name="y"/> (one exponential for both).
+        /// Advances a horizontal offset (<paramref name="x"/>, <paramref name="z"/>) with velocity (<paramref name="vx"/>,
+        /// <paramref name="vz"/>), and a turn <paramref name="a"/> with rate <paramref name="w"/>, by <paramref name="dt"/>
+        /// seconds at decay rate <paramref name="y"/> (one exponential for all). In scalars: Mono's JIT (Unity's) builds
+        /// and copies a temporary for each Vec3 assignment.
         /// </summary>
-        public static void Decay(ref Vec3 x, ref Vec3 v, ref double a, ref double w, double y, double dt)
+        public static void Decay(ref double x, ref double z, ref double vx, ref double vz, ref double a, ref double w, double y, double dt)
         {
             double e = Math.Exp(-y * dt), k = y * dt;
-            double jx = v.X + x.X * y, jy = v.Y + x.Y * y, jz = v.Z + x.Z * y, ja = w + a * y;
-            x = new Vec3(e * (x.X + jx * dt), e * (x.Y + jy * dt), e * (x.Z + jz * dt));
-            v = new Vec3(e * (v.X - jx * k), e * (v.Y - jy * k), e * (v.Z - jz * k));
+            double jx = vx + x * y, jz = vz + z * y, ja = w + a * y;
+            x = e * (x + jx * dt);
+            z = e * (z + jz * dt);
+            vx = e * (vx - jx * k);
+            vz = e * (vz - jz * k);
             a = e * (a + ja * dt);
             w = e * (w - ja * k);
         }

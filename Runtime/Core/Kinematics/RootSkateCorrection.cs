@@ -76,8 +76,8 @@ namespace MotionStyle.Core.Kinematics
             int planted = left.HasContactStep + right.HasContactStep;
             if (planted == 0 || !(weight > 0)) return;
             double x = 0, z = 0;
-            if (left.HasContactStep != 0) { x += left.ContactStep.X; z += left.ContactStep.Z; }
-            if (right.HasContactStep != 0) { x += right.ContactStep.X; z += right.ContactStep.Z; }
+            if (left.HasContactStep != 0) { x += left.ContactStepX; z += left.ContactStepZ; }
+            if (right.HasContactStep != 0) { x += right.ContactStepX; z += right.ContactStepZ; }
             // The feet were measured on a pose the root had moved by what was shown: their own skate is the rest.
             double k = planted == 2 ? 0.5 : 1, share = weight < 1 ? weight : 1;
             state.DesiredX -= (x * k - shownX) * share;

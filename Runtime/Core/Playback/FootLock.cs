@@ -5,6 +5,8 @@ using MotionStyle.Core.Mathematics;
 namespace MotionStyle.Core.Playback
 {
     /// <summary>One foot's plant between frames. Plain, blittable fields, so a Unity job can keep it in a native array.</summary>
+    /// <remarks>The horizontal offsets (their Y is zero) as X and Z scalars: Mono's JIT (Unity's) builds, zeroes and copies
+    /// a Vec3 temporary for each whole-vector assignment.</remarks>
     public struct FootLockState
     {
         /// <summary>Planted minus animated ankle applied this frame, world units.</summary>
@@ -16,18 +18,17 @@ namespace MotionStyle.Core.Playback
         internal StanceState Stance;
         internal Vec3 PreviousAnkle, PreviousToe;
         internal int HasPrevious, Unlocked;
-        internal Vec3 Base;
-        internal double BaseYaw;
+        internal double BaseX, BaseZ, BaseYaw;
         // The offset and turn left over from the last release, decaying (Inertialization), with their velocities; the
-        // applied offset and turn of the frame before and their velocities (what a release starts from); .
-        internal Vec3 Residual, ResidualVelocity, PreviousOffset, OffsetVelocity;
-        internal double ResidualYaw, ResidualYawVelocity, PreviousYaw, YawVelocity;
+        // applied offset and turn of the frame before and their velocities (what a release starts from).
+        internal double ResidualX, ResidualZ, ResidualVelocityX, ResidualVelocityZ, ResidualYaw, ResidualYawVelocity;
+        internal double PreviousOffsetX, PreviousOffsetZ, OffsetVelocityX, OffsetVelocityZ, PreviousYaw, YawVelocity;
         // Floor levels of the ankle and toe: the neutral's lowest in its last full contact, and in the one under way.
         internal double LastAnkleFloor, LastToeFloor, StanceAnkleFloor, StanceToeFloor;
         internal int HasLastFloor, InFloorStance;
         // This frame's horizontal step of the locked point in contact (none on a lock's first frame: that step is the
         // landing): the skate the root correction (RootSkateCorrection.Measure) takes out of the root.
-        internal Vec3 ContactStep;
+        internal double ContactStepX, ContactStepZ;
         internal int HasContactStep;
         // The contact weight of the frame before: where between the frames the weight reached LockWeight.
         internal double PreviousWeight;
@@ -115,10 +116,11 @@ namespace MotionStyle.Core.Playback
             double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
             bool lockNow = full && state.Unlocked == 0;
             if (state.Locked != 0 && !lockNow)
-                Release(ref state, state.PreviousOffset.X, state.PreviousOffset.Z, state.PreviousYaw, state.OffsetVelocity.X, state.OffsetVelocity.Z, state.YawVelocity);
+                Release(ref state, state.PreviousOffsetX, state.PreviousOffsetZ, state.PreviousYaw, state.OffsetVelocityX, state.OffsetVelocityZ, state.YawVelocity);
             if (state.Locked == 0 && Moving(state, 0))
             {
-                Inertialization.Decay(ref state.Residual, ref state.ResidualVelocity, ref state.ResidualYaw, ref state.ResidualYawVelocity, ReleaseRate, step);
+                Inertialization.Decay(ref state.ResidualX, ref state.ResidualZ, ref state.ResidualVelocityX, ref state.ResidualVelocityZ,
+                    ref state.ResidualYaw, ref state.ResidualYawVelocity, ReleaseRate, step);
             }
             double offsetX, offsetY, offsetZ, yaw;
             if (lockNow)
@@ -132,22 +134,21 @@ namespace MotionStyle.Core.Playback
                     // lock's first frame (the largest planted steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
                     state.Stance = default;
                     LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor, out double backX, out double backZ);
-                    state.Base = new Vec3(state.Residual.X - backX, 0, state.Residual.Z - backZ);
+                    state.BaseX = state.ResidualX - backX;
+                    state.BaseZ = state.ResidualZ - backZ;
                     state.BaseYaw = state.ResidualYaw;
-                    state.Residual = default;
-                    state.ResidualVelocity = default;
-                    state.ResidualYaw = 0;
-                    state.ResidualYawVelocity = 0;
+                    Settle(ref state);
                     state.Locked = 1;
                 }
                 double slidX = state.Stance.Slid.X, slidZ = state.Stance.Slid.Z;
                 state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
                     ankleFloor, toeFloor, toeDown, lift, out Vec3 stanceOffset, out double stanceYaw);
-                state.ContactStep = new Vec3(state.Stance.Slid.X - slidX, 0, state.Stance.Slid.Z - slidZ);
-                offsetX = stanceOffset.X + state.Base.X;
-                offsetY = stanceOffset.Y + state.Base.Y;
-                offsetZ = stanceOffset.Z + state.Base.Z;
+                state.ContactStepX = state.Stance.Slid.X - slidX;
+                state.ContactStepZ = state.Stance.Slid.Z - slidZ;
+                offsetX = stanceOffset.X + state.BaseX;
+                offsetY = stanceOffset.Y; // the lift (the base is horizontal)
+                offsetZ = stanceOffset.Z + state.BaseZ;
                 yaw = stanceYaw + state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
                 if (offsetX * offsetX + offsetZ * offsetZ > radius * radius)
@@ -163,18 +164,15 @@ namespace MotionStyle.Core.Playback
             else
             {
                 state.HasContactStep = 0;
-                offsetX = state.Residual.X;
+                offsetX = state.ResidualX;
                 offsetY = lift;
-                offsetZ = state.Residual.Z;
+                offsetZ = state.ResidualZ;
                 yaw = state.ResidualYaw;
             }
             if (state.Locked == 0 && !Moving(state, SettledFraction * legLength))
             {
                 // Decayed below SettledFraction of the leg: done (an exponential never reaches zero by itself).
-                state.Residual = default;
-                state.ResidualVelocity = default;
-                state.ResidualYaw = 0;
-                state.ResidualYawVelocity = 0;
+                Settle(ref state);
                 offsetX = 0;
                 offsetY = lift;
                 offsetZ = 0;
@@ -200,15 +198,15 @@ namespace MotionStyle.Core.Playback
                 }
                 else targetX = targetY = targetZ = 0;
             }
-            Velocities(state, offsetX, offsetZ, yaw, step, out double velocityX, out double velocityZ, out state.YawVelocity);
-            state.OffsetVelocity = new Vec3(velocityX, 0, velocityZ);
+            Velocities(state, offsetX, offsetZ, yaw, step, out state.OffsetVelocityX, out state.OffsetVelocityZ, out state.YawVelocity);
             state.PreviousAnkle = ankle;
             state.PreviousToe = toe;
             state.HasPrevious = 1;
-            state.PreviousOffset = new Vec3(offsetX, offsetY, offsetZ);
+            state.PreviousOffsetX = offsetX;
+            state.PreviousOffsetZ = offsetZ;
             state.PreviousYaw = yaw;
             state.PreviousWeight = w;
-            state.Anchor = state.PreviousOffset;
+            state.Anchor = new Vec3(offsetX, offsetY, offsetZ);
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
             footYaw = yaw * k;
             return new FootPlantGoal { AnkleTarget = new Vec3(ankle.X + targetX, ankle.Y + targetY, ankle.Z + targetZ), ContactWeight = weight * k };
@@ -219,8 +217,8 @@ namespace MotionStyle.Core.Playback
         static void Velocities(in FootLockState state, double offsetX, double offsetZ, double yaw, double step, out double vx, out double vz, out double yawRate)
         {
             if (state.HasPrevious == 0 || !(step > 0)) { vx = 0; vz = 0; yawRate = 0; return; }
-            vx = (offsetX - state.PreviousOffset.X) / step;
-            vz = (offsetZ - state.PreviousOffset.Z) / step;
+            vx = (offsetX - state.PreviousOffsetX) / step;
+            vz = (offsetZ - state.PreviousOffsetZ) / step;
             yawRate = (yaw - state.PreviousYaw) / step;
         }
 
@@ -228,11 +226,24 @@ namespace MotionStyle.Core.Playback
         // as fast as (at rest, bar the roll), the lock held it, and the residual's decay carries it onto its animation.
         static void Release(ref FootLockState state, double offsetX, double offsetZ, double yaw, double vx, double vz, double yawRate)
         {
-            state.Residual = new Vec3(offsetX, 0, offsetZ);
-            state.ResidualVelocity = new Vec3(vx, 0, vz);
+            state.ResidualX = offsetX;
+            state.ResidualZ = offsetZ;
+            state.ResidualVelocityX = vx;
+            state.ResidualVelocityZ = vz;
             state.ResidualYaw = yaw;
             state.ResidualYawVelocity = yawRate;
             state.Locked = 0;
+        }
+
+        // No residual left (a new lock takes it into its base; a decayed one is done).
+        static void Settle(ref FootLockState state)
+        {
+            state.ResidualX = 0;
+            state.ResidualZ = 0;
+            state.ResidualVelocityX = 0;
+            state.ResidualVelocityZ = 0;
+            state.ResidualYaw = 0;
+            state.ResidualYawVelocity = 0;
         }
 
         // The part of the lower point's horizontal step since the frame before that came after the weight reached LockWeight
@@ -251,7 +262,7 @@ namespace MotionStyle.Core.Playback
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static bool Moving(in FootLockState state, double settled) =>
-            state.Residual.X * state.Residual.X + state.Residual.Z * state.Residual.Z > settled * settled
+            state.ResidualX * state.ResidualX + state.ResidualZ * state.ResidualZ > settled * settled
             || System.Math.Abs(state.ResidualYaw) > (settled > 0 ? 1e-4 : 0);
 
         // Each point's floor is the neutral point's lowest while its contact was full, in its last full contact, so it

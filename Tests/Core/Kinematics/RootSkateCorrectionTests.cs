@@ -54,7 +54,8 @@ namespace MotionStyle.Core.Tests.Kinematics
         static void Measured(ref FootLockState foot, bool stepped, double x)
         {
             foot.HasContactStep = stepped ? 1 : 0;
-            foot.ContactStep = new Vec3(x, 0, 0);
+            foot.ContactStepX = x;
+            foot.ContactStepZ = 0;
         }
     }
 }

@@ -134,7 +134,7 @@ namespace MotionStyle.Core.Tests.Playback
                 else if (unlockedAt < 0 && f > 0)
                 {
                     Assert.AreEqual(1, state.HasContactStep, $"frame {f}: the locked heel's step is measured");
-                    Assert.AreEqual(2.0, state.ContactStep.X, Tolerance, $"frame {f}: what the root correction reads");
+                    Assert.AreEqual(2.0, state.ContactStepX, Tolerance, $"frame {f}: what the root correction reads");
                 }
             }
             Assert.AreEqual(12, unlockedAt, "let go on the first frame beyond the radius");
