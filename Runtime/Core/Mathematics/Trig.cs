@@ -29,17 +29,26 @@ namespace MotionStyle.Core.Mathematics
         /// <summary>Sine and cosine of <paramref name="x"/> (radians) from one range reduction.</summary>
         public static void SinCos(double x, out double sin, out double cos)
         {
-            double ax = x < 0 ? -x : x;
-            if (ax <= PiOver4)
+            // |x| <= pi/4 (a foot's or bone's turn, nearly always) in this small method, without |x| as a local: Mono's
+            // JIT (Unity's) keeps a double local in memory once a method branches, and zeroes every local on entry.
+            if (x <= PiOver4 && x >= -PiOver4)
             {
-                if (ax < 7.450580596923828e-9) { sin = x; cos = 1; return; } // 2^-27: sin x = x, cos x = 1 to the last bit
-                sin = KernelSin(x, 0, false);
+                const double Tiny = 7.450580596923828e-9; // 2^-27: sin x = x, cos x = 1 to the last bit
+                if (x < Tiny && x > -Tiny) { sin = x; cos = 1; return; }
+                sin = KernelSinNoTail(x);
                 cos = KernelCos(x * x, 0);
                 return;
             }
+            SinCosReduced(x, out sin, out cos);
+        }
+
+        // SinCos beyond pi/4 (and NaN): reduced by multiples of pi/2 first.
+        static void SinCosReduced(double x, out double sin, out double cos)
+        {
+            double ax = x < 0 ? -x : x;
             if (!(ax < MediumLimit)) { sin = Math.Sin(x); cos = Math.Cos(x); return; } // also NaN and infinities
             int n = Reduce(x, out double y0, out double y1);
-            double s = KernelSin(y0, y1, true), c = KernelCos(y0 * y0, y0 * y1);
+            double s = KernelSinWithTail(y0, y1), c = KernelCos(y0 * y0, y0 * y1);
             switch (n & 3)
             {
                 case 0: sin = s; cos = c; break;
@@ -97,11 +106,18 @@ namespace MotionStyle.Core.Mathematics
         const double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04;
         const double S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
 
-        // fdlibm __kernel_sin (FreeBSD's form) on [-pi/4, pi/4], y the tail of x.
-        static double KernelSin(double x, double y, bool hasTail)
+        // fdlibm __kernel_sin (FreeBSD's form) on [-pi/4, pi/4], without a tail (iy = 0) and with x's tail y.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double KernelSinNoTail(double x)
         {
             double z = x * x, r = SinTail(z), v = z * x;
-            if (!hasTail) return x + v * (S1 + z * r);
+            return x + v * (S1 + z * r);
+        }
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static double KernelSinWithTail(double x, double y)
+        {
+            double z = x * x, r = SinTail(z), v = z * x;
             return x - ((z * (0.5 * y - v * r) - y) - v * S1);
         }
 
@@ -152,8 +168,9 @@ namespace MotionStyle.Core.Mathematics
         public static double Atan2(double y, double x)
         {
             const double Pi = 3.1415926535897931160e+00, PiLo = 1.2246467991473531772e-16, PiOver2 = 1.5707963267948965580e+00;
-            double ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
-            if (!(ax <= double.MaxValue && ay <= double.MaxValue)) return Math.Atan2(y, x); // NaN, infinities
+            // Finite: x - x is 0, NaN for NaN and infinities (Double.IsFinite, not an intrinsic in Mono's netstandard2.1
+            // profile). |x| and |y| only where needed: Mono's JIT (Unity's) keeps a double local in memory once a method branches.
+            if (!(x - x == 0 && y - y == 0)) return Math.Atan2(y, x); // NaN, infinities
             bool yNegative = BitConverter.DoubleToInt64Bits(y) < 0, xNegative = BitConverter.DoubleToInt64Bits(x) < 0;
             if (y == 0) return xNegative ? (yNegative ? -Pi : Pi) : y; // atan2(+-0, +x) = +-0, atan2(+-0, -x) = +-pi
             if (x == 0) return yNegative ? -PiOver2 : PiOver2;
@@ -161,7 +178,7 @@ namespace MotionStyle.Core.Mathematics
             double z;
             if (k > 60) z = PiOver2 + 0.5 * PiLo; // |y/x| > 2^60
             else if (xNegative && k < -60) z = 0; // |y|/x < -2^-60
-            else z = Atan(ay / ax);
+            else z = Atan((y < 0 ? -y : y) / (x < 0 ? -x : x));
             if (!xNegative) return yNegative ? -z : z;
             return yNegative ? (z - PiLo) - Pi : Pi - (z - PiLo);
         }
