@@ -20,9 +20,11 @@ namespace MotionStyle.Core.Playback
         internal int HasPrevious, Unlocked;
         internal double BaseX, BaseZ, BaseYaw;
         // The offset and turn left over from the last release, decaying (Inertialization), with their velocities; the
-        // applied offset and turn of the frame before and their velocities (what a release starts from).
+        // applied offset and turn of the frame before, and their change over that frame and its seconds (0 s, no change, on
+        // a first frame): the velocities a release starts from, divided out only when one does.
         internal double ResidualX, ResidualZ, ResidualVelocityX, ResidualVelocityZ, ResidualYaw, ResidualYawVelocity;
-        internal double PreviousOffsetX, PreviousOffsetZ, OffsetVelocityX, OffsetVelocityZ, PreviousYaw, YawVelocity;
+        internal double PreviousOffsetX, PreviousOffsetZ, PreviousYaw;
+        internal double LastChangeX, LastChangeZ, LastChangeYaw, LastChangeSeconds;
         // Floor levels of the ankle and toe: the neutral's lowest in its last full contact, and in the one under way.
         internal double LastAnkleFloor, LastToeFloor, StanceAnkleFloor, StanceToeFloor;
         internal int HasLastFloor, InFloorStance;
@@ -116,7 +118,11 @@ namespace MotionStyle.Core.Playback
             double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
             bool lockNow = full && state.Unlocked == 0;
             if (state.Locked != 0 && !lockNow)
-                Release(ref state, state.PreviousOffsetX, state.PreviousOffsetZ, state.PreviousYaw, state.OffsetVelocityX, state.OffsetVelocityZ, state.YawVelocity);
+            {
+                double seconds = state.LastChangeSeconds;
+                Release(ref state, state.PreviousOffsetX, state.PreviousOffsetZ, state.PreviousYaw,
+                    Rate(state.LastChangeX, seconds), Rate(state.LastChangeZ, seconds), Rate(state.LastChangeYaw, seconds));
+            }
             if (state.Locked == 0 && Moving(state, 0))
             {
                 Inertialization.Decay(ref state.ResidualX, ref state.ResidualZ, ref state.ResidualVelocityX, ref state.ResidualVelocityZ,
@@ -157,8 +163,8 @@ namespace MotionStyle.Core.Playback
                     // a step that breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
                     state.Unlocked = 1;
                     state.HasContactStep = 0;
-                    Velocities(state, offsetX, offsetZ, yaw, step, out double vx, out double vz, out double yawRate);
-                    Release(ref state, offsetX, offsetZ, yaw, vx, vz, yawRate);
+                    Change(state, offsetX, offsetZ, yaw, step, out double dx, out double dz, out double dyaw, out double seconds);
+                    Release(ref state, offsetX, offsetZ, yaw, Rate(dx, seconds), Rate(dz, seconds), Rate(dyaw, seconds));
                 }
             }
             else
@@ -198,7 +204,7 @@ namespace MotionStyle.Core.Playback
                 }
                 else targetX = targetY = targetZ = 0;
             }
-            Velocities(state, offsetX, offsetZ, yaw, step, out state.OffsetVelocityX, out state.OffsetVelocityZ, out state.YawVelocity);
+            Change(state, offsetX, offsetZ, yaw, step, out state.LastChangeX, out state.LastChangeZ, out state.LastChangeYaw, out state.LastChangeSeconds);
             state.PreviousAnkle = ankle;
             state.PreviousToe = toe;
             state.HasPrevious = 1;
@@ -212,15 +218,21 @@ namespace MotionStyle.Core.Playback
             return new FootPlantGoal { AnkleTarget = new Vec3(ankle.X + targetX, ankle.Y + targetY, ankle.Z + targetZ), ContactWeight = weight * k };
         }
 
-        // The applied offset's horizontal velocity and the turn's rate since the frame before (0 on the first frame).
+        // The applied offset's horizontal change and the turn's since the frame before, over seconds (none, 0 s, on the
+        // first frame); Rate divides them into the velocities, only when a lock lets go (three divisions per foot per frame
+        // otherwise, on Mono each on the frame's dependency chain).
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        static void Velocities(in FootLockState state, double offsetX, double offsetZ, double yaw, double step, out double vx, out double vz, out double yawRate)
+        static void Change(in FootLockState state, double offsetX, double offsetZ, double yaw, double step,
+            out double dx, out double dz, out double dyaw, out double seconds)
         {
-            if (state.HasPrevious == 0 || !(step > 0)) { vx = 0; vz = 0; yawRate = 0; return; }
-            vx = (offsetX - state.PreviousOffsetX) / step;
-            vz = (offsetZ - state.PreviousOffsetZ) / step;
-            yawRate = (yaw - state.PreviousYaw) / step;
+            if (state.HasPrevious == 0 || !(step > 0)) { dx = 0; dz = 0; dyaw = 0; seconds = 0; return; }
+            dx = offsetX - state.PreviousOffsetX;
+            dz = offsetZ - state.PreviousOffsetZ;
+            dyaw = yaw - state.PreviousYaw;
+            seconds = step;
         }
+
+        static double Rate(double change, double seconds) => seconds > 0 ? change / seconds : 0;
 
         // The lock's offset and turn become the residual, with the lock's own velocities: the foot leaves from where, and
         // as fast as (at rest, bar the roll), the lock held it, and the residual's decay carries it onto its animation.
