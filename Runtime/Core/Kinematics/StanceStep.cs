@@ -30,15 +30,15 @@ namespace MotionStyle.Core.Kinematics
         /// <summary>
         /// Advances a stance by one frame. <paramref name="previousAnkle"/> and <paramref name="previousToe"/> are the
         /// animated points one frame earlier (ignored when <paramref name="hasPrevious"/> is false); floors and
-        /// <paramref name="toeDown"/> as in <see cref="FootTrajectories"/>. Writes <paramref name="offset"/>, planted minus
-        /// animated ankle (its Y is <paramref name="lift"/>), and <paramref name="yaw"/>, the foot's turn about the world
-        /// vertical, radians; <paramref name="s"/> carries the stance to the next frame.
+        /// <paramref name="toeDown"/> as in <see cref="FootTrajectories"/>. Writes (<paramref name="offsetX"/>,
+        /// <paramref name="offsetZ"/>), the horizontal offset of the planted from the animated ankle, and <paramref name="yaw"/>,
+        /// the foot's turn about the world vertical, radians; <paramref name="s"/> carries the stance to the next frame.
+        /// In scalars, the points passed by reference: Mono's JIT (Unity's editor and Mono players) copies every Vec3
+        /// argument and temporary through memory and zeroes each temporary on entry.
         /// </summary>
         public static void Step(ref StanceState s, in Vec3 ankle, in Vec3 toe, in Vec3 previousAnkle, in Vec3 previousToe, bool hasPrevious,
-            double ankleFloor, double toeFloor, double toeDown, double lift, out Vec3 offset, out double yaw)
+            double ankleFloor, double toeFloor, double toeDown, out double offsetX, out double offsetZ, out double yaw)
         {
-            // In scalars, the points passed by reference: Mono's JIT (Unity's editor and Mono players) copies every Vec3
-            // argument and temporary through memory and zeroes each temporary on entry.
             // Once the toe carries the foot it carries it to the contact's end: a styled ankle dipping back below
             // the toe's level (a shuffling foot rocks) handed the foot back to the heel for a frame or two, and the
             // foot's turn about the toe snapped back, swinging the heel at 25 cm/s (elderly on dataset-2 neutrals).
@@ -56,7 +56,8 @@ namespace MotionStyle.Core.Kinematics
             if (heelDown <= 0)
             {
                 s.HeelPinned = 0;
-                offset = new Vec3(-slidX, lift, -slidZ);
+                offsetX = -slidX;
+                offsetZ = -slidZ;
                 yaw = 0;
                 return;
             }
@@ -68,7 +69,8 @@ namespace MotionStyle.Core.Kinematics
             Trig.SinCos(turn, out double sin, out double cos); // Trig: Mono's Math.Sin/Cos are x87 instructions (30-80 ns each)
             // The target ankle: the pinned toe less the foot vector turned by the yaw about +Y (right-handed: +X goes
             // to -Z at 90 degrees).
-            offset = new Vec3(pinnedToeX - (footX * cos + footZ * sin) - ankle.X, lift, pinnedToeZ - (-footX * sin + footZ * cos) - ankle.Z);
+            offsetX = pinnedToeX - (footX * cos + footZ * sin) - ankle.X;
+            offsetZ = pinnedToeZ - (-footX * sin + footZ * cos) - ankle.Z;
             yaw = turn;
         }
 

@@ -149,12 +149,12 @@ namespace MotionStyle.Core.Playback
                 double slidX = state.Stance.Slid.X, slidZ = state.Stance.Slid.Z;
                 state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
-                    ankleFloor, toeFloor, toeDown, lift, out Vec3 stanceOffset, out double stanceYaw);
+                    ankleFloor, toeFloor, toeDown, out double stanceX, out double stanceZ, out double stanceYaw);
                 state.ContactStepX = state.Stance.Slid.X - slidX;
                 state.ContactStepZ = state.Stance.Slid.Z - slidZ;
-                offsetX = stanceOffset.X + state.BaseX;
-                offsetY = stanceOffset.Y; // the lift (the base is horizontal)
-                offsetZ = stanceOffset.Z + state.BaseZ;
+                offsetX = stanceX + state.BaseX;
+                offsetY = lift;
+                offsetZ = stanceZ + state.BaseZ;
                 yaw = stanceYaw + state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
                 if (offsetX * offsetX + offsetZ * offsetZ > radius * radius)
