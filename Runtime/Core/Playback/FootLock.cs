@@ -117,35 +117,17 @@ namespace MotionStyle.Core.Playback
             double lift = hasFloor ? StanceStep.Penetration(ankle, toe, ankleFloor, toeFloor) : 0;
             double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
             bool lockNow = full && state.Unlocked == 0;
-            if (state.Locked != 0 && !lockNow)
-            {
-                double seconds = state.LastChangeSeconds;
-                Release(ref state, state.PreviousOffsetX, state.PreviousOffsetZ, state.PreviousYaw,
-                    Rate(state.LastChangeX, seconds), Rate(state.LastChangeZ, seconds), Rate(state.LastChangeYaw, seconds));
-            }
+            if (state.Locked != 0 && !lockNow) ReleaseAsLastFrame(ref state);
             if (state.Locked == 0 && Moving(state, 0))
             {
                 Inertialization.Decay(ref state.ResidualX, ref state.ResidualZ, ref state.ResidualVelocityX, ref state.ResidualVelocityZ,
                     ref state.ResidualYaw, ref state.ResidualYawVelocity, ReleaseRate, step);
             }
-            double offsetX, offsetY, offsetZ, yaw;
+            // The applied offset's Y is the lift on every path (a lock's base and a residual are horizontal).
+            double offsetX, offsetZ, yaw;
             if (lockNow)
             {
-                if (state.Locked == 0)
-                {
-                    // A new lock holds the foot where it was when the weight reached LockWeight, between the frame before
-                    // and this one (linearly), what is left of the last release included: the foot stops where it touches
-                    // down (no velocity is carried into a lock), and where does not depend on where the frames fall. Held
-                    // where it is now, a styled foot still sliding when the neutral's contact began stepped 1-2 cm into the
-                    // lock's first frame (the largest planted steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
-                    state.Stance = default;
-                    LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor, out double backX, out double backZ);
-                    state.BaseX = state.ResidualX - backX;
-                    state.BaseZ = state.ResidualZ - backZ;
-                    state.BaseYaw = state.ResidualYaw;
-                    Settle(ref state);
-                    state.Locked = 1;
-                }
+                if (state.Locked == 0) BeginLock(ref state, w, ankle, toe, ankleFloor, toeFloor);
                 double slidX = state.Stance.Slid.X, slidZ = state.Stance.Slid.Z;
                 state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
@@ -153,25 +135,15 @@ namespace MotionStyle.Core.Playback
                 state.ContactStepX = state.Stance.Slid.X - slidX;
                 state.ContactStepZ = state.Stance.Slid.Z - slidZ;
                 offsetX = stanceX + state.BaseX;
-                offsetY = lift;
                 offsetZ = stanceZ + state.BaseZ;
                 yaw = stanceYaw + state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
-                if (offsetX * offsetX + offsetZ * offsetZ > radius * radius)
-                {
-                    // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end;
-                    // a step that breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
-                    state.Unlocked = 1;
-                    state.HasContactStep = 0;
-                    Change(state, offsetX, offsetZ, yaw, step, out double dx, out double dz, out double dyaw, out double seconds);
-                    Release(ref state, offsetX, offsetZ, yaw, Rate(dx, seconds), Rate(dz, seconds), Rate(dyaw, seconds));
-                }
+                if (offsetX * offsetX + offsetZ * offsetZ > radius * radius) LetGo(ref state, offsetX, offsetZ, yaw, step);
             }
             else
             {
                 state.HasContactStep = 0;
                 offsetX = state.ResidualX;
-                offsetY = lift;
                 offsetZ = state.ResidualZ;
                 yaw = state.ResidualYaw;
             }
@@ -180,17 +152,16 @@ namespace MotionStyle.Core.Playback
                 // Decayed below SettledFraction of the leg: done (an exponential never reaches zero by itself).
                 Settle(ref state);
                 offsetX = 0;
-                offsetY = lift;
                 offsetZ = 0;
                 yaw = 0;
             }
-            double targetX = offsetX, targetY = offsetY, targetZ = offsetZ;
+            double targetX = offsetX, targetZ = offsetZ;
             double weight = 1;
             if (state.Locked == 0 && !(lift > 0))
             {
                 // A decaying residual: the IK blends rotations, so a small offset is reached by a weight that shrinks with
                 // it toward a target at most the toe's down height away (where that blend is nearly linear), and the
-                // correction fades out with the residual instead of switching off.
+                // correction fades out with the residual instead of switching off. The lift is 0 here, and so the target's Y.
                 // weight = Math.Max(w, Math.Min(reach, 1)) in statements (both are calls on Mono); w is not NaN.
                 weight = System.Math.Sqrt(offsetX * offsetX + offsetZ * offsetZ) / toeDown;
                 if (!(weight < 1)) weight = 1;
@@ -199,10 +170,9 @@ namespace MotionStyle.Core.Playback
                 {
                     double scale = 1 / weight;
                     targetX = offsetX * scale;
-                    targetY = offsetY * scale;
                     targetZ = offsetZ * scale;
                 }
-                else targetX = targetY = targetZ = 0;
+                else targetX = targetZ = 0;
             }
             Change(state, offsetX, offsetZ, yaw, step, out state.LastChangeX, out state.LastChangeZ, out state.LastChangeYaw, out state.LastChangeSeconds);
             state.PreviousAnkle = ankle;
@@ -212,10 +182,10 @@ namespace MotionStyle.Core.Playback
             state.PreviousOffsetZ = offsetZ;
             state.PreviousYaw = yaw;
             state.PreviousWeight = w;
-            state.Anchor = new Vec3(offsetX, offsetY, offsetZ);
+            state.Anchor = new Vec3(offsetX, lift, offsetZ);
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
             footYaw = yaw * k;
-            return new FootPlantGoal { AnkleTarget = new Vec3(ankle.X + targetX, ankle.Y + targetY, ankle.Z + targetZ), ContactWeight = weight * k };
+            return new FootPlantGoal { AnkleTarget = new Vec3(ankle.X + targetX, ankle.Y + lift, ankle.Z + targetZ), ContactWeight = weight * k };
         }
 
         // The applied offset's horizontal change and the turn's since the frame before, over seconds (none, 0 s, on the
@@ -233,6 +203,42 @@ namespace MotionStyle.Core.Playback
         }
 
         static double Rate(double change, double seconds) => seconds > 0 ? change / seconds : 0;
+
+        // The rare steps, out of line (Mono zeroes a method's locals on every call).
+
+        // A new lock holds the foot where it was when the weight reached LockWeight, between the frame before and this one
+        // (linearly), what is left of the last release included: the foot stops where it touches down (no velocity is
+        // carried into a lock), and where does not depend on where the frames fall. Held where it is now, a styled foot
+        // still sliding when the neutral's contact began stepped 1-2 cm into the lock's first frame (the largest planted
+        // steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
+        static void BeginLock(ref FootLockState state, double w, in Vec3 ankle, in Vec3 toe, double ankleFloor, double toeFloor)
+        {
+            state.Stance = default;
+            LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor, out double backX, out double backZ);
+            state.BaseX = state.ResidualX - backX;
+            state.BaseZ = state.ResidualZ - backZ;
+            state.BaseYaw = state.ResidualYaw;
+            Settle(ref state);
+            state.Locked = 1;
+        }
+
+        // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end; a step that
+        // breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
+        static void LetGo(ref FootLockState state, double offsetX, double offsetZ, double yaw, double step)
+        {
+            state.Unlocked = 1;
+            state.HasContactStep = 0;
+            Change(state, offsetX, offsetZ, yaw, step, out double dx, out double dz, out double dyaw, out double seconds);
+            Release(ref state, offsetX, offsetZ, yaw, Rate(dx, seconds), Rate(dz, seconds), Rate(dyaw, seconds));
+        }
+
+        // The contact has ended: let go from the lock as the frame before applied it.
+        static void ReleaseAsLastFrame(ref FootLockState state)
+        {
+            double seconds = state.LastChangeSeconds;
+            Release(ref state, state.PreviousOffsetX, state.PreviousOffsetZ, state.PreviousYaw,
+                Rate(state.LastChangeX, seconds), Rate(state.LastChangeZ, seconds), Rate(state.LastChangeYaw, seconds));
+        }
 
         // The lock's offset and turn become the residual, with the lock's own velocities: the foot leaves from where, and
         // as fast as (at rest, bar the roll), the lock held it, and the residual's decay carries it onto its animation.
