@@ -186,21 +186,16 @@ namespace MotionStyle.Core.Mathematics
         // fdlibm atan for x >= 0 (finite): reduced to [-7/16, 7/16] about atan(1/2), atan(1), atan(3/2) or pi/2.
         static double Atan(double x)
         {
-            double hi = 0, lo = 0;
-            bool reduced = true;
-            if (x < 0.4375)
-            {
-                if (x < 7.450580596923828e-9) return x;
-                reduced = false;
-            }
-            else if (x < 0.6875) { hi = 4.63647609000806093515e-01; lo = 2.26987774529616870924e-17; x = (2.0 * x - 1) / (2.0 + x); }
+            // Below 7/16 (a foot's turn, nearly always) at once: on Mono every local that lives across a branch is a
+            // store and a load on the chain.
+            if (x < 0.4375) return x < 7.450580596923828e-9 ? x : x - x * AtanSeries(x * x);
+            double hi, lo;
+            if (x < 0.6875) { hi = 4.63647609000806093515e-01; lo = 2.26987774529616870924e-17; x = (2.0 * x - 1) / (2.0 + x); }
             else if (x < 1.1875) { hi = 7.85398163397448278999e-01; lo = 3.06161699786838301793e-17; x = (x - 1) / (x + 1); }
             else if (x < 2.4375) { hi = 9.82793723247329054082e-01; lo = 1.39033110312309984516e-17; x = (x - 1.5) / (1 + 1.5 * x); }
             else if (x < 7.37869762948382064640e19) { hi = 1.57079632679489655800e+00; lo = 6.12323399573676603587e-17; x = -1.0 / x; }
             else return 1.57079632679489655800e+00 + 6.12323399573676603587e-17;
-            double series = AtanSeries(x * x);
-            if (!reduced) return x - x * series;
-            return hi - ((x * series - lo) - x);
+            return hi - ((x * AtanSeries(x * x) - lo) - x);
         }
 
         /// <summary>atan(x) / x from z = x^2 &lt; 0.4375^2, no square root or division: 1 - fdlibm's atan series.</summary>
