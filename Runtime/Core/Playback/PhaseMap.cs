@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Playback
 {
@@ -10,17 +11,19 @@ namespace MotionStyle.Core.Playback
     internal sealed class PhaseMap
     {
         readonly double[] _phase;
+        readonly double _cyclesPerPlay;
 
         PhaseMap(double[] phase, bool looped)
         {
             _phase = phase;
             Looped = looped;
+            _cyclesPerPlay = phase[phase.Length - 1] - phase[0];
         }
 
         /// <summary>Whether the clip loops.</summary>
         public bool Looped { get; }
         /// <summary>Gait cycles in one play of the clip (a whole number for looped clips).</summary>
-        public double CyclesPerPlay => _phase[_phase.Length - 1] - _phase[0];
+        public double CyclesPerPlay => _cyclesPerPlay;
         /// <summary>Number of samples.</summary>
         public int Samples => _phase.Length;
 
@@ -68,7 +71,7 @@ namespace MotionStyle.Core.Playback
         /// </summary>
         public double PhaseAt(double playTime)
         {
-            if (double.IsNaN(playTime) || double.IsInfinity(playTime)) return _phase[0];
+            if (!(playTime - playTime == 0)) return _phase[0]; // NaN or infinite: x - x is NaN (IsNaN/IsInfinity are calls on Mono)
             double plays = 0, u = playTime;
             if (Looped)
             {
@@ -77,8 +80,25 @@ namespace MotionStyle.Core.Playback
             }
             else if (u < 0) u = 0;
             else if (u > 1) u = 1;
-            TableSampling.Locate(u, _phase.Length, false, out int k, out int next, out double t);
-            return plays * CyclesPerPlay + _phase[k] + (_phase[next] - _phase[k]) * t;
+            return PhaseAtSample(plays, u * (_phase.Length - 1));
+        }
+
+        /// <summary>
+        /// The phase at fractional sample <paramref name="sample"/> (0..<see cref="Samples"/> - 1) of the play after
+        /// <paramref name="wholePlays"/> whole ones (0 for an open clip): <see cref="PhaseAt"/> at
+        /// <c>wholePlays + sample / (Samples - 1)</c>, for a caller that has split the time already (<see cref="GaitLoop"/>).
+        /// </summary>
+        /// <remarks>
+        /// The sample pair is TableSampling.Locate's on an open table (<see cref="TableSampling.OpenPairStart"/>), without
+        /// Locate's call: the player reads this every frame, and on Mono the call with its three out parameters cost more
+        /// than the lookup.
+        /// </remarks>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        internal double PhaseAtSample(double wholePlays, double sample)
+        {
+            double[] phase = _phase;
+            int k = TableSampling.OpenPairStart(sample, phase.Length);
+            return wholePlays * _cyclesPerPlay + phase[k] + (phase[k + 1] - phase[k]) * (sample - k);
         }
     }
 }

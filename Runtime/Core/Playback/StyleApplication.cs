@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Runtime.CompilerServices;
 
 namespace MotionStyle.Core.Playback
 {
@@ -118,6 +119,7 @@ namespace MotionStyle.Core.Playback
         }
 
         /// <summary>The rates of the first <see cref="SetCount"/> weights at <paramref name="intensity"/> (see <see cref="StyleTiming"/>).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] // a call fewer per frame on Mono
         public StyleRates Rates<TFloats>(TFloats weights, double intensity) where TFloats : struct, IBuffer<float> =>
             StyleTiming.Blend(weights, _logCadence, _logSpeed, SetCount, intensity);
 
@@ -155,7 +157,7 @@ namespace MotionStyle.Core.Playback
         {
             int last = TargetFrames - 1;
             double progress = clock.Progress < 0 ? 0 : clock.Progress > 1 ? 1 : clock.Progress;
-            frame = default;
+            // Every field is written on each path (no zeroing of the whole frame first: on Mono that is a memset).
             frame.Seconds = clock.Seconds;
             frame.Progress = progress;
             if (_loop != null)
@@ -169,6 +171,8 @@ namespace MotionStyle.Core.Playback
             double y = progress * (map.Length - 1);
             double tau = Signal.LinearInterpolation.At(map, y);
             frame.Pose.FrameA = frame.Pose.FrameB = tau;
+            frame.Pose.BlendB = 0;
+            frame.Pose.PhaseCycles = 0;
             frame.PathFrame = tau;
             frame.TargetSeconds = tau / FrameRate;
         }
