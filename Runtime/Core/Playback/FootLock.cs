@@ -1,9 +1,12 @@
+using System.Runtime.CompilerServices;
 using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 
 namespace MotionStyle.Core.Playback
 {
     /// <summary>One foot's plant between frames. Plain, blittable fields, so a Unity job can keep it in a native array.</summary>
+    /// <remarks>The horizontal offsets (their Y is zero) as X and Z scalars: Mono's JIT (Unity's) builds, zeroes and copies
+    /// a Vec3 temporary for each whole-vector assignment.</remarks>
     public struct FootLockState
     {
         /// <summary>Planted minus animated ankle applied this frame, world units.</summary>
@@ -15,18 +18,19 @@ namespace MotionStyle.Core.Playback
         internal StanceState Stance;
         internal Vec3 PreviousAnkle, PreviousToe;
         internal int HasPrevious, Unlocked;
-        internal Vec3 Base;
-        internal double BaseYaw;
+        internal double BaseX, BaseZ, BaseYaw;
         // The offset and turn left over from the last release, decaying (Inertialization), with their velocities; the
-        // applied offset and turn of the frame before and their velocities (what a release starts from); .
-        internal Vec3 Residual, ResidualVelocity, PreviousOffset, OffsetVelocity;
-        internal double ResidualYaw, ResidualYawVelocity, PreviousYaw, YawVelocity;
+        // applied offset and turn of the frame before, and their change over that frame and its seconds (0 s, no change, on
+        // a first frame): the velocities a release starts from, divided out only when one does.
+        internal double ResidualX, ResidualZ, ResidualVelocityX, ResidualVelocityZ, ResidualYaw, ResidualYawVelocity;
+        internal double PreviousOffsetX, PreviousOffsetZ, PreviousYaw;
+        internal double LastChangeX, LastChangeZ, LastChangeYaw, LastChangeSeconds;
         // Floor levels of the ankle and toe: the neutral's lowest in its last full contact, and in the one under way.
         internal double LastAnkleFloor, LastToeFloor, StanceAnkleFloor, StanceToeFloor;
         internal int HasLastFloor, InFloorStance;
         // This frame's horizontal step of the locked point in contact (none on a lock's first frame: that step is the
         // landing): the skate the root correction (RootSkateCorrection.Measure) takes out of the root.
-        internal Vec3 ContactStep;
+        internal double ContactStepX, ContactStepZ;
         internal int HasContactStep;
         // The contact weight of the frame before: where between the frames the weight reached LockWeight.
         internal double PreviousWeight;
@@ -88,14 +92,19 @@ namespace MotionStyle.Core.Playback
         /// <param name="dt">Seconds since the frame before (0 on the first).</param>
         /// <param name="ikWeight">Overall weight of the correction, 0..1.</param>
         /// <param name="footYaw">Turn of the foot about the world vertical, radians, scaled by <paramref name="ikWeight"/>.</param>
-        public static FootPlantGoal Step(ref FootLockState state, in FootLockState otherFoot, double contactWeight, Vec3 neutralAnkle, Vec3 neutralToe, Vec3 ankle, Vec3 toe,
-            double legLength, double dt, double ikWeight, out double footYaw)
+        public static FootPlantGoal Step(ref FootLockState state, in FootLockState otherFoot, double contactWeight, in Vec3 neutralAnkle, in Vec3 neutralToe,
+            in Vec3 ankle, in Vec3 toe, double legLength, double dt, double ikWeight, out double footYaw)
         {
-            double w = contactWeight > 0 ? (contactWeight < 1 ? contactWeight : 1) : 0;
-            double step = dt > 0 ? dt : 0;
+            // In scalars, the points passed by reference: Mono's JIT (Unity's editor and Mono players) copies every Vec3
+            // argument and temporary through memory and zeroes each temporary on entry; Math.Max is a call there.
+            // The clamps as statements: a conditional expression costs Mono one more store and load of its result.
+            double w = contactWeight, step = dt;
+            if (!(w > 0)) w = 0;
+            else if (w > 1) w = 1;
+            if (!(step > 0)) step = 0;
             bool full = w >= LockWeight;
             if (!(w > 0)) state.Unlocked = 0;
-            bool hasFloor = Floors(ref state, full, neutralAnkle, neutralToe, out double ankleFloor, out double toeFloor);
+            bool hasFloor = Floors(ref state, full, neutralAnkle.Y, neutralToe.Y, out double ankleFloor, out double toeFloor);
             if (hasFloor && otherFoot.HasLastFloor != 0)
             {
                 // One ground for both feet where they stood within a hundredth of the leg of each other (a rig's feet differ
@@ -108,144 +117,191 @@ namespace MotionStyle.Core.Playback
             double lift = hasFloor ? StanceStep.Penetration(ankle, toe, ankleFloor, toeFloor) : 0;
             double toeDown = FootTrajectories.ToeDownForLegLength(legLength);
             bool lockNow = full && state.Unlocked == 0;
-            if (state.Locked != 0 && !lockNow) Release(ref state, state.PreviousOffset, state.PreviousYaw, state.OffsetVelocity, state.YawVelocity);
+            if (state.Locked != 0 && !lockNow) ReleaseAsLastFrame(ref state);
             if (state.Locked == 0 && Moving(state, 0))
             {
-                Inertialization.Decay(ref state.Residual, ref state.ResidualVelocity, ref state.ResidualYaw, ref state.ResidualYawVelocity, ReleaseRate, step);
+                Inertialization.Decay(ref state.ResidualX, ref state.ResidualZ, ref state.ResidualVelocityX, ref state.ResidualVelocityZ,
+                    ref state.ResidualYaw, ref state.ResidualYawVelocity, ReleaseRate, step);
             }
-            Vec3 offset;
-            double yaw;
+            // The applied offset's Y is the lift on every path (a lock's base and a residual are horizontal).
+            double offsetX, offsetZ, yaw;
             if (lockNow)
             {
-                if (state.Locked == 0)
-                {
-                    // A new lock holds the foot where it was when the weight reached LockWeight, between the frame before
-                    // and this one (linearly), what is left of the last release included: the foot stops where it touches
-                    // down (no velocity is carried into a lock), and where does not depend on where the frames fall. Held
-                    // where it is now, a styled foot still sliding when the neutral's contact began stepped 1-2 cm into the
-                    // lock's first frame (the largest planted steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
-                    state.Stance = new StanceState();
-                    Vec3 back = LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor);
-                    state.Base = new Vec3(state.Residual.X - back.X, 0, state.Residual.Z - back.Z);
-                    state.BaseYaw = state.ResidualYaw;
-                    state.Residual = Vec3.Zero;
-                    state.ResidualVelocity = Vec3.Zero;
-                    state.ResidualYaw = 0;
-                    state.ResidualYawVelocity = 0;
-                    state.Locked = 1;
-                }
-                Vec3 slid = state.Stance.Slid;
+                if (state.Locked == 0) BeginLock(ref state, w, ankle, toe, ankleFloor, toeFloor);
+                double slidX = state.Stance.Slid.X, slidZ = state.Stance.Slid.Z;
                 state.HasContactStep = state.Stance.Started != 0 && state.HasPrevious != 0 ? 1 : 0;
                 StanceStep.Step(ref state.Stance, ankle, toe, state.PreviousAnkle, state.PreviousToe, state.HasPrevious != 0,
-                    ankleFloor, toeFloor, toeDown, lift, out offset, out yaw);
-                state.ContactStep = new Vec3(state.Stance.Slid.X - slid.X, 0, state.Stance.Slid.Z - slid.Z);
-                offset += state.Base;
-                yaw += state.BaseYaw;
+                    ankleFloor, toeFloor, toeDown, out double stanceX, out double stanceZ, out double stanceYaw);
+                state.ContactStepX = state.Stance.Slid.X - slidX;
+                state.ContactStepZ = state.Stance.Slid.Z - slidZ;
+                offsetX = stanceX + state.BaseX;
+                offsetZ = stanceZ + state.BaseZ;
+                yaw = stanceYaw + state.BaseYaw;
                 double radius = UnlockRadiusFraction * legLength;
-                if (offset.X * offset.X + offset.Z * offset.Z > radius * radius)
-                {
-                    // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end;
-                    // a step that breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
-                    state.Unlocked = 1;
-                    state.HasContactStep = 0;
-                    Velocities(state, offset, yaw, step, out Vec3 v, out double yawRate);
-                    Release(ref state, offset, yaw, v, yawRate);
-                }
+                if (offsetX * offsetX + offsetZ * offsetZ > radius * radius) LetGo(ref state, offsetX, offsetZ, yaw, step);
             }
             else
             {
                 state.HasContactStep = 0;
-                offset = new Vec3(state.Residual.X, lift, state.Residual.Z);
+                offsetX = state.ResidualX;
+                offsetZ = state.ResidualZ;
                 yaw = state.ResidualYaw;
             }
             if (state.Locked == 0 && !Moving(state, SettledFraction * legLength))
             {
                 // Decayed below SettledFraction of the leg: done (an exponential never reaches zero by itself).
-                state.Residual = Vec3.Zero;
-                state.ResidualVelocity = Vec3.Zero;
-                state.ResidualYaw = 0;
-                state.ResidualYawVelocity = 0;
-                offset = new Vec3(0, lift, 0);
+                Settle(ref state);
+                offsetX = 0;
+                offsetZ = 0;
                 yaw = 0;
             }
-            Vec3 target = offset;
+            double targetX = offsetX, targetZ = offsetZ;
             double weight = 1;
             if (state.Locked == 0 && !(lift > 0))
             {
                 // A decaying residual: the IK blends rotations, so a small offset is reached by a weight that shrinks with
                 // it toward a target at most the toe's down height away (where that blend is nearly linear), and the
-                // correction fades out with the residual instead of switching off.
-                double reach = System.Math.Sqrt(offset.X * offset.X + offset.Z * offset.Z) / toeDown;
-                weight = System.Math.Max(w, reach < 1 ? reach : 1);
-                target = weight > 0 ? offset * (1 / weight) : Vec3.Zero;
+                // correction fades out with the residual instead of switching off. The lift is 0 here, and so the target's Y.
+                // weight = Math.Max(w, Math.Min(reach, 1)) in statements (both are calls on Mono); w is not NaN.
+                weight = System.Math.Sqrt(offsetX * offsetX + offsetZ * offsetZ) / toeDown;
+                if (!(weight < 1)) weight = 1;
+                if (w > weight) weight = w;
+                if (weight > 0)
+                {
+                    double scale = 1 / weight;
+                    targetX = offsetX * scale;
+                    targetZ = offsetZ * scale;
+                }
+                else targetX = targetZ = 0;
             }
-            Velocities(state, offset, yaw, step, out state.OffsetVelocity, out state.YawVelocity);
+            Change(state, offsetX, offsetZ, yaw, step, out state.LastChangeX, out state.LastChangeZ, out state.LastChangeYaw, out state.LastChangeSeconds);
             state.PreviousAnkle = ankle;
             state.PreviousToe = toe;
             state.HasPrevious = 1;
-            state.PreviousOffset = offset;
+            state.PreviousOffsetX = offsetX;
+            state.PreviousOffsetZ = offsetZ;
             state.PreviousYaw = yaw;
             state.PreviousWeight = w;
-            state.Anchor = offset;
+            state.Anchor = new Vec3(offsetX, lift, offsetZ);
             double k = ikWeight > 0 ? (ikWeight < 1 ? ikWeight : 1) : 0;
             footYaw = yaw * k;
-            return new FootPlantGoal { AnkleTarget = ankle + target, ContactWeight = weight * k };
+            return new FootPlantGoal { AnkleTarget = new Vec3(ankle.X + targetX, ankle.Y + lift, ankle.Z + targetZ), ContactWeight = weight * k };
         }
 
-        // The applied offset's horizontal velocity and the turn's rate since the frame before (0 on the first frame).
-        static void Velocities(in FootLockState state, Vec3 offset, double yaw, double step, out Vec3 velocity, out double yawRate)
+        // The applied offset's horizontal change and the turn's since the frame before, over seconds (none, 0 s, on the
+        // first frame); Rate divides them into the velocities, only when a lock lets go (three divisions per foot per frame
+        // otherwise, on Mono each on the frame's dependency chain).
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Change(in FootLockState state, double offsetX, double offsetZ, double yaw, double step,
+            out double dx, out double dz, out double dyaw, out double seconds)
         {
-            if (state.HasPrevious == 0 || !(step > 0)) { velocity = Vec3.Zero; yawRate = 0; return; }
-            velocity = new Vec3((offset.X - state.PreviousOffset.X) / step, 0, (offset.Z - state.PreviousOffset.Z) / step);
-            yawRate = (yaw - state.PreviousYaw) / step;
+            if (state.HasPrevious == 0 || !(step > 0)) { dx = 0; dz = 0; dyaw = 0; seconds = 0; return; }
+            dx = offsetX - state.PreviousOffsetX;
+            dz = offsetZ - state.PreviousOffsetZ;
+            dyaw = yaw - state.PreviousYaw;
+            seconds = step;
+        }
+
+        static double Rate(double change, double seconds) => seconds > 0 ? change / seconds : 0;
+
+        // The rare steps, out of line (Mono zeroes a method's locals on every call).
+
+        // A new lock holds the foot where it was when the weight reached LockWeight, between the frame before and this one
+        // (linearly), what is left of the last release included: the foot stops where it touches down (no velocity is
+        // carried into a lock), and where does not depend on where the frames fall. Held where it is now, a styled foot
+        // still sliding when the neutral's contact began stepped 1-2 cm into the lock's first frame (the largest planted
+        // steps left, 1.3-2.2 cm/frame at 30 fps on held-out walks).
+        static void BeginLock(ref FootLockState state, double w, in Vec3 ankle, in Vec3 toe, double ankleFloor, double toeFloor)
+        {
+            state.Stance = default;
+            LockStepBack(state, w, ankle, toe, ankleFloor, toeFloor, out double backX, out double backZ);
+            state.BaseX = state.ResidualX - backX;
+            state.BaseZ = state.ResidualZ - backZ;
+            state.BaseYaw = state.ResidualYaw;
+            Settle(ref state);
+            state.Locked = 1;
+        }
+
+        // The animation has left the lock behind: let go here, from the lock's motion, as at a contact's end; a step that
+        // breaks a lock (a jump of the character, not a slide) is not skate for the root to follow.
+        static void LetGo(ref FootLockState state, double offsetX, double offsetZ, double yaw, double step)
+        {
+            state.Unlocked = 1;
+            state.HasContactStep = 0;
+            Change(state, offsetX, offsetZ, yaw, step, out double dx, out double dz, out double dyaw, out double seconds);
+            Release(ref state, offsetX, offsetZ, yaw, Rate(dx, seconds), Rate(dz, seconds), Rate(dyaw, seconds));
+        }
+
+        // The contact has ended: let go from the lock as the frame before applied it.
+        static void ReleaseAsLastFrame(ref FootLockState state)
+        {
+            double seconds = state.LastChangeSeconds;
+            Release(ref state, state.PreviousOffsetX, state.PreviousOffsetZ, state.PreviousYaw,
+                Rate(state.LastChangeX, seconds), Rate(state.LastChangeZ, seconds), Rate(state.LastChangeYaw, seconds));
         }
 
         // The lock's offset and turn become the residual, with the lock's own velocities: the foot leaves from where, and
         // as fast as (at rest, bar the roll), the lock held it, and the residual's decay carries it onto its animation.
-        static void Release(ref FootLockState state, Vec3 offset, double yaw, Vec3 velocity, double yawRate)
+        static void Release(ref FootLockState state, double offsetX, double offsetZ, double yaw, double vx, double vz, double yawRate)
         {
-            state.Residual = new Vec3(offset.X, 0, offset.Z);
-            state.ResidualVelocity = velocity;
+            state.ResidualX = offsetX;
+            state.ResidualZ = offsetZ;
+            state.ResidualVelocityX = vx;
+            state.ResidualVelocityZ = vz;
             state.ResidualYaw = yaw;
             state.ResidualYawVelocity = yawRate;
             state.Locked = 0;
         }
 
+        // No residual left (a new lock takes it into its base; a decayed one is done).
+        static void Settle(ref FootLockState state)
+        {
+            state.ResidualX = 0;
+            state.ResidualZ = 0;
+            state.ResidualVelocityX = 0;
+            state.ResidualVelocityZ = 0;
+            state.ResidualYaw = 0;
+            state.ResidualYawVelocity = 0;
+        }
+
         // The part of the lower point's horizontal step since the frame before that came after the weight reached LockWeight
         // (none on the first frame, or when the weight was already there: a lock let go by its radius does not relock).
-        static Vec3 LockStepBack(in FootLockState state, double w, Vec3 ankle, Vec3 toe, double ankleFloor, double toeFloor)
+        static void LockStepBack(in FootLockState state, double w, in Vec3 ankle, in Vec3 toe, double ankleFloor, double toeFloor, out double backX, out double backZ)
         {
             double before = state.PreviousWeight;
-            if (state.HasPrevious == 0 || !(before < LockWeight && w > before)) return Vec3.Zero;
+            if (state.HasPrevious == 0 || !(before < LockWeight && w > before)) { backX = 0; backZ = 0; return; }
             double after = 1 - (LockWeight - before) / (w - before);
             bool toeLower = toe.Y - toeFloor < ankle.Y - ankleFloor;
             double dx = toeLower ? toe.X - state.PreviousToe.X : ankle.X - state.PreviousAnkle.X;
             double dz = toeLower ? toe.Z - state.PreviousToe.Z : ankle.Z - state.PreviousAnkle.Z;
-            return new Vec3(dx * after, 0, dz * after);
+            backX = dx * after;
+            backZ = dz * after;
         }
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static bool Moving(in FootLockState state, double settled) =>
-            state.Residual.X * state.Residual.X + state.Residual.Z * state.Residual.Z > settled * settled
+            state.ResidualX * state.ResidualX + state.ResidualZ * state.ResidualZ > settled * settled
             || System.Math.Abs(state.ResidualYaw) > (settled > 0 ? 1e-4 : 0);
 
         // Each point's floor is the neutral point's lowest while its contact was full, in its last full contact, so it
         // follows the ground up as well as down; during a contact, the lower of that and this contact's lowest so far.
         // The job's world heights carry the character's placement and the rig's units; the neutral's own stance is
         // comparable in any units, so no threshold is needed here.
-        static bool Floors(ref FootLockState state, bool full, Vec3 neutralAnkle, Vec3 neutralToe, out double ankleFloor, out double toeFloor)
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static bool Floors(ref FootLockState state, bool full, double neutralAnkleY, double neutralToeY, out double ankleFloor, out double toeFloor)
         {
             if (full)
             {
                 if (state.InFloorStance == 0)
                 {
-                    state.StanceAnkleFloor = neutralAnkle.Y;
-                    state.StanceToeFloor = neutralToe.Y;
+                    state.StanceAnkleFloor = neutralAnkleY;
+                    state.StanceToeFloor = neutralToeY;
                     state.InFloorStance = 1;
                 }
                 else
                 {
-                    if (neutralAnkle.Y < state.StanceAnkleFloor) state.StanceAnkleFloor = neutralAnkle.Y;
-                    if (neutralToe.Y < state.StanceToeFloor) state.StanceToeFloor = neutralToe.Y;
+                    if (neutralAnkleY < state.StanceAnkleFloor) state.StanceAnkleFloor = neutralAnkleY;
+                    if (neutralToeY < state.StanceToeFloor) state.StanceToeFloor = neutralToeY;
                 }
             }
             else if (state.InFloorStance != 0)
