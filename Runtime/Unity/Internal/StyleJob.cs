@@ -2,6 +2,7 @@ using MotionStyle.Core.Kinematics;
 using MotionStyle.Core.Mathematics;
 using MotionStyle.Core.Playback;
 using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
 using UnityEngine;
 using UnityEngine.Animations;
 
@@ -98,7 +99,7 @@ namespace MotionStyle.Internal
             {
                 // The locked feet's skate on this pose, for the root motion to take (Core's RootSkateCorrection).
                 RootSkateState root = RootSkate[0];
-                RootSkateCorrection.Measure(ref root, Feet[LegRig.LeftIndex], Feet[LegRig.RightIndex], FootIk ? FootIkWeight : 0);
+                RootSkateCorrection.Measure(ref root, FootState(LegRig.LeftIndex), FootState(LegRig.RightIndex), FootIk ? FootIkWeight : 0);
                 RootSkate[0] = root;
             }
         }
@@ -146,11 +147,9 @@ namespace MotionStyle.Internal
         // rigidly with the foot goal (the foot is one bone), so the toe is read only from the unmodified stream.
         void PlantHumanFoot(AnimationHumanStream human, AvatarIKGoal goal, int foot, in HumanoidFoot neutral)
         {
-            FootLockState state = Feet[foot];
-            FootPlantGoal plant = HumanoidFoot.Plant(ref state, Feet[1 - foot], ContactWeight(foot), neutral,
+            FootPlantGoal plant = HumanoidFoot.Plant(ref FootState(foot), FootState(1 - foot), ContactWeight(foot), neutral,
                 UnityConversions.ToCore(human.GetGoalPositionFromPose(goal)), UnityConversions.ToCore(human.GetGoalRotationFromPose(goal)),
                 DeltaSeconds, FootIkWeight, out Quat goalRotation);
-            Feet[foot] = state;
             float w = (float)plant.ContactWeight;
             human.SetGoalPosition(goal, UnityConversions.ToUnity(plant.AnkleTarget));
             human.SetGoalWeightPosition(goal, w);
@@ -215,11 +214,9 @@ namespace MotionStyle.Internal
                 KneeRotation = UnityConversions.ToCore(kneeRotation),
                 AnkleRotation = UnityConversions.ToCore(ankleRotation),
             };
-            FootLockState state = Feet[leg];
             double legLength = HumanFoot.LengthOf(pose.HipPosition, pose.KneePosition, pose.AnklePosition, out double upper, out double lower);
-            FootPlantGoal goal = FootLock.Step(ref state, Feet[1 - leg], ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), UnityConversions.ToCore(neutralToe),
+            FootPlantGoal goal = FootLock.Step(ref FootState(leg), FootState(1 - leg), ContactWeight(leg), UnityConversions.ToCore(neutralAnkle), UnityConversions.ToCore(neutralToe),
                 pose.AnklePosition, pose.ToePosition, legLength, DeltaSeconds, FootIkWeight, out double yaw);
-            Feet[leg] = state;
             if (!(goal.ContactWeight > 0)) return;
             pose.AnkleRotation = HumanFoot.Turned(pose.AnkleRotation, yaw);
             FootPlantSolver.Solve(pose, goal, PlantSettings, upper, lower, out LegCorrection corrected);
@@ -227,6 +224,15 @@ namespace MotionStyle.Internal
             knee.SetRotation(stream, UnityConversions.ToUnity(corrected.KneeRotation));
             // Hip and knee moved the ankle's parent: restore the foot's animated world orientation (turned by the plant's yaw).
             ankle.SetRotation(stream, UnityConversions.ToUnity(pose.AnkleRotation));
+        }
+
+        // A foot's lock state where it lives: FootLockState is a few hundred bytes, and the NativeArray indexer copies it
+        // out and back (the other foot's too) per foot per frame, each copy a memcpy on Mono and, in the Editor, a safety
+        // check. UnsafeUtility.ArrayElementAsRef is Unity's documented reference to an element of a native buffer.
+        unsafe ref FootLockState FootState(int foot)
+        {
+            if ((uint)foot >= (uint)Feet.Length) throw new System.IndexOutOfRangeException();
+            return ref UnsafeUtility.ArrayElementAsRef<FootLockState>(Feet.GetUnsafePtr(), foot);
         }
 
         double ContactWeight(int foot)
