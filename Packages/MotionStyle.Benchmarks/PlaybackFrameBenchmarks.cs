@@ -29,8 +29,6 @@ namespace MotionStyle.Benchmarks
     {
         const int Dofs = 60, Samples = 64, Bones = Dofs / 3;
         const double Dt = 1.0 / 60;
-        // A 90 cm leg: the plant's distances are fractions of it (its toe-down height 1 cm).
-        const double LegLengthCm = 90;
 
         StyleMixer _mixer = null!;
         WeightFader _fader = null!;
@@ -257,9 +255,17 @@ namespace MotionStyle.Benchmarks
                 pose.AnklePosition += drift;
                 pose.ToePosition += drift;
                 double contact = TableSampling.Sample(_contactSlot, buffer, ContactTable.Channels, leg, phase);
-                FootPlantGoal goal = FootLock.Step(ref _feet[leg], _feet[1 - leg], contact, _neutralAnkle[leg], _legs[leg].ToePosition, pose.AnklePosition, pose.ToePosition, LegLengthCm, Dt, 1, out double yaw);
+                // StyleJob.PlantGenericLeg: the leg's length from its bones (HumanFoot.LengthOf), the lock, and the solve
+                // only for a planted or releasing foot.
+                double upper = Vec3.Distance(pose.HipPosition, pose.KneePosition), lower = Vec3.Distance(pose.KneePosition, pose.AnklePosition);
+                FootPlantGoal goal = FootLock.Step(ref _feet[leg], _feet[1 - leg], contact, _neutralAnkle[leg], _legs[leg].ToePosition, pose.AnklePosition, pose.ToePosition, upper + lower, Dt, 1, out double yaw);
+                if (!(goal.ContactWeight > 0))
+                {
+                    sum += pose.KneePosition.Z;
+                    continue;
+                }
                 if (yaw != 0) pose.AnkleRotation = Quat.TurnedAboutVertical(yaw, pose.AnkleRotation); // as the job (HumanFoot.Turned)
-                FootPlantSolver.Solve(pose, goal, _settings, out LegCorrection corrected);
+                FootPlantSolver.Solve(pose, goal, _settings, upper, lower, out LegCorrection corrected); // the job hands the lengths it measured
                 sum += corrected.KneePosition.Z;
             }
             // The root's skate correction: the job measures it after the plant, the root motion (OnAnimatorMove) takes it.
