@@ -17,13 +17,16 @@ command -v mono >/dev/null 2>&1 || { echo "error: mono is not installed (Debian:
 q=(-c Release -nologo -v q -clp:ErrorsOnly)
 out=$root/.artifacts/playback-bench
 mkdir -p "$out"
+# Other revisions are unpacked outside the repository: a second copy of the projects under it would confuse tools that
+# search it for a project by name (BenchmarkDotNet finds MotionStyle.Benchmarks.csproj that way).
+sources=$(mktemp -d); trap 'rm -rf "$sources"' EXIT
 dotnet build Packages/MotionStyle.MonoSignaturePatch "${q[@]}" >/dev/null
 mscorlib="$(dirname "$(dirname "$(readlink -f "$(command -v mono)")")")/lib/mono/4.5/mscorlib.dll"
 names=()
 for rev in "${revs[@]}"; do
   if [ "$rev" = . ]; then name=worktree; src=$root
   else
-    name=$(git rev-parse --short "$rev"); src=$out/src-$name
+    name=$(git rev-parse --short "$rev"); src=$sources/$name
     rm -rf "$src" && mkdir -p "$src" && git archive "$rev" | tar -x -C "$src"
   fi
   names+=("$name"); v=$out/$name
