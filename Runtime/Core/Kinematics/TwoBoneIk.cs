@@ -194,14 +194,7 @@ namespace MotionStyle.Core.Kinematics
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         static void Bend(double w, double us, double inverseNormSq, double hx, double hy, double hz, double abx, double aby, double abz,
             double bcx, double bcy, double bcz, out double acx, out double acy, out double acz)
-        {
-            double x = hx * us, y = hy * us, z = hz * us, twice = 2 * inverseNormSq;
-            double rx = twice * (y * bcz - z * bcy), ry = twice * (z * bcx - x * bcz), rz = twice * (x * bcy - y * bcx);
-            double cx = abx + (bcx + w * rx + (y * rz - z * ry));
-            double cy = aby + (bcy + w * ry + (z * rx - x * rz));
-            double cz = abz + (bcz + w * rz + (x * ry - y * rx));
-            acx = cx; acy = cy; acz = cz;
-        }
+            => Moved(abx, aby, abz, bcx, bcy, bcz, w, hx * us, hy * us, hz * us, 2 * inverseNormSq, out acx, out acy, out acz);
 
         // The mid joint's offset o = s ab s* (|s|^2 times the swung ab: s is not unit) and the pole hint, each less its
         // part along dir (m, q), their squared lengths and the squared lengths below which each is on the axis.
